@@ -1,0 +1,24 @@
+// The `mimic` command. Exit status: 0 success, 1 usage error (CLI11), 2 the input or the
+// configuration was refused (the message says which file and why).
+#include <cstdio>
+#include <exception>
+#include <iostream>
+
+#include "cli/commands.hpp"
+#include "formats/format_error.hpp"
+
+int main(int argc, char** argv) {
+    CLI::App app{"mimic: transfer human motion capture onto humanoid robots"};
+    app.set_version_flag("--version", std::string("mimic ") + MIMIC_VERSION);
+    app.require_subcommand(1);
+    mimic::cli::add_inspect_command(app);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        return app.exit(e);
+    } catch (const std::exception& e) {
+        std::cerr << "mimic: error: " << e.what() << "\n";
+        return 2;
+    }
+    return 0;
+}

@@ -1,0 +1,34 @@
+#include "atomic_file.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <system_error>
+
+#include <unistd.h>
+
+#include "format_error.hpp"
+
+namespace mimic {
+
+void write_file_atomically(const std::string& path, const std::function<void(std::ostream&)>& write) {
+    const std::string tmp = path + ".tmp-" + std::to_string(::getpid());
+    try {
+        {
+            std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+            if (!out) throw FormatError(path, "cannot open for writing");
+            write(out);
+            out.flush();
+            if (!out) throw FormatError(path, "write failed (disk full?)");
+        }
+        std::error_code ec;
+        std::filesystem::rename(tmp, path, ec);
+        if (ec) throw FormatError(path, "cannot rename temporary file: " + ec.message());
+    } catch (...) {
+        std::error_code ignored;
+        std::filesystem::remove(tmp, ignored);
+        throw;
+    }
+}
+
+}  // namespace mimic

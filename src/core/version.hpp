@@ -1,0 +1,5 @@
+#pragma once
+namespace mimic {
+// The library's version, written into every output folder's provenance.
+const char* version();
+}  // namespace mimic

@@ -1,0 +1,33 @@
+// Helpers shared by the tests: where the real data lives, and skipping when it is absent.
+#pragma once
+
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+namespace mimic::test {
+
+// ../shared/data (or $MIMIC_DATA_DIR), without a trailing slash.
+std::string data_dir();
+// data_dir() + "/" + relative; empty when the file does not exist.
+std::string data_file(const std::string& relative);
+// The repository root.
+std::string source_dir();
+// Path of the built `mimic` command.
+std::string cli_path();
+// Debian's assimp-testmodels BVH folder.
+std::string debian_bvh(const std::string& name);
+// A fresh empty temporary directory, removed at process exit is not guaranteed.
+std::string temp_dir(const std::string& tag);
+// Runs a shell command, returns its exit status and fills `output` with stdout+stderr.
+int run_command(const std::string& command, std::string* output = nullptr);
+
+}  // namespace mimic::test
+
+// Skips the current test with a clear message when a data file is missing.
+#define MIMIC_REQUIRE_FILE(var, path)                                                        \
+    const std::string var = (path);                                                          \
+    if (var.empty() || !std::ifstream(var).good())                                           \
+    GTEST_SKIP() << "test data missing: " << #path << " (expected under ../shared/data or " \
+                 << "/usr/share/assimp/models/BVH; install assimp-testmodels)"
