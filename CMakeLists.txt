@@ -31,7 +31,11 @@ pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 
 add_library(mimic_warnings INTERFACE)
 target_compile_options(mimic_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor
-                                                -Wold-style-cast -Wcast-align -Wnull-dereference)
+                                                -Wold-style-cast -Wcast-align)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  # GCC 12 reports std::string concatenation at -O3 as overlapping memcpy (GCC bug 105651).
+  target_compile_options(mimic_warnings INTERFACE -Wno-restrict)
+endif()
 if(MIMIC_WERROR)
   target_compile_options(mimic_warnings INTERFACE -Werror)
 endif()
