@@ -40,7 +40,7 @@ void check_take(const MarkerTake& take, const std::string& path, bool needs_mark
             throw FormatError(path, "marker name '" + n + "' is empty or holds a tab or line break");
 }
 
-void write_trc_rows(std::ostream& out, const MarkerTake& take, double per_metre, int digits) {
+void write_trc_rows(std::ostream& out, const MarkerTake& take, double per_metre, int digits, const std::string& path) {
     std::string line;
     for (std::size_t f = 0; f < take.frame_count(); ++f) {
         line.clear();
@@ -52,7 +52,11 @@ void write_trc_rows(std::ostream& out, const MarkerTake& take, double per_metre,
             const auto p = take.at(f, m);
             for (int a = 0; a < 3; ++a) {
                 line += '\t';
-                if (visible) append_fixed(line, p[a] * per_metre, digits);
+                if (!visible) continue;
+                const double v = p[a] * per_metre;
+                if (!std::isfinite(v))  // 1e306 m in mm: "inf" would make the file unreadable
+                    throw FormatError(path, "marker '" + take.names()[m] + "' value too large for the units");
+                append_fixed(line, v, digits);
             }
         }
         line += '\n';
@@ -92,7 +96,7 @@ void write_trc(const MarkerTake& take, const std::string& path, const TrcWriteOp
             out << "\tX" << i << "\tY" << i << "\tZ" << i;
         }
         out << "\n\n";
-        write_trc_rows(out, take, 1.0 / *metres, options.precision);
+        write_trc_rows(out, take, 1.0 / *metres, options.precision, path);
     });
 }
 

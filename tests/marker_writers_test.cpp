@@ -224,6 +224,9 @@ TEST(MarkerWriters, FailedWritesLeaveNoPartialFile) {
     EXPECT_THROW(mimic::write_trc(take, existing, {"mm", -1}), FormatError);
     EXPECT_THROW(mimic::write_trc(MarkerTake({"A"}, 0.0, 1), existing), FormatError);
     EXPECT_THROW(mimic::write_trc(MarkerTake({}, 100.0, 1), existing), FormatError);
+    MarkerTake huge({"A"}, 100.0, 1);
+    huge.at(0, 0) = Eigen::Vector3d(1e306, 0, 0);  // finite in metres, infinite in mm
+    EXPECT_THROW(mimic::write_trc(huge, existing), FormatError);
     EXPECT_EQ(slurp(existing), "previous content\n");
     EXPECT_TRUE(no_temporary_left(dir));
 

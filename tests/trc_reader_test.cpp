@@ -9,6 +9,7 @@
 //                if(g=="")miss=1} if(miss)c[m]++}} END{for(m=0;m<40;m++)print m,c[m]+0}'
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -300,6 +301,43 @@ TEST(TrcReader, ShortFilesAndShortRows) {
     l = lines;
     l[8] += "1.0";
     expect_error(join_lines(l), "line 9: expected 125 values, found 126");
+}
+
+// A MotionAnalysis (Cortex/EVaRT) export as those tools write it: Windows path with spaces on
+// line 1, CRLF, frames numbered from OrigDataStartFrame, a trailing tab on every line.
+TEST(TrcReader, MotionAnalysisVariant) {
+    const std::string text =
+        "PathFileType\t4\t(X/Y/Z)\tC:\\Capture Data\\walk 01.trc\t\r\n"
+        "DataRate\tCameraRate\tNumFrames\tNumMarkers\tUnits\tOrigDataRate\tOrigDataStartFrame\tOrigNumFrames\t\r\n"
+        "120.00\t120.00\t3\t2\tmm\t120.00\t120\t3000\t\r\n"
+        "Frame#\tTime\tSubject:LFHD\t\t\tSubject:RFHD\t\t\t\r\n"
+        "\t\tX1\tY1\tZ1\tX2\tY2\tZ2\t\r\n"
+        "\r\n"
+        "120\t0.99167\t10.5\t20.25\t1500.0\t\t\t\t\r\n"
+        "121\t1.00000\t10.6\t20.3\t1500.5\t-10.5\t20.25\t1500.0\t\r\n"
+        "122\t1.00833\t10.7\t20.35\t1501.0\t-10.6\t20.3\t1500.5\t\r\n";
+    const MarkerTake take = parse_trc(text, "ma.trc");
+    EXPECT_EQ(take.provenance.metadata.at("PathFileType.name"), "C:\\Capture Data\\walk 01.trc");
+    EXPECT_EQ(take.provenance.metadata.at("OrigDataStartFrame"), "120");
+    EXPECT_EQ(take.first_frame, 120u);
+    EXPECT_EQ(take.rate_hz(), 120.0);
+    EXPECT_EQ(take.names(), (std::vector<std::string>{"Subject:LFHD", "Subject:RFHD"}));
+    EXPECT_FALSE(take.visible(0, 1));
+    EXPECT_EQ(take.at(2, 1), mm(-10.6, 20.3, 1500.5));
+    EXPECT_TRUE(take.provenance.warnings.empty());
+}
+
+TEST(TrcReader, FilesThatCannotBeRead) {
+    const std::string dir = mimic::test::temp_dir("trc-read");
+    for (const std::string& path : {dir + "/absent.trc", dir}) {
+        try {
+            mimic::read_trc(path);
+            ADD_FAILURE() << path;
+        } catch (const FormatError& e) {
+            EXPECT_EQ(std::string(e.what()).rfind(path + ": ", 0), 0u) << e.what();
+        }
+    }
+    std::filesystem::remove_all(dir);
 }
 
 TEST(TrcReader, FrameNumbersAreKept) {
