@@ -271,10 +271,14 @@ MarkerTake read_c3d_bytes(std::span<const std::uint8_t> bytes, const std::string
     const FrameCount declared = frame_count(params, header_first, header_last);
     std::size_t frames = available;
     if (declared.source != "file size") {
-        if (declared.frames > available)
+        if (declared.frames > available) {
+            if (available == 0)
+                throw FormatError(name, "no complete frame: the file ends before frame 1 of " + std::to_string(declared.frames) +
+                                            " (" + std::to_string(frame_bytes) + " bytes a frame from byte " + std::to_string(data_at) + ")");
             warnings.push_back("file ends after " + std::to_string(available) + " of " + std::to_string(declared.frames) + " frames");
-        else
+        } else {
             frames = std::size_t(declared.frames);
+        }
     }
 
     std::vector<std::string> label_warnings;
