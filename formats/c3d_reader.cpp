@@ -121,8 +121,12 @@ FrameCount frame_count(const Parameters& params, std::uint16_t header_first, std
     if (declared && *declared != 65535) {
         fc.frames = *declared;
         fc.source = "POINT:FRAMES";
-        // A count that wrapped at 16 bits while TRIAL holds the full one.
+        // Inconsistent counts: one that wrapped at 16 bits while TRIAL holds the full one, or a 0
+        // left by a writer that never filled it in.
         if (trial && *trial > 65535 && *trial % 65536 == *declared) fc.frames = *trial, fc.source = "TRIAL";
+        if (*declared == 0 && trial) fc.frames = *trial, fc.source = "TRIAL";
+        else if (*declared == 0 && header_last >= header_first && header_first > 0)
+            fc.frames = std::uint64_t(header_last) - header_first + 1, fc.source = "header";
     } else if (trial) {
         fc.frames = *trial;
         fc.source = "TRIAL";

@@ -195,6 +195,9 @@ std::vector<std::uint8_t> encode_c3d(const MarkerTake& take, const C3dWriteOptio
             analog_scale[c] = peak > 0 ? peak / 32000.0 : 1.0;
         }
 
+    // Frame numbers of the first and last frame; an empty take ends before it starts.
+    const std::uint64_t last_frame = frames > 0 ? take.first_frame + frames - 1 : (take.first_frame > 0 ? take.first_frame - 1 : 0);
+
     // Parameters.
     const std::size_t point_count = points.size();
     std::vector<std::uint8_t> section;
@@ -239,7 +242,7 @@ std::vector<std::uint8_t> encode_c3d(const MarkerTake& take, const C3dWriteOptio
         }
 
         // Frame numbers past 16 bits: POINT:FRAMES says 65535, TRIAL holds low + high x 65536.
-        const std::uint64_t first = take.first_frame, last = take.first_frame + (frames ? frames - 1 : 0);
+        const std::uint64_t first = take.first_frame, last = last_frame;
         w.group(3, "TRIAL");
         w.int16s(3, "ACTUAL_START_FIELD", {2}, {std::int64_t(first & 0xffff), std::int64_t(first >> 16)});
         w.int16s(3, "ACTUAL_END_FIELD", {2}, {std::int64_t(last & 0xffff), std::int64_t(last >> 16)});
@@ -288,7 +291,7 @@ std::vector<std::uint8_t> encode_c3d(const MarkerTake& take, const C3dWriteOptio
     hword(2, std::uint16_t(point_count));
     hword(3, std::uint16_t(analog_per_frame));
     hword(4, std::uint16_t(std::min<std::uint64_t>(take.first_frame, 65535)));
-    hword(5, std::uint16_t(std::min<std::uint64_t>(take.first_frame + (frames ? frames - 1 : 0), 65535)));
+    hword(5, std::uint16_t(std::min<std::uint64_t>(last_frame, 65535)));
     hword(6, 0);
     c3d::write_real(&h[12], float(real ? -opt.scale : opt.scale), opt.processor);
     hword(9, std::uint16_t(data_start));

@@ -175,6 +175,14 @@ TEST(C3dBadInput, AbsurdCountsAreCappedByTheFileSize) {
     EXPECT_THAT(error_of(b, "absurd.c3d"), HasSubstr("absurd.c3d: no complete frame: the file ends before frame 1 of 1000000000"));
 }
 
+TEST(C3dBadInput, ZeroPointFramesFallsBackToTrial) {
+    Bytes b = small_file();
+    put_u16(b, data_of(b, "FRAMES"), 0);  // a writer that never filled it in; TRIAL says 1..4
+    const MarkerTake t = read_c3d_bytes(b, "zero-frames.c3d");
+    EXPECT_EQ(t.frame_count(), 4u);
+    EXPECT_EQ(t.provenance.metadata.at("frame_count_source"), "TRIAL");
+}
+
 TEST(C3dBadInput, NonFiniteSamplesBecomeMissing) {
     Bytes b = small_file();
     const std::size_t d = data_start(b);  // frame f, point i at d + f * 48 + i * 16

@@ -182,6 +182,13 @@ TEST(C3dWriter, EventsSubjectAndFileOnDisk) {
     std::filesystem::remove_all(dir);
 }
 
+TEST(C3dWriter, EmptyTakeRoundTrips) {
+    const MarkerTake back = read_c3d_bytes(encode_c3d(synthetic(2, 0), {}), "empty-take.c3d");
+    EXPECT_EQ(back.frame_count(), 0u);
+    EXPECT_EQ(back.marker_count(), 2u);
+    EXPECT_TRUE(back.provenance.warnings.empty());
+}
+
 TEST(C3dWriter, RefusesWhatC3dCannotHold) {
     MarkerTake t = synthetic(2, 2);
     C3dWriteOptions o;
