@@ -256,7 +256,7 @@ std::vector<std::uint8_t> encode_c3d(const MarkerTake& take, const C3dWriteOptio
         }
         if (!take.events.empty()) {
             const std::size_t n = take.events.size();
-            if (n > 127) throw FormatError(name, "more than 127 events");
+            if (n > 255) throw FormatError(name, "more than 255 events");
             std::vector<std::string> elabels, contexts;
             std::vector<double> times;
             for (const auto& e : take.events) {

@@ -30,11 +30,14 @@ struct Provenance {
 };
 
 // Points that a C3D file stores beside the markers but that are not markers: joint angles,
-// forces, moments, powers, scalars and modelled (virtual) markers. Values are kept as stored
-// (angles in degrees, forces in the file's units); only modelled markers are in metres.
+// forces, moments, powers, scalars and modelled (virtual) markers, plus unlabelled trajectories
+// ("*115") and Plug-in Gait segment axis points (formats/c3d_labels.hpp says how each is found).
+// Values are kept as stored (angles in degrees, forces in the file's units); only the position
+// kinds (modeled, unlabelled, segment) are in metres.
 struct ComputedPoints {
     std::vector<std::string> names;
-    std::vector<std::string> kinds;  // per point: "angle", "force", "moment", "power", "scalar", "modeled"
+    std::vector<std::string> kinds;  // per point: "angle", "force", "moment", "power", "scalar", "modeled",
+                                     // "unlabelled", "segment", or a vendor kind from POINT:TYPE_GROUPS
     std::vector<double> values;      // frames x names.size() x 3, NaN where missing
 };
 
