@@ -121,8 +121,12 @@ FrameCount frame_count(const Parameters& params, std::uint16_t header_first, std
     if (declared && *declared != 65535) {
         fc.frames = *declared;
         fc.source = "POINT:FRAMES";
-        // A count that wrapped at 16 bits while TRIAL holds the full one.
+        // Inconsistent counts: one that wrapped at 16 bits while TRIAL holds the full one, or a 0
+        // left by a writer that never filled it in.
         if (trial && *trial > 65535 && *trial % 65536 == *declared) fc.frames = *trial, fc.source = "TRIAL";
+        if (*declared == 0 && trial) fc.frames = *trial, fc.source = "TRIAL";
+        else if (*declared == 0 && header_last >= header_first && header_first > 0)
+            fc.frames = std::uint64_t(header_last) - header_first + 1, fc.source = "header";
     } else if (trial) {
         fc.frames = *trial;
         fc.source = "TRIAL";
@@ -271,10 +275,14 @@ MarkerTake read_c3d_bytes(std::span<const std::uint8_t> bytes, const std::string
     const FrameCount declared = frame_count(params, header_first, header_last);
     std::size_t frames = available;
     if (declared.source != "file size") {
-        if (declared.frames > available)
+        if (declared.frames > available) {
+            if (available == 0)
+                throw FormatError(name, "no complete frame: the file ends before frame 1 of " + std::to_string(declared.frames) +
+                                            " (" + std::to_string(frame_bytes) + " bytes a frame from byte " + std::to_string(data_at) + ")");
             warnings.push_back("file ends after " + std::to_string(available) + " of " + std::to_string(declared.frames) + " frames");
-        else
+        } else {
             frames = std::size_t(declared.frames);
+        }
     }
 
     std::vector<std::string> label_warnings;
