@@ -303,50 +303,46 @@ private:
         std::vector<const SceneJoint*> scene(count);
         for (std::size_t k = 0; k < count; ++k) scene[k] = &joints_[std::size_t(selected_[k])];
 
-        // Static parts: the root's fixed placement in the scene (folded into its local transform,
-        // a uniform scale there scales every translation) and the rest transforms.
+        // The root's fixed placement in the scene is folded into its local transform. Uniform
+        // scales are baked into the translations below them (SkeletonTake is rigid): a joint's
+        // stored translation is the product of its ancestors' scales times its own.
         const RigidScale above = decompose(scene[0]->above);
-        if (above.non_uniform) warnings_.push_back("non-uniform scale above the skeleton root ignored");
+        bool non_uniform = above.non_uniform;
+        std::vector<double> scale_below(count);  // cumulative scale of each joint, reused per frame
+        auto place = [&](std::size_t k, const RigidScale& chain, double to_metres, Eigen::Vector3d& t,
+                         Eigen::Quaterniond& q) {
+            const double parent_scale = k == 0 ? above.scale : scale_below[std::size_t(parents_[k])];
+            t = parent_scale * chain.translation;
+            q = chain.rotation;
+            if (k == 0) t = above.translation + above.rotation * t, q = above.rotation * q;
+            t *= to_metres;
+            scale_below[k] = parent_scale * chain.scale;
+            non_uniform = non_uniform || chain.non_uniform;
+        };
+
         std::vector<SkeletonJoint> joints(count);
         for (std::size_t k = 0; k < count; ++k) {
             joints[k].name = scene[k]->name;
             joints[k].parent = parents_[k];
             joints[k].end_site = !scene[k]->animated;
-            Eigen::Matrix4d rest = Eigen::Matrix4d::Identity();
-            for (const ChainNode& c : scene[k]->chain) rest = rest * to_eigen(c.node->mTransformation);
-            const RigidScale r = decompose(rest);
-            joints[k].rest_offset = r.translation;
-            joints[k].rest_rotation = r.rotation;
+            place(k, sample_chain(scene[k]->chain, -1.0), 1.0, joints[k].rest_offset, joints[k].rest_rotation);
         }
         if (bvh) attach_bvh_layout(*bvh, joints);
-
-        SkeletonTake unit_take(joints, rate_hz_, 0);
-        double height = rest_height(unit_take) * above.scale;
+        const double height = rest_height(SkeletonTake(joints, rate_hz_, 0));
         const double to_metres = units(height, format);
-        const double below = to_metres * above.scale;
-        for (std::size_t k = 0; k < count; ++k) {
-            joints[k].rest_offset *= below;
-            if (k == 0) {
-                joints[0].rest_offset = to_metres * above.translation + above.rotation * joints[0].rest_offset;
-                joints[0].rest_rotation = above.rotation * joints[0].rest_rotation;
-            }
-        }
+        for (SkeletonJoint& j : joints) j.rest_offset *= to_metres;
 
         SkeletonTake take(std::move(joints), rate_hz_, frames_);
-        bool scaled = false;
+        Eigen::Vector3d t;
+        Eigen::Quaterniond q;
         for (std::size_t f = 0; f < frames_; ++f) {
-            const double t = double(f) * period_ticks_;
+            const double tick = double(f) * period_ticks_;
             for (std::size_t k = 0; k < count; ++k) {
-                Rigid local = sample_chain(scene[k]->chain, t, scaled);
-                local.translation *= below;
-                if (k == 0) {
-                    local.translation = to_metres * above.translation + above.rotation * local.translation;
-                    local.rotation = above.rotation * local.rotation;
-                }
-                take.set_local(f, k, local.translation, local.rotation.normalized());
+                place(k, sample_chain(scene[k]->chain, tick), to_metres, t, q);
+                take.set_local(f, k, t, q.normalized());
             }
         }
-        if (scaled) warnings_.push_back("scale keys or node scales inside the skeleton ignored");
+        if (non_uniform) warnings_.push_back("non-uniform scales in the skeleton replaced by their mean");
 
         provenance_.file = name_;
         provenance_.format = format;

@@ -57,24 +57,26 @@ RigidScale decompose(const Eigen::Matrix4d& m) {
     return r;
 }
 
-Rigid sample_chain(const std::vector<ChainNode>& chain, double t, bool& scaled) {
-    Rigid out;
+RigidScale sample_chain(const std::vector<ChainNode>& chain, double t) {
+    RigidScale out;
     for (const ChainNode& c : chain) {
-        Rigid local;
         const RigidScale fixed = decompose(to_eigen(c.node->mTransformation));
-        const aiNodeAnim* ch = c.channel;
-        local.translation = ch && ch->mNumPositionKeys ? sample(ch->mPositionKeys, ch->mNumPositionKeys, t)
-                                                       : fixed.translation;
-        local.rotation = ch && ch->mNumRotationKeys ? sample(ch->mRotationKeys, ch->mNumRotationKeys, t)
-                                                    : fixed.rotation;
+        const aiNodeAnim* ch = t >= 0.0 ? c.channel : nullptr;
+        const Eigen::Vector3d translation =
+            ch && ch->mNumPositionKeys ? sample(ch->mPositionKeys, ch->mNumPositionKeys, t) : fixed.translation;
+        const Eigen::Quaterniond rotation =
+            ch && ch->mNumRotationKeys ? sample(ch->mRotationKeys, ch->mNumRotationKeys, t) : fixed.rotation;
+        double scale = fixed.scale;
+        bool non_uniform = fixed.non_uniform;
         if (ch && ch->mNumScalingKeys) {
-            if ((sample(ch->mScalingKeys, ch->mNumScalingKeys, t) - Eigen::Vector3d::Ones()).cwiseAbs().maxCoeff() > 1e-4)
-                scaled = true;
-        } else if (std::abs(fixed.scale - 1.0) > 1e-4 || fixed.non_uniform) {
-            scaled = true;
+            const Eigen::Vector3d s = sample(ch->mScalingKeys, ch->mNumScalingKeys, t);
+            scale = s.mean();
+            non_uniform = (s.maxCoeff() - s.minCoeff()) > 1e-6 * s.cwiseAbs().maxCoeff();
         }
-        out.translation += out.rotation * local.translation;
-        out.rotation = out.rotation * local.rotation;
+        out.translation += out.scale * (out.rotation * translation);
+        out.rotation = out.rotation * rotation;
+        out.scale *= scale;
+        out.non_uniform = out.non_uniform || non_uniform;
     }
     return out;
 }

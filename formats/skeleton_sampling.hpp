@@ -18,12 +18,10 @@ struct ChainNode {
     const aiNodeAnim* channel = nullptr;
 };
 
-struct Rigid {
+// A similarity transform x' = t + s R x (FBX armatures often carry a uniform scale, e.g. 100).
+struct RigidScale {
     Eigen::Vector3d translation = Eigen::Vector3d::Zero();
     Eigen::Quaterniond rotation = Eigen::Quaterniond::Identity();
-};
-
-struct RigidScale : Rigid {
     double scale = 1.0;         // mean of the three axis scales
     bool non_uniform = false;   // axis scales differ by more than 1e-6 relative
 };
@@ -34,9 +32,10 @@ Eigen::Matrix4d to_eigen(const aiMatrix4x4& m);
 RigidScale decompose(const Eigen::Matrix4d& m);
 
 // The product, top-down, of the chain's local transforms at tick t: each node's channel where it
-// has keys (linear interpolation of positions, slerp of rotations, exact keys returned as
-// stored), else its static transform. Scales are dropped; `scaled` is set when one was not 1.
-Rigid sample_chain(const std::vector<ChainNode>& chain, double t, bool& scaled);
+// has keys (linear interpolation of positions and scales, slerp of rotations, exact keys returned
+// as stored), else its static transform. With t < 0 only the static transforms (rest pose).
+// Scales are kept uniform (the mean); non_uniform is set when one was not.
+RigidScale sample_chain(const std::vector<ChainNode>& chain, double t);
 
 // Frame rate from a frame time, rounded to a whole number of Hz when 1/n lies within 5e-7 s of the
 // frame time: CMU's ".0083333" (7 decimals) and "0.008333" (6 decimals) both give 120 Hz, while

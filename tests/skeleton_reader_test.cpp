@@ -367,6 +367,13 @@ TEST(SkeletonReader, FbxSkeletonAnimationAndPivotHelpersCollapse) {
     EXPECT_EQ(take.joint(0).name, "Armature");
     EXPECT_EQ(take.joint_count(), 17u);  // Armature, Bone..Bone.013, two _end leaves
     for (const auto& j : take.joints()) EXPECT_EQ(j.name.find("$AssimpFbx$"), std::string::npos) << j.name;
+    // Units: FBX UnitScaleFactor 1 (cm per unit); the Armature node scales by 100, which is baked
+    // into the bone translations: Bone.001 sits 0.0446926 units x 100 x 0.01 m = 4.469 m up Bone.
+    EXPECT_EQ(take.provenance.source_units, "cm");
+    EXPECT_DOUBLE_EQ(take.provenance.to_metres, 0.01);
+    const int bone1 = take.find("Bone.001");
+    ASSERT_GT(bone1, 0);
+    EXPECT_NEAR(take.joint(std::size_t(bone1)).rest_offset.y(), 4.46926, 1e-4);
 
     SkeletonReadOptions pivots;
     pivots.fbx_preserve_pivots = true;
@@ -391,6 +398,25 @@ TEST(SkeletonReader, BadInputsAreOneLineErrors) {
     std::string unbalanced = kTiny;
     unbalanced.erase(unbalanced.find("  }\n }\n}"), 4);
     expect_format_error(write_temp("unbalanced.bvh", unbalanced), "");
+    // Inputs that assimp 5.2 itself mishandles, refused by the reader's pre-scan (bvh_scan.hpp):
+    // 200000 nested JOINTs overflow the stack in BVHLoader::ReadNode (SIGSEGV);
+    std::string deep = "HIERARCHY\nROOT A\n{\n";
+    for (int k = 0; k < 200000; ++k) deep += "JOINT j" + std::to_string(k) + "\n{\n";
+    expect_format_error(write_temp("deep.bvh", deep), "nested deeper than 256");
+    // "Frames: 4000000000" makes BVHLoader::ReadMotion reserve 96 GB (std::bad_alloc, an abort
+    // under ASan) before reading a value;
+    std::string huge = kTiny;
+    huge.replace(huge.find("Frames: 3"), 9, "Frames: 4000000000");
+    expect_format_error(write_temp("huge.bvh", huge), "more than this reader accepts");
+    // three position channels only: assimp silently drops them (identity motion);
+    std::string positions = kTiny;
+    positions.replace(positions.find("CHANNELS 3 Zrotation Xrotation Yrotation"), 40, "CHANNELS 3 Xposition Yposition Zposition");
+    expect_format_error(write_temp("positions.bvh", positions), "unsupported channel layout");
+    // two joints of one name: assimp's channels name nodes, so the second would be ambiguous.
+    std::string twice = kTiny;
+    twice.replace(twice.find("JOINT B"), 7, "JOINT A");
+    expect_format_error(write_temp("twice.bvh", twice), "joint name 'A' used twice");
+
     MIMIC_REQUIRE_FILE(real, test::debian_bvh("01_01.bvh"));
     const std::string bytes = slurp(real);
     expect_format_error(write_temp("truncated.bvh", bytes.substr(0, bytes.size() / 2)), "truncated");
