@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <map>
 #include <optional>
 #include <string_view>
@@ -151,7 +152,7 @@ private:
             if (node->mNumChildren && !node->mChildren) fail("assimp node without its children");
             const std::string name = node->mName.C_Str();
             const auto ch = channels_.find(name);
-            item.pending.push_back({node, ch == channels_.end() ? nullptr : ch->second});
+            item.pending.push_back({node, ch == channels_.end() ? nullptr : ch->second, decompose(to_eigen(node->mTransformation))});
             const std::size_t helper = name.find("$AssimpFbx$");
             if (helper != std::string::npos && node->mNumChildren == 1) {
                 stack.push_back({node->mChildren[0], item.parent, std::move(item.pending), item.above});
@@ -222,13 +223,19 @@ private:
             tps = 25.0;  // assimp's documented default when a format gives no rate
             warnings_.push_back("the animation gives no tick rate; assumed 25 ticks per second");
         }
-        double last = 0.0;
+        double first = INFINITY, last = -INFINITY;
         unsigned most = 0;
         const aiNodeAnim* densest = nullptr;
         for (unsigned c = 0; c < anim_->mNumChannels; ++c) {
             const aiNodeAnim* ch = anim_->mChannels[c];
-            if (ch->mNumPositionKeys) last = std::max(last, ch->mPositionKeys[ch->mNumPositionKeys - 1].mTime);
-            if (ch->mNumRotationKeys) last = std::max(last, ch->mRotationKeys[ch->mNumRotationKeys - 1].mTime);
+            if (ch->mNumPositionKeys) {
+                first = std::min(first, ch->mPositionKeys[0].mTime);
+                last = std::max(last, ch->mPositionKeys[ch->mNumPositionKeys - 1].mTime);
+            }
+            if (ch->mNumRotationKeys) {
+                first = std::min(first, ch->mRotationKeys[0].mTime);
+                last = std::max(last, ch->mRotationKeys[ch->mNumRotationKeys - 1].mTime);
+            }
             if (ch->mNumRotationKeys > most) most = ch->mNumRotationKeys, densest = ch;
         }
         if (bvh) {
@@ -252,7 +259,10 @@ private:
             if (gaps[gaps.size() / 2] > 0.0) period_ticks_ = gaps[gaps.size() / 2];
         }
         rate_hz_ = rate_from_frame_time(period_ticks_ / tps);
-        const double steps = last / period_ticks_;
+        if (!(last >= first)) fail("zero frames: the animation has no keys");
+        // FBX takes may start at a tick other than 0 (TimeSpanStart): sample from the first key.
+        first_tick_ = first;
+        const double steps = (last - first) / period_ticks_;
         if (!(steps < double(options_.max_samples))) fail("animation of " + std::to_string(steps) + " frames is too long");
         frames_ = std::size_t(std::floor(steps + 1e-6)) + 1;
     }
@@ -325,7 +335,7 @@ private:
             joints[k].name = scene[k]->name;
             joints[k].parent = parents_[k];
             joints[k].end_site = !scene[k]->animated;
-            place(k, sample_chain(scene[k]->chain, -1.0), 1.0, joints[k].rest_offset, joints[k].rest_rotation);
+            place(k, sample_chain(scene[k]->chain, std::numeric_limits<double>::quiet_NaN()), 1.0, joints[k].rest_offset, joints[k].rest_rotation);
         }
         if (bvh) attach_bvh_layout(*bvh, joints);
         const double height = rest_height(SkeletonTake(joints, rate_hz_, 0));
@@ -336,7 +346,7 @@ private:
         Eigen::Vector3d t;
         Eigen::Quaterniond q;
         for (std::size_t f = 0; f < frames_; ++f) {
-            const double tick = double(f) * period_ticks_;
+            const double tick = first_tick_ + double(f) * period_ticks_;
             for (std::size_t k = 0; k < count; ++k) {
                 place(k, sample_chain(scene[k]->chain, tick), to_metres, t, q);
                 take.set_local(f, k, t, q.normalized());
@@ -349,6 +359,7 @@ private:
         provenance_.to_metres = to_metres;
         provenance_.metadata["animation"] = anim_->mName.C_Str();
         provenance_.metadata["ticks_per_second"] = std::to_string(anim_->mTicksPerSecond);
+        provenance_.metadata["first_tick"] = std::to_string(first_tick_);
         provenance_.metadata["rest_height_units"] = std::to_string(height);
         if (bvh) provenance_.metadata["frame_time_s"] = std::to_string(bvh->frame_time_s);
         take.provenance = std::move(provenance_);
@@ -385,6 +396,7 @@ private:
     std::vector<int> parents_;
     std::size_t frames_ = 0;
     double period_ticks_ = 1.0;
+    double first_tick_ = 0.0;
     double rate_hz_ = 0.0;
     Provenance provenance_;
     std::vector<std::string> warnings_;
@@ -416,6 +428,7 @@ BvhScanLimits scan_limits(const SkeletonReadOptions& options) {
 
 SkeletonTake read_skeleton_bytes(std::span<const std::uint8_t> bytes, const std::string& hint, const std::string& name,
                                  const SkeletonReadOptions& options) {
+    if (bytes.size() >= 3 && bytes[0] == 0xEF && bytes[1] == 0xBB && bytes[2] == 0xBF) bytes = bytes.subspan(3);  // UTF-8 BOM
     if (bytes.empty()) throw FormatError(name, "empty file");
     std::string format = lower(hint);
     if (format.size() > 15 || format.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789") != std::string::npos)

@@ -60,8 +60,8 @@ RigidScale decompose(const Eigen::Matrix4d& m) {
 RigidScale sample_chain(const std::vector<ChainNode>& chain, double t) {
     RigidScale out;
     for (const ChainNode& c : chain) {
-        const RigidScale fixed = decompose(to_eigen(c.node->mTransformation));
-        const aiNodeAnim* ch = t >= 0.0 ? c.channel : nullptr;
+        const RigidScale& fixed = c.fixed;
+        const aiNodeAnim* ch = std::isnan(t) ? nullptr : c.channel;
         const Eigen::Vector3d translation =
             ch && ch->mNumPositionKeys ? sample(ch->mPositionKeys, ch->mNumPositionKeys, t) : fixed.translation;
         const Eigen::Quaterniond rotation =

@@ -12,18 +12,20 @@
 
 namespace mimic {
 
-// One assimp node of a joint's chain and its animation channel (null when not animated).
-struct ChainNode {
-    const aiNode* node = nullptr;
-    const aiNodeAnim* channel = nullptr;
-};
-
 // A similarity transform x' = t + s R x (FBX armatures often carry a uniform scale, e.g. 100).
 struct RigidScale {
     Eigen::Vector3d translation = Eigen::Vector3d::Zero();
     Eigen::Quaterniond rotation = Eigen::Quaterniond::Identity();
     double scale = 1.0;         // mean of the three axis scales
     bool non_uniform = false;   // axis scales differ by more than 1e-6 relative
+};
+
+// One assimp node of a joint's chain, its static transform decomposed once, and its animation
+// channel (null when not animated).
+struct ChainNode {
+    const aiNode* node = nullptr;
+    const aiNodeAnim* channel = nullptr;
+    RigidScale fixed;
 };
 
 Eigen::Matrix4d to_eigen(const aiMatrix4x4& m);
@@ -33,7 +35,7 @@ RigidScale decompose(const Eigen::Matrix4d& m);
 
 // The product, top-down, of the chain's local transforms at tick t: each node's channel where it
 // has keys (linear interpolation of positions and scales, slerp of rotations, exact keys returned
-// as stored), else its static transform. With t < 0 only the static transforms (rest pose).
+// as stored), else its static transform. With t = NaN only the static transforms (rest pose).
 // Scales are kept uniform (the mean); non_uniform is set when one was not.
 RigidScale sample_chain(const std::vector<ChainNode>& chain, double t);
 
