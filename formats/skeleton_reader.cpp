@@ -10,6 +10,7 @@
 #include <limits>
 #include <map>
 #include <optional>
+#include <set>
 #include <string_view>
 #include <vector>
 
@@ -25,6 +26,8 @@
 
 namespace mimic {
 namespace {
+
+constexpr std::size_t kMaxNodes = 200000;  // assimp scene nodes walked; real rigs have a few hundred
 
 std::string lower(std::string s) {
     for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
@@ -125,6 +128,10 @@ private:
             const aiVector3D& v = ch.mPositionKeys[k].mValue;
             if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z)) fail(who + "position key not finite");
         }
+        for (unsigned k = 0; k < ch.mNumScalingKeys; ++k) {
+            const aiVector3D& v = ch.mScalingKeys[k].mValue;
+            if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z)) fail(who + "scaling key not finite");
+        }
         for (unsigned k = 0; k < ch.mNumRotationKeys; ++k) {
             const aiQuaternion& q = ch.mRotationKeys[k].mValue;
             const double n2 = double(q.w) * q.w + double(q.x) * q.x + double(q.y) * q.y + double(q.z) * q.z;
@@ -142,15 +149,18 @@ private:
             Eigen::Matrix4d above;
         };
         std::vector<Item> stack;
+        std::set<const aiNode*> visited;
         stack.push_back({scene_.mRootNode, -1, {}, Eigen::Matrix4d::Identity()});
         while (!stack.empty()) {
             Item item = std::move(stack.back());
             stack.pop_back();
             const aiNode* node = item.node;
             if (!node) fail("assimp produced an empty node");
-            if (joints_.size() + stack.size() > options_.max_samples) fail("too many nodes");
+            if (!visited.insert(node).second) fail("assimp's node hierarchy is not a tree");
+            if (visited.size() > kMaxNodes) fail("more than " + std::to_string(kMaxNodes) + " nodes");
             if (node->mNumChildren && !node->mChildren) fail("assimp node without its children");
             const std::string name = node->mName.C_Str();
+            if (!to_eigen(node->mTransformation).allFinite()) fail("node '" + name + "' has a non-finite transform");
             const auto ch = channels_.find(name);
             item.pending.push_back({node, ch == channels_.end() ? nullptr : ch->second, decompose(to_eigen(node->mTransformation))});
             const std::size_t helper = name.find("$AssimpFbx$");
