@@ -1,5 +1,6 @@
 #include "bvh_scan.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <set>
@@ -34,11 +35,32 @@ private:
     std::size_t line_ = 1;
 };
 
+// Longest run of digits before the decimal point and in the exponent.
+std::size_t longest_integer_run(std::string_view token) {
+    std::size_t longest = 0, run = 0;
+    bool fraction = false;
+    for (char c : token) {
+        if (c >= '0' && c <= '9') {
+            if (!fraction) longest = std::max(longest, ++run);
+        } else {
+            run = 0;
+            if (c == '.') fraction = true;
+            if (c == 'e' || c == 'E') fraction = false;
+        }
+    }
+    return longest;
+}
+
+// A finite number that assimp's fast_atoreal_move<float> reads the same way. Its integer and
+// exponent parts go through strtoul10_64, which gives up on more than 19 digits (uint64
+// overflow); assimp then throws in the middle of BVHLoader::ReadNode and leaks the nodes read so
+// far. Values beyond the float range would become infinite.
 bool parse_number(std::string_view token, double& value) {
     if (!token.empty() && token.front() == '+') token.remove_prefix(1);
-    if (token.empty()) return false;
+    if (token.empty() || longest_integer_run(token) > 18) return false;
     const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
-    return ec == std::errc() && end == token.data() + token.size() && std::isfinite(value);
+    return ec == std::errc() && end == token.data() + token.size() && std::isfinite(value) &&
+           std::abs(value) < 3.0e38;
 }
 
 bool parse_count(std::string_view token, std::size_t& value) {
@@ -100,6 +122,8 @@ private:
     void add_joint(std::string name, int parent, bool end_site) {
         if (scan_.joints.size() >= limits_.max_joints)
             fail("more than " + std::to_string(limits_.max_joints) + " joints");
+        // aiString holds at most 1023 characters; assimp leaves a longer name empty.
+        if (name.size() > 512) fail("joint name '" + clip(name) + "' longer than 512 characters");
         if (!names_.insert(name).second) fail("joint name '" + clip(name) + "' used twice");
         scan_.joints.push_back({std::move(name), parent, end_site, {}});
     }

@@ -2,6 +2,7 @@
 // parse written here (tokens -> OFFSET/CHANNELS/MOTION values in double -> forward kinematics),
 // and on assimp's FBX test model with a skeleton animation.
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <functional>
 #include <iterator>
@@ -242,13 +243,18 @@ TEST(SkeletonReader, RootPositionIsTheMotionLineTimesTheUnit) {
 }
 
 TEST(SkeletonReader, WorldPositionsMatchIndependentParse) {
-    for (const char* file : {"01_01.bvh", "Boxing_Toes.bvh"}) {
+    // Every joint (End Sites included) at every 25th frame and the last: assimp's float values and
+    // float rotation matrices stay within 1e-6 m of the double-precision reference.
+    for (const char* file : {"01_01.bvh", "01_03.bvh", "Boxing_Toes.bvh"}) {
         MIMIC_REQUIRE_FILE(path, test::debian_bvh(file));
         SCOPED_TRACE(file);
         const SkeletonTake take = read_skeleton(path);
         const RefBvh ref = parse_reference(path);
-        for (std::size_t f : {std::size_t(0), std::size_t(1), std::size_t(700), take.frame_count() - 1})
-            EXPECT_LT(max_world_error(take, ref, f), 1e-6) << "frame " << f;
+        double worst = 0;
+        for (std::size_t f = 0; f < take.frame_count(); f += (f + 25 < take.frame_count() ? 25 : 1))
+            worst = std::max(worst, max_world_error(take, ref, f));
+        EXPECT_LT(worst, 1e-6);
+        std::printf("%s: largest world position difference %.3g m\n", file, worst);
     }
 }
 
@@ -412,6 +418,11 @@ TEST(SkeletonReader, BadInputsAreOneLineErrors) {
     std::string positions = kTiny;
     positions.replace(positions.find("CHANNELS 3 Zrotation Xrotation Yrotation"), 40, "CHANNELS 3 Xposition Yposition Zposition");
     expect_format_error(write_temp("positions.bvh", positions), "unsupported channel layout");
+    // a 20-digit integer part: assimp's strtoul10_64 overflows, ReadNode throws and leaks its
+    // nodes (found by fuzz_bvh; LeakSanitizer);
+    std::string long_number = kTiny;
+    long_number.replace(long_number.find("OFFSET 0 10 0"), 13, "OFFSET 0 33333333333333333333 0");
+    expect_format_error(write_temp("long_number.bvh", long_number), "expected a number for OFFSET");
     // two joints of one name: assimp's channels name nodes, so the second would be ambiguous.
     std::string twice = kTiny;
     twice.replace(twice.find("JOINT B"), 7, "JOINT A");
