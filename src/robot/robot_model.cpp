@@ -1,0 +1,315 @@
+// URDF -> RobotModel: walks urdfdom's link tree depth first, starts a body at each actuated joint and
+// merges fixed-joint children (inertia by the parallel-axis theorem) into their parent body.
+#include "src/robot/robot_model.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <mutex>
+#include <sstream>
+
+#include <console_bridge/console.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include "formats/format_error.hpp"
+
+namespace mimic::robot {
+namespace {
+
+namespace fs = std::filesystem;
+
+SE3 to_se3(const urdf::Pose& pose) {
+    const Eigen::Quaterniond quat(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z);
+    SE3 m;
+    m.R = quat.normalized().toRotationMatrix();
+    m.p = Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
+    return m;
+}
+
+// Collects urdfdom's error messages while it parses (it reports them through console_bridge only).
+class CaptureErrors : public console_bridge::OutputHandler {
+public:
+    void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+        if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR && first_error.empty()) first_error = text;
+    }
+    std::string first_error;
+};
+
+urdf::ModelInterfaceSharedPtr parse_urdf(const std::string& xml, const std::string& source) {
+    // console_bridge's handler is process-global: serialize parses that swap it.
+    static std::mutex parse_mutex;
+    const std::lock_guard<std::mutex> lock(parse_mutex);
+    CaptureErrors capture;
+    console_bridge::useOutputHandler(&capture);
+    urdf::ModelInterfaceSharedPtr model;
+    try {
+        model = urdf::parseURDF(xml);
+    } catch (const std::exception& e) {
+        capture.first_error = e.what();
+    }
+    console_bridge::restorePreviousOutputHandler();
+    if (!model) {
+        std::string why = capture.first_error.empty() ? "not a valid URDF" : capture.first_error;
+        while (!why.empty() && (why.back() == '\n' || why.back() == '.')) why.pop_back();
+        for (char& c : why)
+            if (c == '\n') c = ' ';
+        throw FormatError(source, "URDF parse error: " + why);
+    }
+    return model;
+}
+
+class TreeBuilder {
+public:
+    TreeBuilder(RobotModel& model, std::string base_dir, const UrdfOptions& options)
+        : m_(model), base_dir_(std::move(base_dir)), options_(options) {}
+
+    void build(const urdf::ModelInterface& urdf) {
+        urdf::LinkConstSharedPtr root = urdf.getRoot();
+        if (!root) throw FormatError(m_.source, "URDF has no root link");
+        // MuJoCo-export idiom: <link name="world"/> + floating joint -> the child is the base.
+        if (!root->inertial && root->child_joints.size() == 1 &&
+            root->child_joints[0]->type == urdf::Joint::FLOATING) {
+            m_.warnings.push_back("root link '" + root->name + "' and its floating joint '" +
+                                  root->child_joints[0]->name + "' replaced by the floating base");
+            root = urdf.getLink(root->child_joints[0]->child_link_name);
+        }
+        Body base;
+        base.name = root->name;
+        base.kind = JointKind::Base;
+        m_.bodies.push_back(base);
+        accumulators_.emplace_back();
+        visit(*root, 0, SE3::identity());
+        finish_inertias();
+    }
+
+private:
+    // Mass, first moment and second moment about the body origin, summed over merged links.
+    struct Accumulator {
+        double mass = 0.0;
+        Eigen::Vector3d first = Eigen::Vector3d::Zero();
+        Eigen::Matrix3d second = Eigen::Matrix3d::Zero();
+    };
+
+    void visit(const urdf::Link& link, int body, const SE3& body_M_link) {
+        m_.frames.push_back(Frame{link.name, body, body_M_link});
+        const int frame = static_cast<int>(m_.frames.size()) - 1;
+        add_inertia(link, body, body_M_link);
+        add_visuals(link, frame);
+        // urdfdom fills child_joints and child_links together, in the same order.
+        for (std::size_t k = 0; k < link.child_joints.size() && k < link.child_links.size(); ++k) {
+            const urdf::Joint* joint = link.child_joints[k].get();
+            const urdf::Link* child = link.child_links[k].get();
+            if (!joint || !child) throw FormatError(m_.source, "link '" + link.name + "' has a broken child");
+            const SE3 body_M_joint = body_M_link * to_se3(joint->parent_to_joint_origin_transform);
+            switch (joint->type) {
+                case urdf::Joint::FIXED:
+                    visit(*child, body, body_M_joint);
+                    break;
+                case urdf::Joint::REVOLUTE:
+                case urdf::Joint::CONTINUOUS:
+                case urdf::Joint::PRISMATIC:
+                    visit(*child, add_body(*joint, body, body_M_joint), SE3::identity());
+                    break;
+                case urdf::Joint::FLOATING:
+                case urdf::Joint::PLANAR:
+                    throw FormatError(m_.source, "joint '" + joint->name + "' is " +
+                                                     (joint->type == urdf::Joint::FLOATING ? "floating" : "planar") +
+                                                     ": only revolute, continuous, prismatic and fixed "
+                                                     "joints are supported inside the tree");
+                default:
+                    throw FormatError(m_.source, "joint '" + joint->name + "' has an unknown type");
+            }
+        }
+    }
+
+    int add_body(const urdf::Joint& joint, int parent, const SE3& parent_M_joint) {
+        const Eigen::Vector3d raw(joint.axis.x, joint.axis.y, joint.axis.z);
+        if (!(raw.norm() > 1e-12) || !raw.allFinite())
+            throw FormatError(m_.source, "joint '" + joint.name + "' has a zero axis");
+        const Eigen::Vector3d axis = raw.normalized();
+        Body body;
+        body.name = joint.child_link_name;
+        body.parent = parent;
+        body.joint_placement = parent_M_joint;
+        body.axis = axis;
+        const int nj = m_.num_joints();
+        body.iq = 7 + nj;
+        body.iv = 6 + nj;
+        if (joint.type == urdf::Joint::PRISMATIC) {
+            body.kind = JointKind::Prismatic;
+        } else if (axis.isApprox(Eigen::Vector3d::UnitX(), 1e-15)) {
+            body.kind = JointKind::RevoluteX;
+        } else if (axis.isApprox(Eigen::Vector3d::UnitY(), 1e-15)) {
+            body.kind = JointKind::RevoluteY;
+        } else if (axis.isApprox(Eigen::Vector3d::UnitZ(), 1e-15)) {
+            body.kind = JointKind::RevoluteZ;
+        } else {
+            body.kind = JointKind::Revolute;
+        }
+        m_.bodies.push_back(body);
+        accumulators_.emplace_back();
+        const int index = m_.num_bodies() - 1;
+
+        Joint info;
+        info.name = joint.name;
+        info.type = joint.type == urdf::Joint::PRISMATIC ? "prismatic"
+                    : joint.type == urdf::Joint::CONTINUOUS ? "continuous"
+                                                             : "revolute";
+        info.body = index;
+        info.iq = body.iq;
+        info.iv = body.iv;
+        constexpr double inf = std::numeric_limits<double>::infinity();
+        info.lower = -inf;
+        info.upper = inf;
+        if (joint.limits) {
+            info.velocity = joint.limits->velocity;
+            info.effort = joint.limits->effort;
+            if (joint.type != urdf::Joint::CONTINUOUS) {
+                info.lower = joint.limits->lower;
+                info.upper = joint.limits->upper;
+            }
+        }
+        if (joint.mimic)
+            m_.warnings.push_back("joint '" + joint.name + "': <mimic> ignored (joint is independent)");
+        m_.joints.push_back(info);
+        m_.nq = 7 + m_.num_joints();
+        m_.nv = 6 + m_.num_joints();
+        return index;
+    }
+
+    void add_inertia(const urdf::Link& link, int body, const SE3& body_M_link) {
+        if (!link.inertial) {
+            m_.warnings.push_back("link '" + link.name + "' has no <inertial>: zero mass");
+            return;
+        }
+        const urdf::Inertial& in = *link.inertial;
+        if (!std::isfinite(in.mass) || in.mass < 0.0)
+            throw FormatError(m_.source, "link '" + link.name + "' has a negative or non-finite mass");
+        Eigen::Matrix3d inertia;
+        inertia << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+        if (!inertia.allFinite())
+            throw FormatError(m_.source, "link '" + link.name + "' has a non-finite inertia");
+        const SE3 body_M_com = body_M_link * to_se3(in.origin);
+        const Eigen::Matrix3d inertia_body = body_M_com.R * inertia * body_M_com.R.transpose();
+        const Eigen::Vector3d c = body_M_com.p;
+        // Parallel-axis theorem: I_origin = I_com + m (|c|^2 1 - c c^T).
+        Accumulator& acc = accumulators_[static_cast<std::size_t>(body)];
+        acc.mass += in.mass;
+        acc.first += in.mass * c;
+        acc.second += inertia_body + in.mass * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
+    }
+
+    void finish_inertias() {
+        for (std::size_t i = 0; i < m_.bodies.size(); ++i) {
+            const Accumulator& acc = accumulators_[i];
+            SpatialInertia& inertia = m_.bodies[i].inertia;
+            inertia.mass = acc.mass;
+            inertia.com = acc.mass > 0.0 ? Eigen::Vector3d(acc.first / acc.mass) : Eigen::Vector3d::Zero();
+            const Eigen::Vector3d& c = inertia.com;
+            inertia.inertia_com =
+                acc.second - acc.mass * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
+        }
+        m_.subtree_mass.assign(m_.bodies.size(), 0.0);
+        for (int i = m_.num_bodies() - 1; i >= 0; --i) {
+            const auto ui = static_cast<std::size_t>(i);
+            m_.subtree_mass[ui] += m_.bodies[ui].inertia.mass;
+            if (m_.bodies[ui].parent >= 0)
+                m_.subtree_mass[static_cast<std::size_t>(m_.bodies[ui].parent)] += m_.subtree_mass[ui];
+        }
+        m_.total_mass = m_.subtree_mass.empty() ? 0.0 : m_.subtree_mass[0];
+    }
+
+    void add_visuals(const urdf::Link& link, int frame) {
+        for (const urdf::VisualSharedPtr& visual : link.visual_array) {
+            if (!visual || !visual->geometry || visual->geometry->type != urdf::Geometry::MESH) continue;
+            const auto& mesh = static_cast<const urdf::Mesh&>(*visual->geometry);
+            VisualMesh out;
+            out.link = link.name;
+            out.frame = frame;
+            out.uri = mesh.filename;
+            out.origin = to_se3(visual->origin);
+            out.scale = Eigen::Vector3d(mesh.scale.x, mesh.scale.y, mesh.scale.z);
+            out.path = resolve_mesh(mesh.filename);
+            if (out.path.empty())
+                m_.warnings.push_back("link '" + link.name + "': mesh '" + mesh.filename + "' not found");
+            m_.meshes.push_back(out);
+        }
+    }
+
+    // package://NAME/rest -> DIR/rest for a search path DIR named NAME, or DIR/NAME/rest.
+    std::string resolve_mesh(const std::string& uri) const {
+        std::error_code ec;
+        const auto exists = [&ec](const fs::path& p) { return fs::is_regular_file(p, ec); };
+        const std::string package = "package://";
+        const std::string file = "file://";
+        if (uri.rfind(package, 0) == 0) {
+            const std::string rest = uri.substr(package.size());
+            const std::size_t slash = rest.find('/');
+            if (slash == std::string::npos) return "";
+            const std::string name = rest.substr(0, slash);
+            const std::string inside = rest.substr(slash + 1);
+            for (const std::string& dir : options_.package_paths) {
+                fs::path d(dir);
+                if (d.filename().empty()) d = d.parent_path();  // "dir/" -> "dir"
+                if (d.filename() == name && exists(d / inside)) return (d / inside).string();
+                if (exists(d / name / inside)) return (d / name / inside).string();
+            }
+            return "";
+        }
+        fs::path p = uri.rfind(file, 0) == 0 ? fs::path(uri.substr(file.size())) : fs::path(uri);
+        if (p.is_relative()) p = fs::path(base_dir_) / p;
+        return exists(p) ? p.lexically_normal().string() : "";
+    }
+
+    RobotModel& m_;
+    std::string base_dir_;
+    const UrdfOptions& options_;
+    std::vector<Accumulator> accumulators_;
+};
+
+int find_by_name(const auto& items, const std::string& name) {
+    for (std::size_t i = 0; i < items.size(); ++i)
+        if (items[i].name == name) return static_cast<int>(i);
+    return -1;
+}
+
+}  // namespace
+
+int RobotModel::find_frame(const std::string& frame_name) const { return find_by_name(frames, frame_name); }
+int RobotModel::find_joint(const std::string& joint_name) const { return find_by_name(joints, joint_name); }
+
+int RobotModel::frame_index(const std::string& frame_name) const {
+    const int i = find_frame(frame_name);
+    if (i < 0) throw FormatError(source, "unknown frame '" + frame_name + "'");
+    return i;
+}
+
+int RobotModel::joint_index(const std::string& joint_name) const {
+    const int i = find_joint(joint_name);
+    if (i < 0) throw FormatError(source, "unknown joint '" + joint_name + "'");
+    return i;
+}
+
+RobotModel load_urdf_string(const std::string& xml, const std::string& source, const std::string& base_dir,
+                            const UrdfOptions& options) {
+    const urdf::ModelInterfaceSharedPtr urdf = parse_urdf(xml, source);
+    RobotModel model;
+    model.name = urdf->getName();
+    model.source = source;
+    TreeBuilder builder(model, base_dir, options);
+    builder.build(*urdf);
+    return model;
+}
+
+RobotModel load_urdf_file(const std::string& path, const UrdfOptions& options) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw FormatError(path, "cannot open URDF file");
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (in.bad()) throw FormatError(path, "cannot read URDF file");
+    const fs::path dir = fs::path(path).parent_path();
+    return load_urdf_string(text.str(), path, dir.empty() ? "." : dir.string(), options);
+}
+
+}  // namespace mimic::robot
