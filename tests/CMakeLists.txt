@@ -18,6 +18,19 @@ add_dependencies(mimic_test_support mimic)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(KDL IMPORTED_TARGET orocos-kdl)
 pkg_check_modules(KDL_PARSER IMPORTED_TARGET kdl_parser)
+# Debian's kdl_parser.pc requires ROS's urdf.pc -> pluginlib.pc, which Debian does not ship, so the
+# module check fails: fall back to the library and header themselves.
+if(NOT KDL_PARSER_FOUND)
+  find_library(KDL_PARSER_LIBRARY kdl_parser)
+  find_path(KDL_PARSER_INCLUDE_DIR kdl_parser/kdl_parser.hpp)
+  if(KDL_PARSER_LIBRARY AND KDL_PARSER_INCLUDE_DIR)
+    add_library(PkgConfig::KDL_PARSER INTERFACE IMPORTED)
+    set_target_properties(PkgConfig::KDL_PARSER PROPERTIES
+      INTERFACE_INCLUDE_DIRECTORIES "${KDL_PARSER_INCLUDE_DIR}"
+      INTERFACE_LINK_LIBRARIES "${KDL_PARSER_LIBRARY};PkgConfig::URDFDOM")
+    set(KDL_PARSER_FOUND TRUE)
+  endif()
+endif()
 
 file(GLOB MIMIC_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 foreach(src ${MIMIC_TEST_SOURCES})
