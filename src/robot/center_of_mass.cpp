@@ -32,11 +32,13 @@ void com_jacobian(const RobotModel& model, const RobotData& data, Eigen::Ref<Eig
         throw std::logic_error("com_jacobian: call forward_kinematics, compute_joint_jacobians, center_of_mass first");
     if (Jcom.rows() != 3 || Jcom.cols() != model.nv) throw std::invalid_argument("com_jacobian: Jcom must be 3 x nv");
     const double inv_mass = model.total_mass > 0.0 ? 1.0 / model.total_mass : 0.0;
+    double* out = Jcom.data();
+    const Eigen::Index stride = Jcom.outerStride();
     // Column k of data.J is at the world origin: the subtree CoM moves with lin + ang x c.
     const auto column = [&](int k, std::size_t body) {
-        const auto src = data.J.col(k);
-        Jcom.col(k) = (model.subtree_mass[body] * inv_mass) *
-                      (src.head<3>() + src.tail<3>().cross(data.subtree_com[body]));
+        const Eigen::Map<const Vector6d> src(data.J.data() + 6 * k);
+        Eigen::Map<Eigen::Vector3d>(out + k * stride) =
+            (model.subtree_mass[body] * inv_mass) * (src.head<3>() + src.tail<3>().cross(data.subtree_com[body]));
     };
     for (int k = 0; k < 6; ++k) column(k, 0);
     const int nb = model.num_bodies();

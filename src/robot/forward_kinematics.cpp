@@ -66,7 +66,8 @@ void forward_kinematics(const RobotModel& model, RobotData& data, const Eigen::R
     const std::size_t nf = model.frames.size();
     for (std::size_t k = 0; k < nf; ++k) {
         const Frame& frame = model.frames[k];
-        data.oMf[k] = data.oMi[static_cast<std::size_t>(frame.body)] * frame.placement;
+        const SE3& oMi = data.oMi[static_cast<std::size_t>(frame.body)];
+        data.oMf[k] = frame.at_body ? oMi : oMi * frame.placement;
     }
 }
 

@@ -41,12 +41,17 @@ void body_point_jacobian(const RobotModel& model, const RobotData& data, int bod
     if (!data.jacobians_valid)
         throw std::logic_error("frame_jacobian: call forward_kinematics and compute_joint_jacobians first");
     if (J.rows() != 6 || J.cols() != model.nv) throw std::invalid_argument("frame_jacobian: J must be 6 x nv");
-    J.setZero();
+    // Column by column through fixed-size maps: J may be a block of a taller stacked matrix, and
+    // Eigen's dynamic-size loops over such a block cost several times more.
+    double* out = J.data();
+    const Eigen::Index stride = J.outerStride();
+    for (int k = 0; k < model.nv; ++k) Eigen::Map<Vector6d>(out + k * stride).setZero();
     // Shift each column from the world origin to the point: v_P = v_O + w x P.
     const auto shift = [&](int k) {
-        const auto src = data.J.col(k);
-        J.col(k).head<3>() = src.head<3>() + src.tail<3>().cross(point_world);
-        J.col(k).tail<3>() = src.tail<3>();
+        const Eigen::Map<const Vector6d> src(data.J.data() + 6 * k);
+        Eigen::Map<Vector6d> dst(out + k * stride);
+        dst.head<3>() = src.head<3>() + src.tail<3>().cross(point_world);
+        dst.tail<3>() = src.tail<3>();
     };
     for (int i = body; i > 0; i = model.bodies[static_cast<std::size_t>(i)].parent)
         shift(model.bodies[static_cast<std::size_t>(i)].iv);

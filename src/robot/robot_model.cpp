@@ -92,7 +92,8 @@ private:
     };
 
     void visit(const urdf::Link& link, int body, const SE3& body_M_link) {
-        m_.frames.push_back(Frame{link.name, body, body_M_link});
+        const bool at_body = body_M_link.R == Eigen::Matrix3d::Identity() && body_M_link.p.isZero(0.0);
+        m_.frames.push_back(Frame{link.name, body, body_M_link, at_body});
         const int frame = static_cast<int>(m_.frames.size()) - 1;
         add_inertia(link, body, body_M_link);
         add_visuals(link, frame);

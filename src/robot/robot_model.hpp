@@ -60,6 +60,7 @@ struct Frame {
     std::string name;
     int body = 0;
     SE3 placement;  // body frame -> this frame
+    bool at_body = false;  // placement is the identity (the link that carries the body's joint)
 };
 
 // A visual mesh of a link, path resolved (see load_urdf_file).
