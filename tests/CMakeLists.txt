@@ -18,6 +18,18 @@ add_dependencies(mimic_test_support mimic)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(KDL IMPORTED_TARGET orocos-kdl)
 pkg_check_modules(KDL_PARSER IMPORTED_TARGET kdl_parser)
+if(NOT KDL_PARSER_FOUND)
+  # Debian's kdl_parser.pc requires ROS `urdf`, whose .pc requires pluginlib, which ships none; the
+  # library itself links everything it needs, so find it directly.
+  find_library(KDL_PARSER_LIBRARY kdl_parser)
+  find_path(KDL_PARSER_INCLUDE_DIR kdl_parser/kdl_parser.hpp)
+  if(KDL_PARSER_LIBRARY AND KDL_PARSER_INCLUDE_DIR)
+    add_library(PkgConfig::KDL_PARSER INTERFACE IMPORTED)
+    target_link_libraries(PkgConfig::KDL_PARSER INTERFACE ${KDL_PARSER_LIBRARY})
+    target_include_directories(PkgConfig::KDL_PARSER INTERFACE ${KDL_PARSER_INCLUDE_DIR})
+    set(KDL_PARSER_FOUND TRUE)
+  endif()
+endif()
 
 file(GLOB MIMIC_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 foreach(src ${MIMIC_TEST_SOURCES})
