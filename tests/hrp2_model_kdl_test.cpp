@@ -8,7 +8,6 @@
 #include <map>
 #include <numbers>
 #include <random>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -159,11 +158,16 @@ TEST_F(Hrp2Model, ThirtyJointsInOpenHrpOrder) {
     EXPECT_EQ(tree_.getNrOfJoints(), 30u);
     // The order of the joint elements in the file (urdfdom and KDL keep joints in maps).
     const std::string text = read_text(hrp2_urdf());
-    const std::regex moving("<joint name=\"([A-Z0-9_]+)\" type=\"revolute\">");
+    // A plain scan (std::regex trips false warnings of g++ 12 under the sanitizers).
+    const std::string open = "<joint name=\"";
     std::vector<std::string> in_file;
-    for (auto it = std::sregex_iterator(text.begin(), text.end(), moving);
-         it != std::sregex_iterator(); ++it) {
-        in_file.push_back((*it)[1]);
+    for (auto at = text.find(open); at != std::string::npos; at = text.find(open, at + 1)) {
+        const auto name_end = text.find('"', at + open.size());
+        ASSERT_NE(name_end, std::string::npos);
+        const std::string revolute = "\" type=\"revolute\"";
+        if (text.compare(name_end, revolute.size(), revolute) == 0) {
+            in_file.push_back(text.substr(at + open.size(), name_end - at - open.size()));
+        }
     }
     EXPECT_EQ(in_file, openhrp_order());
 }

@@ -307,6 +307,13 @@ TEST_F(BadRobotMap, NotJsonIsOneLine) {
     EXPECT_EQ(message.find('\n'), std::string::npos);
 }
 
+TEST_F(BadRobotMap, DeepNestingIsRefusedBeforeItReachesTheStack) {
+    const std::string path = mimic::test::temp_dir("robot-map") + "/deep.map.json";
+    std::ofstream(path) << "{\"height\": " << std::string(5000, '[') << std::string(5000, ']')
+                        << "}";
+    EXPECT_EQ(load_error(path), path + ": not valid JSON for mimic: nested deeper than 32 levels");
+}
+
 TEST_F(BadRobotMap, MissingFile) {
     EXPECT_EQ(load_error("/nonexistent/x.map.json"), "/nonexistent/x.map.json: cannot read the file");
 }

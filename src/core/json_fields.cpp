@@ -35,10 +35,23 @@ nlohmann::json read_json_file(const std::string& path) {
     if (!in) throw FormatError(path, "cannot read the file");
     std::ostringstream text;
     text << in.rdbuf();
+    return parse_json_text(text.str(), path);
+}
+
+nlohmann::json parse_json_text(const std::string& text, const std::string& file) {
+    // The callback sees every value with its depth; refusing early keeps the document shallow.
+    const nlohmann::json::parser_callback_t limit_depth =
+        [&file](int depth, nlohmann::json::parse_event_t, nlohmann::json&) {
+            if (depth > kMaxJsonDepth) {
+                throw FormatError(file, "not valid JSON for mimic: nested deeper than " +
+                                            std::to_string(kMaxJsonDepth) + " levels");
+            }
+            return true;
+        };
     try {
-        return nlohmann::json::parse(text.str());
+        return nlohmann::json::parse(text, limit_depth);
     } catch (const nlohmann::json::parse_error& e) {
-        throw FormatError(path, "not valid JSON: " + strip_exception_id(e.what()));
+        throw FormatError(file, "not valid JSON: " + strip_exception_id(e.what()));
     }
 }
 

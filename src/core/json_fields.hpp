@@ -17,7 +17,12 @@
 namespace mimic {
 
 // Parses a whole JSON file; FormatError "FILE: cannot read the file" or "FILE: not valid JSON: ...".
+// Documents nested deeper than kMaxJsonDepth are refused (configuration is shallow, and deep
+// nesting would exhaust the stack of recursive consumers such as dump()).
 nlohmann::json read_json_file(const std::string& path);
+// The same for text already in memory; `file` names it in messages.
+nlohmann::json parse_json_text(const std::string& text, const std::string& file);
+inline constexpr int kMaxJsonDepth = 32;
 
 // The one-line problem text used by every configuration message:
 //   key 'KEY': expected EXPECTED, GOT is not one

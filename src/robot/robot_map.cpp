@@ -178,7 +178,10 @@ void check_posture(const RobotMap& map, const UrdfSummary& urdf) {
 }  // namespace
 
 RobotMap read_robot_map(const std::string& path) {
-    const nlohmann::json document = read_json_file(path);
+    return parse_robot_map(read_json_file(path), path);
+}
+
+RobotMap parse_robot_map(const nlohmann::json& document, const std::string& path) {
     const JsonField root(path, "", document);
     root.require_object("an object (a robot map, see docs/robot-map.md)");
     root.allow_only({"robot", "urdf", "height", "head", "chest", "waist", "left_wrist",

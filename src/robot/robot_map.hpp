@@ -11,6 +11,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <nlohmann/json_fwd.hpp>
 
 #include "src/robot/urdf_summary.hpp"
 
@@ -77,6 +78,8 @@ struct RobotMap {
 // Reads and checks the form of a map (types, ranges, required keys); FormatError
 // "FILE: key 'K': expected E, V is not one" on the first problem.
 RobotMap read_robot_map(const std::string& path);
+// The same for a parsed document; `path` names it and locates a posture file beside it.
+RobotMap parse_robot_map(const nlohmann::json& document, const std::string& path);
 // Checks the map's names against the URDF: every link exists, each sole frame is fixed to its
 // foot link, every posture joint moves and its angle is within the joint's range.
 void check_robot_map(const RobotMap& map, const UrdfSummary& urdf);
