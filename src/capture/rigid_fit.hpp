@@ -1,0 +1,20 @@
+// Least-squares rigid transform between two sets of corresponding points (Kabsch, Acta Cryst. A32,
+// 1976; Arun, Huang & Blostein, IEEE PAMI 9(5), 1987: SVD of the cross-covariance with the
+// reflection fix).
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+namespace mimic::capture {
+
+struct RigidFit {
+    Eigen::Isometry3d transform = Eigen::Isometry3d::Identity();  // maps `from` onto `to`
+    double rms_m = 0.0;                                            // residual of the points
+};
+
+// from, to: 3 x n with n >= 3 non-collinear points (n < 3 gives the identity rotation and the
+// centroid shift).
+RigidFit fit_rigid(const Eigen::Matrix3Xd& from, const Eigen::Matrix3Xd& to);
+
+}  // namespace mimic::capture
