@@ -99,7 +99,10 @@ std::size_t rts_fill_marker(MarkerTake& take, std::size_t marker, const RtsGapFi
     }
 
     // Edge gaps: extrapolate the smoothed edge state for at most max_edge frames.
-    const Eigen::Matrix3d A_inverse = model.A.inverse();  // [[1,-T,T^2/2],[0,1,-T],[0,0,1]]
+    // A(T)^-1 = A(-T): the constant-acceleration flow run backwards.
+    const double T = model.dt;
+    Eigen::Matrix3d A_inverse;
+    A_inverse << 1.0, -T, T * T / 2.0, 0.0, 1.0, -T, 0.0, 0.0, 1.0;
     Eigen::Matrix3d X = X_first;
     for (std::size_t k = 1; k <= std::min(max_edge, first_seen); ++k) {
         X = A_inverse * X;

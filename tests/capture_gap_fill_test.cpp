@@ -1,0 +1,312 @@
+// Gap filling (src/capture): Kalman (online), RTS (offline), rigid-segment, linear and cubic
+// spline fills, on synthetic takes with a known truth and on the real C3D takes (issue 3 targets).
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <numbers>
+#include <stdexcept>
+
+#include <gtest/gtest.h>
+
+#include "capture_synthetic.hpp"
+#include "src/capture/gap_fill_evaluation.hpp"
+#include "src/capture/gap_runs.hpp"
+#include "src/capture/interpolation_gap_fill.hpp"
+#include "src/capture/kalman_gap_fill.hpp"
+#include "src/capture/rigid_fit.hpp"
+#include "src/capture/rigid_segment_fill.hpp"
+#include "src/capture/rts_gap_fill.hpp"
+
+using namespace mimic;
+using namespace mimic::capture;
+
+namespace {
+
+// One marker on a parabola p(t) = p0 + v t + a t^2 / 2: the constant-acceleration model is exact.
+MarkerTake parabola_take(std::size_t frames, double rate_hz) {
+    MarkerTake take({"P"}, rate_hz, frames);
+    const Eigen::Vector3d p0(0.1, -0.2, 1.0), v(0.8, 0.3, -0.5), a(-2.0, 1.5, 0.7);
+    for (std::size_t f = 0; f < frames; ++f) {
+        const double t = double(f) / rate_hz;
+        take.at(f, 0) = p0 + v * t + 0.5 * a * t * t;
+    }
+    return take;
+}
+
+void cut(MarkerTake& take, std::size_t marker, std::size_t first, std::size_t count) {
+    for (std::size_t f = first; f < first + count; ++f) take.set_missing(f, marker);
+}
+
+double max_error(const MarkerTake& a, const MarkerTake& truth, std::size_t marker, std::size_t first,
+                 std::size_t count) {
+    double e = 0.0;
+    for (std::size_t f = first; f < first + count; ++f) e = std::max(e, (a.at(f, marker) - truth.at(f, marker)).norm());
+    return e;
+}
+
+}  // namespace
+
+TEST(GapRuns, FindsRunsAndEdges) {
+    MarkerTake take({"A"}, 100.0, 10);
+    for (int f : {2, 3, 6}) take.at(f, 0) = Eigen::Vector3d::Zero();
+    const auto gaps = find_gaps(take, 0);
+    ASSERT_EQ(gaps.size(), 3u);
+    EXPECT_EQ(gaps[0].first, 0u);
+    EXPECT_EQ(gaps[0].count, 2u);
+    EXPECT_TRUE(gaps[0].at_start);
+    EXPECT_EQ(gaps[1].first, 4u);
+    EXPECT_EQ(gaps[1].count, 2u);
+    EXPECT_TRUE(gaps[1].interior());
+    EXPECT_EQ(gaps[2].first, 7u);
+    EXPECT_EQ(gaps[2].count, 3u);
+    EXPECT_TRUE(gaps[2].at_end);
+    EXPECT_EQ(frames_for(0.25, 120.0), 30u);
+}
+
+TEST(ConstantAccelerationModel, MatricesFollowTheWhiteJerkModel) {
+    ConstantAccelerationOptions o;
+    o.jerk_psd = 2.0;
+    o.measurement_sigma_m = 0.002;
+    const auto m = make_constant_acceleration_model(100.0, o);
+    EXPECT_DOUBLE_EQ(m.A(0, 1), 0.01);
+    EXPECT_DOUBLE_EQ(m.A(0, 2), 0.5e-4);
+    EXPECT_DOUBLE_EQ(m.A(1, 2), 0.01);
+    EXPECT_DOUBLE_EQ(m.A(2, 0), 0.0);
+    EXPECT_NEAR(m.Q(0, 0), 2.0 * 1e-10 / 20.0, 1e-24);
+    EXPECT_NEAR(m.Q(1, 2), 2.0 * 1e-4 / 2.0, 1e-18);
+    EXPECT_NEAR(m.Q(2, 2), 2.0 * 0.01, 1e-15);
+    EXPECT_DOUBLE_EQ(m.r, 4e-6);
+    EXPECT_THROW(make_constant_acceleration_model(0.0, o), std::invalid_argument);
+    o.jerk_psd = -1.0;
+    EXPECT_THROW(make_constant_acceleration_model(100.0, o), std::invalid_argument);
+}
+
+TEST(KalmanGapFill, PredictsAParabolaThroughAGap) {
+    const MarkerTake truth = parabola_take(300, 120.0);
+    MarkerTake take = truth;
+    cut(take, 0, 200, 24);  // 0.2 s after 200 frames of tracking
+    KalmanGapFillOptions o;
+    o.max_gap_s = 0.5;
+    EXPECT_EQ(kalman_fill(take, o), 24u);
+    // The model is exact for a parabola and the track has converged: the prediction misses by
+    // less than 0.1 mm (the finite prior on v, a and the 1 mm measurement noise model leave a
+    // small bias, not zero).
+    EXPECT_LT(max_error(take, truth, 0, 200, 24), 1e-4);
+    EXPECT_TRUE(take.filled(200, 0));
+    EXPECT_FALSE(take.filled(199, 0));
+    EXPECT_EQ(take.at(199, 0), truth.at(199, 0));  // measured samples pass through unchanged
+}
+
+TEST(KalmanGapFill, StreamingStepEqualsWholeTake) {
+    MarkerTake truth = mimic::test::smooth_take(3, 120.0, 400, 0.5e-3);
+    cut(truth, 0, 100, 20);
+    cut(truth, 2, 250, 5);
+    MarkerTake offline = truth;
+    kalman_fill(offline);
+    KalmanGapFiller filler(3, 120.0);
+    std::vector<double> out(9);
+    std::vector<std::uint8_t> predicted(3);
+    for (std::size_t f = 0; f < truth.frame_count(); ++f) {
+        filler.step({&truth.positions()[f * 9], 9}, out, predicted);
+        for (std::size_t m = 0; m < 3; ++m) {
+            EXPECT_EQ(predicted[m] != 0, offline.filled(f, m)) << "frame " << f << " marker " << m;
+            for (int a = 0; a < 3; ++a) ASSERT_EQ(out[m * 3 + a], offline.at(f, m)[a]);
+        }
+    }
+    EXPECT_THROW(filler.step({truth.positions().data(), 6}, out, predicted), std::invalid_argument);
+}
+
+TEST(KalmanGapFill, StopsPredictingAfterMaxGapAndRestarts) {
+    const MarkerTake truth = parabola_take(200, 100.0);
+    MarkerTake take = truth;
+    cut(take, 0, 50, 60);  // 0.6 s
+    KalmanGapFillOptions o;
+    o.max_gap_s = 0.2;  // 20 frames
+    EXPECT_EQ(kalman_fill(take, o), 20u);
+    EXPECT_TRUE(take.visible(69, 0));
+    EXPECT_FALSE(take.visible(70, 0));
+    EXPECT_FALSE(take.visible(109, 0));
+    EXPECT_EQ(take.at(110, 0), truth.at(110, 0));
+    // Never seen: nothing to predict from.
+    MarkerTake empty({"A"}, 100.0, 10);
+    EXPECT_EQ(kalman_fill(empty), 0u);
+    EXPECT_FALSE(empty.visible(5, 0));
+}
+
+TEST(RtsGapFill, BridgesAParabolaExactly) {
+    const MarkerTake truth = parabola_take(300, 120.0);
+    MarkerTake take = truth;
+    cut(take, 0, 100, 120);  // 1 s
+    EXPECT_EQ(rts_fill(take), 120u);
+    EXPECT_LT(max_error(take, truth, 0, 100, 120), 1e-5);
+}
+
+TEST(RtsGapFill, BeatsTheSplineOnNoisyHumanLikeMotion) {
+    const MarkerTake truth = mimic::test::smooth_take(6, 120.0, 1200);
+    const MarkerTake noisy = mimic::test::smooth_take(6, 120.0, 1200, 1e-3);
+    for (std::size_t gap : {12u, 30u, 60u}) {
+        const auto trials = plan_gap_trials(noisy, fully_visible_markers(noisy), gap, 8, 24, 42);
+        // Score against the noise-free curve: cut, fill, compare with `truth`.
+        auto score = [&](const MarkerFiller& fill) {
+            double sum = 0.0;
+            std::size_t n = 0;
+            MarkerTake work = noisy;
+            for (const auto& t : trials) {
+                for (std::size_t f = t.first; f < t.first + t.count; ++f) work.set_missing(f, t.marker);
+                fill(work, t.marker);
+                for (std::size_t f = t.first; f < t.first + t.count; ++f) {
+                    sum += (work.at(f, t.marker) - truth.at(f, t.marker)).squaredNorm();
+                    ++n;
+                    work.at(f, t.marker) = noisy.at(f, t.marker);
+                    work.mark_filled(f, t.marker, false);
+                }
+            }
+            return std::sqrt(sum / double(n));
+        };
+        const double rts = score([](MarkerTake& t, std::size_t m) { rts_fill_marker(t, m); });
+        const double spline = score([](MarkerTake& t, std::size_t m) { cubic_spline_fill_marker(t, m); });
+        const double linear = score([](MarkerTake& t, std::size_t m) { linear_fill_marker(t, m); });
+        EXPECT_LT(rts, spline) << gap << " frames";
+        EXPECT_LT(spline, linear) << gap << " frames";
+        std::printf("gap %zu frames: rms rts %.2f mm, spline %.2f mm, linear %.2f mm\n", gap, rts * 1e3, spline * 1e3, linear * 1e3);
+    }
+}
+
+TEST(RtsGapFill, EdgeGapsAreExtrapolatedBriefly) {
+    const MarkerTake truth = parabola_take(200, 100.0);
+    MarkerTake take = truth;
+    cut(take, 0, 0, 30);
+    cut(take, 0, 170, 30);
+    RtsGapFillOptions o;
+    o.max_edge_s = 0.1;  // 10 frames
+    EXPECT_EQ(rts_fill(take, o), 20u);
+    EXPECT_FALSE(take.visible(19, 0));
+    EXPECT_TRUE(take.visible(20, 0));
+    EXPECT_TRUE(take.visible(179, 0));
+    EXPECT_FALSE(take.visible(180, 0));
+    // Extrapolated from the smoothed edge state: within 0.5 mm over 0.1 s on a parabola.
+    EXPECT_LT(max_error(take, truth, 0, 20, 10), 0.5e-3);
+    EXPECT_LT(max_error(take, truth, 0, 170, 10), 0.5e-3);
+}
+
+TEST(RtsGapFill, LongInteriorGapsStayMissing) {
+    const MarkerTake truth = parabola_take(400, 100.0);
+    MarkerTake take = truth;
+    cut(take, 0, 50, 150);  // 1.5 s > max_gap 1 s
+    cut(take, 0, 300, 10);
+    EXPECT_EQ(rts_fill(take), 10u);
+    EXPECT_FALSE(take.visible(120, 0));
+    EXPECT_TRUE(take.visible(305, 0));
+    EXPECT_LT(max_error(take, truth, 0, 300, 10), 1e-5);
+}
+
+TEST(InterpolationGapFill, LinearAndSplineReproduceALine) {
+    MarkerTake truth({"L"}, 100.0, 50);
+    for (std::size_t f = 0; f < 50; ++f) truth.at(f, 0) = Eigen::Vector3d(0.01 * double(f), 1.0, -0.002 * double(f));
+    for (auto fill : {&linear_fill, &cubic_spline_fill}) {
+        MarkerTake take = truth;
+        cut(take, 0, 10, 7);
+        cut(take, 0, 30, 2);
+        cut(take, 0, 45, 5);  // at the end: not filled
+        EXPECT_EQ(fill(take, {}), 9u);
+        EXPECT_LT(max_error(take, truth, 0, 10, 7), 1e-12);
+        EXPECT_LT(max_error(take, truth, 0, 30, 2), 1e-12);
+        EXPECT_FALSE(take.visible(47, 0));
+    }
+}
+
+TEST(InterpolationGapFill, SplineFollowsASmoothCurve) {
+    const MarkerTake truth = mimic::test::smooth_take(1, 120.0, 600);
+    MarkerTake spline = truth, linear = truth;
+    cut(spline, 0, 300, 12);
+    cut(linear, 0, 300, 12);
+    cubic_spline_fill(spline);
+    linear_fill(linear);
+    const double spline_error = max_error(spline, truth, 0, 300, 12);
+    EXPECT_LT(spline_error, 2e-3);
+    EXPECT_GT(max_error(linear, truth, 0, 300, 12), 3.0 * spline_error);
+}
+
+TEST(RigidFit, RecoversARotationAndTranslation) {
+    Eigen::Matrix3Xd from(3, 4);
+    from << 0, 0.1, 0, 0.05, 0, 0, 0.12, 0.04, 0, 0, 0, 0.09;
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.linear() = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+    T.translation() = Eigen::Vector3d(0.5, -0.3, 1.2);
+    const RigidFit fit = fit_rigid(from, T * from);
+    EXPECT_LT((fit.transform.matrix() - T.matrix()).norm(), 1e-12);
+    EXPECT_LT(fit.rms_m, 1e-12);
+    // A reflection is not a rotation: mirrored points give det(R) = +1 and a residual.
+    Eigen::Matrix3Xd mirrored = from;
+    mirrored.row(2) *= -1.0;
+    const RigidFit mirror_fit = fit_rigid(from, mirrored);
+    EXPECT_NEAR(mirror_fit.transform.linear().determinant(), 1.0, 1e-12);
+    EXPECT_GT(mirror_fit.rms_m, 0.01);
+}
+
+namespace {
+
+// Four markers on one rigid body tumbling through space, plus a marker on another body.
+MarkerTake rigid_body_take(std::size_t frames, double rate_hz) {
+    MarkerTake take({"A", "B", "C", "D", "E"}, rate_hz, frames);
+    const Eigen::Vector3d local[4] = {{0.0, 0.0, 0.0}, {0.1, 0.0, 0.0}, {0.0, 0.12, 0.0}, {0.03, 0.04, 0.09}};
+    for (std::size_t f = 0; f < frames; ++f) {
+        const double t = double(f) / rate_hz;
+        Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+        T.linear() = (Eigen::AngleAxisd(1.5 * t, Eigen::Vector3d::UnitZ()) *
+                      Eigen::AngleAxisd(0.4 * std::sin(3.0 * t), Eigen::Vector3d::UnitX()))
+                         .toRotationMatrix();
+        T.translation() = Eigen::Vector3d(0.5 * t, 0.2 * std::sin(2.0 * t), 1.0);
+        for (std::size_t m = 0; m < 4; ++m) take.at(f, m) = T * local[m];
+        take.at(f, 4) = mimic::test::smooth_motion(4, t);
+    }
+    return take;
+}
+
+}  // namespace
+
+TEST(RigidSegmentFill, RebuildsAMarkerFromThreeMates) {
+    const MarkerTake truth = rigid_body_take(400, 100.0);
+    MarkerTake take = truth;
+    cut(take, 3, 100, 150);  // 1.5 s: far beyond what a temporal fill can bridge
+    cut(take, 0, 0, 20);     // at the start: rigid fill does not care
+    const auto report = rigid_segment_fill(take, {{"A", "B", "C", "D"}, {"D", "E", "Nope"}});
+    EXPECT_EQ(report.filled, 170u);
+    ASSERT_EQ(report.unknown_markers.size(), 1u);
+    EXPECT_EQ(report.unknown_markers[0], "Nope");
+    EXPECT_LT(max_error(take, truth, 3, 100, 150), 1e-9);
+    EXPECT_LT(max_error(take, truth, 0, 0, 20), 1e-9);
+    EXPECT_TRUE(take.filled(120, 3));
+}
+
+TEST(RigidSegmentFill, NeedsThreeMeasuredMates) {
+    const MarkerTake truth = rigid_body_take(200, 100.0);
+    MarkerTake take = truth;
+    cut(take, 3, 50, 50);
+    cut(take, 2, 60, 10);  // frames 60-69: D and C lost, only A, B measured: rotation about AB unknown
+    const auto report = rigid_segment_fill(take, {{"A", "B", "C", "D"}});
+    EXPECT_EQ(report.filled, 40u);  // D in 50-59 and 70-99; C (mates A, B only) not at all
+    EXPECT_FALSE(take.visible(65, 3));
+    EXPECT_FALSE(take.visible(65, 2));
+    EXPECT_TRUE(take.visible(55, 3));
+    EXPECT_LT(max_error(take, truth, 3, 70, 30), 1e-9);
+}
+
+TEST(RigidSegmentFill, FilledSamplesAreNotMates) {
+    const MarkerTake truth = rigid_body_take(200, 100.0);
+    MarkerTake take = truth;
+    cut(take, 3, 50, 50);
+    for (std::size_t f = 60; f < 70; ++f) take.mark_filled(f, 2);  // C reconstructed earlier
+    EXPECT_EQ(rigid_segment_fill(take, {{"A", "B", "C", "D"}}).filled, 40u);
+    EXPECT_FALSE(take.visible(65, 3));
+}
+
+TEST(RigidSegmentFill, SkipsNonRigidReferences) {
+    MarkerTake take = rigid_body_take(200, 100.0);
+    // E moves independently of A and B: as mates of C they never fit within 2 mm.
+    cut(take, 2, 80, 20);
+    RigidSegmentFillOptions o;
+    o.max_fit_rms_m = 0.002;
+    EXPECT_EQ(rigid_segment_fill(take, {{"A", "B", "E", "C"}}, o).filled, 0u);
+    EXPECT_EQ(rigid_segment_fill(take, {{"A", "B", "D", "C"}}, o).filled, 20u);
+}
