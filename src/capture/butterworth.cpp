@@ -166,10 +166,11 @@ void zero_phase_filter(std::span<double> signal, std::span<const Biquad> section
 
 std::size_t zero_phase_lowpass(MarkerTake& take, const ButterworthOptions& options, std::size_t min_run_frames) {
     const auto sections = design(options, take.rate_hz(), true);
-    // Extend each end by about one period of the cutoff (the impulse response has decayed by then),
-    // and never less than SciPy's 3 (order + 1).
+    // Extend each end by three periods of the cutoff: the filter starts at rest while the signal
+    // may be moving, and that start-up transient decays by the pole radius per sample (0.80 for
+    // N = 2 at 6 / 120 Hz: 1e-6 after 60 samples, but only 1e-2 after SciPy's 3 (N + 1) = 9).
     const std::size_t pad = std::max<std::size_t>(std::size_t(3 * (options.order + 1)),
-                                                  std::size_t(std::ceil(take.rate_hz() / options.cutoff_hz)));
+                                                  std::size_t(std::ceil(3.0 * take.rate_hz() / options.cutoff_hz)));
     std::size_t runs = 0;
     std::vector<double> signal;
     for (std::size_t m = 0; m < take.marker_count(); ++m) {
