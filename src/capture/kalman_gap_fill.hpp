@@ -23,9 +23,10 @@ namespace mimic::capture {
 
 struct KalmanGapFillOptions {
     ConstantAccelerationOptions model;
-    // Longest run of predicted frames, s. 0.25 s keeps the typical drift of a predicted limb marker
-    // below about 5 cm (measured in docs/capture-cleaning.md); longer gaps need the offline fills.
-    double max_gap_s = 0.25;
+    // Longest run of predicted frames, s. A constant-acceleration prediction from the past alone is
+    // off by about 1 cm RMS after 0.1 s and 6 cm after 0.25 s on the real takes
+    // (docs/capture-cleaning.md); longer gaps go back to missing and wait for the offline fills.
+    double max_gap_s = 0.1;
 };
 
 // Track of one marker: X columns = axes (x, y, z), rows = (p, v, a); P shared by the three axes.
