@@ -24,9 +24,12 @@ using SegmentGroups = std::vector<std::vector<std::string>>;
 struct RigidSegmentFillOptions {
     // Three non-collinear points define a rigid frame; fewer cannot (a rotation is unknown).
     std::size_t min_mates = 3;
-    // Reference frames taken on each side of a gap; their placements are averaged, which halves
-    // the measurement noise of a single frame already at 4 frames.
-    std::size_t reference_frames = 5;
+    // Reference frames taken on each side of a gap; their placements are averaged. Skin markers
+    // deform the "rigid" segment slowly (the head markers of the CMU take change their mutual
+    // distances by 1.6-2.9 mm standard deviation), so the frame nearest the gap is the best
+    // reference: averaging 5 or 20 frames was worse on both real takes (docs/capture-cleaning.md);
+    // more only helps on noisy data.
+    std::size_t reference_frames = 1;
     // A reference whose mates do not fit the current mates within this residual means the
     // "segment" is not rigid there (a mislabel or a soft-tissue swing): it is not used.
     double max_fit_rms_m = 0.01;
