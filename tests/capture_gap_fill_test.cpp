@@ -8,7 +8,11 @@
 
 #include <gtest/gtest.h>
 
+#include "capture_gap_fill_study.hpp"
+#include "capture_marker_groups.hpp"
 #include "capture_synthetic.hpp"
+#include "formats/c3d_reader.hpp"
+#include "test_support.hpp"
 #include "src/capture/gap_fill_evaluation.hpp"
 #include "src/capture/gap_runs.hpp"
 #include "src/capture/interpolation_gap_fill.hpp"
@@ -66,6 +70,7 @@ TEST(GapRuns, FindsRunsAndEdges) {
 TEST(ConstantAccelerationModel, MatricesFollowTheWhiteJerkModel) {
     ConstantAccelerationOptions o;
     o.jerk_psd = 2.0;
+    o.acceleration_psd = 0.0;  // the thesis model: white jerk only
     o.measurement_sigma_m = 0.002;
     const auto m = make_constant_acceleration_model(100.0, o);
     EXPECT_DOUBLE_EQ(m.A(0, 1), 0.01);
@@ -76,6 +81,12 @@ TEST(ConstantAccelerationModel, MatricesFollowTheWhiteJerkModel) {
     EXPECT_NEAR(m.Q(1, 2), 2.0 * 1e-4 / 2.0, 1e-18);
     EXPECT_NEAR(m.Q(2, 2), 2.0 * 0.01, 1e-15);
     EXPECT_DOUBLE_EQ(m.r, 4e-6);
+    // White acceleration adds q_a [[T^3/3, T^2/2, 0], [T^2/2, T, 0], [0, 0, 0]].
+    o.acceleration_psd = 3.0;
+    const auto mixed = make_constant_acceleration_model(100.0, o);
+    EXPECT_NEAR(mixed.Q(0, 0) - m.Q(0, 0), 3.0 * 1e-6 / 3.0, 1e-20);
+    EXPECT_NEAR(mixed.Q(1, 1) - m.Q(1, 1), 3.0 * 0.01, 1e-15);
+    EXPECT_DOUBLE_EQ(mixed.Q(2, 2), m.Q(2, 2));
     EXPECT_THROW(make_constant_acceleration_model(0.0, o), std::invalid_argument);
     o.jerk_psd = -1.0;
     EXPECT_THROW(make_constant_acceleration_model(100.0, o), std::invalid_argument);
@@ -102,7 +113,7 @@ TEST(KalmanGapFill, StreamingStepEqualsWholeTake) {
     cut(truth, 0, 100, 20);
     cut(truth, 2, 250, 5);
     MarkerTake offline = truth;
-    kalman_fill(offline);
+    EXPECT_EQ(kalman_fill(offline), 12u + 5u);
     KalmanGapFiller filler(3, 120.0);
     std::vector<double> out(9);
     std::vector<std::uint8_t> predicted(3);
@@ -110,7 +121,13 @@ TEST(KalmanGapFill, StreamingStepEqualsWholeTake) {
         filler.step({&truth.positions()[f * 9], 9}, out, predicted);
         for (std::size_t m = 0; m < 3; ++m) {
             EXPECT_EQ(predicted[m] != 0, offline.filled(f, m)) << "frame " << f << " marker " << m;
-            for (int a = 0; a < 3; ++a) ASSERT_EQ(out[m * 3 + a], offline.at(f, m)[a]);
+            for (int a = 0; a < 3; ++a) {
+                const double expected = offline.at(f, m)[a];
+                if (std::isnan(expected))
+                    ASSERT_TRUE(std::isnan(out[m * 3 + a]));  // beyond max_gap (0.1 s = 12 frames)
+                else
+                    ASSERT_EQ(out[m * 3 + a], expected);
+            }
         }
     }
     EXPECT_THROW(filler.step({truth.positions().data(), 6}, out, predicted), std::invalid_argument);
@@ -309,4 +326,74 @@ TEST(RigidSegmentFill, SkipsNonRigidReferences) {
     o.max_fit_rms_m = 0.002;
     EXPECT_EQ(rigid_segment_fill(take, {{"A", "B", "E", "C"}}, o).filled, 0u);
     EXPECT_EQ(rigid_segment_fill(take, {{"A", "B", "D", "C"}}, o).filled, 20u);
+}
+
+// ---- Real takes: the study of issue 3 (the table in docs/capture-cleaning.md) ----
+
+namespace {
+
+std::vector<mimic::test::GapFillStudyRow> study(const std::string& path, const SegmentGroups& groups,
+                                                std::size_t* visible_markers) {
+    const MarkerTake take = read_c3d(path);
+    *visible_markers = fully_visible_markers(take).size();
+    return mimic::test::run_gap_fill_study(take, groups);
+}
+
+double rms(const std::vector<mimic::test::GapFillStudyRow>& rows, double gap_s, const char* method) {
+    const auto* row = mimic::test::find_row(rows, gap_s, method);
+    EXPECT_NE(row, nullptr) << method << " at " << gap_s << " s";
+    return row ? row->score.rms_m : 0.0;
+}
+
+// Targets shared by both takes: RTS below the cubic spline (a tie within 2% allowed at 0.1 s,
+// where both sit at the noise floor of the edge samples), both far below linear; the online
+// Kalman filter, predicting from one side only, is the worst but fills every sample.
+void expect_temporal_targets(const std::vector<mimic::test::GapFillStudyRow>& rows) {
+    for (double gap_s : mimic::test::kStudyGapsS) {
+        const double rts = rms(rows, gap_s, "rts"), spline = rms(rows, gap_s, "spline");
+        if (gap_s < 0.2)
+            EXPECT_LT(rts, 1.02 * spline) << gap_s << " s";
+        else
+            EXPECT_LT(rts, spline) << gap_s << " s";
+        EXPECT_LT(spline, rms(rows, gap_s, "linear")) << gap_s << " s";
+        EXPECT_GT(rms(rows, gap_s, "kalman"), rts) << gap_s << " s";
+        EXPECT_EQ(mimic::test::find_row(rows, gap_s, "kalman")->score.unfilled, 0u);
+        EXPECT_EQ(mimic::test::find_row(rows, gap_s, "rts")->score.unfilled, 0u);
+    }
+}
+
+}  // namespace
+
+TEST(GapFillStudy, CmuWalk) {
+    MIMIC_REQUIRE_FILE(path, mimic::test::data_file("mocap/cmu_02_05.c3d"));
+    std::size_t visible = 0;
+    const auto rows = study(path, mimic::test::cmu41_segment_groups(), &visible);
+    mimic::test::print_gap_fill_study("cmu_02_05.c3d", rows);
+    EXPECT_EQ(visible, 40u);  // one of the 41 markers has gaps of its own
+    EXPECT_EQ(mimic::test::find_row(rows, 0.1, "rts")->score.trials, 200u);
+    EXPECT_EQ(mimic::test::find_row(rows, 0.1, "rigid")->score.trials, 145u);  // 3 mates visible
+    expect_temporal_targets(rows);
+    // Rigid fill: 3.1 mm RMS at 0.1 s, not the 2 mm target: the CMU "rigid" groups are not rigid
+    // to 2 mm (head markers change their mutual distances by up to 3 mm std). It wins over every
+    // temporal fill from 0.5 s on, where those drift by centimetres.
+    EXPECT_LT(rms(rows, 0.1, "rigid"), 3.5e-3);
+    EXPECT_LT(rms(rows, 0.5, "rigid"), rms(rows, 0.5, "rts@rigid"));
+    EXPECT_LT(rms(rows, 1.0, "rigid"), 0.2 * rms(rows, 1.0, "rts@rigid"));
+}
+
+TEST(GapFillStudy, PlugInGaitMovement) {
+    MIMIC_REQUIRE_FILE(path, mimic::test::data_file("mocap/pig_movement_trial.c3d"));
+    std::size_t visible = 0;
+    const auto rows = study(path, mimic::test::plug_in_gait_segment_groups(), &visible);
+    mimic::test::print_gap_fill_study("pig_movement_trial.c3d", rows);
+    EXPECT_EQ(visible, 39u);
+    EXPECT_EQ(mimic::test::find_row(rows, 0.1, "rts")->score.trials, 195u);
+    EXPECT_EQ(mimic::test::find_row(rows, 0.1, "rigid")->score.trials, 105u);
+    expect_temporal_targets(rows);
+    // Rigid fill meets the 2 mm target at 0.1 and 0.25 s and stays within 7 mm at 1 s, where
+    // RTS is off by 5 cm on the same gaps.
+    EXPECT_LT(rms(rows, 0.1, "rigid"), 2e-3);
+    EXPECT_LT(rms(rows, 0.25, "rigid"), 2e-3);
+    EXPECT_LT(rms(rows, 1.0, "rigid"), 7e-3);
+    for (double gap_s : {0.25, 0.5, 1.0}) EXPECT_LT(rms(rows, gap_s, "rigid"), rms(rows, gap_s, "rts@rigid"));
 }
