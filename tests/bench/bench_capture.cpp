@@ -1,0 +1,116 @@
+// Capture-cleaning speed (issue 3, part 5):
+//   - online, per frame of 41 markers: Kalman step + causal Butterworth, against a plain copy of
+//     the frame (the floor of any per-frame stage); the budget is 5 us per frame with the HN model.
+//   - offline, per take: RTS fill + zero-phase Butterworth, against copying the take and against
+//     linear interpolation; reported as frames per second (items_per_second).
+// Input: cmu_02_05.c3d (1854 frames, 41 markers) with a 0.25 s gap cut in every marker, or a
+// synthetic take of the same size when the data is absent.
+#include <algorithm>
+#include <cstring>
+#include <random>
+#include <vector>
+
+#include <benchmark/benchmark.h>
+
+#include "formats/c3d_reader.hpp"
+#include "src/capture/butterworth.hpp"
+#include "src/capture/interpolation_gap_fill.hpp"
+#include "src/capture/kalman_gap_fill.hpp"
+#include "src/capture/rts_gap_fill.hpp"
+#include "tests/capture_synthetic.hpp"
+#include "tests/test_support.hpp"
+
+namespace {
+
+using mimic::MarkerTake;
+
+const MarkerTake& take_with_gaps() {
+    static const MarkerTake take = [] {
+        const std::string path = mimic::test::data_file("mocap/cmu_02_05.c3d");
+        MarkerTake t = path.empty() ? mimic::test::smooth_take(41, 120.0, 1854, 0.5e-3) : mimic::read_c3d(path);
+        std::mt19937_64 rng(3);
+        const std::size_t gap = 30;
+        for (std::size_t m = 0; m < t.marker_count(); ++m) {
+            const std::size_t first = 12 + std::size_t(rng() % (t.frame_count() - gap - 24));
+            for (std::size_t f = first; f < first + gap; ++f) t.set_missing(f, m);
+        }
+        return t;
+    }();
+    return take;
+}
+
+void BM_OnlineCopyFrame(benchmark::State& state) {
+    const MarkerTake& take = take_with_gaps();
+    const std::size_t n = take.marker_count() * 3;
+    std::vector<double> out(n);
+    std::size_t f = 0;
+    for (auto _ : state) {
+        std::memcpy(out.data(), &take.positions()[f * n], n * sizeof(double));
+        benchmark::DoNotOptimize(out.data());
+        benchmark::ClobberMemory();
+        f = (f + 1) % take.frame_count();
+    }
+    state.SetItemsProcessed(std::int64_t(state.iterations()));
+}
+BENCHMARK(BM_OnlineCopyFrame);
+
+void BM_OnlineKalmanButterworthFrame(benchmark::State& state) {
+    const MarkerTake& take = take_with_gaps();
+    const std::size_t markers = take.marker_count(), n = markers * 3;
+    mimic::capture::KalmanGapFiller kalman(markers, take.rate_hz());
+    mimic::capture::CausalButterworth lowpass(mimic::capture::ButterworthOptions{}, take.rate_hz(), n);
+    std::vector<double> filled(n), out(n);
+    std::vector<std::uint8_t> predicted(markers);
+    std::size_t f = 0;
+    for (auto _ : state) {
+        kalman.step({&take.positions()[f * n], n}, filled, predicted);
+        lowpass.step(filled, out);
+        benchmark::DoNotOptimize(out.data());
+        benchmark::ClobberMemory();
+        if (++f == take.frame_count()) {
+            f = 0;  // the take starts over: so does the stream
+            kalman.reset();
+            lowpass.reset();
+        }
+    }
+    state.SetItemsProcessed(std::int64_t(state.iterations()));
+    state.SetLabel(std::to_string(markers) + " markers");
+}
+BENCHMARK(BM_OnlineKalmanButterworthFrame);
+
+void BM_OfflineCopyTake(benchmark::State& state) {
+    const MarkerTake& take = take_with_gaps();
+    for (auto _ : state) {
+        MarkerTake work = take;
+        benchmark::DoNotOptimize(work.positions().data());
+    }
+    state.SetItemsProcessed(std::int64_t(state.iterations() * take.frame_count()));
+}
+BENCHMARK(BM_OfflineCopyTake)->Unit(benchmark::kMicrosecond);
+
+void BM_OfflineLinearFill(benchmark::State& state) {
+    const MarkerTake& take = take_with_gaps();
+    for (auto _ : state) {
+        MarkerTake work = take;
+        mimic::capture::linear_fill(work);
+        benchmark::DoNotOptimize(work.positions().data());
+    }
+    state.SetItemsProcessed(std::int64_t(state.iterations() * take.frame_count()));
+}
+BENCHMARK(BM_OfflineLinearFill)->Unit(benchmark::kMicrosecond);
+
+void BM_OfflineRtsZeroPhase(benchmark::State& state) {
+    const MarkerTake& take = take_with_gaps();
+    for (auto _ : state) {
+        MarkerTake work = take;
+        mimic::capture::rts_fill(work);
+        mimic::capture::zero_phase_lowpass(work);
+        benchmark::DoNotOptimize(work.positions().data());
+    }
+    state.SetItemsProcessed(std::int64_t(state.iterations() * take.frame_count()));
+}
+BENCHMARK(BM_OfflineRtsZeroPhase)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
