@@ -1,0 +1,280 @@
+#include "src/ik/prioritized_solver.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "src/ik/small_dense.hpp"
+
+namespace mimic::ik {
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// Without damping (lambda_max = 0), singular values below this fraction of the largest count as
+// zero: the plain pseudo-inverse's rank decision.
+constexpr double kRankTolerance = 1e-12;
+}  // namespace
+
+PrioritizedSolver::PrioritizedSolver(int n_variables, int max_rows, int max_levels,
+                                     SolverSettings settings)
+    : settings_(settings), n_(n_variables), max_rows_(max_rows), max_levels_(max_levels) {
+    if (n_variables < 0 || max_rows < 0 || max_levels < 0)
+        throw std::invalid_argument("PrioritizedSolver: negative size");
+    if (!(settings.epsilon > 0.0) || !(settings.lambda_max >= 0.0) ||
+        !std::isfinite(settings.epsilon) || !std::isfinite(settings.lambda_max))
+        throw std::invalid_argument("PrioritizedSolver: need epsilon > 0 and lambda_max >= 0");
+    const int kmax = std::min(n_, max_rows_);
+    z_.setZero(n_, n_);
+    fixed_.assign(static_cast<std::size_t>(n_), 0);
+    x_.setZero(n_);
+    d_.setZero(n_);
+    trial_.setZero(n_);
+    work_.setZero(n_);
+    coords_.setZero(n_);
+    at_.setZero(n_, max_rows_);
+    tau_.setZero(kmax);
+    e_.setZero(max_rows_);
+    sqrtw_.setZero(max_rows_);
+    b_.setZero(max_rows_, kmax);
+    v_.setZero(kmax, kmax);
+    g_.setZero(kmax, kmax);
+    keep_.setZero(kmax);
+    kept_.setZero(n_, kmax);
+    residual_.setZero(max_levels_);
+}
+
+double PrioritizedSolver::max_level_gain(const SolverSettings& s) {
+    const double eps = s.epsilon;
+    const double lam = s.lambda_max;
+    if (lam == 0.0) return kInf;
+    if (lam >= eps / std::sqrt(2.0)) return 1.0 / eps;
+    // sigma / (a sigma^2 + lam^2), a = 1 - lam^2/eps^2, peaks at sigma = lam / sqrt(a) < eps.
+    return 1.0 / (2.0 * lam * std::sqrt(1.0 - lam * lam / (eps * eps)));
+}
+
+bool PrioritizedSolver::valid(const PrioritizedProblem& p) const {
+    if (p.n_variables() != n_ || p.n_rows() > max_rows_ || p.n_levels() > max_levels_) return false;
+    for (int j = 0; j < n_; ++j) {
+        const double lo = p.step_min()[j];
+        const double hi = p.step_max()[j];
+        if (std::isnan(lo) || std::isnan(hi) || lo > hi || lo == kInf || hi == -kInf) return false;
+    }
+    for (int i = 0; i < p.n_levels(); ++i) {
+        if (!p.jacobian(i).allFinite() || !p.target(i).allFinite() || !p.weights(i).allFinite())
+            return false;
+        if ((p.weights(i).array() < 0.0).any()) return false;
+    }
+    return true;
+}
+
+// Start from the point of the box nearest to dq = 0; variables with an empty range are fixed.
+void PrioritizedSolver::start(const PrioritizedProblem& p) {
+    z_.setZero();
+    int col = 0;
+    for (int j = 0; j < n_; ++j) {
+        const double lo = p.step_min()[j];
+        const double hi = p.step_max()[j];
+        x_[j] = std::min(std::max(0.0, lo), hi);
+        fixed_[static_cast<std::size_t>(j)] = (lo == hi) ? 1 : 0;
+        if (lo != hi) z_(j, col++) = 1.0;
+    }
+    off_ = 0;
+    r_ = col;
+}
+
+// The level's step d_ from the current x_ within the free basis Z: the damped least-squares
+// solution of min ||A y - e||, A = W^1/2 J Z, e = W^1/2 (dx - J x), then d = Z y.
+// A^T = Q [R; 0] (Householder), so A = [R^T 0] Q^T: the last r - k columns of Z Q are exactly the
+// null space of A, and the SVD is only needed for the small R^T (m x k).
+void PrioritizedSolver::solve_level(const PrioritizedProblem& p, int level) {
+    const auto jac = p.jacobian(level);
+    const auto target = p.target(level);
+    const int m = static_cast<int>(jac.rows());
+    m_ = m;
+    k_ = 0;
+    fast_path_ = true;
+    level_damped_ = false;
+    d_.setZero();
+    if (m == 0 || r_ == 0) return;
+    const int r = r_;
+    const int k = std::min(r, m);
+    k_ = k;
+    const auto z = z_.middleCols(off_, r);
+
+    auto sqrtw = sqrtw_.head(m);
+    sqrtw = p.weights(level).cwiseSqrt();
+    auto e = e_.head(m);
+    e.noalias() = jac * x_;
+    e = (target - e).cwiseProduct(sqrtw);
+
+    auto at = at_.topLeftCorner(r, m);
+    at.noalias() = z.transpose() * jac.transpose();
+    for (int c = 0; c < m; ++c) at.col(c) *= sqrtw[c];
+    householder_qr(at, tau_.head(k));
+
+    auto y = coords_.head(r);
+    y.setZero();
+    const auto rk = at_.topLeftCorner(k, k);  // R's leading square (all of R when m == k)
+    if (m == k && singular_values_exceed(rk, settings_.epsilon, g_.topLeftCorner(k, k))) {
+        // Undamped and square: R^T y = e by forward substitution, exact least squares.
+        for (int a = 0; a < k; ++a) {
+            double s = e[a];
+            for (int c = 0; c < a; ++c) s -= rk(c, a) * y[c];
+            y[a] = s / rk(a, a);
+        }
+    } else {
+        fast_path_ = false;
+        auto b = b_.topLeftCorner(m, k);
+        for (int j = 0; j < k; ++j)
+            for (int c = 0; c < m; ++c) b(c, j) = (c >= j) ? at(j, c) : 0.0;  // R^T
+        auto v = v_.topLeftCorner(k, k);
+        jacobi_svd(b, v);
+        double sigma_max = 0.0;
+        for (int j = 0; j < k; ++j) sigma_max = std::max(sigma_max, b.col(j).norm());
+        const double eps = settings_.epsilon;
+        const double lam2_max = settings_.lambda_max * settings_.lambda_max;
+        for (int j = 0; j < k; ++j) {
+            const double s = b.col(j).norm();
+            double gain2 = 0.0;  // 1 / (sigma^2 + lambda^2); y gets V diag(gain2) (U Sigma)^T e
+            double keep = 0.0;   // weight of this direction in the lower levels' basis
+            if (s >= eps) {
+                gain2 = 1.0 / (s * s);
+            } else if (lam2_max > 0.0) {
+                const double ratio = s / eps;
+                const double lam2 = (1.0 - ratio * ratio) * lam2_max;
+                gain2 = 1.0 / (s * s + lam2);
+                // N = I - A^# A along this direction: 1 - s^2/(s^2 + lam^2); the basis keeps its root.
+                keep = std::sqrt(lam2 * gain2);
+                level_damped_ = true;
+            } else if (s > kRankTolerance * sigma_max) {
+                gain2 = 1.0 / (s * s);
+            } else {
+                keep = 1.0;
+            }
+            keep_[j] = keep;
+            work_[j] = gain2 * b.col(j).dot(e);
+        }
+        y.head(k).noalias() = v * work_.head(k);
+    }
+    apply_q(at, tau_.head(k), k, y);
+    d_.noalias() = z * y;
+}
+
+// Ratio test (primal active set, Nocedal & Wright §16.5): take the whole level step when it stays
+// in the box, else stop where the first variable reaches its bound and fix that variable there.
+bool PrioritizedSolver::take_step(const PrioritizedProblem& p) {
+    const Eigen::VectorXd& lo = p.step_min();
+    const Eigen::VectorXd& hi = p.step_max();
+    int blocking = -1;
+    bool upper = false;
+    double alpha = 1.0;
+    for (int j = 0; j < n_; ++j) {
+        const double t = x_[j] + d_[j];
+        trial_[j] = t;
+        double a = 0.0;
+        if (t > hi[j]) {
+            a = (hi[j] - x_[j]) / d_[j];
+        } else if (t < lo[j]) {
+            a = (lo[j] - x_[j]) / d_[j];
+        } else {
+            continue;
+        }
+        a = std::min(std::max(a, 0.0), 1.0);
+        if (blocking < 0 || a < alpha) {
+            alpha = a;
+            blocking = j;
+            upper = t > hi[j];
+        }
+    }
+    if (blocking < 0) {  // every trial value was compared with its bounds as stored: exact
+        x_.swap(trial_);
+        return true;
+    }
+    for (int j = 0; j < n_; ++j) x_[j] = std::min(std::max(x_[j] + alpha * d_[j], lo[j]), hi[j]);
+    x_[blocking] = upper ? hi[blocking] : lo[blocking];
+    fix_variable(blocking);
+    return false;
+}
+
+// Removes variable j from the free basis: Z <- (Z H)[:, 1:] with H the reflector taking row j of
+// Z onto e_0, so no remaining column moves j; its row is then set to exactly zero, which keeps the
+// variable bitwise on its bound through every later product.
+void PrioritizedSolver::fix_variable(int j) {
+    fixed_[static_cast<std::size_t>(j)] = 1;
+    ++report_.clamped_variables;
+    if (r_ == 0) return;
+    auto z = z_.middleCols(off_, r_);
+    auto c = coords_.head(r_);
+    c = z.row(j).transpose();
+    if (c.squaredNorm() == 0.0) return;  // j cannot move within the basis anyway
+    const double tau = make_householder(c);
+    apply_householder_right(z, 0, coords_.segment(1, r_ - 1), tau, work_);
+    z.row(j).setZero();
+    ++off_;
+    --r_;
+}
+
+// After the level's step is accepted: the free basis becomes Z Q's exact null columns plus the
+// directions the level damped, each scaled by its keep weight.
+void PrioritizedSolver::commit_null_space() {
+    if (k_ == 0) return;
+    const int r = r_;
+    const int k = k_;
+    auto z = z_.middleCols(off_, r);
+    apply_q_right(at_.topLeftCorner(r, m_), tau_.head(k), k, z, work_);
+    int kept = 0;
+    if (!fast_path_) {
+        for (int j = 0; j < k; ++j) {
+            if (keep_[j] == 0.0) continue;
+            kept_.col(kept).noalias() = z.leftCols(k) * v_.col(j).head(k);
+            kept_.col(kept) *= keep_[j];
+            ++kept;
+        }
+        z_.middleCols(off_ + k - kept, kept) = kept_.leftCols(kept);
+    }
+    off_ += k - kept;
+    r_ = r - k + kept;
+}
+
+const SolveReport& PrioritizedSolver::solve(const PrioritizedProblem& p) {
+    report_ = SolveReport{};
+    residual_.setZero();
+    if (!valid(p)) {
+        x_.setZero();
+        residual_.setConstant(kInf);
+        report_.status = SolveStatus::invalid_problem;
+        return report_;
+    }
+    start(p);
+    for (int i = 0; i < p.n_levels(); ++i) {
+        // Each failed ratio test removes one column of the free basis, so the loop ends with an
+        // accepted step after at most r_ + 1 solves (r_ = 0 gives d = 0).
+        bool accepted = false;
+        for (int attempt = 0; attempt <= n_ && !accepted; ++attempt) {
+            solve_level(p, i);
+            ++report_.level_solves;
+            if (!d_.allFinite()) {  // overflow on extreme (finite) input
+                start(p);
+                residual_.setConstant(kInf);
+                report_.status = SolveStatus::invalid_problem;
+                return report_;
+            }
+            accepted = take_step(p);
+        }
+        if (accepted) commit_null_space();
+        if (level_damped_) ++report_.damped_levels;
+    }
+    for (int i = 0; i < p.n_levels(); ++i) {
+        auto e = e_.head(p.level(i).rows);
+        e.noalias() = p.jacobian(i) * x_;
+        residual_[i] = (p.target(i) - e).norm();
+    }
+    if (report_.damped_levels > 0)
+        report_.status = SolveStatus::singular;
+    else if (report_.clamped_variables > 0)
+        report_.status = SolveStatus::limited;
+    return report_;
+}
+
+}  // namespace mimic::ik

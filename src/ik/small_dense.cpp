@@ -1,0 +1,144 @@
+#include "src/ik/small_dense.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace mimic::ik {
+
+double make_householder(Eigen::Ref<Eigen::VectorXd> x) {
+    const Eigen::Index n = x.size();
+    if (n == 0) return 0.0;
+    const double alpha = x[0];
+    const double tail = x.tail(n - 1).squaredNorm();
+    if (tail == 0.0) return 0.0;  // already a multiple of e_0: H = I
+    const double mu = std::sqrt(alpha * alpha + tail);
+    // beta takes the sign opposite to alpha so alpha - beta does not cancel (dlarfg).
+    const double beta = alpha <= 0.0 ? mu : -mu;
+    x.tail(n - 1) /= (alpha - beta);
+    x[0] = beta;
+    return (beta - alpha) / beta;
+}
+
+void householder_qr(Eigen::Ref<Eigen::MatrixXd> a, Eigen::Ref<Eigen::VectorXd> tau) {
+    const Eigen::Index rows = a.rows();
+    const Eigen::Index cols = a.cols();
+    const Eigen::Index k = std::min(rows, cols);
+    for (Eigen::Index j = 0; j < k; ++j) {
+        const Eigen::Index len = rows - j;
+        const double t = make_householder(a.col(j).tail(len));
+        tau[j] = t;
+        if (t == 0.0) continue;
+        auto ess = a.col(j).tail(len - 1);
+        for (Eigen::Index c = j + 1; c < cols; ++c) {
+            auto y = a.col(c).tail(len);
+            const double w = t * (y[0] + ess.dot(y.tail(len - 1)));
+            y[0] -= w;
+            y.tail(len - 1) -= w * ess;
+        }
+    }
+}
+
+void apply_q(const Eigen::Ref<const Eigen::MatrixXd>& qr, const Eigen::Ref<const Eigen::VectorXd>& tau,
+             int k, Eigen::Ref<Eigen::VectorXd> y) {
+    const Eigen::Index rows = qr.rows();
+    for (Eigen::Index j = k - 1; j >= 0; --j) {  // Q y = H_0 (H_1 (... H_{k-1} y))
+        const double t = tau[j];
+        if (t == 0.0) continue;
+        const Eigen::Index len = rows - j;
+        auto ess = qr.col(j).tail(len - 1);
+        auto s = y.tail(len);
+        const double w = t * (s[0] + ess.dot(s.tail(len - 1)));
+        s[0] -= w;
+        s.tail(len - 1) -= w * ess;
+    }
+}
+
+void apply_householder_right(Eigen::Ref<Eigen::MatrixXd> z, int first,
+                             const Eigen::Ref<const Eigen::VectorXd>& essential, double tau,
+                             Eigen::Ref<Eigen::VectorXd> work) {
+    if (tau == 0.0) return;
+    const Eigen::Index len = essential.size() + 1;
+    auto block = z.middleCols(first, len);
+    // w = z v (v = [1; essential]), then z <- z - tau w v^T.
+    work.noalias() = block.rightCols(len - 1) * essential;
+    work += block.col(0);
+    work *= tau;
+    block.col(0) -= work;
+    block.rightCols(len - 1).noalias() -= work * essential.transpose();
+}
+
+void apply_q_right(const Eigen::Ref<const Eigen::MatrixXd>& qr, const Eigen::Ref<const Eigen::VectorXd>& tau,
+                   int k, Eigen::Ref<Eigen::MatrixXd> z, Eigen::Ref<Eigen::VectorXd> work) {
+    const Eigen::Index rows = qr.rows();
+    for (Eigen::Index j = 0; j < k; ++j)  // z Q = ((z H_0) H_1) ... H_{k-1}
+        apply_householder_right(z, static_cast<int>(j), qr.col(j).tail(rows - j - 1), tau[j], work);
+}
+
+int jacobi_svd(Eigen::Ref<Eigen::MatrixXd> b, Eigen::Ref<Eigen::MatrixXd> v) {
+    const Eigen::Index cols = b.cols();
+    v.setIdentity();
+    // Columns count as orthogonal when |b_p . b_q| <= tol ||b_p|| ||b_q||, tol of the order of
+    // the rounding of a dot product of this length (Demmel & Veselic 1992, §4).
+    const double tol = static_cast<double>(b.rows()) * std::numeric_limits<double>::epsilon();
+    constexpr int kMaxSweeps = 60;  // quadratic convergence: 5 to 10 sweeps in practice
+    int sweep = 0;
+    for (; sweep < kMaxSweeps; ++sweep) {
+        bool rotated = false;
+        for (Eigen::Index p = 0; p + 1 < cols; ++p) {
+            for (Eigen::Index q = p + 1; q < cols; ++q) {
+                const double alpha = b.col(p).squaredNorm();
+                const double beta = b.col(q).squaredNorm();
+                const double gamma = b.col(p).dot(b.col(q));
+                if (gamma == 0.0 || std::abs(gamma) <= tol * std::sqrt(alpha * beta)) continue;
+                // Rotation that zeroes the (p, q) entry of the 2x2 Gram matrix (Rutishauser).
+                const double zeta = (beta - alpha) / (2.0 * gamma);
+                const double t = (zeta >= 0.0 ? 1.0 : -1.0) / (std::abs(zeta) + std::sqrt(1.0 + zeta * zeta));
+                const double c = 1.0 / std::sqrt(1.0 + t * t);
+                const double s = c * t;
+                for (Eigen::Index i = 0; i < b.rows(); ++i) {
+                    const double bp = b(i, p);
+                    const double bq = b(i, q);
+                    b(i, p) = c * bp - s * bq;
+                    b(i, q) = s * bp + c * bq;
+                }
+                for (Eigen::Index i = 0; i < cols; ++i) {
+                    const double vp = v(i, p);
+                    const double vq = v(i, q);
+                    v(i, p) = c * vp - s * vq;
+                    v(i, q) = s * vp + c * vq;
+                }
+                rotated = true;
+            }
+        }
+        if (!rotated) break;
+    }
+    return sweep;
+}
+
+bool singular_values_exceed(const Eigen::Ref<const Eigen::MatrixXd>& r, double eps,
+                            Eigen::Ref<Eigen::MatrixXd> g) {
+    const Eigen::Index m = r.rows();
+    // g = r r^T - eps^2 I (lower triangle), r upper triangular: g_ab = sum_{c >= max(a,b)} r_ac r_bc.
+    for (Eigen::Index a = 0; a < m; ++a)
+        for (Eigen::Index b = 0; b <= a; ++b) {
+            double s = 0.0;
+            for (Eigen::Index c = a; c < m; ++c) s += r(a, c) * r(b, c);
+            g(a, b) = s - (a == b ? eps * eps : 0.0);
+        }
+    // In-place Cholesky (lower): positive pivots <=> r r^T - eps^2 I positive definite.
+    for (Eigen::Index j = 0; j < m; ++j) {
+        double d = g(j, j);
+        for (Eigen::Index c = 0; c < j; ++c) d -= g(j, c) * g(j, c);
+        if (!(d > 0.0)) return false;
+        d = std::sqrt(d);
+        g(j, j) = d;
+        for (Eigen::Index i = j + 1; i < m; ++i) {
+            double s = g(i, j);
+            for (Eigen::Index c = 0; c < j; ++c) s -= g(i, c) * g(j, c);
+            g(i, j) = s / d;
+        }
+    }
+    return true;
+}
+
+}  // namespace mimic::ik
