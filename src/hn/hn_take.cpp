@@ -1,0 +1,66 @@
+#include "hn_take.hpp"
+
+#include <cstdio>
+#include <sstream>
+
+#include "formats/format_error.hpp"
+
+namespace mimic {
+
+namespace {
+
+std::string percent(double f) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.0f%%", 100.0 * f);
+    return buf;
+}
+
+}  // namespace
+
+HumanTake build_human_take(MarkerTake take, const HumanOptions& options) {
+    const std::string file = take.provenance.file;
+    HumanTake h;
+    MarkerSetProfile profile;
+    if (!options.marker_set.empty()) {
+        profile = find_marker_set(options.marker_set);
+        const auto ranked = rank_marker_sets(take.names(), {profile});
+        h.marker_set_match = ranked.front().score();
+        h.notes.push_back("marker set " + profile.name + " (as asked): " + percent(h.marker_set_match) + " of its markers present");
+    } else {
+        const auto ranked = rank_marker_sets(take.names(), builtin_marker_sets());
+        if (ranked.empty() || ranked.front().score() < 0.5) {
+            std::string msg = "no built-in marker set matches the labels (";
+            for (std::size_t i = 0; i < ranked.size(); ++i)
+                msg += (i ? ", " : "") + ranked[i].profile->name + " " + percent(ranked[i].score());
+            throw FormatError(file, msg + "); give one with --markerset FILE");
+        }
+        profile = *ranked.front().profile;
+        h.marker_set_match = ranked.front().score();
+        std::string note = "marker set " + profile.name + " chosen from the labels: " + std::to_string(ranked.front().found) +
+                           " of " + std::to_string(ranked.front().total) + " markers";
+        if (!ranked.front().missing.empty()) {
+            note += " (missing:";
+            for (const auto& m : ranked.front().missing) note += " " + m;
+            note += ")";
+        }
+        h.notes.push_back(note);
+    }
+    h.marker_set = resolve_marker_set(profile, take.names(), file);
+    for (const auto& n : h.marker_set.notes) h.notes.push_back(n);
+
+    h.calibration = calibrate_floor(take, h.marker_set, options.calibration);
+    {
+        std::ostringstream s;
+        s << "calibration: up axis " << h.calibration.up_axis << ", standing frames " << h.calibration.stand_begin << "-"
+          << h.calibration.stand_end << ", performer " << h.calibration.performer_height_m << " m, scale "
+          << h.calibration.scale;
+        h.notes.push_back(s.str());
+    }
+    for (const auto& n : h.calibration.notes) h.notes.push_back(n);
+    apply_calibration(h.calibration, take);
+    h.markers = std::move(take);
+    h.hn = compute_hn(h.markers, h.marker_set, options.hn);
+    return h;
+}
+
+}  // namespace mimic

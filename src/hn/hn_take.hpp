@@ -1,0 +1,36 @@
+// The human side of one take, from a read MarkerTake to its HN model: choose and bind the marker
+// set, calibrate to the floor frame (scaled to the robot), and compute the HN model per frame.
+// Cleaning (gap filling, low-pass) slots in before calibration (src/capture).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "formats/marker_take.hpp"
+#include "src/capture/floor_calibration.hpp"
+#include "src/hn/hn_frame.hpp"
+#include "src/hn/hn_model.hpp"
+#include "src/hn/marker_set.hpp"
+
+namespace mimic {
+
+struct HumanOptions {
+    std::string marker_set;          // built-in name or profile file; empty: chosen from the labels
+    CalibrationOptions calibration;  // target_height_m = robot height (0: no scaling)
+    HnOptions hn;
+};
+
+struct HumanTake {
+    MarkerTake markers;              // calibrated: floor frame, scaled
+    ResolvedMarkerSet marker_set;
+    double marker_set_match = 0.0;   // fraction of the profile's markers found in the take
+    FloorCalibration calibration;
+    std::vector<HnFrame> hn;
+    std::vector<std::string> notes;  // what was chosen or assumed, for the summary and the report
+};
+
+// Throws FormatError naming the take's file when the marker set does not fit (listing what each HN
+// element needs), or the calibration fails.
+HumanTake build_human_take(MarkerTake take, const HumanOptions& options = {});
+
+}  // namespace mimic

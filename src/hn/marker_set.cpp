@@ -1,0 +1,285 @@
+#include "marker_set.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "formats/format_error.hpp"
+#include "src/core/embedded_samples.hpp"
+
+namespace mimic {
+
+namespace {
+
+using nlohmann::json;
+
+[[noreturn]] void bad_key(const std::string& source, const std::string& key, const std::string& expected) {
+    throw FormatError(source, "key '" + key + "': expected " + expected);
+}
+
+std::vector<std::string> string_list(const json& j, const std::string& source, const std::string& key) {
+    if (!j.is_array() || j.empty()) bad_key(source, key, "a non-empty list of marker names");
+    std::vector<std::string> out;
+    for (const auto& e : j) {
+        if (!e.is_string() || e.get<std::string>().empty()) bad_key(source, key, "a list of marker names (strings)");
+        out.push_back(e.get<std::string>());
+    }
+    return out;
+}
+
+std::string landmark_name(const json& j, const std::string& source, const std::string& key) {
+    if (!j.is_string() || j.get<std::string>().empty()) bad_key(source, key, "a landmark name");
+    return j.get<std::string>();
+}
+
+std::array<std::string, 2> landmark_pair(const json& j, const std::string& source, const std::string& key) {
+    if (!j.is_array() || j.size() != 2) bad_key(source, key, "[from, to], two landmark names");
+    return {landmark_name(j[0], source, key), landmark_name(j[1], source, key)};
+}
+
+HnRule parse_rule(const json& j, const std::string& source, const std::string& key) {
+    if (!j.is_object()) bad_key(source, key, "an object such as {\"position\": \"head_centre\"}");
+    HnRule r;
+    if (j.contains("position")) {
+        r.kind = HnRuleKind::position;
+        r.landmarks[0] = landmark_name(j["position"], source, key + ".position");
+    } else if (j.contains("ground_position")) {
+        r.kind = HnRuleKind::ground_position;
+        r.landmarks[0] = landmark_name(j["ground_position"], source, key + ".ground_position");
+    } else if (j.contains("direction")) {
+        r.kind = HnRuleKind::direction;
+        auto p = landmark_pair(j["direction"], source, key + ".direction");
+        r.landmarks[0] = p[0];
+        r.landmarks[1] = p[1];
+        if (j.contains("orthogonal_to")) {
+            auto o = landmark_pair(j["orthogonal_to"], source, key + ".orthogonal_to");
+            r.landmarks[2] = o[0];
+            r.landmarks[3] = o[1];
+            r.orthogonal = true;
+        }
+        if (j.contains("ground")) {
+            if (!j["ground"].is_boolean()) bad_key(source, key + ".ground", "true or false");
+            r.ground = j["ground"].get<bool>();
+        }
+    } else if (j.contains("cross")) {
+        r.kind = HnRuleKind::cross;
+        const json& c = j["cross"];
+        if (!c.is_array() || c.size() != 2) bad_key(source, key + ".cross", "[[a_from, a_to], [b_from, b_to]]");
+        auto a = landmark_pair(c[0], source, key + ".cross[0]");
+        auto b = landmark_pair(c[1], source, key + ".cross[1]");
+        r.landmarks = {a[0], a[1], b[0], b[1]};
+    } else if (j.contains("arm_normal")) {
+        r.kind = HnRuleKind::arm_normal;
+        const json& a = j["arm_normal"];
+        if (!a.is_array() || a.size() != 3) bad_key(source, key + ".arm_normal", "[shoulder, elbow, wrist] landmarks");
+        for (int i = 0; i < 3; ++i) r.landmarks[std::size_t(i)] = landmark_name(a[std::size_t(i)], source, key + ".arm_normal");
+    } else {
+        bad_key(source, key, "one of position, ground_position, direction, cross, arm_normal");
+    }
+    return r;
+}
+
+json parse_json(std::string_view text, const std::string& source) {
+    try {
+        return json::parse(text.begin(), text.end());
+    } catch (const json::parse_error& e) {
+        std::string what = e.what();
+        std::replace(what.begin(), what.end(), '\n', ' ');
+        throw FormatError(source, "not valid JSON: " + what);
+    }
+}
+
+// The default element rules (samples/markersets/hn_elements.json).
+const json& default_elements() {
+    static const json elements = [] {
+        std::string_view text;
+        if (!embedded_sample("markersets/hn_elements.json", text))
+            throw FormatError("markersets/hn_elements.json", "built-in file missing from this build");
+        return parse_json(text, "markersets/hn_elements.json").at("elements");
+    }();
+    return elements;
+}
+
+}  // namespace
+
+const LandmarkDef* MarkerSetProfile::find_landmark(std::string_view landmark) const {
+    for (const auto& l : landmarks)
+        if (l.name == landmark) return &l;
+    return nullptr;
+}
+
+MarkerSetProfile parse_marker_set(std::string_view json_text, const std::string& source) {
+    const json j = parse_json(json_text, source);
+    if (!j.is_object()) throw FormatError(source, "expected a JSON object with name, landmarks and elements");
+    MarkerSetProfile p;
+    p.source = source;
+    if (!j.contains("name") || !j["name"].is_string()) bad_key(source, "name", "a string");
+    p.name = j["name"].get<std::string>();
+    p.title = j.value("title", p.name);
+    if (j.contains("head_top_offset_m")) {
+        if (!j["head_top_offset_m"].is_number()) bad_key(source, "head_top_offset_m", "a number of metres");
+        p.head_top_offset_m = j["head_top_offset_m"].get<double>();
+        if (p.head_top_offset_m < 0 || p.head_top_offset_m > 0.5)
+            bad_key(source, "head_top_offset_m", "a distance between 0 and 0.5 m");
+    }
+    if (!j.contains("landmarks") || !j["landmarks"].is_object())
+        bad_key(source, "landmarks", "an object: landmark name -> list of marker lists");
+    for (const auto& [name, alts] : j["landmarks"].items()) {
+        const std::string key = "landmarks." + name;
+        if (!alts.is_array() || alts.empty()) bad_key(source, key, "a list of alternatives, each a list of marker names");
+        LandmarkDef l;
+        l.name = name;
+        for (const auto& alt : alts) l.alternatives.push_back(string_list(alt, source, key));
+        p.landmarks.push_back(std::move(l));
+    }
+
+    // Defaults first, then the profile's own rules.
+    std::array<bool, kHnElementCount> defined{};
+    auto take_rules = [&](const json& elements, const std::string& where) {
+        if (!elements.is_object()) bad_key(where, "elements", "an object: HN element -> rule");
+        for (const auto& [name, rule] : elements.items()) {
+            const HnElement e = hn_element_from_name(name);
+            if (e == HnElement::count) bad_key(where, "elements." + name, "an HN element name (head_position, ...)");
+            p.rules[std::size_t(e)] = parse_rule(rule, where, "elements." + name);
+            defined[std::size_t(e)] = true;
+        }
+    };
+    take_rules(default_elements(), "markersets/hn_elements.json");
+    if (j.contains("elements")) take_rules(j["elements"], source);
+
+    for (std::size_t e = 0; e < kHnElementCount; ++e) {
+        if (!defined[e]) bad_key(source, "elements." + std::string(hn_element_name(HnElement(e))), "a rule");
+        for (const auto& lm : p.rules[e].landmarks)
+            if (!lm.empty() && !p.find_landmark(lm))
+                throw FormatError(source, "element '" + std::string(hn_element_name(HnElement(e))) +
+                                              "' uses landmark '" + lm + "', which 'landmarks' does not define");
+    }
+    return p;
+}
+
+MarkerSetProfile load_marker_set_file(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw FormatError(path, "cannot open marker-set file");
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return parse_marker_set(ss.str(), path);
+}
+
+const std::vector<MarkerSetProfile>& builtin_marker_sets() {
+    static const std::vector<MarkerSetProfile> sets = [] {
+        std::vector<MarkerSetProfile> out;
+        for (const auto& path : embedded_samples_in("markersets/")) {
+            if (path == "markersets/hn_elements.json") continue;
+            std::string_view text;
+            embedded_sample(path, text);
+            out.push_back(parse_marker_set(text, path));
+            out.back().source = "built-in " + path;
+        }
+        return out;
+    }();
+    return sets;
+}
+
+MarkerSetProfile find_marker_set(const std::string& name_or_path) {
+    for (const auto& p : builtin_marker_sets())
+        if (p.name == name_or_path) return p;
+    std::error_code ec;
+    if (std::filesystem::is_regular_file(name_or_path, ec)) return load_marker_set_file(name_or_path);
+    std::string names;
+    for (const auto& p : builtin_marker_sets()) names += (names.empty() ? "" : ", ") + p.name;
+    throw FormatError(name_or_path, "no such marker set (built-in: " + names + "; or give a profile JSON file)");
+}
+
+std::vector<MarkerSetMatch> rank_marker_sets(const std::vector<std::string>& labels,
+                                             const std::vector<MarkerSetProfile>& profiles) {
+    const std::set<std::string> have(labels.begin(), labels.end());
+    std::vector<MarkerSetMatch> out;
+    for (const auto& p : profiles) {
+        std::set<std::string> wanted;
+        for (const auto& l : p.landmarks) wanted.insert(l.alternatives.front().begin(), l.alternatives.front().end());
+        MarkerSetMatch m;
+        m.profile = &p;
+        m.total = wanted.size();
+        for (const auto& w : wanted) {
+            if (have.count(w)) ++m.found;
+            else m.missing.push_back(w);
+        }
+        out.push_back(std::move(m));
+    }
+    std::stable_sort(out.begin(), out.end(), [](const MarkerSetMatch& a, const MarkerSetMatch& b) {
+        return a.score() > b.score();
+    });
+    return out;
+}
+
+int ResolvedMarkerSet::landmark_index(std::string_view landmark) const {
+    for (std::size_t i = 0; i < profile.landmarks.size(); ++i)
+        if (profile.landmarks[i].name == landmark) return int(i);
+    return -1;
+}
+
+ResolvedMarkerSet resolve_marker_set(const MarkerSetProfile& profile, const std::vector<std::string>& labels,
+                                     const std::string& file) {
+    ResolvedMarkerSet r;
+    r.profile = profile;
+    auto index_of = [&](const std::string& name) {
+        auto it = std::find(labels.begin(), labels.end(), name);
+        return it == labels.end() ? -1 : int(it - labels.begin());
+    };
+    for (const auto& l : profile.landmarks) {
+        std::vector<int> chosen;
+        for (std::size_t a = 0; a < l.alternatives.size() && chosen.empty(); ++a) {
+            std::vector<int> idx;
+            for (const auto& m : l.alternatives[a]) {
+                const int i = index_of(m);
+                if (i < 0) break;
+                idx.push_back(i);
+            }
+            if (idx.size() == l.alternatives[a].size()) {
+                chosen = idx;
+                if (a > 0) {
+                    std::string used;
+                    for (const auto& m : l.alternatives[a]) used += (used.empty() ? "" : "+") + m;
+                    r.notes.push_back("landmark " + l.name + ": using " + used + " (first choice missing)");
+                }
+            }
+        }
+        r.landmark_markers.push_back(std::move(chosen));
+    }
+
+    std::string problems;
+    for (std::size_t e = 0; e < kHnElementCount; ++e) {
+        const HnRule& rule = profile.rules[e];
+        auto& out = r.rules[e];
+        out.kind = rule.kind;
+        out.orthogonal = rule.orthogonal;
+        out.ground = rule.ground;
+        std::string missing_here;
+        for (std::size_t k = 0; k < 4; ++k) {
+            if (rule.landmarks[k].empty()) continue;
+            const int li = r.landmark_index(rule.landmarks[k]);
+            out.landmark[k] = li;
+            if (li >= 0 && !r.landmark_markers[std::size_t(li)].empty()) continue;
+            // Say which markers each alternative would need and which of them the take lacks.
+            std::string need;
+            for (const auto& alt : profile.landmarks[std::size_t(li)].alternatives) {
+                std::string lacking;
+                for (const auto& m : alt)
+                    if (index_of(m) < 0) lacking += (lacking.empty() ? "" : " ") + m;
+                need += (need.empty() ? "" : " or ") + std::string("[missing ") + lacking + "]";
+            }
+            missing_here += " " + rule.landmarks[k] + " " + need + ";";
+        }
+        if (!missing_here.empty())
+            problems += " " + std::string(hn_element_name(HnElement(e))) + " needs" + missing_here;
+    }
+    if (!problems.empty())
+        throw FormatError(file, "marker set '" + profile.name + "' cannot build the HN model:" + problems);
+    return r;
+}
+
+}  // namespace mimic

@@ -1,0 +1,91 @@
+// Marker-set profiles: data (samples/markersets/*.json) that define every HN element from marker
+// names, with fallbacks for missing markers. A profile has
+//   landmarks: name -> list of alternatives, each a list of markers whose centroid is the landmark
+//              (the first alternative whose markers all exist in the take is used for the whole take,
+//              so a landmark never jumps between definitions mid-take);
+//   elements:  HN element -> rule on landmarks (defaults in samples/markersets/hn_elements.json).
+// The profile of a take is chosen from its labels (rank_marker_sets) unless the user names one.
+#pragma once
+
+#include <array>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "src/hn/hn_frame.hpp"
+
+namespace mimic {
+
+struct LandmarkDef {
+    std::string name;
+    std::vector<std::vector<std::string>> alternatives;
+};
+
+enum class HnRuleKind { position, ground_position, direction, cross, arm_normal };
+
+// How one HN element is computed from landmarks (names until resolved).
+//   position / ground_position: a = landmark
+//   direction:  unit(b - a); optionally orthogonal to unit(d - c) (orthogonal) and horizontal (ground)
+//   cross:      unit((b - a) x (d - c))
+//   arm_normal: a shoulder, b elbow, c wrist: thesis eq. 3.1, N = V0 x V1 with
+//               V0 = unit(p0 - p1), V1 = unit(p0 - p2), kept continuous through a straight arm
+struct HnRule {
+    HnRuleKind kind = HnRuleKind::position;
+    std::array<std::string, 4> landmarks;  // a, b, c, d as above
+    bool orthogonal = false;
+    bool ground = false;
+};
+
+struct MarkerSetProfile {
+    std::string name;
+    std::string title;
+    std::string source;              // file path or "built-in"
+    double head_top_offset_m = 0.0;  // top of the head above the highest head marker
+    std::vector<LandmarkDef> landmarks;
+    std::array<HnRule, kHnElementCount> rules;
+
+    const LandmarkDef* find_landmark(std::string_view landmark) const;
+};
+
+// Parses a profile; `source` names it in messages ("lab.json: key 'landmarks.head_centre': ...").
+MarkerSetProfile parse_marker_set(std::string_view json_text, const std::string& source);
+MarkerSetProfile load_marker_set_file(const std::string& path);
+// The profiles shipped in samples/markersets (compiled in).
+const std::vector<MarkerSetProfile>& builtin_marker_sets();
+// A built-in profile by name, or a profile file when `name_or_path` names a file.
+MarkerSetProfile find_marker_set(const std::string& name_or_path);
+
+struct MarkerSetMatch {
+    const MarkerSetProfile* profile = nullptr;
+    std::size_t found = 0;  // distinct markers of the profile's first alternatives present
+    std::size_t total = 0;
+    std::vector<std::string> missing;
+    double score() const { return total ? double(found) / double(total) : 0.0; }
+};
+
+// All profiles ranked by how many of their markers the labels contain, best first.
+std::vector<MarkerSetMatch> rank_marker_sets(const std::vector<std::string>& labels,
+                                             const std::vector<MarkerSetProfile>& profiles);
+
+// A profile bound to the marker indices of one take.
+struct ResolvedMarkerSet {
+    MarkerSetProfile profile;
+    std::vector<std::vector<int>> landmark_markers;  // per profile landmark; empty = unavailable
+    struct Rule {
+        HnRuleKind kind = HnRuleKind::position;
+        std::array<int, 4> landmark{-1, -1, -1, -1};
+        bool orthogonal = false;
+        bool ground = false;
+    };
+    std::array<Rule, kHnElementCount> rules;
+    std::vector<std::string> notes;  // fallbacks used, e.g. "head_back: using C7 (LBHD RBHD missing)"
+
+    int landmark_index(std::string_view landmark) const;
+};
+
+// Binds the profile to the labels. Throws FormatError(file, ...) listing, for every HN element
+// that cannot be built, the landmarks it needs and the markers that are missing.
+ResolvedMarkerSet resolve_marker_set(const MarkerSetProfile& profile, const std::vector<std::string>& labels,
+                                     const std::string& file);
+
+}  // namespace mimic
