@@ -7,5 +7,6 @@
 namespace mimic::cli {
 
 void add_inspect_command(CLI::App& app);
+void add_hn_command(CLI::App& app);
 
 }  // namespace mimic::cli

@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
     app.set_version_flag("--version", std::string("mimic ") + MIMIC_VERSION);
     app.require_subcommand(1);
     mimic::cli::add_inspect_command(app);
+    mimic::cli::add_hn_command(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

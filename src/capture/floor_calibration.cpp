@@ -14,7 +14,8 @@ namespace {
 
 struct KeyLandmarks {
     int head = -1, left_foot = -1, right_foot = -1, left_heel = -1, left_toe = -1, right_heel = -1, right_toe = -1;
-    std::vector<int> moving;  // landmarks whose speed decides "standing still"
+    std::vector<int> moving;  // landmarks whose speed decides "standing still" (not the hands: a
+                              // performer may gesture while standing)
 };
 
 KeyLandmarks key_landmarks(const ResolvedMarkerSet& set) {
@@ -26,7 +27,7 @@ KeyLandmarks key_landmarks(const ResolvedMarkerSet& set) {
     k.left_toe = set.landmark_index("left_toe");
     k.right_heel = set.landmark_index("right_heel");
     k.right_toe = set.landmark_index("right_toe");
-    for (const char* name : {"head_centre", "pelvis_centre", "left_foot", "right_foot", "left_wrist", "right_wrist"}) {
+    for (const char* name : {"head_centre", "pelvis_centre", "left_foot", "right_foot"}) {
         const int i = set.landmark_index(name);
         if (i >= 0 && !set.landmark_markers[std::size_t(i)].empty()) k.moving.push_back(i);
     }
@@ -97,7 +98,7 @@ FloorCalibration calibrate_floor(const MarkerTake& take, const ResolvedMarkerSet
     }
     if (!std::isfinite(best))
         throw FormatError(file, "calibration: no window of " + std::to_string(w) + " frames in the first " +
-                                    std::to_string(search) + " frames where the head, pelvis, feet and wrists are all seen");
+                                    std::to_string(search) + " frames where the head, pelvis and both feet are all seen");
     c.stand_begin = best_start;
     c.stand_end = best_start + w;
     if (!c.standing_found) {

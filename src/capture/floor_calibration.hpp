@@ -9,6 +9,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "formats/marker_take.hpp"
 #include "src/hn/marker_set.hpp"

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 #include "src/hn/landmarks.hpp"
 
@@ -29,7 +31,30 @@ HnBuilder::HnBuilder(const ResolvedMarkerSet& set, const HnOptions& options)
       bent_sin_(std::sin(std::max(options.bent_arm_deg, options.straight_arm_deg + 1e-3) * M_PI / 180.0)),
       landmark_(set.landmark_markers.size(), Eigen::Vector3d::Zero()),
       seen_(set.landmark_markers.size(), 0) {
+    neutral_.fill(Eigen::Vector3d::UnitX());
+    local_.fill(Eigen::Matrix3d::Identity());
     reset();
+}
+
+void HnBuilder::calibrate_neutral(const MarkerTake& calibrated, std::size_t begin, std::size_t end) {
+    neutral_.fill(Eigen::Vector3d::UnitX());
+    std::array<Eigen::Vector3d, kHnElementCount> sum;
+    sum.fill(Eigen::Vector3d::Zero());
+    HnFrame frame;
+    const std::size_t stride = calibrated.marker_count() * 3;
+    for (std::size_t f = begin; f < std::min(end, calibrated.frame_count()); ++f) {
+        step(calibrated.positions().data() + f * stride, frame);
+        for (std::size_t e = 0; e < kHnElementCount; ++e)
+            if (set_->rules[e].neutral && frame.is_valid(HnElement(e)))
+                sum[e] += local_[e].transpose() * Eigen::Vector3d::UnitX();
+    }
+    for (std::size_t e = 0; e < kHnElementCount; ++e)
+        if (sum[e].norm() > 1e-9) neutral_[e] = sum[e].normalized();
+    reset();
+}
+
+double HnBuilder::neutral_offset_deg(HnElement e) const {
+    return std::acos(std::clamp(neutral_[std::size_t(e)].x(), -1.0, 1.0)) * 180.0 / M_PI;
 }
 
 void HnBuilder::reset() {
@@ -75,6 +100,19 @@ Eigen::Vector3d HnBuilder::arm_normal(const Eigen::Vector3d& shoulder, const Eig
     return result;
 }
 
+// The element's local frame [d, l, d x l] (d its marker direction, l the lateral axis made
+// orthogonal to d) maps the calibrated local forward vector to this frame's direction.
+bool HnBuilder::apply_neutral(std::size_t e, const Eigen::Vector3d& d, const Eigen::Vector3d& lateral,
+                              Eigen::Vector3d& out) {
+    Eigen::Vector3d l;
+    if (!unit(lateral - lateral.dot(d) * d, l)) return false;
+    local_[e].col(0) = d;
+    local_[e].col(1) = l;
+    local_[e].col(2) = d.cross(l);
+    out = local_[e] * neutral_[e];
+    return true;
+}
+
 void HnBuilder::step(const double* frame_positions, HnFrame& out) {
     for (std::size_t l = 0; l < landmark_.size(); ++l)
         seen_[l] = landmark_position(frame_positions, set_->landmark_markers[l], landmark_[l]) ? 1 : 0;
@@ -96,11 +134,20 @@ void HnBuilder::step(const double* frame_positions, HnFrame& out) {
                 case HnRuleKind::direction: {
                     Eigen::Vector3d d = L(1) - L(0), o = Eigen::Vector3d::Zero();
                     if (rule.orthogonal && unit(L(3) - L(2), o)) d -= d.dot(o) * o;
-                    if (rule.ground) d.z() = 0.0;
                     ok = unit(d, value);
+                    if (ok && rule.neutral) ok = apply_neutral(e, value, o, value);
+                    if (ok && rule.ground) {
+                        value.z() = 0.0;
+                        ok = unit(value, value);
+                    }
                     break;
                 }
-                case HnRuleKind::cross: ok = unit((L(1) - L(0)).cross(L(3) - L(2)), value); break;
+                case HnRuleKind::cross: {
+                    ok = unit((L(1) - L(0)).cross(L(3) - L(2)), value);
+                    Eigen::Vector3d lateral = Eigen::Vector3d::Zero();
+                    if (ok && rule.neutral) ok = unit(L(1) - L(0), lateral) && apply_neutral(e, value, lateral, value);
+                    break;
+                }
                 case HnRuleKind::arm_normal: {
                     const int side = element == HnElement::left_arm_normal ? 0 : 1;
                     bool held = false;
@@ -115,8 +162,19 @@ void HnBuilder::step(const double* frame_positions, HnFrame& out) {
     }
 }
 
-std::vector<HnFrame> compute_hn(const MarkerTake& calibrated, const ResolvedMarkerSet& set, const HnOptions& options) {
+std::vector<HnFrame> compute_hn(const MarkerTake& calibrated, const ResolvedMarkerSet& set, const HnOptions& options,
+                                std::size_t stand_begin, std::size_t stand_end, std::vector<std::string>* notes) {
     HnBuilder builder(set, options);
+    if (options.neutral_calibration && stand_end > stand_begin) {
+        builder.calibrate_neutral(calibrated, stand_begin, stand_end);
+        for (std::size_t e = 0; notes && e < kHnElementCount; ++e) {
+            if (!set.rules[e].neutral) continue;
+            char buf[160];
+            std::snprintf(buf, sizeof buf, "%s: marker direction %.1f deg from forward at the standing posture, removed",
+                          std::string(hn_element_name(HnElement(e))).c_str(), builder.neutral_offset_deg(HnElement(e)));
+            notes->push_back(buf);
+        }
+    }
     std::vector<HnFrame> frames(calibrated.frame_count());
     const std::size_t stride = calibrated.marker_count() * 3;
     for (std::size_t f = 0; f < frames.size(); ++f) builder.step(calibrated.positions().data() + f * stride, frames[f]);

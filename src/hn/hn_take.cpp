@@ -32,7 +32,16 @@ HumanTake build_human_take(MarkerTake take, const HumanOptions& options) {
             std::string msg = "no built-in marker set matches the labels (";
             for (std::size_t i = 0; i < ranked.size(); ++i)
                 msg += (i ? ", " : "") + ranked[i].profile->name + " " + percent(ranked[i].score());
-            throw FormatError(file, msg + "); give one with --markerset FILE");
+            msg += "); give one with --markerset FILE";
+            if (!ranked.empty()) {
+                // Say what the closest profile would need, element by element.
+                try {
+                    resolve_marker_set(*ranked.front().profile, take.names(), file);
+                } catch (const FormatError& e) {
+                    msg += ". Closest, " + e.problem();
+                }
+            }
+            throw FormatError(file, msg);
         }
         profile = *ranked.front().profile;
         h.marker_set_match = ranked.front().score();
@@ -59,7 +68,7 @@ HumanTake build_human_take(MarkerTake take, const HumanOptions& options) {
     for (const auto& n : h.calibration.notes) h.notes.push_back(n);
     apply_calibration(h.calibration, take);
     h.markers = std::move(take);
-    h.hn = compute_hn(h.markers, h.marker_set, options.hn);
+    h.hn = compute_hn(h.markers, h.marker_set, options.hn, h.calibration.stand_begin, h.calibration.stand_end, &h.notes);
     return h;
 }
 

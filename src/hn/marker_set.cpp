@@ -80,6 +80,13 @@ HnRule parse_rule(const json& j, const std::string& source, const std::string& k
     } else {
         bad_key(source, key, "one of position, ground_position, direction, cross, arm_normal");
     }
+    if (j.contains("neutral")) {
+        if (!j["neutral"].is_boolean()) bad_key(source, key + ".neutral", "true or false");
+        r.neutral = j["neutral"].get<bool>();
+        const bool has_lateral = r.kind == HnRuleKind::cross || (r.kind == HnRuleKind::direction && r.orthogonal);
+        if (r.neutral && !has_lateral)
+            bad_key(source, key + ".neutral", "only with a cross or a direction with orthogonal_to (a lateral axis)");
+    }
     return r;
 }
 
@@ -258,6 +265,7 @@ ResolvedMarkerSet resolve_marker_set(const MarkerSetProfile& profile, const std:
         out.kind = rule.kind;
         out.orthogonal = rule.orthogonal;
         out.ground = rule.ground;
+        out.neutral = rule.neutral;
         std::string missing_here;
         for (std::size_t k = 0; k < 4; ++k) {
             if (rule.landmarks[k].empty()) continue;

@@ -34,6 +34,11 @@ struct HnRule {
     std::array<std::string, 4> landmarks;  // a, b, c, d as above
     bool orthogonal = false;
     bool ground = false;
+    // Calibrated at the standing posture (the thesis's standard posture looks forward): the offset
+    // between the marker-derived direction and the body's forward direction is measured there and
+    // removed in every frame. Needs a lateral axis: orthogonal_to of a direction, the first pair of
+    // a cross.
+    bool neutral = false;
 };
 
 struct MarkerSetProfile {
@@ -76,6 +81,7 @@ struct ResolvedMarkerSet {
         std::array<int, 4> landmark{-1, -1, -1, -1};
         bool orthogonal = false;
         bool ground = false;
+        bool neutral = false;
     };
     std::array<Rule, kHnElementCount> rules;
     std::vector<std::string> notes;  // fallbacks used, e.g. "head_back: using C7 (LBHD RBHD missing)"

@@ -1,0 +1,46 @@
+// mimic hn FILE [--markerset NAME|FILE] [--height H] -o hn.csv|hn.json: the Humanoid Normalized
+// model per frame, in the floor frame, scaled to a target height.
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "cli/commands.hpp"
+#include "formats/capture_file.hpp"
+#include "formats/format_error.hpp"
+#include "src/hn/hn_io.hpp"
+#include "src/hn/hn_take.hpp"
+
+namespace mimic::cli {
+
+void add_hn_command(CLI::App& app) {
+    auto* cmd = app.add_subcommand("hn", "Compute the Humanoid Normalized model of a marker take");
+    struct Args {
+        std::string file, output, marker_set;
+        double height = 0.0;
+    };
+    auto a = std::make_shared<Args>();
+    cmd->add_option("FILE", a->file, "marker take: C3D or TRC")->required();
+    cmd->add_option("-o,--output", a->output, "output file: .csv or .json")->required();
+    cmd->add_option("--markerset", a->marker_set,
+                    "marker-set profile: built-in name (cmu41, plug_in_gait, opensim_tutorial) or a JSON file; "
+                    "default: chosen from the labels");
+    cmd->add_option("--height", a->height, "scale positions to this height in metres (e.g. 1.539 for HRP-2); "
+                                           "default: the performer's own size")
+        ->check(CLI::Range(0.0, 5.0));
+    cmd->footer("Example: mimic hn take.c3d --height 1.539 -o hn.csv");
+    cmd->callback([a] {
+        const bool json = a->output.size() >= 5 && a->output.substr(a->output.size() - 5) == ".json";
+        const bool csv = a->output.size() >= 4 && a->output.substr(a->output.size() - 4) == ".csv";
+        if (!json && !csv) throw FormatError(a->output, "output must end in .csv or .json");
+        HumanOptions options;
+        options.marker_set = a->marker_set;
+        options.calibration.target_height_m = a->height;
+        const HumanTake human = build_human_take(read_marker_file(a->file), options);
+        if (json) write_hn_json(human.hn, human.markers.rate_hz(), a->output, human.notes);
+        else write_hn_csv(human.hn, human.markers.rate_hz(), a->output);
+        for (const auto& n : human.notes) std::cerr << "mimic hn: " << n << "\n";
+        std::cerr << "mimic hn: " << human.hn.size() << " frames written to " << a->output << "\n";
+    });
+}
+
+}  // namespace mimic::cli
