@@ -41,22 +41,24 @@ bool landmark_at(const MarkerTake& take, const ResolvedMarkerSet& set, int landm
     return landmark_position(f, set.landmark_markers[std::size_t(landmark)], out);
 }
 
-// Largest speed of the key landmarks at each frame (central differences); +inf where one is unseen.
+// Largest speed of the key landmarks at each frame, +inf where one is unseen. The difference spans
+// +-40 ms rather than one frame so that 1 mm of marker noise at 120 Hz does not read as motion.
 std::vector<double> motion_per_frame(const MarkerTake& take, const ResolvedMarkerSet& set, const KeyLandmarks& k,
                                      std::size_t frames) {
     std::vector<double> motion(frames, std::numeric_limits<double>::infinity());
-    if (frames < 3) return motion;
-    const double dt2 = 2.0 / take.rate_hz();
-    for (std::size_t f = 1; f + 1 < frames; ++f) {
+    const std::size_t h = std::max<std::size_t>(1, std::size_t(std::lround(0.04 * take.rate_hz())));
+    if (frames < 2 * h + 1) return motion;
+    const double span = 2.0 * double(h) / take.rate_hz();
+    for (std::size_t f = h; f + h < frames; ++f) {
         double worst = 0.0;
         bool seen = !k.moving.empty();
         for (int l : k.moving) {
             Eigen::Vector3d a = Eigen::Vector3d::Zero(), b = a;
-            if (!landmark_at(take, set, l, f - 1, a) || !landmark_at(take, set, l, f + 1, b)) {
+            if (!landmark_at(take, set, l, f - h, a) || !landmark_at(take, set, l, f + h, b)) {
                 seen = false;
                 break;
             }
-            worst = std::max(worst, (b - a).norm() / dt2);
+            worst = std::max(worst, (b - a).norm() / span);
         }
         if (seen) motion[f] = worst;
     }
@@ -85,8 +87,8 @@ FloorCalibration calibrate_floor(const MarkerTake& take, const ResolvedMarkerSet
     const std::vector<double> motion = motion_per_frame(take, set, k, search);
     const std::size_t w = std::min(window, search - 2);
     double best = std::numeric_limits<double>::infinity();
-    std::size_t best_start = 1;
-    for (std::size_t s = 1; s + w <= search - 1; ++s) {
+    std::size_t best_start = 0;
+    for (std::size_t s = 0; s + w <= search; ++s) {
         const double worst = *std::max_element(motion.begin() + long(s), motion.begin() + long(s + w));
         if (worst < options.stand_speed_mps) {
             best = worst;

@@ -84,15 +84,20 @@ Eigen::Vector3d HnBuilder::arm_normal(const Eigen::Vector3d& shoulder, const Eig
         have_reference = unit(forward.cross(v0), reference) || unit(Eigen::Vector3d(0, 0, 1).cross(v0), reference) ||
                          unit(Eigen::Vector3d(0, 1, 0).cross(v0), reference);
     }
+    // An elbow bends one way only, so the true normal never reverses; a measured reversal is the
+    // arm passing through straight under marker noise. Keep the sign of the reference, which keeps
+    // the wrist target rotation (eq. 4.14) from turning half a turn about the forearm.
+    const Eigen::Vector3d measured = s > 0 ? Eigen::Vector3d((n / s) * (n.dot(reference) < 0 ? -1.0 : 1.0))
+                                           : reference;
     Eigen::Vector3d result = Eigen::Vector3d::UnitY();
     if (s >= bent_sin_) {
-        result = n / s;
+        result = measured;
     } else if (s <= straight_sin_) {
         result = reference;
         held = true;
     } else {
         const double w = smoothstep((s - straight_sin_) / (bent_sin_ - straight_sin_));
-        if (!unit(w * (n / s) + (1.0 - w) * reference, result)) result = w >= 0.5 ? Eigen::Vector3d(n / s) : reference;
+        if (!unit(w * measured + (1.0 - w) * reference, result)) result = reference;
         held = w < 0.5;
     }
     last_normal_[side] = result;
