@@ -1,21 +1,160 @@
-// mimic inspect FILE [--json]: what a capture file holds (format, rate, frames, markers and their
-// gaps, computed points; for a skeleton take its joint tree).
+// mimic inspect FILE [--json]: what a capture file holds: format, processor, rate, frames,
+// duration, units; every marker with its missing fraction and longest gap; computed points
+// apart; for a skeleton take, its joint tree.
+#include <cstdio>
+#include <iomanip>
 #include <iostream>
+#include <map>
+#include <sstream>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "cli/commands.hpp"
+#include "formats/capture_file.hpp"
 #include "formats/format_error.hpp"
+#include "formats/skeleton_reader.hpp"
 
 namespace mimic::cli {
+
+namespace {
+
+nlohmann::json provenance_json(const Provenance& p) {
+    nlohmann::json j;
+    j["file"] = p.file;
+    j["format"] = p.format;
+    if (!p.processor.empty()) j["processor"] = p.processor;
+    if (!p.storage.empty()) j["storage"] = p.storage;
+    j["units"] = p.source_units;
+    j["to_metres"] = p.to_metres;
+    j["warnings"] = p.warnings;
+    j["metadata"] = p.metadata;
+    return j;
+}
+
+nlohmann::json marker_take_json(const MarkerTake& take) {
+    nlohmann::json j = provenance_json(take.provenance);
+    j["rate_hz"] = take.rate_hz();
+    j["frames"] = take.frame_count();
+    j["first_frame"] = take.first_frame;
+    j["duration_s"] = take.duration_s();
+    if (!take.subject.empty()) j["subject"] = take.subject;
+    nlohmann::json markers = nlohmann::json::array();
+    for (std::size_t m = 0; m < take.marker_count(); ++m) {
+        const MarkerGapStats s = gap_stats(take, m);
+        markers.push_back({{"name", take.names()[m]},
+                           {"missing_fraction", s.missing_fraction},
+                           {"missing_frames", s.missing_frames},
+                           {"longest_gap_frames", s.longest_gap_frames},
+                           {"longest_gap_s", take.rate_hz() > 0 ? double(s.longest_gap_frames) / take.rate_hz() : 0.0}});
+    }
+    j["markers"] = markers;
+    nlohmann::json computed = nlohmann::json::array();
+    for (std::size_t i = 0; i < take.computed.names.size(); ++i)
+        computed.push_back({{"name", take.computed.names[i]}, {"kind", take.computed.kinds[i]}});
+    j["computed_points"] = computed;
+    j["analog"] = {{"channels", take.analog.names.size()}, {"rate_hz", take.analog.rate_hz},
+                   {"names", take.analog.names}};
+    nlohmann::json events = nlohmann::json::array();
+    for (const auto& e : take.events) events.push_back({{"label", e.label}, {"context", e.context}, {"time_s", e.time_s}});
+    j["events"] = events;
+    return j;
+}
+
+std::string percent(double fraction) {
+    std::ostringstream s;
+    s << std::fixed << std::setprecision(1) << 100.0 * fraction << "%";
+    return s.str();
+}
+
+void print_marker_take(const MarkerTake& take, std::ostream& out) {
+    const Provenance& p = take.provenance;
+    out << "file       " << p.file << "\n";
+    out << "format     " << p.format;
+    if (!p.processor.empty()) out << " (" << p.processor << " processor, " << p.storage << " storage)";
+    out << "\n";
+    out << "rate       " << take.rate_hz() << " Hz\n";
+    out << "frames     " << take.frame_count() << " (first frame " << take.first_frame << ")\n";
+    out << "duration   " << std::fixed << std::setprecision(3) << take.duration_s() << " s\n";
+    out.unsetf(std::ios::floatfield);
+    out << "units      " << p.source_units << " (x" << p.to_metres << " to metres)\n";
+    if (!take.subject.empty()) out << "subject    " << take.subject << "\n";
+    out << "markers    " << take.marker_count() << "\n";
+    out << "  " << std::left << std::setw(24) << "name" << std::setw(10) << "missing" << "longest gap\n";
+    for (std::size_t m = 0; m < take.marker_count(); ++m) {
+        const MarkerGapStats s = gap_stats(take, m);
+        out << "  " << std::setw(24) << take.names()[m] << std::setw(10) << percent(s.missing_fraction)
+            << s.longest_gap_frames << " frames\n";
+    }
+    out << std::right;
+    if (!take.computed.names.empty()) {
+        std::map<std::string, std::size_t> by_kind;
+        for (const auto& k : take.computed.kinds) ++by_kind[k];
+        out << "computed   " << take.computed.names.size() << " points, not markers:";
+        for (const auto& [kind, n] : by_kind) out << " " << kind << " " << n;
+        out << "\n";
+    }
+    if (!take.analog.names.empty())
+        out << "analog     " << take.analog.names.size() << " channels at " << take.analog.rate_hz << " Hz\n";
+    if (!take.events.empty()) out << "events     " << take.events.size() << "\n";
+    for (const auto& w : p.warnings) out << "warning    " << w << "\n";
+}
+
+nlohmann::json skeleton_take_json(const SkeletonTake& take) {
+    nlohmann::json j = provenance_json(take.provenance);
+    j["rate_hz"] = take.rate_hz();
+    j["frames"] = take.frame_count();
+    j["duration_s"] = take.duration_s();
+    j["tpose_first_frame"] = take.tpose_first_frame;
+    nlohmann::json joints = nlohmann::json::array();
+    for (std::size_t i = 0; i < take.joint_count(); ++i) {
+        const SkeletonJoint& joint = take.joint(i);
+        joints.push_back({{"name", joint.name},
+                          {"parent", joint.parent < 0 ? nlohmann::json(nullptr)
+                                                      : nlohmann::json(take.joint(std::size_t(joint.parent)).name)},
+                          {"end_site", joint.end_site},
+                          {"channels", joint.channels}});
+    }
+    j["joints"] = joints;
+    return j;
+}
+
+void print_skeleton_take(const SkeletonTake& take, std::ostream& out) {
+    const Provenance& p = take.provenance;
+    out << "file       " << p.file << "\n";
+    out << "format     " << p.format << " (skeleton take)\n";
+    out << "rate       " << take.rate_hz() << " Hz\n";
+    out << "frames     " << take.frame_count() << (take.tpose_first_frame ? " (first frame is a T-pose)" : "") << "\n";
+    out << "duration   " << std::fixed << std::setprecision(3) << take.duration_s() << " s\n";
+    out.unsetf(std::ios::floatfield);
+    out << "units      " << p.source_units << " (x" << p.to_metres << " to metres)\n";
+    out << "joints     " << take.joint_count() << "\n";
+    for (const auto& line : joint_tree_lines(take)) out << "  " << line << "\n";
+    for (const auto& w : p.warnings) out << "warning    " << w << "\n";
+}
+
+}  // namespace
 
 void add_inspect_command(CLI::App& app) {
     auto* cmd = app.add_subcommand("inspect", "Describe a capture file (C3D, TRC, BVH, FBX)");
     auto file = std::make_shared<std::string>();
     auto json = std::make_shared<bool>(false);
-    cmd->add_option("FILE", *file, "capture file")->required();
-    cmd->add_flag("--json", *json, "print JSON instead of text");
+    cmd->add_option("FILE", *file, "capture file: C3D, TRC, or a skeleton take (BVH, FBX)")->required();
+    cmd->add_flag("--json", *json, "print one JSON object instead of text");
+    cmd->footer("Example: mimic inspect take.c3d --json > take.json");
     cmd->callback([file, json] {
-        throw FormatError(*file, "inspect is not implemented yet");
+        // Build the whole answer before printing anything, so an error leaves no partial output.
+        std::ostringstream out;
+        if (detect_capture_kind(*file) == CaptureKind::skeleton) {
+            const SkeletonTake take = read_skeleton(*file);
+            if (*json) out << skeleton_take_json(take).dump(2) << "\n";
+            else print_skeleton_take(take, out);
+        } else {
+            const MarkerTake take = read_marker_file(*file);
+            if (*json) out << marker_take_json(take).dump(2) << "\n";
+            else print_marker_take(take, out);
+        }
+        std::cout << out.str();
     });
 }
 

@@ -1,0 +1,77 @@
+// The `mimic` command end to end: inspect and hn on real takes, and the refusal contract
+// (exit status 2, a one-line message naming the file, no partial output).
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "test_support.hpp"
+
+using mimic::test::cli_path;
+using mimic::test::run_command;
+
+namespace {
+
+std::string quoted(const std::string& s) { return "'" + s + "'"; }
+
+}  // namespace
+
+TEST(CliInspect, C3dJsonListsMarkersAndComputedPointsApart) {
+    MIMIC_REQUIRE_FILE(path, mimic::test::data_file("mocap/pig_movement_trial.c3d"));
+    std::string out;
+    ASSERT_EQ(run_command(quoted(cli_path()) + " inspect --json " + quoted(path) + " 2>/dev/null", &out), 0) << out;
+    const auto j = nlohmann::json::parse(out);
+    EXPECT_EQ(j["format"], "c3d");
+    EXPECT_EQ(j["processor"], "intel");
+    EXPECT_EQ(j["frames"], 323);
+    EXPECT_DOUBLE_EQ(j["rate_hz"].get<double>(), 120.0);
+    EXPECT_EQ(j["markers"].size(), 39u);
+    EXPECT_EQ(j["computed_points"].size(), 200u);
+    EXPECT_EQ(j["units"], "mm");
+}
+
+TEST(CliInspect, TextForABvhTakeShowsTheJointTree) {
+    MIMIC_REQUIRE_FILE(path, mimic::test::debian_bvh("01_01.bvh"));
+    std::string out;
+    ASSERT_EQ(run_command(quoted(cli_path()) + " inspect " + quoted(path), &out), 0) << out;
+    EXPECT_NE(out.find("frames     2752 (first frame is a T-pose)"), std::string::npos) << out;
+    EXPECT_NE(out.find("rate       120 Hz"), std::string::npos) << out;
+    EXPECT_NE(out.find("LeftUpLeg"), std::string::npos) << out;
+}
+
+TEST(CliRefusal, BadFilesExitWithStatusTwoAndOneLine) {
+    const std::string dir = mimic::test::temp_dir("cli");
+    const std::string empty = dir + "/empty.c3d", garbage = dir + "/garbage.trc";
+    std::ofstream(empty).close();
+    std::ofstream(garbage) << "PathFileType\t4\t(X/Y/Z)\tx.trc\nDataRate\n";
+    for (const std::string& f : {empty, garbage, dir + "/missing.c3d", dir}) {
+        std::string out;
+        EXPECT_EQ(run_command(quoted(cli_path()) + " inspect " + quoted(f), &out), 2) << out;
+        ASSERT_FALSE(out.empty());
+        EXPECT_EQ(out.find("mimic: error: "), 0u) << out;
+        EXPECT_NE(out.find(std::filesystem::path(f).filename().string()), std::string::npos) << out;
+        EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 1) << out;
+    }
+    std::filesystem::remove_all(dir);
+}
+
+TEST(CliHn, WritesCsvAndRefusesATakeWithoutArmsLeavingNoFile) {
+    MIMIC_REQUIRE_FILE(good, mimic::test::data_file("mocap/cmu_02_05.c3d"));
+    MIMIC_REQUIRE_FILE(bad, mimic::test::data_file("mocap/opensim_blanks_for_missing.trc"));
+    const std::string dir = mimic::test::temp_dir("cli-hn");
+    std::string out;
+    ASSERT_EQ(run_command(quoted(cli_path()) + " hn " + quoted(good) + " --height 1.539 -o " + quoted(dir + "/hn.csv"), &out), 0)
+        << out;
+    std::ifstream csv(dir + "/hn.csv");
+    std::size_t lines = 0;
+    for (std::string line; std::getline(csv, line);) ++lines;
+    EXPECT_EQ(lines, 1855u);  // header + 1854 frames
+
+    EXPECT_EQ(run_command(quoted(cli_path()) + " hn " + quoted(bad) + " -o " + quoted(dir + "/bad.csv"), &out), 2);
+    EXPECT_NE(out.find("left_arm_normal"), std::string::npos) << out;
+    EXPECT_FALSE(std::filesystem::exists(dir + "/bad.csv"));
+    for (const auto& e : std::filesystem::directory_iterator(dir))
+        EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
+    std::filesystem::remove_all(dir);
+}
