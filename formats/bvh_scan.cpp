@@ -35,29 +35,40 @@ private:
     std::size_t line_ = 1;
 };
 
-// Longest run of digits before the decimal point and in the exponent.
-std::size_t longest_integer_run(std::string_view token) {
-    std::size_t longest = 0, run = 0;
-    bool fraction = false;
-    for (char c : token) {
-        if (c >= '0' && c <= '9') {
-            if (!fraction) longest = std::max(longest, ++run);
-        } else {
-            run = 0;
-            if (c == '.') fraction = true;
-            if (c == 'e' || c == 'E') fraction = false;
-        }
+// The number syntax assimp's fast_atoreal_move accepts, without its extras (nan, inf, decimal
+// comma): [+-] (digits [. digits*] | . digits) [(e|E) [+-] digits]. Integer and exponent parts go
+// through strtoul10_64, which gives up beyond 19 digits (uint64 overflow); at most 18 are allowed.
+// Where assimp throws while reading the hierarchy, BVHLoader::ReadNode leaks the nodes read so far
+// (found by fuzz_bvh), so the pre-scan must refuse exactly those tokens.
+bool assimp_number_syntax(std::string_view t) {
+    std::size_t i = 0;
+    auto digits = [&]() {
+        const std::size_t start = i;
+        while (i < t.size() && t[i] >= '0' && t[i] <= '9') ++i;
+        return i - start;
+    };
+    if (i < t.size() && (t[i] == '+' || t[i] == '-')) ++i;
+    const std::size_t integer = digits();
+    if (integer > 18) return false;
+    if (i < t.size() && t[i] == '.') {
+        ++i;
+        if (digits() == 0 && integer == 0) return false;
+    } else if (integer == 0) {
+        return false;
     }
-    return longest;
+    if (i < t.size() && (t[i] == 'e' || t[i] == 'E')) {
+        ++i;
+        if (i < t.size() && (t[i] == '+' || t[i] == '-')) ++i;
+        const std::size_t exponent = digits();
+        if (exponent == 0 || exponent > 18) return false;
+    }
+    return i == t.size();
 }
 
-// A finite number that assimp's fast_atoreal_move<float> reads the same way. Its integer and
-// exponent parts go through strtoul10_64, which gives up on more than 19 digits (uint64
-// overflow); assimp then throws in the middle of BVHLoader::ReadNode and leaks the nodes read so
-// far. Values beyond the float range would become infinite.
+// A finite number, within the float range (assimp stores BVH values as float).
 bool parse_number(std::string_view token, double& value) {
-    if (!token.empty() && token.front() == '+') token.remove_prefix(1);
-    if (token.empty() || longest_integer_run(token) > 18) return false;
+    if (!assimp_number_syntax(token)) return false;
+    if (token.front() == '+') token.remove_prefix(1);
     const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
     return ec == std::errc() && end == token.data() + token.size() && std::isfinite(value) &&
            std::abs(value) < 3.0e38;
