@@ -84,7 +84,7 @@ RigidScale sample_chain(const std::vector<ChainNode>& chain, double t) {
 double rate_from_frame_time(double frame_time_s) {
     const double rate = 1.0 / frame_time_s;
     const double whole = std::round(rate);
-    if (whole >= 1.0 && std::abs(1.0 / whole - frame_time_s) <= 5e-7) return whole;
+    if (whole >= 1.0 && std::abs(1.0 / whole - frame_time_s) <= 1e-6) return whole;
     return rate;
 }
 

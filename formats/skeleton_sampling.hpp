@@ -39,9 +39,10 @@ RigidScale decompose(const Eigen::Matrix4d& m);
 // Scales are kept uniform (the mean); non_uniform is set when one was not.
 RigidScale sample_chain(const std::vector<ChainNode>& chain, double t);
 
-// Frame rate from a frame time, rounded to a whole number of Hz when 1/n lies within 5e-7 s of the
-// frame time: CMU's ".0083333" (7 decimals) and "0.008333" (6 decimals) both give 120 Hz, while
-// 59.94 Hz (0.016683 s) stays 59.94.
+// Frame rate from a frame time, rounded to a whole number of Hz when 1/n lies within 1e-6 s (one
+// unit in the sixth decimal, so rounded and truncated frame times both qualify) of the frame time:
+// CMU's ".0083333" and "0.008333" give 120 Hz, "0.041666" gives 24 Hz, while NTSC rates stay
+// fractional (59.94 Hz: 0.016683 s is 1.6e-5 s from 1/60).
 double rate_from_frame_time(double frame_time_s);
 
 }  // namespace mimic

@@ -15,6 +15,7 @@
 #include "formats/format_error.hpp"
 #include "formats/skeleton_analysis.hpp"
 #include "formats/skeleton_reader.hpp"
+#include "formats/skeleton_sampling.hpp"
 #include "test_support.hpp"
 
 namespace mimic {
@@ -180,8 +181,8 @@ TEST(SkeletonReader, DebianTakesFramesRatesJointsUnitsTpose) {
         SCOPED_TRACE(facts.file);
         const auto [header_frames, frame_time] = header_lines(path);
         ASSERT_EQ(header_frames, facts.frames);
-        // CMU writes ".0083333": 1 / that is 120.0048 Hz; the reader rounds to 120 Hz because 1/120
-        // is within 5e-7 s of the written frame time.
+        // CMU writes ".0083333": 1 / that is 120.0005 Hz; the reader rounds to 120 Hz because 1/120
+        // is within 1e-6 s of the written frame time (see rate_from_frame_time).
         EXPECT_NEAR(1.0 / frame_time, facts.rate_hz, 0.01);
 
         const SkeletonTake take = read_skeleton(path);
@@ -299,6 +300,16 @@ TEST(SkeletonReader, ExplicitUnitOverridesTheGuess) {
     const SkeletonTake take = read_skeleton(path, options);
     EXPECT_EQ(take.provenance.source_units, "explicit");
     EXPECT_NEAR(take.translation(0, 0).y(), 91.753342 * 0.0254, 1e-6);
+}
+
+TEST(SkeletonReader, FrameRateRounding) {
+    EXPECT_EQ(rate_from_frame_time(0.0083333), 120.0);
+    EXPECT_EQ(rate_from_frame_time(0.008333), 120.0);
+    EXPECT_EQ(rate_from_frame_time(0.01), 100.0);
+    EXPECT_EQ(rate_from_frame_time(0.041666), 24.0);
+    EXPECT_EQ(rate_from_frame_time(0.0333333), 30.0);
+    EXPECT_NEAR(rate_from_frame_time(0.016683), 59.94, 0.002);  // NTSC stays fractional
+    EXPECT_NEAR(rate_from_frame_time(0.0083417), 119.88, 0.002);
 }
 
 TEST(SkeletonReader, UnitGuessBoundaries) {
