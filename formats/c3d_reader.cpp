@@ -41,6 +41,13 @@ std::string hex_byte(unsigned v) {
     return std::string("0x") + digits[(v >> 4) & 15] + digits[v & 15];
 }
 
+// An int16 parameter value read back as the uint16 it often means (counts, unsigned offsets);
+// reals outside the 16-bit range (possible when a writer stored the field as a real) give 0.
+std::uint16_t as_uint16(double v) {
+    if (!(v >= -32768.0 && v <= 65535.0)) return 0;
+    return std::uint16_t(std::int32_t(v) & 0xffff);
+}
+
 bool valid_processor(std::uint8_t b) { return b >= 84 && b <= 86; }
 
 // Finds the header and the parameter section, and the processor type.
@@ -111,7 +118,7 @@ FrameCount frame_count(const Parameters& params, std::uint16_t header_first, std
     const auto end = params.numbers("TRIAL", "ACTUAL_END_FIELD");
     auto field = [](const std::vector<double>& w) -> std::optional<std::uint64_t> {
         if (w.size() < 2 || !std::isfinite(w[0]) || !std::isfinite(w[1])) return std::nullopt;
-        auto word = [](double v) { return std::uint64_t(std::uint16_t(std::int64_t(v) & 0xffff)); };
+        auto word = [](double v) { return std::uint64_t(as_uint16(v)); };
         return word(w[0]) + word(w[1]) * 65536u;
     };
     const auto s = field(start), e = field(end);
@@ -199,7 +206,7 @@ void read_analog(const Parameters& params, std::span<const std::uint8_t> bytes, 
     std::string format = params.text("ANALOG", "FORMAT");
     const bool unsigned_samples = format == "UNSIGNED";
     if (unsigned_samples)
-        for (auto& o : offset) o = double(std::uint16_t(std::int64_t(o) & 0xffff));
+        for (auto& o : offset) o = double(as_uint16(o));
 
     const Processor proc = params.processor();
     a.samples.resize(frames * per_frame);
