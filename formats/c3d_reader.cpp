@@ -95,7 +95,14 @@ Section locate(std::span<const std::uint8_t> bytes, const std::string& name, std
     s.parameters = s.base + (block - 1) * block_size;
     s.processor = Processor(bytes[s.parameters + 3]);
     const std::size_t count = bytes[s.parameters + 2];
-    s.parameters_end = s.parameters + std::max<std::size_t>(count, 1) * block_size;
+    s.parameters_end = s.parameters + count * block_size;
+    if (count == 0) {
+        // No block count: the section runs to the data (header word 9) or to the end of the file.
+        const std::size_t data_block = read_u16(&bytes[s.base + 16], s.processor);
+        const std::size_t data_at = data_block >= 1 ? s.base + (data_block - 1) * block_size : 0;
+        s.parameters_end = data_at > s.parameters ? std::min(data_at, bytes.size()) : bytes.size();
+        warnings.push_back("parameter section header gives no block count; read up to byte " + std::to_string(s.parameters_end));
+    }
     if (s.parameters_end > bytes.size())
         throw FormatError(name, "parameter section (" + std::to_string(count) + " blocks from block " + std::to_string(block) +
                                     ") runs past the end of the file (" + std::to_string(bytes.size()) + " bytes)");

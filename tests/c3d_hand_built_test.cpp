@@ -111,6 +111,22 @@ TEST(C3dHandBuilt, RealFrameCountPositiveScaleAndCentimetres) {
     EXPECT_TRUE(t.visible(1, 0));
 }
 
+TEST(C3dHandBuilt, ZeroParameterBlockCountReadsUpToTheData) {
+    Records r;
+    r.group(1, "POINT", "");
+    r.parameter(1, "SCALE", 4, {}, f32(1.0f));
+    r.parameter(1, "FRAMES", 2, {}, i16(2));
+    r.parameter(1, "LABELS", -1, {1, 2}, {'A', 'B'});
+    Bytes b = assemble(r, 1, 2, 30.0f, int16_data(2));
+    b[514] = 0;  // parameter section header byte 3: number of parameter blocks
+    const MarkerTake t = read_c3d_bytes(b, "nocount.c3d");
+    EXPECT_EQ(t.frame_count(), 2u);
+    EXPECT_EQ(t.names(), (std::vector<std::string>{"A", "B"}));
+    bool warned = false;
+    for (const auto& w : t.provenance.warnings) warned |= w.find("no block count; read up to byte 1024") != std::string::npos;
+    EXPECT_TRUE(warned);
+}
+
 TEST(C3dHandBuilt, CountsFromTheHeaderWhenParametersAreSilent) {
     Records r;
     r.group(1, "POINT", "");
