@@ -38,7 +38,9 @@ TEST_P(C3dToTrc, RoundTripsWithinPrintPrecision) {
             }
             worst = std::max(worst, (back.at(f, m) - c3d.at(f, m)).cwiseAbs().maxCoeff());
         }
-    EXPECT_LE(worst, 0.5e-5 * 1e-3 * (1 + 1e-9));
+    // Half a unit of the 5th decimal of a millimetre, plus double rounding of the mm <-> m products.
+    EXPECT_LE(worst, 0.5e-5 * 1e-3 + 1e-12);
+    EXPECT_GT(worst, 0.0);  // the comparison really went through the text
     std::filesystem::remove_all(dir);
     RecordProperty("missing_samples", int(missing));
 }
