@@ -47,7 +47,9 @@ inline Eigen::VectorXd reference_prioritized_step(
         const Eigen::VectorXd dx = w.asDiagonal() * p.target(i);
         const Eigen::MatrixXd projected = jac * projector;
         const Eigen::MatrixXd pinv = reference_pinv(projected, damping);
-        dq += pinv * (dx - jac * dq);
+        Eigen::VectorXd residual = dx;
+        residual.noalias() -= jac * dq;
+        dq.noalias() += pinv * residual;
         projector -= pinv * projected;
     }
     return dq;

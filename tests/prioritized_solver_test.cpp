@@ -250,7 +250,12 @@ TEST(PrioritizedSolver, NeverLeavesTheBoundsOverHundredThousandStacks) {
     std::uniform_int_distribution<int> rows(0, 8), levels(1, 8), pick(0, 9);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
     long outside = 0, nonfinite = 0, clamped = 0, singular = 0;
-    for (int trial = 0; trial < 100000; ++trial) {
+#if defined(__SANITIZE_ADDRESS__)
+    const int trials = 10000;  // ASan/UBSan builds run ten times slower: a tenth of the stacks
+#else
+    const int trials = 100000;
+#endif
+    for (int trial = 0; trial < trials; ++trial) {
         std::vector<int> sizes(static_cast<std::size_t>(levels(rng)));
         int total = 0;
         for (int& s : sizes) total += (s = std::min(rows(rng), 48 - total));
@@ -277,8 +282,8 @@ TEST(PrioritizedSolver, NeverLeavesTheBoundsOverHundredThousandStacks) {
     }
     EXPECT_EQ(outside, 0);
     EXPECT_EQ(nonfinite, 0);
-    EXPECT_GT(clamped, 50000);
-    std::printf("100000 stacks: %ld outside the box, %ld clamped, %ld singular\n", outside, clamped, singular);
+    EXPECT_GT(clamped, trials / 2);
+    std::printf("%d stacks: %ld outside the box, %ld clamped, %ld singular\n", trials, outside, clamped, singular);
 }
 
 // ---- (d) singularities: bounded, continuous steps

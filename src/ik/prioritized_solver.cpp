@@ -41,6 +41,10 @@ PrioritizedSolver::PrioritizedSolver(int n_variables, int max_rows, int max_leve
     g_.setZero(kmax, kmax);
     keep_.setZero(kmax);
     kept_.setZero(n_, kmax);
+    wy_y_.setZero(n_, kmax);
+    wy_t_.setZero(kmax, kmax);
+    wy_w_.setZero(n_, kmax);
+    wy_wt_.setZero(n_, kmax);
     residual_.setZero(max_levels_);
 }
 
@@ -60,12 +64,8 @@ bool PrioritizedSolver::valid(const PrioritizedProblem& p) const {
         const double hi = p.step_max()[j];
         if (std::isnan(lo) || std::isnan(hi) || lo > hi || lo == kInf || hi == -kInf) return false;
     }
-    for (int i = 0; i < p.n_levels(); ++i) {
-        if (!p.jacobian(i).allFinite() || !p.target(i).allFinite() || !p.weights(i).allFinite())
-            return false;
-        if ((p.weights(i).array() < 0.0).any()) return false;
-    }
-    return true;
+    return all_finite(p.stacked_jacobian()) && all_finite(p.stacked_target()) &&
+           all_finite(p.stacked_weights()) && !(p.stacked_weights().array() < 0.0).any();
 }
 
 // Start from the point of the box nearest to dq = 0; variables with an empty range are fixed.
@@ -81,6 +81,7 @@ void PrioritizedSolver::start(const PrioritizedProblem& p) {
     }
     off_ = 0;
     r_ = col;
+    z_is_identity_ = (col == n_);
 }
 
 // The level's step d_ from the current x_ within the free basis Z: the damped least-squares
@@ -109,7 +110,10 @@ void PrioritizedSolver::solve_level(const PrioritizedProblem& p, int level) {
     e = (target - e).cwiseProduct(sqrtw);
 
     auto at = at_.topLeftCorner(r, m);
-    at.noalias() = z.transpose() * jac.transpose();
+    if (z_is_identity_)
+        at = jac.transpose();
+    else
+        at.noalias() = z.transpose() * jac.transpose();
     for (int c = 0; c < m; ++c) at.col(c) *= sqrtw[c];
     householder_qr(at, tau_.head(k));
 
@@ -203,6 +207,7 @@ bool PrioritizedSolver::take_step(const PrioritizedProblem& p) {
 void PrioritizedSolver::fix_variable(int j) {
     fixed_[static_cast<std::size_t>(j)] = 1;
     ++report_.clamped_variables;
+    z_is_identity_ = false;
     if (r_ == 0) return;
     auto z = z_.middleCols(off_, r_);
     auto c = coords_.head(r_);
@@ -222,7 +227,15 @@ void PrioritizedSolver::commit_null_space() {
     const int r = r_;
     const int k = k_;
     auto z = z_.middleCols(off_, r);
-    apply_q_right(at_.topLeftCorner(r, m_), tau_.head(k), k, z, work_);
+    // A handful of reflectors: one matrix-vector product and rank-1 update each; more: the
+    // blocked form, whose matrix products run several times faster on this size.
+    if (k >= 4)
+        apply_q_right_blocked(at_.topLeftCorner(r, m_), tau_.head(k), k, z, wy_y_.topLeftCorner(r, k),
+                              wy_t_.topLeftCorner(k, k), wy_w_.leftCols(k), wy_wt_.leftCols(k),
+                              z_is_identity_);
+    else
+        apply_q_right(at_.topLeftCorner(r, m_), tau_.head(k), k, z, work_);
+    z_is_identity_ = false;
     int kept = 0;
     if (!fast_path_) {
         for (int j = 0; j < k; ++j) {

@@ -81,6 +81,13 @@ private:
     int off_ = 0;
     int r_ = 0;
     std::vector<unsigned char> fixed_;
+    bool z_is_identity_ = true;  // no variable fixed and no level committed yet: Z = I
+
+    // Blocked (WY) update of Z: reflector vectors, triangular factor, products.
+    Eigen::MatrixXd wy_y_;
+    Eigen::MatrixXd wy_t_;
+    Eigen::MatrixXd wy_w_;
+    Eigen::MatrixXd wy_wt_;
 
     Eigen::VectorXd x_;       // the step so far
     Eigen::VectorXd d_;       // the current level's step

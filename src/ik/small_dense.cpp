@@ -74,6 +74,46 @@ void apply_q_right(const Eigen::Ref<const Eigen::MatrixXd>& qr, const Eigen::Ref
         apply_householder_right(z, static_cast<int>(j), qr.col(j).tail(rows - j - 1), tau[j], work);
 }
 
+void apply_q_right_blocked(const Eigen::Ref<const Eigen::MatrixXd>& qr,
+                           const Eigen::Ref<const Eigen::VectorXd>& tau, int k,
+                           Eigen::Ref<Eigen::MatrixXd> z, Eigen::Ref<Eigen::MatrixXd> y,
+                           Eigen::Ref<Eigen::MatrixXd> t, Eigen::Ref<Eigen::MatrixXd> w,
+                           Eigen::Ref<Eigen::MatrixXd> wt, bool z_is_identity) {
+    const Eigen::Index rows = qr.rows();
+    // Y: unit lower trapezoidal, the reflectors' vectors.
+    for (Eigen::Index j = 0; j < k; ++j) {
+        y.col(j).head(j).setZero();
+        y(j, j) = 1.0;
+        y.col(j).tail(rows - j - 1) = qr.col(j).tail(rows - j - 1);
+    }
+    // T upper triangular with H_0 ... H_{k-1} = I - Y T Y^T: column j is
+    // T(0:j, j) = -tau_j T(0:j, 0:j) Y(:, 0:j)^T y_j, T(j, j) = tau_j (dlarft, forward columnwise).
+    t.setZero();
+    for (Eigen::Index j = 0; j < k; ++j) {
+        t(j, j) = tau[j];
+        if (j == 0 || tau[j] == 0.0) continue;
+        auto col = t.col(j).head(j);
+        for (Eigen::Index i = 0; i < j; ++i) col[i] = -tau[j] * y.col(i).tail(rows - j).dot(y.col(j).tail(rows - j));
+        for (Eigen::Index i = 0; i < j; ++i) {  // col <- T(0:j, 0:j) col, upper triangular, top down
+            double s = 0.0;
+            for (Eigen::Index c = i; c < j; ++c) s += t(i, c) * col[c];
+            col[i] = s;
+        }
+    }
+    if (z_is_identity)
+        w = y;
+    else
+        w.noalias() = z * y;
+    wt.noalias() = w * t;  // t is zero below its diagonal
+    z.noalias() -= wt * y.transpose();
+}
+
+bool all_finite(const Eigen::Ref<const Eigen::MatrixXd>& a) {
+    double acc = 0.0;
+    for (Eigen::Index c = 0; c < a.cols(); ++c) acc += (a.col(c).array() * 0.0).sum();
+    return acc == 0.0;
+}
+
 int jacobi_svd(Eigen::Ref<Eigen::MatrixXd> b, Eigen::Ref<Eigen::MatrixXd> v) {
     const Eigen::Index cols = b.cols();
     v.setIdentity();

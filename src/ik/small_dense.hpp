@@ -32,6 +32,18 @@ void apply_householder_right(Eigen::Ref<Eigen::MatrixXd> z, int first,
 void apply_q_right(const Eigen::Ref<const Eigen::MatrixXd>& qr, const Eigen::Ref<const Eigen::VectorXd>& tau,
                    int k, Eigen::Ref<Eigen::MatrixXd> z, Eigen::Ref<Eigen::VectorXd> work);
 
+/// Same as apply_q_right, blocked (compact WY form, Schreiber & Van Loan 1989; LAPACK dlarft):
+/// Q = I - Y T Y^T, z Q = z - ((z Y) T) Y^T as two matrix products. Scratch: y (qr.rows() x k),
+/// t (k x k), w and wt (z.rows() x k). z_is_identity: z = I (square), then z Y = Y is not formed.
+void apply_q_right_blocked(const Eigen::Ref<const Eigen::MatrixXd>& qr,
+                           const Eigen::Ref<const Eigen::VectorXd>& tau, int k,
+                           Eigen::Ref<Eigen::MatrixXd> z, Eigen::Ref<Eigen::MatrixXd> y,
+                           Eigen::Ref<Eigen::MatrixXd> t, Eigen::Ref<Eigen::MatrixXd> w,
+                           Eigen::Ref<Eigen::MatrixXd> wt, bool z_is_identity = false);
+
+/// True when every entry is finite (x * 0 is 0 for finite x, NaN otherwise; never overflows).
+bool all_finite(const Eigen::Ref<const Eigen::MatrixXd>& a);
+
 /// One-sided Jacobi SVD (Hestenes 1958; Demmel & Veselic 1992, high relative accuracy) of b
 /// (rows >= cols): rotates the columns of b until they are orthogonal, so that on return
 /// b = U diag(sigma) (column j has norm sigma_j) and the input equals b v^T, v orthogonal

@@ -46,6 +46,11 @@ public:
     Eigen::VectorBlock<Eigen::VectorXd> weights(int i);
     Eigen::VectorBlock<const Eigen::VectorXd> weights(int i) const;
 
+    /// All levels' rows stacked (n_rows() x n), their targets and weights.
+    Eigen::Block<const Eigen::MatrixXd> stacked_jacobian() const { return jacobian_.topRows(rows_used_); }
+    Eigen::VectorBlock<const Eigen::VectorXd> stacked_target() const { return target_.head(rows_used_); }
+    Eigen::VectorBlock<const Eigen::VectorXd> stacked_weights() const { return weights_.head(rows_used_); }
+
     /// dq_min <= dq <= dq_max, per variable; -inf / +inf for unbounded.
     Eigen::VectorXd& step_min() { return step_min_; }
     Eigen::VectorXd& step_max() { return step_max_; }
