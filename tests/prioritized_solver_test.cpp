@@ -25,6 +25,8 @@ std::atomic<long> g_new_calls{0};
 std::atomic<long> g_malloc_calls{0};
 }  // namespace
 
+// These replacements pair malloc with free on purpose; GCC's heuristic sees "new" paired with free.
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
 void* operator new(std::size_t size) {
     ++g_new_calls;
     if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
