@@ -2,8 +2,10 @@
 // likelihood estimates of linear dynamic systems", AIAA J. 3(8), 1965; REFERENCE.md section 5):
 // the Kalman filter of kalman_gap_fill.hpp runs forward over the take, then a backward pass
 // corrects every state with what came after it, so a gap is filled from both sides. With the
-// white-jerk model the filled curve is the minimum-jerk-energy bridge between the two sides that
-// also agrees with their velocity and acceleration, estimated from all the samples near the gap.
+// pure white-jerk model the filled curve is the minimum-jerk-energy bridge that agrees with the
+// position, velocity and acceleration on both sides, all estimated from the samples near the gap;
+// the default white-acceleration term (constant_acceleration_model.hpp) softens long bridges
+// towards a cubic.
 //
 // Measured samples are kept as they are (only missing samples are written, and mark_filled).
 // Gap policy (docs/capture-cleaning.md):
