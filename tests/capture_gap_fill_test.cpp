@@ -17,6 +17,7 @@
 #include "src/capture/gap_runs.hpp"
 #include "src/capture/interpolation_gap_fill.hpp"
 #include "src/capture/kalman_gap_fill.hpp"
+#include "src/capture/measurement_noise.hpp"
 #include "src/capture/rigid_fit.hpp"
 #include "src/capture/rigid_segment_fill.hpp"
 #include "src/capture/rts_gap_fill.hpp"
@@ -65,6 +66,14 @@ TEST(GapRuns, FindsRunsAndEdges) {
     EXPECT_EQ(gaps[2].count, 3u);
     EXPECT_TRUE(gaps[2].at_end);
     EXPECT_EQ(frames_for(0.25, 120.0), 30u);
+}
+
+TEST(MeasurementNoise, EstimatesTheNoiseNotTheMotion) {
+    // 1 mm of white noise on human-like motion at 120 Hz: the third differences see the noise.
+    EXPECT_NEAR(estimate_measurement_sigma(mimic::test::smooth_take(10, 120.0, 2000, 1e-3)), 1e-3, 0.05e-3);
+    // Noise-free motion: the motion's own third differences stay far below a tenth of a millimetre.
+    EXPECT_LT(estimate_measurement_sigma(mimic::test::smooth_take(10, 120.0, 2000)), 0.02e-3);
+    EXPECT_EQ(estimate_measurement_sigma(MarkerTake({"A"}, 120.0, 3)), 0.0);
 }
 
 TEST(ConstantAccelerationModel, MatricesFollowTheWhiteJerkModel) {
@@ -370,6 +379,9 @@ TEST(GapFillStudy, CmuWalk) {
     const auto rows = study(path, mimic::test::cmu41_segment_groups(), &visible);
     mimic::test::print_gap_fill_study("cmu_02_05.c3d", rows);
     EXPECT_EQ(visible, 40u);  // one of the 41 markers has gaps of its own
+    const double sigma = estimate_measurement_sigma(read_c3d(path));
+    EXPECT_GT(sigma, 0.05e-3);  // 0.09 mm
+    EXPECT_LT(sigma, 0.2e-3);
     EXPECT_EQ(mimic::test::find_row(rows, 0.1, "rts")->score.trials, 200u);
     EXPECT_EQ(mimic::test::find_row(rows, 0.1, "rigid")->score.trials, 145u);  // 3 mates visible
     expect_temporal_targets(rows);
