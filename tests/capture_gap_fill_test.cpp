@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <limits>
 #include <numbers>
+#include <random>
 #include <stdexcept>
 
 #include <gtest/gtest.h>
@@ -408,4 +409,40 @@ TEST(GapFillStudy, PlugInGaitMovement) {
     EXPECT_LT(rms(rows, 0.25, "rigid"), 2e-3);
     EXPECT_LT(rms(rows, 1.0, "rigid"), 7e-3);
     for (double gap_s : {0.25, 0.5, 1.0}) EXPECT_LT(rms(rows, gap_s, "rigid"), rms(rows, gap_s, "rts@rigid"));
+}
+
+TEST(GapFillRobustness, RandomMissingPatternsNeverCorruptMeasuredSamples) {
+    // Random gap patterns (single frames to whole tracks, at the edges too) through every filler
+    // and the filters: measured samples stay bit-identical, every sample is either finite or
+    // missing in all three coordinates, filled flags only on previously missing samples.
+    std::mt19937_64 rng(11);
+    for (int round = 0; round < 20; ++round) {
+        MarkerTake take = mimic::test::smooth_take(6, 120.0, 300, 1e-3, std::uint64_t(round));
+        for (std::size_t m = 0; m < 6; ++m) {
+            const std::size_t gaps = rng() % 6;
+            for (std::size_t g = 0; g < gaps; ++g) {
+                const std::size_t first = rng() % 300, count = 1 + rng() % (round % 4 == 0 ? 300 : 40);
+                cut(take, m, first, std::min<std::size_t>(count, 300 - first));
+            }
+        }
+        const MarkerTake before = take;
+        std::vector<MarkerTake> results(5, take);
+        kalman_fill(results[0]);
+        rts_fill(results[1]);
+        linear_fill(results[2]);
+        cubic_spline_fill(results[3]);
+        rigid_segment_fill(results[4], {{"M0", "M1", "M2", "M3"}, {"M3", "M4", "M5"}});
+        for (const MarkerTake& r : results)
+            for (std::size_t f = 0; f < 300; ++f)
+                for (std::size_t m = 0; m < 6; ++m) {
+                    const Eigen::Vector3d p = r.at(f, m);
+                    ASSERT_TRUE(p.allFinite() || p.array().isNaN().all()) << round << " " << f << " " << m;
+                    if (before.visible(f, m)) {
+                        ASSERT_EQ(p, before.at(f, m));
+                        ASSERT_FALSE(r.filled(f, m));
+                    } else {
+                        ASSERT_EQ(r.filled(f, m), r.visible(f, m));
+                    }
+                }
+    }
 }
