@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <limits>
 #include <numbers>
+#include <random>
 #include <stdexcept>
 
 #include <gtest/gtest.h>
@@ -17,6 +18,7 @@
 #include "src/capture/gap_runs.hpp"
 #include "src/capture/interpolation_gap_fill.hpp"
 #include "src/capture/kalman_gap_fill.hpp"
+#include "src/capture/measurement_noise.hpp"
 #include "src/capture/rigid_fit.hpp"
 #include "src/capture/rigid_segment_fill.hpp"
 #include "src/capture/rts_gap_fill.hpp"
@@ -65,6 +67,14 @@ TEST(GapRuns, FindsRunsAndEdges) {
     EXPECT_EQ(gaps[2].count, 3u);
     EXPECT_TRUE(gaps[2].at_end);
     EXPECT_EQ(frames_for(0.25, 120.0), 30u);
+}
+
+TEST(MeasurementNoise, EstimatesTheNoiseNotTheMotion) {
+    // 1 mm of white noise on human-like motion at 120 Hz: the third differences see the noise.
+    EXPECT_NEAR(estimate_measurement_sigma(mimic::test::smooth_take(10, 120.0, 2000, 1e-3)), 1e-3, 0.05e-3);
+    // Noise-free motion: the motion's own third differences stay far below a tenth of a millimetre.
+    EXPECT_LT(estimate_measurement_sigma(mimic::test::smooth_take(10, 120.0, 2000)), 0.02e-3);
+    EXPECT_EQ(estimate_measurement_sigma(MarkerTake({"A"}, 120.0, 3)), 0.0);
 }
 
 TEST(ConstantAccelerationModel, MatricesFollowTheWhiteJerkModel) {
@@ -370,6 +380,9 @@ TEST(GapFillStudy, CmuWalk) {
     const auto rows = study(path, mimic::test::cmu41_segment_groups(), &visible);
     mimic::test::print_gap_fill_study("cmu_02_05.c3d", rows);
     EXPECT_EQ(visible, 40u);  // one of the 41 markers has gaps of its own
+    const double sigma = estimate_measurement_sigma(read_c3d(path));
+    EXPECT_GT(sigma, 0.05e-3);  // 0.09 mm
+    EXPECT_LT(sigma, 0.2e-3);
     EXPECT_EQ(mimic::test::find_row(rows, 0.1, "rts")->score.trials, 200u);
     EXPECT_EQ(mimic::test::find_row(rows, 0.1, "rigid")->score.trials, 145u);  // 3 mates visible
     expect_temporal_targets(rows);
@@ -396,4 +409,40 @@ TEST(GapFillStudy, PlugInGaitMovement) {
     EXPECT_LT(rms(rows, 0.25, "rigid"), 2e-3);
     EXPECT_LT(rms(rows, 1.0, "rigid"), 7e-3);
     for (double gap_s : {0.25, 0.5, 1.0}) EXPECT_LT(rms(rows, gap_s, "rigid"), rms(rows, gap_s, "rts@rigid"));
+}
+
+TEST(GapFillRobustness, RandomMissingPatternsNeverCorruptMeasuredSamples) {
+    // Random gap patterns (single frames to whole tracks, at the edges too) through every filler
+    // and the filters: measured samples stay bit-identical, every sample is either finite or
+    // missing in all three coordinates, filled flags only on previously missing samples.
+    std::mt19937_64 rng(11);
+    for (int round = 0; round < 20; ++round) {
+        MarkerTake take = mimic::test::smooth_take(6, 120.0, 300, 1e-3, std::uint64_t(round));
+        for (std::size_t m = 0; m < 6; ++m) {
+            const std::size_t gaps = rng() % 6;
+            for (std::size_t g = 0; g < gaps; ++g) {
+                const std::size_t first = rng() % 300, count = 1 + rng() % (round % 4 == 0 ? 300 : 40);
+                cut(take, m, first, std::min<std::size_t>(count, 300 - first));
+            }
+        }
+        const MarkerTake before = take;
+        std::vector<MarkerTake> results(5, take);
+        kalman_fill(results[0]);
+        rts_fill(results[1]);
+        linear_fill(results[2]);
+        cubic_spline_fill(results[3]);
+        rigid_segment_fill(results[4], {{"M0", "M1", "M2", "M3"}, {"M3", "M4", "M5"}});
+        for (const MarkerTake& r : results)
+            for (std::size_t f = 0; f < 300; ++f)
+                for (std::size_t m = 0; m < 6; ++m) {
+                    const Eigen::Vector3d p = r.at(f, m);
+                    ASSERT_TRUE(p.allFinite() || p.array().isNaN().all()) << round << " " << f << " " << m;
+                    if (before.visible(f, m)) {
+                        ASSERT_EQ(p, before.at(f, m));
+                        ASSERT_FALSE(r.filled(f, m));
+                    } else {
+                        ASSERT_EQ(r.filled(f, m), r.visible(f, m));
+                    }
+                }
+    }
 }
