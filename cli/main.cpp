@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
     app.require_subcommand(1);
     mimic::cli::add_inspect_command(app);
     mimic::cli::add_hn_command(app);
+    mimic::cli::add_robot_command(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

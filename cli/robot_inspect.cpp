@@ -1,0 +1,172 @@
+// mimic robot inspect ROBOT [--map FILE] [--json]: what a humanoid model holds (DoF, joints and
+// limits, mass, height), the robot map that binds it to the HN model (built-in, given, or guessed
+// from link names), and anything suspicious.
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/commands.hpp"
+#include "formats/format_error.hpp"
+#include "src/robot/configuration.hpp"
+#include "src/robot/forward_kinematics.hpp"
+#include "src/robot/center_of_mass.hpp"
+#include "src/robot/robot_data.hpp"
+#include "src/robot/robot_map.hpp"
+#include "src/robot/robot_map_guess.hpp"
+#include "src/robot/robot_model.hpp"
+
+namespace mimic::cli {
+
+using namespace mimic::robot;  // RobotModel, RobotData, kinematics
+
+namespace {
+
+constexpr double kDeg = 180.0 / M_PI;
+
+struct Inspection {
+    RobotModel model;
+    std::string urdf_path;
+    RobotMap map;
+    std::string map_origin;  // "built-in", "given" or "guessed from link names"
+    std::vector<std::string> map_matches;
+    std::vector<std::string> suspicious;
+    double origin_extent_z = 0.0;  // top link origin minus lowest link origin at q = 0
+    Eigen::Vector3d com = Eigen::Vector3d::Zero();
+};
+
+Inspection inspect_robot(const std::string& robot, const std::string& map_file) {
+    Inspection in;
+    std::string builtin_map;
+    in.urdf_path = robot;
+    if (!std::filesystem::exists(robot)) {
+        builtin_map = builtin_robot_map_path(robot);
+        if (!std::filesystem::exists(builtin_map))
+            throw FormatError(robot, "not a URDF file nor a built-in robot (built-in: hrp2)");
+        in.urdf_path = robot_map_urdf_path(read_robot_map(builtin_map));
+    }
+    UrdfOptions options;
+    options.package_paths.push_back(std::filesystem::path(in.urdf_path).parent_path().parent_path().string());
+    in.model = load_urdf_file(in.urdf_path, options);
+    const UrdfSummary summary = read_urdf_summary(in.urdf_path);
+
+    const std::string chosen_map = !map_file.empty() ? map_file : builtin_map;
+    if (!chosen_map.empty()) {
+        in.map = load_robot_map(chosen_map, summary);
+        in.map_origin = map_file.empty() ? "built-in " + chosen_map : "given " + chosen_map;
+    } else {
+        RobotMapGuess guess = guess_robot_map(summary);
+        in.map = guess.map;
+        in.map_matches = guess.matches;
+        in.map_origin = "guessed from link names";
+    }
+
+    // A link on a fixed joint (sole, wrist or IMU frame) normally has no inertia: not suspicious.
+    for (const auto& w : in.model.warnings) {
+        bool fixed_frame = false;
+        for (const auto& l : summary.links)
+            if (l.fixed && w.rfind("link '" + l.name + "' has no <inertial>", 0) == 0) fixed_frame = true;
+        if (!fixed_frame) in.suspicious.push_back(w);
+    }
+    for (const auto& j : in.model.joints) {
+        if (j.type != "continuous" && !(j.upper > j.lower)) in.suspicious.push_back("joint " + j.name + ": zero-width range");
+        if (!(j.velocity > 0)) in.suspicious.push_back("joint " + j.name + ": no velocity limit");
+        if (!(j.effort > 0)) in.suspicious.push_back("joint " + j.name + ": no effort limit");
+    }
+    for (const auto& b : in.model.bodies)
+        if (b.name.empty()) in.suspicious.push_back("a body without a name");
+
+    RobotData data(in.model);
+    const Eigen::VectorXd q = neutral_configuration(in.model);
+    forward_kinematics(in.model, data, q);
+    double lo = INFINITY, hi = -INFINITY;
+    for (const auto& f : data.oMf) lo = std::min(lo, f.p.z()), hi = std::max(hi, f.p.z());
+    in.origin_extent_z = hi - lo;
+    in.com = center_of_mass(in.model, data);
+    return in;
+}
+
+nlohmann::json to_json(const Inspection& in) {
+    nlohmann::json j;
+    j["robot"] = in.model.name;
+    j["urdf"] = in.urdf_path;
+    j["dof"] = in.model.num_joints();
+    j["nq"] = in.model.nq;
+    j["nv"] = in.model.nv;
+    j["mass_kg"] = in.model.total_mass;
+    j["link_origin_extent_z_m"] = in.origin_extent_z;
+    nlohmann::json joints = nlohmann::json::array();
+    for (const auto& jt : in.model.joints)
+        joints.push_back({{"name", jt.name}, {"type", jt.type}, {"lower", jt.lower}, {"upper", jt.upper},
+                          {"velocity", jt.velocity}, {"effort", jt.effort}});
+    j["joints"] = joints;
+    j["map"] = {{"origin", in.map_origin},
+                {"height_m", in.map.height},
+                {"head", in.map.head.link},
+                {"chest", in.map.chest.link},
+                {"waist", in.map.waist.link},
+                {"left_wrist", in.map.left_wrist.link},
+                {"right_wrist", in.map.right_wrist.link},
+                {"left_foot", in.map.left_foot.link},
+                {"right_foot", in.map.right_foot.link},
+                {"matches", in.map_matches}};
+    j["suspicious"] = in.suspicious;
+    return j;
+}
+
+void print(const Inspection& in, std::ostream& out) {
+    out << "robot      " << in.model.name << "  (" << in.urdf_path << ")\n";
+    out << "dof        " << in.model.num_joints() << " actuated joints + 6 floating base (nq " << in.model.nq
+        << ", nv " << in.model.nv << ")\n";
+    out << "mass       " << in.model.total_mass << " kg\n";
+    out << "extent     " << std::fixed << std::setprecision(3) << in.origin_extent_z
+        << " m between the highest and lowest link origins at q = 0\n";
+    out << "joints     name, range (deg), velocity (rad/s), effort (N m)\n";
+    for (const auto& j : in.model.joints) {
+        out << "  " << std::left << std::setw(28) << j.name << std::right;
+        if (j.type == "continuous") out << "   continuous     ";
+        else out << std::setw(8) << std::setprecision(1) << j.lower * kDeg << " " << std::setw(8) << j.upper * kDeg;
+        out << std::setw(8) << std::setprecision(2) << j.velocity << std::setw(9) << std::setprecision(1) << j.effort << "\n";
+    }
+    out.unsetf(std::ios::floatfield);
+    out << std::setprecision(6) << "map        " << in.map_origin << "\n";
+    if (in.map.height > 0) out << "  height " << in.map.height << " m\n";
+    out << "  head " << in.map.head.link << ", chest " << in.map.chest.link << ", waist " << in.map.waist.link << "\n";
+    out << "  wrists " << in.map.left_wrist.link << " / " << in.map.right_wrist.link << ", feet "
+        << in.map.left_foot.link << " / " << in.map.right_foot.link << "\n";
+    for (const auto& m : in.map_matches) out << "  " << m << "\n";
+    if (in.suspicious.empty()) out << "suspicious nothing\n";
+    for (const auto& s : in.suspicious) out << "suspicious " << s << "\n";
+}
+
+}  // namespace
+
+void add_robot_command(CLI::App& app) {
+    auto* robot = app.add_subcommand("robot", "Robot models: inspect a URDF humanoid and its map");
+    robot->require_subcommand(1);
+    auto* cmd = robot->add_subcommand("inspect", "Describe a robot: DoF, joints and limits, mass, map, problems");
+    struct Args {
+        std::string robot, map;
+        bool json = false;
+    };
+    auto a = std::make_shared<Args>();
+    cmd->add_option("ROBOT", a->robot, "built-in robot name (hrp2) or a URDF file")->required();
+    cmd->add_option("--map", a->map, "robot map JSON (default: the built-in one, or a guess from link names)");
+    cmd->add_flag("--json", a->json, "print one JSON object");
+    cmd->footer("Example: mimic robot inspect hrp2\n         mimic robot inspect g1.urdf --map g1.map.json --json");
+    cmd->callback([a] {
+        const Inspection in = inspect_robot(a->robot, a->map);
+        std::ostringstream out;
+        if (a->json) out << to_json(in).dump(2) << "\n";
+        else print(in, out);
+        std::cout << out.str();
+    });
+}
+
+}  // namespace mimic::cli
