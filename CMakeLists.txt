@@ -82,7 +82,8 @@ add_library(mimic_core STATIC ${MIMIC_CORE_SOURCES} ${MIMIC_EMBEDDED_CPP})
 target_include_directories(mimic_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mimic_core PUBLIC mimic_formats Eigen3::Eigen nlohmann_json::nlohmann_json
                                  PRIVATE PkgConfig::URDFDOM mimic_warnings)
-target_compile_definitions(mimic_core PUBLIC MIMIC_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")
+set_source_files_properties(${PROJECT_SOURCE_DIR}/src/core/source_paths.cpp PROPERTIES
+                            COMPILE_DEFINITIONS MIMIC_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")
 
 # cli/: the `mimic` command, one file per subcommand.
 file(GLOB MIMIC_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cli/*.cpp)

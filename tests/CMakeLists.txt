@@ -8,7 +8,8 @@ set(MIMIC_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH "Shared tes
 
 add_library(mimic_test_support STATIC test_support.cpp)
 target_link_libraries(mimic_test_support PUBLIC mimic_core GTest::gtest mimic_warnings)
-target_compile_definitions(mimic_test_support PUBLIC
+# PRIVATE: only test_support.cpp knows the paths, so test objects do not depend on the clone's path.
+target_compile_definitions(mimic_test_support PRIVATE
   MIMIC_DATA_DIR="${MIMIC_DATA_DIR}"
   MIMIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   MIMIC_CLI_PATH="$<TARGET_FILE:mimic>")

@@ -1,3 +1,4 @@
+#include "src/core/source_paths.hpp"
 #include "src/robot/robot_map.hpp"
 
 #include <algorithm>
@@ -230,7 +231,7 @@ std::string robot_map_urdf_path(const RobotMap& map) {
 }
 
 std::string builtin_robot_map_path(const std::string& name) {
-    return std::string(MIMIC_SAMPLES_DIR) + "/robots/" + name + ".map.json";
+    return samples_source_dir() + "/robots/" + name + ".map.json";
 }
 
 }  // namespace mimic

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <string>
 
+#include "src/core/source_paths.hpp"
 #include "formats/format_error.hpp"
 #include "src/core/json_fields.hpp"
 #include "src/robot/robot_map.hpp"
@@ -11,7 +12,7 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     static const mimic::UrdfSummary urdf =
-        mimic::read_urdf_summary(std::string(MIMIC_SAMPLES_DIR) + "/robots/hrp2.urdf");
+        mimic::read_urdf_summary(mimic::samples_source_dir() + "/robots/hrp2.urdf");
     const std::string text(reinterpret_cast<const char*>(data), size);
     try {
         // A name without a folder: a posture file name resolves to a file that does not exist.
