@@ -4,7 +4,6 @@
 
 #include <cmath>
 #include <fstream>
-#include <regex>
 #include <sstream>
 
 #include <Eigen/Eigenvalues>
@@ -27,13 +26,23 @@ std::string read_text(const std::string& path) {
     return s.str();
 }
 
-// Sum of every <mass value="..."/> in the URDF text (outside comments).
-double sum_of_urdf_masses(std::string text) {
-    text = std::regex_replace(text, std::regex("<!--[\\s\\S]*?-->"), "");
-    const std::regex mass("<mass\\s+value\\s*=\\s*\"([^\"]+)\"");
+// Sum of every <mass value="..."/> in the URDF text (outside comments). A plain scan: g++ 12's
+// std::regex trips -Wmaybe-uninitialized in the sanitizer build.
+double sum_of_urdf_masses(const std::string& text) {
+    std::string plain;
+    for (std::size_t i = 0; i < text.size();) {
+        if (text.compare(i, 4, "<!--") == 0) {
+            const std::size_t end = text.find("-->", i);
+            i = end == std::string::npos ? text.size() : end + 3;
+        } else {
+            plain += text[i++];
+        }
+    }
     double sum = 0.0;
-    for (auto it = std::sregex_iterator(text.begin(), text.end(), mass); it != std::sregex_iterator(); ++it)
-        sum += std::stod((*it)[1].str());
+    for (std::size_t at = plain.find("<mass"); at != std::string::npos; at = plain.find("<mass", at + 1)) {
+        const std::size_t value = plain.find("value=\"", at);
+        if (value != std::string::npos) sum += std::stod(plain.substr(value + 7));
+    }
     return sum;
 }
 

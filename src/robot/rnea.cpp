@@ -6,15 +6,9 @@
 namespace mimic::robot {
 namespace {
 
-// Motion subspace S of a body's joint in its own frame: [0; axis] revolute, [axis; 0] prismatic.
-Vector6d motion_subspace(const Body& body) {
-    Vector6d s = Vector6d::Zero();
-    if (body.kind == JointKind::Prismatic)
-        s.head<3>() = body.axis;
-    else
-        s.tail<3>() = body.axis;
-    return s;
-}
+// S qd of a body's joint, in its own frame: revolute joints act on the angular part [0; axis],
+// prismatic ones on the linear part [axis; 0]. Written out per case instead of 6D products.
+bool is_prismatic(const Body& body) { return body.kind == JointKind::Prismatic; }
 
 // Base twist in the base frame from the world-aligned v[0:6] (linear velocity of the base origin,
 // angular velocity).
@@ -32,8 +26,8 @@ void velocities(const RobotModel& model, RobotData& data, const Eigen::Ref<const
     for (int i = 1; i < nb; ++i) {
         const auto ui = static_cast<std::size_t>(i);
         const Body& body = model.bodies[ui];
-        data.v[ui] = motion_to_child(data.liMi[ui], data.v[static_cast<std::size_t>(body.parent)]) +
-                     motion_subspace(body) * v[body.iv];
+        data.v[ui] = motion_to_child(data.liMi[ui], data.v[static_cast<std::size_t>(body.parent)]);
+        (is_prismatic(body) ? data.v[ui].head<3>() : data.v[ui].tail<3>()) += body.axis * v[body.iv];
     }
 }
 
@@ -60,10 +54,18 @@ const Eigen::VectorXd& rnea(const RobotModel& model, RobotData& data, const Eige
     for (int i = 1; i < nb; ++i) {
         const auto ui = static_cast<std::size_t>(i);
         const Body& body = model.bodies[ui];
-        const Vector6d s = motion_subspace(body);
         // a_i = X a_parent + S qdd + v_i x (S qd)   (Featherstone eq. 5.7, S constant in the body)
-        data.a[ui] = motion_to_child(data.liMi[ui], data.a[static_cast<std::size_t>(body.parent)]) + s * a[body.iv] +
-                     cross_motion(data.v[ui], s * v[body.iv]);
+        const Eigen::Vector3d vj = body.axis * v[body.iv];
+        const Eigen::Vector3d aj = body.axis * a[body.iv];
+        Vector6d& ai = data.a[ui];
+        const Vector6d& vi = data.v[ui];
+        ai = motion_to_child(data.liMi[ui], data.a[static_cast<std::size_t>(body.parent)]);
+        if (is_prismatic(body)) {
+            ai.head<3>() += aj + vi.tail<3>().cross(vj);  // [w x vj; 0]
+        } else {
+            ai.head<3>() += vi.head<3>().cross(vj);  // [v x vj; w x vj]
+            ai.tail<3>() += aj + vi.tail<3>().cross(vj);
+        }
         // f_i = I a_i + v_i x* I v_i   (eq. 5.9)
         data.f[ui] = body.inertia * data.a[ui] + cross_force(data.v[ui], body.inertia * data.v[ui]);
     }
@@ -71,7 +73,7 @@ const Eigen::VectorXd& rnea(const RobotModel& model, RobotData& data, const Eige
     for (int i = nb - 1; i > 0; --i) {
         const auto ui = static_cast<std::size_t>(i);
         const Body& body = model.bodies[ui];
-        data.tau[body.iv] = motion_subspace(body).dot(data.f[ui]);
+        data.tau[body.iv] = body.axis.dot(is_prismatic(body) ? data.f[ui].head<3>() : data.f[ui].tail<3>());
         data.f[static_cast<std::size_t>(body.parent)] += force_to_parent(data.liMi[ui], data.f[ui]);
     }
     // The base wrench, from the base frame to world axes (still about the base origin): dual of v[0:6].
