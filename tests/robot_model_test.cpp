@@ -212,6 +212,19 @@ TEST(RobotModel, ErrorsNameTheSourceAndTheProblem) {
                   "supported inside the tree");
     }
     EXPECT_THROW((void)load_urdf_file("/nonexistent/robot.urdf"), FormatError);
+    // Absurd numbers are refused rather than turned into inf/NaN kinematics.
+    try {
+        (void)load_urdf_string(R"(<robot name="x"><link name="a"/><link name="b"/>
+          <joint name="j" type="fixed"><parent link="a"/><child link="b"/><origin xyz="1e300 0 0"/></joint></robot>)",
+                               "huge.urdf");
+        FAIL() << "no error";
+    } catch (const FormatError& e) {
+        EXPECT_EQ(std::string(e.what()), "huge.urdf: joint 'j' has a non-finite or huge <origin>");
+    }
+    EXPECT_THROW((void)load_urdf_string(R"(<robot name="x"><link name="a"><inertial><mass value="-1"/>
+          <inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link></robot>)",
+                                        "negative.urdf"),
+                 FormatError);
     const RobotModel m = load_urdf_string(kTwoLinkUrdf, "two.urdf");
     try {
         (void)m.frame_index("left_foot");

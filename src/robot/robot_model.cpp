@@ -19,6 +19,19 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// Numbers beyond these are not a robot but a broken file; rejecting them keeps every kinematic
+// and dynamic output finite.
+constexpr double kMaxLength = 1e4;   // m
+constexpr double kMaxMass = 1e6;     // kg, and kg m^2 for inertia entries
+
+bool finite(const urdf::Pose& pose) {
+    const auto& t = pose.position;
+    const auto& r = pose.rotation;
+    const auto ok = [](double x, double bound) { return std::isfinite(x) && std::abs(x) <= bound; };
+    return ok(t.x, kMaxLength) && ok(t.y, kMaxLength) && ok(t.z, kMaxLength) && ok(r.x, 2.0) && ok(r.y, 2.0) &&
+           ok(r.z, 2.0) && ok(r.w, 2.0) && (r.x * r.x + r.y * r.y + r.z * r.z + r.w * r.w) > 0.5;
+}
+
 SE3 to_se3(const urdf::Pose& pose) {
     const Eigen::Quaterniond quat(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z);
     SE3 m;
@@ -102,6 +115,8 @@ private:
             const urdf::Joint* joint = link.child_joints[k].get();
             const urdf::Link* child = link.child_links[k].get();
             if (!joint || !child) throw FormatError(m_.source, "link '" + link.name + "' has a broken child");
+            if (!finite(joint->parent_to_joint_origin_transform))
+                throw FormatError(m_.source, "joint '" + joint->name + "' has a non-finite or huge <origin>");
             const SE3 body_M_joint = body_M_link * to_se3(joint->parent_to_joint_origin_transform);
             switch (joint->type) {
                 case urdf::Joint::FIXED:
@@ -164,6 +179,9 @@ private:
         info.lower = -inf;
         info.upper = inf;
         if (joint.limits) {
+            if (std::isnan(joint.limits->lower) || std::isnan(joint.limits->upper) ||
+                std::isnan(joint.limits->velocity) || std::isnan(joint.limits->effort))
+                throw FormatError(m_.source, "joint '" + joint.name + "' has a NaN <limit>");
             info.velocity = joint.limits->velocity;
             info.effort = joint.limits->effort;
             if (joint.type != urdf::Joint::CONTINUOUS) {
@@ -185,12 +203,12 @@ private:
             return;
         }
         const urdf::Inertial& in = *link.inertial;
-        if (!std::isfinite(in.mass) || in.mass < 0.0)
-            throw FormatError(m_.source, "link '" + link.name + "' has a negative or non-finite mass");
+        if (!std::isfinite(in.mass) || in.mass < 0.0 || in.mass > kMaxMass)
+            throw FormatError(m_.source, "link '" + link.name + "' has a negative, huge or non-finite mass");
         Eigen::Matrix3d inertia;
         inertia << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
-        if (!inertia.allFinite())
-            throw FormatError(m_.source, "link '" + link.name + "' has a non-finite inertia");
+        if (!inertia.allFinite() || inertia.cwiseAbs().maxCoeff() > kMaxMass || !finite(in.origin))
+            throw FormatError(m_.source, "link '" + link.name + "' has a huge or non-finite inertia");
         const SE3 body_M_com = body_M_link * to_se3(in.origin);
         const Eigen::Matrix3d inertia_body = body_M_com.R * inertia * body_M_com.R.transpose();
         const Eigen::Vector3d c = body_M_com.p;
@@ -231,6 +249,8 @@ private:
             out.uri = mesh.filename;
             out.origin = to_se3(visual->origin);
             out.scale = Eigen::Vector3d(mesh.scale.x, mesh.scale.y, mesh.scale.z);
+            if (!finite(visual->origin) || !out.scale.allFinite() || out.scale.cwiseAbs().maxCoeff() > kMaxLength)
+                throw FormatError(m_.source, "link '" + link.name + "' has a visual with a non-finite origin or scale");
             out.path = resolve_mesh(mesh.filename);
             if (out.path.empty())
                 m_.warnings.push_back("link '" + link.name + "': mesh '" + mesh.filename + "' not found");

@@ -1,0 +1,1 @@
+<robot name="x"><link name="a"/><link name="b"/><joint name="s" type="planar"><parent link="a"/><child link="b"/></joint></robot>

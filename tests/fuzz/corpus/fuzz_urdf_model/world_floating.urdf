@@ -1,0 +1,1 @@
+<robot name="x"><link name="world"/><link name="pelvis"><inertial><mass value="5"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link><joint name="f" type="floating"><parent link="world"/><child link="pelvis"/></joint></robot>
