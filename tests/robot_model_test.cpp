@@ -212,6 +212,14 @@ TEST(RobotModel, ErrorsNameTheSourceAndTheProblem) {
                   "supported inside the tree");
     }
     EXPECT_THROW((void)load_urdf_file("/nonexistent/robot.urdf"), FormatError);
+    // Binary or truncated UTF-8 is refused before the XML parser sees it.
+    try {
+        (void)load_urdf_string("<robot name=\"x\"><link name=\"a\xda\"/></robot>\xda", "binary.urdf");
+        FAIL() << "no error";
+    } catch (const FormatError& e) {
+        EXPECT_EQ(std::string(e.what()), "binary.urdf: not UTF-8 text (byte 29)");
+    }
+    EXPECT_NO_THROW((void)load_urdf_string("<robot name=\"r\xc3\xa9\"><link name=\"a\"/></robot>", "accent.urdf"));
     // Absurd numbers are refused rather than turned into inf/NaN kinematics.
     try {
         (void)load_urdf_string(R"(<robot name="x"><link name="a"/><link name="b"/>

@@ -49,7 +49,31 @@ public:
     std::string first_error;
 };
 
+// Offset of the first byte that is a NUL or not part of a complete UTF-8 sequence; npos if none.
+// Checked before urdfdom sees the text: Debian's TinyXML 2.6.2 reads past the end of the buffer on a
+// truncated multi-byte sequence (found by fuzz_urdf_model).
+std::size_t first_invalid_utf8(const std::string& text) {
+    const std::size_t n = text.size();
+    for (std::size_t i = 0; i < n;) {
+        const auto c = static_cast<unsigned char>(text[i]);
+        std::size_t extra = 0;
+        if (c == 0) return i;
+        if (c < 0x80) extra = 0;
+        else if (c >= 0xC2 && c <= 0xDF) extra = 1;
+        else if (c >= 0xE0 && c <= 0xEF) extra = 2;
+        else if (c >= 0xF0 && c <= 0xF4) extra = 3;
+        else return i;
+        if (extra > 0 && i + extra >= n) return i;  // truncated sequence
+        for (std::size_t k = 1; k <= extra; ++k)
+            if ((static_cast<unsigned char>(text[i + k]) & 0xC0) != 0x80) return i;
+        i += 1 + extra;
+    }
+    return std::string::npos;
+}
+
 urdf::ModelInterfaceSharedPtr parse_urdf(const std::string& xml, const std::string& source) {
+    if (const std::size_t bad = first_invalid_utf8(xml); bad != std::string::npos)
+        throw FormatError(source, "not UTF-8 text (byte " + std::to_string(bad) + ")");
     // console_bridge's handler is process-global: serialize parses that swap it.
     static std::mutex parse_mutex;
     const std::lock_guard<std::mutex> lock(parse_mutex);
