@@ -4,7 +4,6 @@
 
 #include <cmath>
 #include <fstream>
-#include <regex>
 #include <sstream>
 
 #include <Eigen/Eigenvalues>
@@ -27,13 +26,23 @@ std::string read_text(const std::string& path) {
     return s.str();
 }
 
-// Sum of every <mass value="..."/> in the URDF text (outside comments).
-double sum_of_urdf_masses(std::string text) {
-    text = std::regex_replace(text, std::regex("<!--[\\s\\S]*?-->"), "");
-    const std::regex mass("<mass\\s+value\\s*=\\s*\"([^\"]+)\"");
+// Sum of every <mass value="..."/> in the URDF text (outside comments). A plain scan: g++ 12's
+// std::regex trips -Wmaybe-uninitialized in the sanitizer build.
+double sum_of_urdf_masses(const std::string& text) {
+    std::string plain;
+    for (std::size_t i = 0; i < text.size();) {
+        if (text.compare(i, 4, "<!--") == 0) {
+            const std::size_t end = text.find("-->", i);
+            i = end == std::string::npos ? text.size() : end + 3;
+        } else {
+            plain += text[i++];
+        }
+    }
     double sum = 0.0;
-    for (auto it = std::sregex_iterator(text.begin(), text.end(), mass); it != std::sregex_iterator(); ++it)
-        sum += std::stod((*it)[1].str());
+    for (std::size_t at = plain.find("<mass"); at != std::string::npos; at = plain.find("<mass", at + 1)) {
+        const std::size_t value = plain.find("value=\"", at);
+        if (value != std::string::npos) sum += std::stod(plain.substr(value + 7));
+    }
     return sum;
 }
 
@@ -203,6 +212,27 @@ TEST(RobotModel, ErrorsNameTheSourceAndTheProblem) {
                   "supported inside the tree");
     }
     EXPECT_THROW((void)load_urdf_file("/nonexistent/robot.urdf"), FormatError);
+    // Binary or truncated UTF-8 is refused before the XML parser sees it.
+    try {
+        (void)load_urdf_string("<robot name=\"x\"><link name=\"a\xda\"/></robot>\xda", "binary.urdf");
+        FAIL() << "no error";
+    } catch (const FormatError& e) {
+        EXPECT_EQ(std::string(e.what()), "binary.urdf: not UTF-8 text (byte 29)");
+    }
+    EXPECT_NO_THROW((void)load_urdf_string("<robot name=\"r\xc3\xa9\"><link name=\"a\"/></robot>", "accent.urdf"));
+    // Absurd numbers are refused rather than turned into inf/NaN kinematics.
+    try {
+        (void)load_urdf_string(R"(<robot name="x"><link name="a"/><link name="b"/>
+          <joint name="j" type="fixed"><parent link="a"/><child link="b"/><origin xyz="1e300 0 0"/></joint></robot>)",
+                               "huge.urdf");
+        FAIL() << "no error";
+    } catch (const FormatError& e) {
+        EXPECT_EQ(std::string(e.what()), "huge.urdf: joint 'j' has a non-finite or huge <origin>");
+    }
+    EXPECT_THROW((void)load_urdf_string(R"(<robot name="x"><link name="a"><inertial><mass value="-1"/>
+          <inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link></robot>)",
+                                        "negative.urdf"),
+                 FormatError);
     const RobotModel m = load_urdf_string(kTwoLinkUrdf, "two.urdf");
     try {
         (void)m.frame_index("left_foot");
