@@ -314,6 +314,13 @@ TEST_F(BadRobotMap, DeepNestingIsRefusedBeforeItReachesTheStack) {
     EXPECT_EQ(load_error(path), path + ": not valid JSON for mimic: nested deeper than 32 levels");
 }
 
+// Found by fuzz_robot_map: nlohmann throws out_of_range, not parse_error, for this.
+TEST_F(BadRobotMap, NumberBeyondDoubleIsRefused) {
+    const std::string path = mimic::test::temp_dir("robot-map") + "/huge.map.json";
+    std::ofstream(path) << "{\"robot\": \"hrp2\", \"height\": 1E539}";
+    EXPECT_EQ(load_error(path), path + ": not valid JSON: number overflow parsing '1E539'");
+}
+
 TEST_F(BadRobotMap, MissingFile) {
     EXPECT_EQ(load_error("/nonexistent/x.map.json"), "/nonexistent/x.map.json: cannot read the file");
 }

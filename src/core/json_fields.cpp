@@ -50,7 +50,8 @@ nlohmann::json parse_json_text(const std::string& text, const std::string& file)
         };
     try {
         return nlohmann::json::parse(text, limit_depth);
-    } catch (const nlohmann::json::parse_error& e) {
+    } catch (const nlohmann::json::exception& e) {
+        // parse_error for syntax, out_of_range for numbers beyond double (found by fuzzing).
         throw FormatError(file, "not valid JSON: " + strip_exception_id(e.what()));
     }
 }
