@@ -10,6 +10,7 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include "formats/format_error.hpp"
+#include "src/core/embedded_samples.hpp"
 #include "src/robot/robot_map.hpp"
 #include "src/robot/robot_map_guess.hpp"
 #include "test_support.hpp"
@@ -74,6 +75,26 @@ TEST(RobotMap, Hrp2MapLoadsWithItsPostureFile) {
     EXPECT_NEAR(posture_angle(map, "RARM_JOINT1"), -10 * kDeg, 1e-9);
     EXPECT_NEAR(posture_angle(map, "LARM_JOINT1"), 10 * kDeg, 1e-9);
     EXPECT_NEAR(posture_angle(map, "CHEST_JOINT1"), 2 * kDeg, 1e-9);
+}
+
+// The maps and the HRP-2 URDF compiled into the library: what `mimic` uses without a data folder.
+TEST(RobotMap, BuiltInMapsNeedNoDataFolder) {
+    std::string_view urdf_text;
+    ASSERT_TRUE(mimic::embedded_sample("robots/hrp2.urdf", urdf_text));
+    const UrdfSummary urdf =
+        mimic::parse_urdf_summary(std::string(urdf_text), "samples/robots/hrp2.urdf");
+    EXPECT_EQ(urdf.root, "WAIST");
+    EXPECT_EQ(urdf.joints.size(), 30u);
+    const RobotMap map = mimic::builtin_robot_map("hrp2");
+    mimic::check_robot_map(map, urdf);
+    EXPECT_EQ(map.file, "samples/robots/hrp2.map.json");
+    EXPECT_EQ(map.posture_file, "samples/robots/hrp2.half_sitting.json");
+    EXPECT_EQ(map.posture.size(), 30u);
+    EXPECT_NEAR(posture_angle(map, "RARM_JOINT3"), -30 * kDeg, 1e-9);
+    EXPECT_EQ(mimic::builtin_robot_map("g1").left_wrist.link, "left_wrist_yaw_link");
+    EXPECT_EQ(mimic::builtin_robot_map("h1").left_wrist.link, "left_elbow_link");
+    EXPECT_EQ(error_of([] { mimic::builtin_robot_map("nao"); }),
+              "nao: no built-in robot map of that name (built in: g1, h1, hrp2)");
 }
 
 TEST(RobotMap, UnitreeMapsLoadAgainstTheSharedUrdfs) {

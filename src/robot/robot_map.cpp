@@ -3,10 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <functional>
+#include <optional>
 #include <numbers>
 #include <sstream>
 
 #include "formats/format_error.hpp"
+#include "src/core/embedded_samples.hpp"
 #include "src/core/json_fields.hpp"
 
 namespace mimic {
@@ -115,22 +118,22 @@ void read_posture_object(const JsonField& posture, RobotMap& map) {
     map.posture_key = posture.key();
 }
 
+// Finds a posture file named by a map: its path for messages and its parsed text, or nullopt.
+using PostureFinder =
+    std::function<std::optional<std::pair<std::string, nlohmann::json>>(const std::string& name)>;
+
 // "posture" is either the object itself or the name of a posture file beside the map (e.g.
 // "hrp2.half_sitting.json") holding {"joints": {...}}, so a published posture has one home.
-void read_posture(const JsonField& root, RobotMap& map) {
+void read_posture(const JsonField& root, RobotMap& map, const PostureFinder& find_posture) {
     const JsonField posture =
         root.at("posture", "an object {\"JOINT\": angle, ...} or a posture file name");
     if (!posture.json().is_string()) {
         read_posture_object(posture, map);
         return;
     }
-    const std::string name = posture.string("a posture file name");
-    const std::string path =
-        (std::filesystem::path(map.file).parent_path() / std::filesystem::path(name)).string();
-    if (!std::filesystem::is_regular_file(path)) {
-        posture.fail("an object or the name of a posture file beside the map");
-    }
-    const nlohmann::json document = read_json_file(path);
+    const auto found = find_posture(posture.string("a posture file name"));
+    if (!found) posture.fail("an object or the name of a posture file beside the map");
+    const auto& [path, document] = *found;
     const JsonField file_root(path, "", document);
     file_root.require_object("an object {\"joints\": {...}}");
     file_root.allow_only({"robot", "name", "joints"});
@@ -175,13 +178,8 @@ void check_posture(const RobotMap& map, const UrdfSummary& urdf) {
     }
 }
 
-}  // namespace
-
-RobotMap read_robot_map(const std::string& path) {
-    return parse_robot_map(read_json_file(path), path);
-}
-
-RobotMap parse_robot_map(const nlohmann::json& document, const std::string& path) {
+RobotMap parse_map_document(const nlohmann::json& document, const std::string& path,
+                            const PostureFinder& find_posture) {
     const JsonField root(path, "", document);
     root.require_object("an object (a robot map, see docs/robot-map.md)");
     root.allow_only({"robot", "urdf", "height", "head", "chest", "waist", "left_wrist",
@@ -199,8 +197,49 @@ RobotMap parse_robot_map(const nlohmann::json& document, const std::string& path
     map.left_foot = read_foot(root, "left_foot");
     map.right_foot = read_foot(root, "right_foot");
     map.step_limits = read_step_limits(root);
-    read_posture(root, map);
+    read_posture(root, map, find_posture);
     return map;
+}
+
+}  // namespace
+
+RobotMap read_robot_map(const std::string& path) {
+    return parse_robot_map(read_json_file(path), path);
+}
+
+RobotMap parse_robot_map(const nlohmann::json& document, const std::string& path) {
+    const auto beside_map = [&path](const std::string& name)
+        -> std::optional<std::pair<std::string, nlohmann::json>> {
+        const std::string file =
+            (std::filesystem::path(path).parent_path() / std::filesystem::path(name)).string();
+        if (!std::filesystem::is_regular_file(file)) return std::nullopt;
+        return std::pair{file, read_json_file(file)};
+    };
+    return parse_map_document(document, path, beside_map);
+}
+
+RobotMap builtin_robot_map(const std::string& name) {
+    std::string_view text;
+    if (!embedded_sample("robots/" + name + ".map.json", text)) {
+        std::string known;
+        for (const auto& p : embedded_samples_in("robots/")) {
+            const std::string suffix = ".map.json";
+            if (p.size() > suffix.size() && p.ends_with(suffix)) {
+                known += (known.empty() ? "" : ", ") +
+                         p.substr(7, p.size() - 7 - suffix.size());
+            }
+        }
+        throw FormatError(name, "no built-in robot map of that name (built in: " + known + ")");
+    }
+    const std::string path = "samples/robots/" + name + ".map.json";
+    const auto embedded = [](const std::string& posture)
+        -> std::optional<std::pair<std::string, nlohmann::json>> {
+        std::string_view posture_text;
+        if (!embedded_sample("robots/" + posture, posture_text)) return std::nullopt;
+        const std::string file = "samples/robots/" + posture;
+        return std::pair{file, parse_json_text(std::string(posture_text), file)};
+    };
+    return parse_map_document(parse_json_text(std::string(text), path), path, embedded);
 }
 
 void check_robot_map(const RobotMap& map, const UrdfSummary& urdf) {

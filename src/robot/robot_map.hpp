@@ -90,5 +90,9 @@ RobotMap load_robot_map(const std::string& path, const UrdfSummary& urdf);
 std::string robot_map_urdf_path(const RobotMap& map);
 // samples/robots/<name>.map.json of the source tree (built-in robots: hrp2, g1, h1).
 std::string builtin_robot_map_path(const std::string& name);
+// The built-in map `name` from the samples compiled into the library (no data folder needed);
+// its posture file is read from there too. Messages name "samples/robots/<name>.map.json".
+// FormatError "NAME: no built-in robot map of that name (built in: g1, h1, hrp2)".
+RobotMap builtin_robot_map(const std::string& name);
 
 }  // namespace mimic

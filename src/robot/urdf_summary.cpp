@@ -100,9 +100,13 @@ UrdfSummary read_urdf_summary(const std::string& path) {
     if (!in) throw FormatError(path, "cannot read the file");
     std::ostringstream text;
     text << in.rdbuf();
-    const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(text.str());
-    if (!model) throw FormatError(path, "not a valid URDF (urdfdom refused it)");
-    return summarize_urdf(*model, path);
+    return parse_urdf_summary(text.str(), path);
+}
+
+UrdfSummary parse_urdf_summary(const std::string& xml, const std::string& file) {
+    const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml);
+    if (!model) throw FormatError(file, "not a valid URDF (urdfdom refused it)");
+    return summarize_urdf(*model, file);
 }
 
 }  // namespace mimic

@@ -47,5 +47,7 @@ struct UrdfSummary {
 UrdfSummary summarize_urdf(const urdf::ModelInterface& model, const std::string& file);
 // Parses `path` with urdfdom; FormatError "FILE: cannot read the file" or "FILE: not a valid URDF".
 UrdfSummary read_urdf_summary(const std::string& path);
+// The same for URDF text in memory (e.g. the built-in samples/robots/hrp2.urdf).
+UrdfSummary parse_urdf_summary(const std::string& xml, const std::string& file);
 
 }  // namespace mimic
