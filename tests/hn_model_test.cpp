@@ -126,6 +126,21 @@ INSTANTIATE_TEST_SUITE_P(SharedTakes, HnOnRealTakes, ::testing::ValuesIn(kTakes)
                              return n;
                          });
 
+TEST(HnCleaning, FillsTheShortGapsOfCmuAndMarksThem) {
+    MIMIC_REQUIRE_FILE(path, test::data_file("mocap/cmu_02_05.c3d"));
+    const MarkerTake raw = read_marker_file(path);
+    const int rshn = raw.find("RSHN");
+    ASSERT_GE(rshn, 0);
+    ASSERT_FALSE(raw.visible(0, std::size_t(rshn)));  // RSHN is missing in frames 0-2 (c3d_reader_test)
+    const HumanTake h = build_human_take(raw);
+    for (std::size_t f = 0; f < 3; ++f) {
+        EXPECT_TRUE(h.markers.visible(f, std::size_t(rshn)));
+        EXPECT_TRUE(h.markers.filled(f, std::size_t(rshn)));
+    }
+    EXPECT_FALSE(h.markers.filled(3, std::size_t(rshn)));
+    EXPECT_NE(h.notes[1].find("cleaning: 3 missing samples filled"), std::string::npos) << h.notes[1];
+}
+
 TEST(HnStraightArm, NormalStaysFiniteUnitAndContinuous) {
     MIMIC_REQUIRE_FILE(path, test::data_file("mocap/pig_static_trial.c3d"));
     MarkerTake take = read_marker_file(path);
@@ -141,7 +156,10 @@ TEST(HnStraightArm, NormalStaysFiniteUnitAndContinuous) {
         take.at(f, std::size_t(wra)) = w;
         take.at(f, std::size_t(wrb)) = w;
     }
-    const HumanTake h = build_human_take(take);
+    HumanOptions raw;  // the HN step itself: no low-pass smearing the synthetic segment's edges
+    raw.cleaning.fill_gaps = false;
+    raw.cleaning.low_pass = false;
+    const HumanTake h = build_human_take(take, raw);
     double worst_jump = 0.0;
     std::size_t held = 0;
     for (std::size_t f = 100; f < 300; ++f) {

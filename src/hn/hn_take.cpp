@@ -57,6 +57,21 @@ HumanTake build_human_take(MarkerTake take, const HumanOptions& options) {
     h.marker_set = resolve_marker_set(profile, take.names(), file);
     for (const auto& n : h.marker_set.notes) h.notes.push_back(n);
 
+    if (options.cleaning.fill_gaps) {
+        const std::size_t filled = capture::rts_fill(take, options.cleaning.gap_fill);
+        std::ostringstream s;
+        s << "cleaning: " << filled << " missing samples filled (RTS smoother, gaps up to "
+          << options.cleaning.gap_fill.max_gap_s << " s)";
+        h.notes.push_back(s.str());
+    }
+    if (options.cleaning.low_pass) {
+        capture::zero_phase_lowpass(take, options.cleaning.low_pass_filter);
+        std::ostringstream s;
+        s << "cleaning: zero-phase Butterworth low-pass, " << options.cleaning.low_pass_filter.cutoff_hz << " Hz, order "
+          << options.cleaning.low_pass_filter.order << " per pass";
+        h.notes.push_back(s.str());
+    }
+
     h.calibration = calibrate_floor(take, h.marker_set, options.calibration);
     {
         std::ostringstream s;

@@ -1,21 +1,33 @@
 // The human side of one take, from a read MarkerTake to its HN model: choose and bind the marker
 // set, calibrate to the floor frame (scaled to the robot), and compute the HN model per frame.
-// Cleaning (gap filling, low-pass) slots in before calibration (src/capture).
+// Cleaning (gap filling, low-pass) runs first, on the markers the marker set uses.
 #pragma once
 
 #include <string>
 #include <vector>
 
 #include "formats/marker_take.hpp"
+#include "src/capture/butterworth.hpp"
 #include "src/capture/floor_calibration.hpp"
+#include "src/capture/rts_gap_fill.hpp"
 #include "src/hn/hn_frame.hpp"
 #include "src/hn/hn_model.hpp"
 #include "src/hn/marker_set.hpp"
 
 namespace mimic {
 
+// Offline cleaning before calibration (thesis 4.2; docs/capture-cleaning.md): gaps filled by the
+// RTS smoother over the constant-acceleration model, then a zero-phase Butterworth low-pass.
+struct CleaningOptions {
+    bool fill_gaps = true;
+    capture::RtsGapFillOptions gap_fill;
+    bool low_pass = true;
+    capture::ButterworthOptions low_pass_filter;
+};
+
 struct HumanOptions {
     std::string marker_set;          // built-in name or profile file; empty: chosen from the labels
+    CleaningOptions cleaning;
     CalibrationOptions calibration;  // target_height_m = robot height (0: no scaling)
     HnOptions hn;
 };
