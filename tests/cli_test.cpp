@@ -75,3 +75,25 @@ TEST(CliHn, WritesCsvAndRefusesATakeWithoutArmsLeavingNoFile) {
         EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
     std::filesystem::remove_all(dir);
 }
+
+TEST(CliRobotInspect, BuiltInHrp2AndAGuessedG1) {
+    std::string out;
+    ASSERT_EQ(run_command(quoted(cli_path()) + " robot inspect hrp2 --json 2>/dev/null", &out), 0) << out;
+    const auto j = nlohmann::json::parse(out);
+    EXPECT_EQ(j["dof"], 30);
+    EXPECT_NEAR(j["mass_kg"].get<double>(), 58.0, 1e-9);
+    EXPECT_DOUBLE_EQ(j["map"]["height_m"].get<double>(), 1.539);
+    EXPECT_EQ(j["map"]["left_wrist"], "LARM_WRIST");
+    EXPECT_TRUE(j["suspicious"].empty()) << j["suspicious"].dump();
+
+    MIMIC_REQUIRE_FILE(g1, mimic::test::data_file("robots/unitree_g1/g1_29dof_rev_1_0.urdf"));
+    ASSERT_EQ(run_command(quoted(cli_path()) + " robot inspect --json " + quoted(g1) + " 2>/dev/null", &out), 0) << out;
+    const auto g = nlohmann::json::parse(out);
+    EXPECT_EQ(g["dof"], 29);
+    EXPECT_EQ(g["map"]["origin"], "guessed from link names");
+    EXPECT_EQ(g["map"]["head"], "head_link");
+    EXPECT_EQ(g["map"]["left_foot"], "left_ankle_roll_link");
+
+    EXPECT_EQ(run_command(quoted(cli_path()) + " robot inspect no_such_robot", &out), 2);
+    EXPECT_NE(out.find("no_such_robot: not a URDF file nor a built-in robot"), std::string::npos) << out;
+}
