@@ -21,12 +21,7 @@ using mimic::MarkerTake;
 
 namespace {
 
-std::string slurp(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
+using mimic::test::slurp;
 
 std::vector<std::string> split(const std::string& line, char sep) {
     std::vector<std::string> cells;

@@ -138,12 +138,7 @@ std::string write_temp(const std::string& name, const std::string& bytes) {
     return path;
 }
 
-std::string slurp(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream out;
-    out << in.rdbuf();
-    return out.str();
-}
+using mimic::test::slurp;
 
 // Expects a one-line FormatError naming `path` whose message contains `fragment`.
 void expect_format_error(const std::string& path, const std::string& fragment) {

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <sstream>
 #include <sys/wait.h>
 
 namespace mimic::test {
@@ -34,6 +35,13 @@ std::string temp_dir(const std::string& tag) {
                ("mimic-test-" + tag + "-" + std::to_string(rd()));
     std::filesystem::create_directories(dir);
     return dir.string();
+}
+
+std::string slurp(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
 }
 
 int run_command(const std::string& command, std::string* output) {

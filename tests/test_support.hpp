@@ -20,6 +20,8 @@ std::string cli_path();
 std::string debian_bvh(const std::string& name);
 // A fresh empty temporary directory, removed at process exit is not guaranteed.
 std::string temp_dir(const std::string& tag);
+// The whole content of a file (empty when it cannot be read).
+std::string slurp(const std::string& path);
 // Runs a shell command, returns its exit status and fills `output` with stdout+stderr.
 int run_command(const std::string& command, std::string* output = nullptr);
 

@@ -27,12 +27,7 @@ using mimic::parse_trc;
 
 namespace {
 
-std::string slurp(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
+using mimic::test::slurp;
 
 std::vector<std::string> split_lines(const std::string& text) {
     std::vector<std::string> lines;
