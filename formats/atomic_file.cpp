@@ -5,14 +5,14 @@
 #include <fstream>
 #include <system_error>
 
-#include <unistd.h>
-
 #include "format_error.hpp"
+#include "staged_directory.hpp"
 
 namespace mimic {
 
 void write_file_atomically(const std::string& path, const std::function<void(std::ostream&)>& write) {
-    const std::string tmp = path + ".tmp-" + std::to_string(::getpid());
+    // Unique per process and call: threads of one batch may write files of the same name.
+    const std::string tmp = unique_sibling(path, "tmp").string();
     try {
         {
             std::ofstream out(tmp, std::ios::binary | std::ios::trunc);

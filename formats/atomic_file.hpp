@@ -8,7 +8,7 @@
 
 namespace mimic {
 
-// Calls `write` with a stream on "<path>.tmp-<pid>"; on success flushes, checks the stream and
+// Calls `write` with a stream on "<path>.tmp-<pid>-<n>" (unique_sibling); on success flushes, checks the stream and
 // renames onto `path`. On any failure (exception from `write`, I/O error) removes the temporary
 // file and throws FormatError naming `path`.
 void write_file_atomically(const std::string& path, const std::function<void(std::ostream&)>& write);
