@@ -1,0 +1,390 @@
+#include "src/character/skeleton_character.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <iomanip>
+#include <numbers>
+#include <sstream>
+
+#include <Eigen/Geometry>
+#include <nlohmann/json.hpp>
+
+#include "formats/format_error.hpp"
+
+namespace mimic::character {
+
+namespace {
+
+std::string lower(std::string s) {
+    std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    return s;
+}
+
+const char* const kSide[2] = {"left", "right"};
+const char* const kSideName[2] = {"Left", "Right"};
+
+// First joint (not an end site) whose lower-case name is one of `names`, in the order of `names`.
+int find_named(const SkeletonTake& take, std::initializer_list<std::string> names) {
+    for (const std::string& wanted : names)
+        for (std::size_t j = 0; j < take.joint_count(); ++j)
+            if (!take.joint(j).end_site && lower(take.joint(j).name) == wanted) return int(j);
+    return -1;
+}
+
+std::vector<int> children_of(const SkeletonTake& take, int j) {
+    std::vector<int> out;
+    for (std::size_t k = 0; k < take.joint_count(); ++k)
+        if (take.joint(k).parent == j) out.push_back(int(k));
+    return out;
+}
+
+bool descends_from(const SkeletonTake& take, int j, int ancestor) {
+    for (int k = j; k >= 0; k = take.joint(std::size_t(k)).parent)
+        if (k == ancestor) return true;
+    return false;
+}
+
+[[noreturn]] void missing(const SkeletonTake& take, const std::string& role, const std::string& expected) {
+    throw FormatError(take.provenance.file, "no " + role + " joint: expected a joint named " + expected +
+                                                " (a character needs head, chest, both wrists and both ankles)");
+}
+
+// Rotation channels of a joint as axis indices, in the written order ("Zrotation Yrotation
+// Xrotation" -> 2 1 0). Skeletons without channel text (FBX) get Z X Y, which spans every rotation.
+std::vector<int> rotation_axes(const SkeletonJoint& joint, bool is_root) {
+    std::vector<int> axes;
+    std::istringstream words(joint.channels);
+    std::string w;
+    while (words >> w) {
+        const std::string l = lower(w);
+        if (l.size() == 9 && l.substr(1) == "rotation" && l[0] >= 'x' && l[0] <= 'z') axes.push_back(l[0] - 'x');
+    }
+    if (joint.channels.empty() && !joint.end_site && !is_root) axes = {2, 0, 1};
+    return axes;
+}
+
+// de Leva (1996), adjusted Zatsiorsky-Seluyanov segment masses of young adult males, % of body
+// mass: head + neck 6.94, trunk 43.46 (lower trunk 11.17), upper arm 2.71, forearm 1.62, hand 0.61,
+// thigh 14.16, shank 4.33, foot 1.37.
+std::vector<double> segment_masses(const SkeletonTake& take, const SkeletonRoles& r, double total) {
+    const std::size_t n = take.joint_count();
+    std::vector<double> pct(n, 0.0);
+    std::vector<int> spine;  // joints strictly between the root and the head
+    for (int k = take.joint(std::size_t(r.head)).parent; k > 0; k = take.joint(std::size_t(k)).parent)
+        spine.push_back(k);
+    for (std::size_t j = 0; j < n; ++j)
+        if (!take.joint(j).end_site) pct[j] = 0.2;  // clavicles, fingers, toes, hip offsets
+    pct[std::size_t(r.waist)] = 11.17;
+    for (int k : spine) pct[std::size_t(k)] = 32.29 / double(spine.size());
+    pct[std::size_t(r.head)] = 6.94;
+    for (int s = 0; s < 2; ++s) {
+        pct[std::size_t(r.shoulder[s])] = 2.71;
+        pct[std::size_t(r.elbow[s])] = 1.62;
+        pct[std::size_t(r.wrist[s])] = 0.61;
+        pct[std::size_t(r.hip[s])] = 14.16;
+        pct[std::size_t(r.knee[s])] = 4.33;
+        pct[std::size_t(r.ankle[s])] = 1.37;
+    }
+    double sum = 0.0;
+    for (double p : pct) sum += p;
+    for (double& p : pct) p *= total / sum;
+    return pct;
+}
+
+std::string vec(const Eigen::Vector3d& v) {
+    std::ostringstream s;
+    s << std::setprecision(12) << v.x() << ' ' << v.y() << ' ' << v.z();
+    return s.str();
+}
+
+std::string rpy(const Eigen::Matrix3d& R) {
+    // URDF rpy: R = Rz(yaw) Ry(pitch) Rx(roll).
+    const Eigen::Vector3d a = tait_bryan_angles(R, 2, 1, 0);
+    return vec(Eigen::Vector3d(a[2], a[1], a[0]));
+}
+
+void write_inertial(std::ostringstream& out, double mass, const Eigen::Vector3d& bone) {
+    // A rod of radius 4 cm from the joint along `bone`; tiny links get a tiny sphere.
+    const double length = bone.norm();
+    const Eigen::Vector3d u = length > 1e-9 ? Eigen::Vector3d(bone / length) : Eigen::Vector3d::UnitZ();
+    const double r = 0.04;
+    const Eigen::Matrix3d I = mass * (length * length / 12.0 + r * r / 4.0) *
+                                  (Eigen::Matrix3d::Identity() - u * u.transpose()) +
+                              mass * r * r / 2.0 * u * u.transpose();
+    out << std::setprecision(12) << "    <inertial><origin xyz=\"" << vec(bone / 2.0)
+        << "\" rpy=\"0 0 0\"/><mass value=\"" << mass << "\"/><inertia ixx=\"" << I(0, 0) << "\" ixy=\""
+        << I(0, 1) << "\" ixz=\"" << I(0, 2) << "\" iyy=\"" << I(1, 1) << "\" iyz=\"" << I(1, 2)
+        << "\" izz=\"" << I(2, 2) << "\"/></inertial>\n";
+}
+
+}  // namespace
+
+Eigen::Vector3d tait_bryan_angles(const Eigen::Matrix3d& R, int a, int b, int c) {
+    // For R = R_a(t0) R_b(t1) R_c(t2) with (a, b, c) a permutation of (0, 1, 2) and s = +1 for an
+    // even (cyclic) one: sin t1 = s R(a,c), tan t0 = -s R(b,c) / R(c,c), tan t2 = -s R(a,b) / R(a,a).
+    const double s = ((b - a + 3) % 3 == 1) ? 1.0 : -1.0;
+    const double t1 = std::asin(std::clamp(s * R(a, c), -1.0, 1.0));
+    const double t0 = std::atan2(-s * R(b, c), R(c, c));
+    const double t2 = std::atan2(-s * R(a, b), R(a, a));
+    return {t0, t1, t2};
+}
+
+SkeletonRoles find_skeleton_roles(const SkeletonTake& take) {
+    SkeletonRoles r;
+    if (take.joint_count() == 0) throw FormatError(take.provenance.file, "the skeleton has no joints");
+    r.waist = 0;
+    r.head = find_named(take, {"head"});
+    if (r.head < 0) missing(take, "head", "Head");
+    r.chest = find_named(take, {"spine1", "chest", "spine2", "upperchest", "chest2", "spine"});
+    if (r.chest < 0 || !descends_from(take, r.head, r.chest)) missing(take, "chest", "Spine1 or Chest above the hips and below the head");
+    for (int k : children_of(take, r.head))
+        if (take.joint(std::size_t(k)).end_site) r.head_end = k;
+    for (int s = 0; s < 2; ++s) {
+        const std::string side = kSide[s];
+        const std::string Side = kSideName[s];
+        r.wrist[s] = find_named(take, {side + "hand", side + "wrist"});
+        if (r.wrist[s] < 0) missing(take, side + " wrist", Side + "Hand or " + Side + "Wrist");
+        r.elbow[s] = take.joint(std::size_t(r.wrist[s])).parent;
+        r.shoulder[s] = r.elbow[s] > 0 ? take.joint(std::size_t(r.elbow[s])).parent : -1;
+        if (r.shoulder[s] <= 0) missing(take, side + " shoulder", "a parent of " + Side + "ForeArm / " + Side + "Elbow");
+        r.ankle[s] = find_named(take, {side + "foot", side + "ankle"});
+        if (r.ankle[s] < 0) missing(take, side + " ankle", Side + "Foot or " + Side + "Ankle");
+        r.knee[s] = take.joint(std::size_t(r.ankle[s])).parent;
+        r.hip[s] = r.knee[s] > 0 ? take.joint(std::size_t(r.knee[s])).parent : -1;
+        if (r.hip[s] <= 0) missing(take, side + " hip", "a parent of " + Side + "Leg / " + Side + "Knee");
+    }
+    return r;
+}
+
+SkeletonCharacter build_skeleton_character(const SkeletonTake& take, const CharacterOptions& options) {
+    SkeletonCharacter ch;
+    ch.roles = find_skeleton_roles(take);
+    const SkeletonRoles& r = ch.roles;
+    const std::size_t n = take.joint_count();
+
+    // Limb scaling: the offsets of every joint below a shoulder (resp. a hip) are the arm (leg).
+    std::vector<double> scale(n, 1.0);
+    for (std::size_t j = 0; j < n; ++j)
+        for (int s = 0; s < 2; ++s) {
+            if (int(j) != r.shoulder[s] && descends_from(take, int(j), r.shoulder[s])) scale[j] = options.arm_scale;
+            if (int(j) != r.hip[s] && descends_from(take, int(j), r.hip[s])) scale[j] = options.leg_scale;
+        }
+
+    // Rest pose in the file frame with the scaled offsets (rest rotations kept).
+    std::vector<Eigen::Vector3d> P(n);
+    std::vector<Eigen::Matrix3d> W(n);
+    for (std::size_t j = 0; j < n; ++j) {
+        const SkeletonJoint& jt = take.joint(j);
+        const Eigen::Matrix3d Rr = jt.rest_rotation.normalized().toRotationMatrix();
+        if (jt.parent < 0) {
+            P[j] = Eigen::Vector3d::Zero();
+            W[j] = Rr;
+        } else {
+            const auto p = std::size_t(jt.parent);
+            P[j] = P[p] + W[p] * (scale[j] * jt.rest_offset);
+            W[j] = W[p] * Rr;
+        }
+    }
+
+    // C: file -> character axes. Up from the hips to the head, left from the right hip to the left.
+    const Eigen::Vector3d up_raw = P[std::size_t(r.head)] - P[std::size_t(r.waist)];
+    const Eigen::Vector3d left_raw = P[std::size_t(r.hip[0])] - P[std::size_t(r.hip[1])];
+    if (up_raw.norm() < 1e-6 || left_raw.norm() < 1e-6)
+        throw FormatError(take.provenance.file, "the rest pose has the head on the hips or both hips at one point");
+    const Eigen::Vector3d up = up_raw.normalized();
+    const Eigen::Vector3d left = (left_raw - left_raw.dot(up) * up).normalized();
+    const Eigen::Vector3d forward = left.cross(up);
+    Eigen::Matrix3d& C = ch.file_to_character;
+    C.row(0) = forward.transpose();
+    C.row(1) = left.transpose();
+    C.row(2) = up.transpose();
+
+    std::vector<Eigen::Vector3d> Pc(n);
+    for (std::size_t j = 0; j < n; ++j) Pc[j] = C * P[j];
+
+    // The floor: the lowest point of either foot in the rest pose.
+    double floor_z = Pc[std::size_t(r.ankle[0])].z();
+    for (int s = 0; s < 2; ++s) {
+        double lowest = Pc[std::size_t(r.ankle[s])].z();
+        for (std::size_t j = 0; j < n; ++j)
+            if (descends_from(take, int(j), r.ankle[s])) lowest = std::min(lowest, Pc[j].z());
+        // The toe end: the descendant farthest forward.
+        double front = -1e9;
+        for (std::size_t j = 0; j < n; ++j)
+            if (descends_from(take, int(j), r.ankle[s]) && Pc[j].x() > front) {
+                front = Pc[j].x();
+                ch.roles.toe_end[s] = int(j);
+            }
+        floor_z = std::min(floor_z, lowest);
+    }
+    const Eigen::Vector3d head_top = r.head_end >= 0 ? Pc[std::size_t(r.head_end)]
+                                                     : Eigen::Vector3d(Pc[std::size_t(r.head)] + 0.1 * Eigen::Vector3d::UnitZ());
+    ch.height_m = head_top.z() - floor_z;
+    if (!(ch.height_m > 0.3 && ch.height_m < 4.0))
+        throw FormatError(take.provenance.file, "the rest pose is " + std::to_string(ch.height_m) +
+                                                    " m tall from sole to head: not a standing humanoid in metres");
+
+    // The links between the rotations of one joint weigh kAxisLinkMass each; the segments the rest.
+    constexpr double kAxisLinkMass = 1e-4;
+    std::size_t axis_links = 0;
+    for (std::size_t j = 1; j < n; ++j) {
+        const std::size_t axes = rotation_axes(take.joint(j), false).size();
+        if (!take.joint(j).end_site && axes > 1) axis_links += axes - 1;
+    }
+    const std::vector<double> mass =
+        segment_masses(take, r, options.total_mass_kg - kAxisLinkMass * double(axis_links));
+
+    std::ostringstream u;
+    u << "<?xml version=\"1.0\"?>\n"
+      << "<!-- Generated by mimic from the skeleton of " << take.provenance.file
+      << " (docs/validate-character.md). Link frames are the rest-pose joint frames turned x forward, z up;\n"
+      << "     masses are de Leva (1996) fractions of " << options.total_mass_kg << " kg; arm scale "
+      << options.arm_scale << ", leg scale " << options.leg_scale << ". -->\n"
+      << "<robot name=\"" << options.name << "\">\n";
+    for (std::size_t j = 0; j < n; ++j) {
+        const SkeletonJoint& jt = take.joint(j);
+        if (jt.end_site) continue;
+        // The bone: from the joint to the mean of its children, in the link frame.
+        Eigen::Vector3d bone = Eigen::Vector3d::Zero();
+        int count = 0;
+        for (int k : children_of(take, int(j))) {
+            bone += C * (P[std::size_t(k)] - P[j]);
+            ++count;
+        }
+        if (count > 0) bone /= count;
+        const Eigen::Matrix3d L = C * W[j] * C.transpose();  // link frame in the character world
+        bone = L.transpose() * bone;
+        const std::vector<int> axes = rotation_axes(jt, jt.parent < 0);
+        const std::string name = jt.name;
+        if (jt.parent < 0) {
+            u << "  <link name=\"" << name << "\">\n";
+            write_inertial(u, mass[j], bone);
+            u << "  </link>\n";
+            continue;
+        }
+        const auto p = std::size_t(jt.parent);
+        const std::string parent_link = take.joint(p).name;
+        const Eigen::Vector3d origin = C * (scale[j] * jt.rest_offset);
+        const Eigen::Matrix3d origin_R = C * jt.rest_rotation.normalized().toRotationMatrix() * C.transpose();
+        std::string previous = parent_link;
+        if (axes.empty()) {
+            u << "  <joint name=\"" << name << "_fixed\" type=\"fixed\"><parent link=\"" << previous
+              << "\"/><child link=\"" << name << "\"/><origin xyz=\"" << vec(origin) << "\" rpy=\""
+              << rpy(origin_R) << "\"/></joint>\n";
+        }
+        for (std::size_t a = 0; a < axes.size(); ++a) {
+            const std::string jname = name + "_" + char('x' + axes[a]);
+            const bool last = a + 1 == axes.size();
+            const std::string child = last ? name : jname + "_link";
+            const Eigen::Vector3d axis = C.col(axes[a]);
+            u << "  <joint name=\"" << jname << "\" type=\"continuous\"><parent link=\"" << previous
+              << "\"/><child link=\"" << child << "\"/><origin xyz=\""
+              << (a == 0 ? vec(origin) : std::string("0 0 0")) << "\" rpy=\""
+              << (a == 0 ? rpy(origin_R) : std::string("0 0 0")) << "\"/><axis xyz=\"" << vec(axis)
+              << "\"/><limit effort=\"500\" velocity=\"30\"/></joint>\n";
+            ch.joint_names.push_back(jname);
+            if (!last) {
+                u << "  <link name=\"" << child << "\">\n";
+                write_inertial(u, kAxisLinkMass, Eigen::Vector3d::Zero());
+                u << "  </link>\n";
+            }
+            previous = child;
+        }
+        u << "  <link name=\"" << name << "\">\n";
+        write_inertial(u, mass[j], bone);
+        u << "  </link>\n";
+    }
+    u << "</robot>\n";
+    ch.urdf = u.str();
+
+    // The map (docs/robot-map.md). Rest link frames are C W_j C^T; for BVH (W = I) they are the
+    // character axes, so directions below are in world axes turned into each link's frame.
+    auto in_link = [&](int j, const Eigen::Vector3d& v) -> std::vector<double> {
+        const Eigen::Vector3d l = (C * W[std::size_t(j)] * C.transpose()).transpose() * v;
+        return {l.x(), l.y(), l.z()};
+    };
+    nlohmann::json map;
+    map["robot"] = options.name;
+    map["notes"] = "Generated by mimic validate-character from " + take.provenance.file + ".";
+    map["height"] = ch.height_m;
+    const Eigen::Vector3d head_centre = (Pc[std::size_t(r.head)] + head_top) / 2.0;
+    map["head"] = {{"link", take.joint(std::size_t(r.head)).name},
+                   {"offset", in_link(r.head, head_centre - Pc[std::size_t(r.head)])},
+                   {"forward", in_link(r.head, Eigen::Vector3d::UnitX())}};
+    map["chest"] = {{"link", take.joint(std::size_t(r.chest)).name}, {"forward", in_link(r.chest, Eigen::Vector3d::UnitX())}};
+    map["waist"] = {{"link", take.joint(std::size_t(r.waist)).name}, {"forward", in_link(r.waist, Eigen::Vector3d::UnitX())}};
+    for (int s = 0; s < 2; ++s) {
+        const Eigen::Vector3d shoulder = Pc[std::size_t(r.shoulder[s])], elbow = Pc[std::size_t(r.elbow[s])],
+                              wrist = Pc[std::size_t(r.wrist[s])];
+        const Eigen::Vector3d forearm = (wrist - elbow).normalized();
+        // The arm-plane normal of the HN model (N = V0 x V1, V0 = shoulder - elbow, V1 = shoulder -
+        // wrist) for the elbow flexed forward: flexion turns about N, so N is the same at rest.
+        const Eigen::Vector3d flexed = elbow + (wrist - elbow).norm() * Eigen::Vector3d::UnitX();
+        const Eigen::Vector3d N = (shoulder - elbow).normalized().cross((shoulder - flexed).normalized()).normalized();
+        map[std::string(kSide[s]) + "_wrist"] = {{"link", take.joint(std::size_t(r.wrist[s])).name},
+                                                 {"forearm", in_link(r.wrist[s], forearm)},
+                                                 {"arm_normal", in_link(r.wrist[s], N)}};
+        const Eigen::Vector3d ankle = Pc[std::size_t(r.ankle[s])];
+        const Eigen::Vector3d toe = Pc[std::size_t(ch.roles.toe_end[s])];
+        const double toe_length = std::max(toe.x() - ankle.x(), 0.05);
+        const double foot_length = toe_length / 0.75;  // the ankle sits about a quarter from the heel
+        map[std::string(kSide[s]) + "_foot"] = {
+            {"link", take.joint(std::size_t(r.ankle[s])).name},
+            {"sole",
+             {{"offset", in_link(r.ankle[s], Eigen::Vector3d(0, 0, floor_z - ankle.z()))},
+              {"length", std::clamp(foot_length, 0.05, 0.5)},
+              {"width", std::clamp(0.38 * foot_length, 0.03, 0.3)},
+              {"center", {(toe_length - 0.25 * foot_length) / 2.0, (toe.y() - ankle.y()) / 2.0}}}}};
+    }
+    map["step_limits"] = {{"max_length", 0.6}, {"max_width", 0.5}, {"min_width", 0.08}, {"max_height", 0.3}};
+    map["posture"] = nlohmann::json::object();
+    ch.map_json = map.dump(2);
+    return ch;
+}
+
+Eigen::MatrixXd character_motion(const SkeletonTake& take, const SkeletonCharacter& character) {
+    const std::size_t n = take.joint_count();
+    const Eigen::Matrix3d& C = character.file_to_character;
+    Eigen::MatrixXd q(Eigen::Index(take.frame_count()), Eigen::Index(7 + character.joint_names.size()));
+    for (std::size_t f = 0; f < take.frame_count(); ++f) {
+        const auto row = Eigen::Index(f);
+        const Eigen::Vector3d p = C * take.translation(f, 0);
+        const Eigen::Quaterniond base(C * take.rotation(f, 0).normalized().toRotationMatrix() * C.transpose());
+        q.block<1, 3>(row, 0) = p.transpose();
+        q(row, 3) = base.w();
+        q(row, 4) = base.x();
+        q(row, 5) = base.y();
+        q(row, 6) = base.z();
+        Eigen::Index col = 7;
+        for (std::size_t j = 1; j < n; ++j) {
+            const SkeletonJoint& jt = take.joint(j);
+            if (jt.end_site) continue;
+            const std::vector<int> axes = rotation_axes(jt, false);
+            if (axes.empty()) continue;
+            // The channels' rotation: the local rotation relative to the rest rotation.
+            const Eigen::Matrix3d R = jt.rest_rotation.normalized().toRotationMatrix().transpose() *
+                                      take.rotation(f, j).normalized().toRotationMatrix();
+            Eigen::Vector3d angles = Eigen::Vector3d::Zero();
+            if (axes.size() == 3) {
+                angles = tait_bryan_angles(R, axes[0], axes[1], axes[2]);
+            } else {
+                // One or two channels: the angle about each axis from the rotation's log map (exact
+                // for one channel, the usual approximation for two).
+                const Eigen::AngleAxisd aa(R);
+                for (std::size_t a = 0; a < axes.size(); ++a) angles[Eigen::Index(a)] = aa.angle() * aa.axis()[axes[a]];
+            }
+            for (std::size_t a = 0; a < axes.size(); ++a, ++col) {
+                double v = angles[Eigen::Index(a)];
+                if (f > 0) {  // unwrap: the branch nearest the previous frame
+                    const double prev = q(row - 1, col);
+                    v += 2.0 * std::numbers::pi * std::round((prev - v) / (2.0 * std::numbers::pi));
+                }
+                q(row, col) = v;
+            }
+        }
+    }
+    return q;
+}
+
+}  // namespace mimic::character

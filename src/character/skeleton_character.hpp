@@ -1,0 +1,68 @@
+// A URDF character built from a skeleton take, for the character validation of the thesis's
+// chapter 3: the performer's own skeleton becomes a "robot" whose true joint motion is known, so a
+// retargeting onto it can be scored against the original angles (thesis table 3.2) and HN
+// properties (table 3.3), and a copy with other limb lengths shows what the method does with other
+// proportions.
+//
+// Construction (docs/validate-character.md):
+// - Frames. The skeleton file's axes are turned into the character frame (x forward, y left, z up)
+//   by one rotation C found from the rest pose: up from the root to the head, left from the right hip
+//   to the left hip. Every URDF link frame equals C applied to the joint's rest frame, so at q = 0 the
+//   character stands in its rest (bind) pose.
+// - Joints. A skeleton joint with rotation channels "A B C" (BVH order, R = R_A R_B R_C) becomes three
+//   revolute joints "<name>_a", "_b", "_c" in that order about C e_A, C e_B, C e_C, the first carrying
+//   the rest offset; the last child link carries the joint's own name. The root is the floating base.
+//   Joints are continuous (no limits): a character's angles are what the take says.
+// - Masses. de Leva (1996) segment mass fractions of a 70 kg adult by default; each segment a rod
+//   from the joint to its children, so the CoM and inertias are plausible, not measured.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "formats/skeleton_take.hpp"
+
+namespace mimic::character {
+
+struct CharacterOptions {
+    std::string name = "character";
+    double arm_scale = 1.0;      // upper arm, forearm and hand lengths (thesis 3.4: x0.8)
+    double leg_scale = 1.0;      // thigh, shank and foot lengths (thesis 3.4: x1.2)
+    double total_mass_kg = 70.0;
+};
+
+// The skeleton joints that carry HN elements, found by name (Left/Right prefixes; CMU's
+// Hand/ForeArm/Arm and Foot/Leg/UpLeg, or Wrist/Elbow/Shoulder and Ankle/Knee/Hip).
+struct SkeletonRoles {
+    int waist = -1, chest = -1, head = -1, head_end = -1;
+    int shoulder[2] = {-1, -1}, elbow[2] = {-1, -1}, wrist[2] = {-1, -1};  // [0] left, [1] right
+    int hip[2] = {-1, -1}, knee[2] = {-1, -1}, ankle[2] = {-1, -1}, toe_end[2] = {-1, -1};
+};
+
+// FormatError naming the take's file and the missing role (e.g. "no left wrist joint: expected a
+// joint named LeftHand or LeftWrist").
+SkeletonRoles find_skeleton_roles(const SkeletonTake& take);
+
+struct SkeletonCharacter {
+    std::string urdf;                  // URDF text
+    std::string map_json;              // its robot map (docs/robot-map.md)
+    std::vector<std::string> joint_names;  // URDF joint names in file order
+    Eigen::Matrix3d file_to_character = Eigen::Matrix3d::Identity();  // C
+    SkeletonRoles roles;
+    double height_m = 0.0;             // sole to head top in the rest pose
+};
+
+SkeletonCharacter build_skeleton_character(const SkeletonTake& take, const CharacterOptions& options = {});
+
+// The take's own motion as configurations of the character: rows are frames, columns
+// [base x y z, qw qx qy qz, joint angles in character.joint_names order]. Angles are the Tait-Bryan
+// decomposition of each local rotation in its channel order, unwrapped frame to frame.
+Eigen::MatrixXd character_motion(const SkeletonTake& take, const SkeletonCharacter& character);
+
+// R = R_a(t0) R_b(t1) R_c(t2) for distinct axes a, b, c in {0, 1, 2}: the middle angle in
+// [-pi/2, pi/2] (the principal branch).
+Eigen::Vector3d tait_bryan_angles(const Eigen::Matrix3d& R, int a, int b, int c);
+
+}  // namespace mimic::character
