@@ -21,8 +21,8 @@ HumanTake build_human_take(MarkerTake take, const HumanOptions& options) {
     const std::string file = take.provenance.file;
     HumanTake h;
     MarkerSetProfile profile;
-    if (!options.marker_set.empty()) {
-        profile = find_marker_set(options.marker_set);
+    if (options.profile || !options.marker_set.empty()) {
+        profile = options.profile ? *options.profile : find_marker_set(options.marker_set);
         const auto ranked = rank_marker_sets(take.names(), {profile});
         h.marker_set_match = ranked.front().score();
         h.notes.push_back("marker set " + profile.name + " (as asked): " + percent(h.marker_set_match) + " of its markers present");

@@ -3,6 +3,7 @@
 // Cleaning (gap filling, low-pass) runs first, on the markers the marker set uses.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,7 @@ struct CleaningOptions {
 
 struct HumanOptions {
     std::string marker_set;          // built-in name or profile file; empty: chosen from the labels
+    std::optional<MarkerSetProfile> profile;  // a profile already loaded; wins over marker_set
     CleaningOptions cleaning;
     CalibrationOptions calibration;  // target_height_m = robot height (0: no scaling)
     HnOptions hn;
