@@ -121,22 +121,37 @@ TEST(SynthMarkers, GapsRemoveExactlyTheAskedSamples) {
     EXPECT_THROW(capture::synthesize_markers(c.take, c.map, c.placement, o), FormatError);
 }
 
-// Markers synthesized from CMU 01_01 and their HN model (the marker pipeline, with its default
-// cleaning) against the HN model of the same skeleton's joints. They differ by construction:
-// markers sit on the skin, joints inside, and the marker rules read a body part through them
-// (head band centroid = head centre, wrist bar centroid = wrist joint, but the elbow marker is
-// 3.5 cm lateral of the elbow joint, the shoulder marker 4 cm above the shoulder joint, the foot
-// centroid 2 cm behind the ankle-toe midpoint and the waist centroid 3 cm behind the hip joints).
-// The worst angles and distances over all frames are asserted against bounds derived from those
-// offsets (see each line); the measured values are printed.
+// Markers synthesized from CMU 01_01 and their HN model (the marker pipeline with its default
+// cleaning: RTS fill, 6 Hz zero-phase low-pass) against the HN model of the same skeleton's joints.
+// They differ by construction, since markers sit on the skin and joints inside; the bounds follow
+// from the cmu41 placement (samples/markersets/cmu41.json):
+// - floor origin: the marker feet (heel, ankle, toe, MT5 centroid) sit 2 cm behind and 1.5 cm
+//   lateral of the ankle-toe midpoint, so the two floor frames are shifted; positions are compared
+//   after expressing the joints' origin in the markers' floor frame (the rotations agree: the
+//   offsets are mirror-symmetric);
+// - head and hands: the head-band and wrist-bar centroids are the head centre and the wrist joint,
+//   so what is left is the low-pass filter on the markers (fast punches and jumps in 01_01);
+// - feet and CoM: the foot centroid is 2 cm from the joints' foot point, the waist centroid 3 cm
+//   behind the hip joints' midpoint (Harrington's ASIS/PSIS positions);
+// - forearm: the elbow marker is 3.5 cm lateral of the elbow joint, over a 20 cm forearm: up to
+//   atan(3.5 / 20) = 10 deg;
+// - arm plane normal: that lateral offset is along the normal itself, so the plane through the
+//   markers tilts by atan(3.5 cm / h), h the distance of the elbow from the shoulder-wrist line: a
+//   few degrees for a bent arm, anything for a straight one (where the normal is undefined and
+//   held). Compared where h > 10 cm: within atan(0.035 / h) + 4 deg (measured + 2.8 deg: the
+//   shoulder marker 4 cm above the joint and the low-pass);
+// - foot directions: the heel -> toe/MT5 line vs the joints' foot axis, 3 deg apart at rest (MT5
+//   is lateral); on the jumps the foot pitches and rolls and the two lines project differently on
+//   the floor (worst 29 deg, one frame of a landing).
 TEST(SynthMarkers, HnOfTheMarkersAgreesWithTheHnOfTheJoints) {
     MIMIC_REQUIRE_FILE(path, test::debian_bvh("01_01.bvh"));
     const Cmu c = load_cmu(path);
-    HumanTake markers = build_human_take(capture::synthesize_markers(c.take, c.map, c.placement));
-    SkeletonTake take = c.take;
-    const HumanTake joints = skeleton_human_take(take);
+    const HumanTake markers = build_human_take(capture::synthesize_markers(c.take, c.map, c.placement));
+    const HumanTake joints = skeleton_human_take(c.take);
     ASSERT_EQ(markers.hn.size(), joints.hn.size());
     EXPECT_EQ(markers.marker_set.profile.name, "cmu41");
+    const Eigen::Vector3d shift = markers.calibration.to_floor(joints.calibration.origin);
+    EXPECT_LT(shift.norm(), 0.05);
 
     struct Stat {
         double sum2 = 0.0, worst = 0.0;
@@ -145,16 +160,65 @@ TEST(SynthMarkers, HnOfTheMarkersAgreesWithTheHnOfTheJoints) {
         double rms() const { return n ? std::sqrt(sum2 / double(n)) : 0.0; }
     };
     std::array<Stat, kHnElementCount> stat{};
-    for (std::size_t f = 0; f < joints.hn.size(); ++f)
+    double worst_excess = -1e9;  // arm normal error minus its bound, worst over compared frames
+    std::size_t arm_frames = 0;
+    const int sho[2] = {joints.markers.find("LSHOULDER"), joints.markers.find("RSHOULDER")};
+    const int elb[2] = {joints.markers.find("LELBOW"), joints.markers.find("RELBOW")};
+    const int wri[2] = {joints.markers.find("LWRIST"), joints.markers.find("RWRIST")};
+    for (std::size_t f = 0; f < joints.hn.size(); ++f) {
         for (std::size_t e = 0; e < kHnElementCount; ++e) {
             const HnElement el = HnElement(e);
             ASSERT_TRUE(markers.hn[f].is_valid(el)) << f << " " << hn_element_name(el);
             const Eigen::Vector3d a = markers.hn[f][el], b = joints.hn[f][el];
-            stat[e].add(hn_element_is_direction(el) ? angle_deg(a, b) : (a - b).norm());
+            if (el == HnElement::left_arm_normal || el == HnElement::right_arm_normal) {
+                const int side = el == HnElement::left_arm_normal ? 0 : 1;
+                const Eigen::Vector3d S = joints.markers.at(f, std::size_t(sho[side]));
+                const Eigen::Vector3d E = joints.markers.at(f, std::size_t(elb[side]));
+                const Eigen::Vector3d W = joints.markers.at(f, std::size_t(wri[side]));
+                const double h = (E - S).cross((W - S).normalized()).norm();
+                if (h < 0.10) continue;
+                const double bound = std::atan(0.035 / h) * 180.0 / M_PI;
+                worst_excess = std::max(worst_excess, angle_deg(a, b) - bound);
+                ++arm_frames;
+            }
+            stat[e].add(hn_element_is_direction(el) ? angle_deg(a, b) : (a - shift - b).norm());
         }
+    }
     for (std::size_t e = 0; e < kHnElementCount; ++e)
         std::printf("%-20s rms %8.4f  max %8.4f %s\n", std::string(hn_element_name(HnElement(e))).c_str(), stat[e].rms(),
                     stat[e].worst, hn_element_is_direction(HnElement(e)) ? "deg" : "m");
+    std::printf("arm normals: %zu frames with h > 10 cm, worst error minus bound %.2f deg\n", arm_frames, worst_excess);
+
+    auto rms = [&](HnElement e) { return stat[std::size_t(e)].rms(); };
+    auto worst = [&](HnElement e) { return stat[std::size_t(e)].worst; };
+    // Measured (01_01, 2751 frames): head 1.4 / 9.1 mm, hands 1.8 / 8.4 mm (rms / max).
+    for (HnElement e : {HnElement::head_position, HnElement::left_hand, HnElement::right_hand}) {
+        EXPECT_LT(rms(e), 0.003) << hn_element_name(e);
+        EXPECT_LT(worst(e), 0.015) << hn_element_name(e);
+    }
+    // Head, chest, waist: 0.2-0.6 deg rms, 1.9-3.9 deg worst.
+    for (HnElement e : {HnElement::head_forward, HnElement::chest_normal, HnElement::waist_forward}) {
+        EXPECT_LT(rms(e), 1.0) << hn_element_name(e);
+        EXPECT_LT(worst(e), 5.0) << hn_element_name(e);
+    }
+    // Forearms: the elbow marker's offset shows, 10.0 deg rms, 11.4 worst; atan(0.035/0.197) = 10.1.
+    for (HnElement e : {HnElement::left_forearm, HnElement::right_forearm}) {
+        EXPECT_GT(rms(e), 8.0) << hn_element_name(e);
+        EXPECT_LT(worst(e), 12.5) << hn_element_name(e);
+    }
+    EXPECT_GT(arm_frames, 2000u);
+    EXPECT_LT(worst_excess, 4.0);
+    // Feet 2.5 cm rms, 4.5 cm worst; foot directions 3.8-4.4 deg rms; CoM 3.4 cm rms, 5.7 cm worst.
+    for (HnElement e : {HnElement::left_foot, HnElement::right_foot}) {
+        EXPECT_LT(rms(e), 0.03) << hn_element_name(e);
+        EXPECT_LT(worst(e), 0.05) << hn_element_name(e);
+    }
+    for (HnElement e : {HnElement::left_foot_forward, HnElement::right_foot_forward}) {
+        EXPECT_LT(rms(e), 5.0) << hn_element_name(e);
+        EXPECT_LT(worst(e), 30.0) << hn_element_name(e);
+    }
+    EXPECT_LT(rms(HnElement::com), 0.04);
+    EXPECT_LT(worst(HnElement::com), 0.06);
 }
 
 // The command end to end, as the retarget demo uses it: synthesize cmu41 markers from 01_01 and

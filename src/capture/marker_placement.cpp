@@ -49,7 +49,7 @@ MarkerPlacement parse_marker_placement(std::string_view profile_json, const std:
     for (const auto& [name, value] : placement->json().items()) {
         const JsonField m(source, "placement." + name, value);
         m.require_object("{\"on\": role, \"at\": point, \"offset\": [forward, left, up]}");
-        m.allow_only({"on", "at", "offset", "parent_frame"});
+        m.allow_only({"on", "at", "offset", "parent_frame", "level"});
         PlacedMarker pm;
         pm.name = name;
         const JsonField on = m.at("on", "the role of the joint that carries the marker");
@@ -58,6 +58,10 @@ MarkerPlacement parse_marker_placement(std::string_view profile_json, const std:
         if (auto pf = m.find("parent_frame")) {
             if (!pf->json().is_boolean()) pf->fail("true or false");
             pm.parent_frame = pf->json().get<bool>();
+        }
+        if (auto lv = m.find("level")) {
+            if (!lv->json().is_boolean()) lv->fail("true or false");
+            pm.level = lv->json().get<bool>();
         }
         pm.at_a = std::string(skeleton_role_name(pm.on));
         if (auto at = m.find("at")) {
@@ -107,6 +111,10 @@ std::vector<BoundMarker> bind_placement(const MarkerPlacement& placement, const 
         }
         Eigen::Vector3d at = rest_point(m.at_a, map, rest);
         if (!m.at_b.empty()) at = (1.0 - m.at_t) * at + m.at_t * rest_point(m.at_b, map, rest);
+        if (m.level) {
+            const Eigen::Vector3d up = map.rest_axes.col(2);
+            at += (rest.positions[std::size_t(map[m.on])] - at).dot(up) * up;
+        }
         const Eigen::Vector3d world = at + map.rest_axes * m.offset;
         const std::size_t c = std::size_t(b.carrier);
         b.local = rest.orientations[c].conjugate() * (world - rest.positions[c]);

@@ -14,6 +14,8 @@
 // at:     the point of the rest pose the offset starts from: a role, "head_top" / "left_toe_tip" /
 //         "right_toe_tip" (end sites), or [a, b, t] = (1 - t) a + t b. Default: the `on` joint.
 // offset: metres along forward, left, up of the rest pose.
+// level:  the `at` point is first moved to the height of the `on` joint in the rest pose (a point
+//         ahead of the ankle along the foot, at the ankle's height: a horizontal foot axis).
 #pragma once
 
 #include <string>
@@ -32,6 +34,7 @@ struct PlacedMarker {
     bool parent_frame = false;
     std::string at_a, at_b;        // named points; at_b empty unless interpolated
     double at_t = 0.0;
+    bool level = false;
     Eigen::Vector3d offset = Eigen::Vector3d::Zero();  // forward, left, up (m)
 };
 
