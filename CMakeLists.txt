@@ -81,7 +81,7 @@ file(GLOB_RECURSE MIMIC_CORE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src
 add_library(mimic_core STATIC ${MIMIC_CORE_SOURCES} ${MIMIC_EMBEDDED_CPP})
 target_include_directories(mimic_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mimic_core PUBLIC mimic_formats Eigen3::Eigen nlohmann_json::nlohmann_json
-                                 PRIVATE PkgConfig::URDFDOM mimic_warnings)
+                                 PRIVATE PkgConfig::URDFDOM assimp::assimp mimic_warnings)
 set_source_files_properties(${PROJECT_SOURCE_DIR}/src/core/source_paths.cpp PROPERTIES
                             COMPILE_DEFINITIONS MIMIC_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")
 

@@ -2,6 +2,7 @@
 // merges fixed-joint children (inertia by the parallel-axis theorem) into their parent body.
 #include "src/robot/robot_model.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -134,6 +135,7 @@ private:
         const int frame = static_cast<int>(m_.frames.size()) - 1;
         add_inertia(link, body, body_M_link);
         add_visuals(link, frame);
+        add_collisions(link, frame);
         // urdfdom fills child_joints and child_links together, in the same order.
         for (std::size_t k = 0; k < link.child_joints.size() && k < link.child_links.size(); ++k) {
             const urdf::Joint* joint = link.child_joints[k].get();
@@ -279,6 +281,55 @@ private:
             if (out.path.empty())
                 m_.warnings.push_back("link '" + link.name + "': mesh '" + mesh.filename + "' not found");
             m_.meshes.push_back(out);
+        }
+    }
+
+    // <collision> elements kept as written; a missing mesh is a warning (the link then has no proxy).
+    void add_collisions(const urdf::Link& link, int frame) {
+        for (const urdf::CollisionSharedPtr& collision : link.collision_array) {
+            if (!collision || !collision->geometry) continue;
+            CollisionGeometry out;
+            out.link = link.name;
+            out.frame = frame;
+            out.origin = to_se3(collision->origin);
+            const urdf::Geometry& g = *collision->geometry;
+            switch (g.type) {
+                case urdf::Geometry::BOX: {
+                    const auto& box = static_cast<const urdf::Box&>(g);
+                    out.kind = CollisionGeometry::Kind::Box;
+                    out.size = Eigen::Vector3d(box.dim.x, box.dim.y, box.dim.z);
+                    break;
+                }
+                case urdf::Geometry::CYLINDER: {
+                    const auto& cylinder = static_cast<const urdf::Cylinder&>(g);
+                    out.kind = CollisionGeometry::Kind::Cylinder;
+                    out.size = Eigen::Vector3d(cylinder.radius, cylinder.length, 0.0);
+                    break;
+                }
+                case urdf::Geometry::SPHERE:
+                    out.kind = CollisionGeometry::Kind::Sphere;
+                    out.size = Eigen::Vector3d(static_cast<const urdf::Sphere&>(g).radius, 0.0, 0.0);
+                    break;
+                case urdf::Geometry::MESH: {
+                    const auto& mesh = static_cast<const urdf::Mesh&>(g);
+                    out.kind = CollisionGeometry::Kind::Mesh;
+                    out.uri = mesh.filename;
+                    out.scale = Eigen::Vector3d(mesh.scale.x, mesh.scale.y, mesh.scale.z);
+                    out.path = resolve_mesh(mesh.filename);
+                    if (out.path.empty())
+                        m_.warnings.push_back("link '" + link.name + "': collision mesh '" + mesh.filename +
+                                              "' not found");
+                    break;
+                }
+                default:
+                    continue;
+            }
+            const double biggest = std::max(out.size.cwiseAbs().maxCoeff(), out.scale.cwiseAbs().maxCoeff());
+            if (!finite(collision->origin) || !out.size.allFinite() || !out.scale.allFinite() ||
+                (out.size.array() < 0.0).any() || biggest > kMaxLength)
+                throw FormatError(m_.source, "link '" + link.name +
+                                                 "' has a collision with a non-finite, negative or huge origin or size");
+            m_.collisions.push_back(out);
         }
     }
 

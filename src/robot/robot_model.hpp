@@ -73,6 +73,20 @@ struct VisualMesh {
     Eigen::Vector3d scale = Eigen::Vector3d::Ones();
 };
 
+// A URDF <collision> element of a link, as written (SI). src/collision/ turns it into a convex proxy.
+struct CollisionGeometry {
+    enum class Kind { Box, Cylinder, Sphere, Mesh };
+    std::string link;
+    int frame = 0;
+    Kind kind = Kind::Box;
+    Eigen::Vector3d size = Eigen::Vector3d::Zero();  // box: full edge lengths; cylinder: radius, length, 0;
+                                                     // sphere: radius, 0, 0; mesh: unused
+    std::string uri;   // mesh: as written in the URDF
+    std::string path;  // mesh: resolved file path ("" when it could not be found)
+    Eigen::Vector3d scale = Eigen::Vector3d::Ones();  // mesh scale
+    SE3 origin;        // link frame -> geometry frame
+};
+
 struct RobotModel {
     std::string name;    // <robot name>
     std::string source;  // the URDF file (or the name given to load_urdf_string), for messages
@@ -82,6 +96,7 @@ struct RobotModel {
     std::vector<Joint> joints;     // actuated joints, joints[j].body == j + 1
     std::vector<Frame> frames;     // every URDF link
     std::vector<VisualMesh> meshes;
+    std::vector<CollisionGeometry> collisions;  // every <collision> of every link, in link order
     std::vector<double> subtree_mass;  // per body: mass of the body and all its descendants
     double total_mass = 0.0;
     Eigen::Vector3d gravity{0.0, 0.0, -9.81};  // world, m/s^2

@@ -1,0 +1,91 @@
+#include "src/collision/collision_model.hpp"
+
+#include <exception>
+
+#include <Eigen/Geometry>
+
+#include "src/collision/mesh_capsule.hpp"
+
+namespace mimic::collision {
+namespace {
+
+using Geometry = robot::CollisionGeometry;
+
+// A rotation whose z column is `axis`.
+Eigen::Matrix3d frame_with_z(const Eigen::Vector3d& axis) {
+    return Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis).toRotationMatrix();
+}
+
+// The proxy of one <collision>; false (and a warning) when it has none.
+bool make_shape(const robot::RobotModel& model, const Geometry& g, LinkShape& out, std::vector<std::string>& warnings) {
+    out.frame_M_shape = g.origin;
+    switch (g.kind) {
+        case Geometry::Kind::Box:
+            out.shape.kind = ShapeKind::Box;
+            out.shape.half_extents = 0.5 * g.size;
+            return true;
+        case Geometry::Kind::Sphere:
+            out.shape.kind = ShapeKind::Sphere;
+            out.shape.radius = g.size.x();
+            return true;
+        case Geometry::Kind::Cylinder:
+            out.shape.kind = ShapeKind::Cylinder;
+            out.shape.radius = g.size.x();
+            out.shape.half_length = 0.5 * g.size.y();
+            return true;
+        case Geometry::Kind::Mesh:
+            break;
+    }
+    if (g.path.empty()) {
+        warnings.push_back(model.source + ": link '" + g.link + "': collision mesh '" + g.uri +
+                           "' not found: the link has no collision proxy for it");
+        return false;
+    }
+    try {
+        const CapsuleFit fit = fit_capsule(load_mesh_vertices(g.path, g.scale));
+        robot::SE3 mesh_M_capsule;
+        mesh_M_capsule.R = frame_with_z(fit.axis);
+        mesh_M_capsule.p = fit.centre;
+        out.frame_M_shape = g.origin * mesh_M_capsule;
+        out.shape.kind = ShapeKind::Capsule;
+        out.shape.radius = fit.radius;
+        out.shape.half_length = fit.half_length;
+        return true;
+    } catch (const std::exception& e) {
+        warnings.push_back(model.source + ": link '" + g.link + "': collision mesh unusable (" + e.what() +
+                           "): the link has no collision proxy for it");
+        return false;
+    }
+}
+
+}  // namespace
+
+CollisionModel build_collision_model(const robot::RobotModel& model) {
+    CollisionModel out;
+    std::vector<int> link_of_frame(model.frames.size(), -1);
+    for (const Geometry& g : model.collisions) {
+        LinkShape s;
+        if (!make_shape(model, g, s, out.warnings)) continue;
+        const auto f = static_cast<std::size_t>(g.frame);
+        if (link_of_frame[f] < 0) {
+            link_of_frame[f] = static_cast<int>(out.links.size());
+            out.links.push_back(CollisionLink{g.link, g.frame, model.frames[f].body});
+        }
+        s.link = link_of_frame[f];
+        s.frame = g.frame;
+        out.shapes.push_back(s);
+    }
+    return out;
+}
+
+void place(const LinkShape& s, const robot::SE3& oMf, ConvexShape& out) {
+    out.kind = s.shape.kind;
+    out.half_extents = s.shape.half_extents;
+    out.radius = s.shape.radius;
+    out.half_length = s.shape.half_length;
+    out.R.noalias() = oMf.R * s.frame_M_shape.R;
+    out.p.noalias() = oMf.R * s.frame_M_shape.p;
+    out.p += oMf.p;
+}
+
+}  // namespace mimic::collision

@@ -1,0 +1,27 @@
+// Penetration depth of two convex shapes given only by their support mappings: GJK decides whether
+// they intersect (Gilbert, Johnson, Keerthi, IEEE J. Robotics and Automation 4(2), 1988), and when
+// they do, EPA expands GJK's simplex inside the Minkowski difference A - B to the boundary point
+// nearest the origin, whose distance is the penetration depth (van den Bergen, "Proximity Queries
+// and Penetration Depth Computation on 3D Game Objects", GDC 2001). Used for the pairs without a
+// closed form (cylinders, capsule-box). Fixed-size buffers on the stack: no allocation.
+#pragma once
+
+#include "src/collision/convex_shape.hpp"
+
+namespace mimic::collision {
+
+struct GjkEpaOptions {
+    double tolerance = 1e-6;  // m: EPA stops when the support point improves the bound by less
+    int max_gjk_iterations = 64;
+    int max_epa_iterations = 96;
+};
+
+// Penetration depth of a and b, each grown by margin / 2 (> 0 when they overlap by more than the
+// tolerance; 0 when they are apart or touch). The depth is a lower bound within `tolerance` when EPA
+// converges, and EPA's best lower bound when it runs out of iterations.
+double gjk_epa_depth(const ConvexShape& a, const ConvexShape& b, double margin, const GjkEpaOptions& options = {});
+
+// GJK alone: whether a and b (grown by margin / 2 each) overlap.
+bool gjk_intersect(const ConvexShape& a, const ConvexShape& b, double margin, const GjkEpaOptions& options = {});
+
+}  // namespace mimic::collision
