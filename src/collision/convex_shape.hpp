@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>  // cross()
 
 namespace mimic::collision {
 

@@ -7,7 +7,6 @@
 
 #include <Eigen/Eigenvalues>
 #include <assimp/Importer.hpp>
-#include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
 #include "formats/format_error.hpp"
@@ -91,7 +90,7 @@ void collect(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent
 
 std::vector<Eigen::Vector3d> load_mesh_vertices(const std::string& path, const Eigen::Vector3d& scale) {
     Assimp::Importer importer;
-    const aiScene* scene = importer.ReadFile(path, aiProcess_JoinIdenticalVertices);
+    const aiScene* scene = importer.ReadFile(path, 0);
     if (!scene || !scene->mRootNode) {
         const std::string why = importer.GetErrorString();
         throw FormatError(path, "cannot read mesh" + (why.empty() ? std::string() : ": " + why));
