@@ -1,0 +1,261 @@
+// Virtual markers on a skeleton take (mimic synth-markers): placement, determinism, noise, gaps,
+// and the HN model of the synthesized markers against the HN model of the skeleton's joints.
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "formats/capture_file.hpp"
+#include "formats/format_error.hpp"
+#include "formats/skeleton_reader.hpp"
+#include "src/capture/synthetic_markers.hpp"
+#include "src/hn/skeleton_hn.hpp"
+#include "test_support.hpp"
+
+using namespace mimic;
+
+namespace {
+
+double angle_deg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+    return std::atan2(a.cross(b).norm(), a.dot(b)) * 180.0 / M_PI;
+}
+
+struct Cmu {
+    SkeletonTake take;
+    SkeletonMap map;
+    MarkerPlacement placement;
+};
+
+Cmu load_cmu(const std::string& path) {
+    Cmu c{read_skeleton(path), {}, find_marker_placement("cmu41")};
+    drop_tpose_frame(c.take);
+    c.map = map_skeleton(c.take);
+    return c;
+}
+
+std::string quoted(const std::string& s) { return "'" + s + "'"; }
+
+}  // namespace
+
+TEST(SynthMarkers, Cmu41MarkersSitAtTheirOffsetsOnEveryFrame) {
+    MIMIC_REQUIRE_FILE(path, test::debian_bvh("01_01.bvh"));
+    const Cmu c = load_cmu(path);
+    const MarkerTake m = capture::synthesize_markers(c.take, c.map, c.placement);
+    ASSERT_EQ(m.marker_count(), 41u);
+    ASSERT_EQ(m.frame_count(), c.take.frame_count());
+    EXPECT_DOUBLE_EQ(m.rate_hz(), c.take.rate_hz());
+    // The built-in cmu41 profile recognises its own synthesized labels completely.
+    const auto ranked = rank_marker_sets(m.names(), builtin_marker_sets());
+    EXPECT_EQ(ranked.front().profile->name, "cmu41");
+    EXPECT_DOUBLE_EQ(ranked.front().score(), 1.0);
+
+    const int lsho = m.find("LSHO"), lwra = m.find("LWRA"), lwrb = m.find("LWRB"), lhee = m.find("LHEE");
+    const std::size_t shoulder = std::size_t(c.map[SkeletonRole::left_shoulder]);
+    const std::size_t wrist = std::size_t(c.map[SkeletonRole::left_wrist]);
+    double worst_sho = 0.0, worst_mid = 0.0, worst_bar = 0.0;
+    for (std::size_t f = 0; f < m.frame_count(); f += 7) {
+        const SkeletonPose pose = c.take.world_pose(f);
+        // LSHO rides the clavicle 4 cm above the shoulder joint, which the clavicle carries too.
+        worst_sho = std::max(worst_sho, std::abs((m.at(f, std::size_t(lsho)) - pose.positions[shoulder]).norm() - 0.04));
+        // The wrist bar: markers 3 cm either side of the wrist joint.
+        const Eigen::Vector3d a = m.at(f, std::size_t(lwra)), b = m.at(f, std::size_t(lwrb));
+        worst_mid = std::max(worst_mid, (0.5 * (a + b) - pose.positions[wrist]).norm());
+        worst_bar = std::max(worst_bar, std::abs((a - b).norm() - 0.06));
+        ASSERT_TRUE(m.at(f, std::size_t(lhee)).allFinite());
+    }
+    EXPECT_LT(worst_sho, 1e-12);
+    EXPECT_LT(worst_mid, 1e-12);
+    EXPECT_LT(worst_bar, 1e-12);
+}
+
+TEST(SynthMarkers, NoiseIsReproducibleFromTheSeedAndHasTheAskedSpread) {
+    MIMIC_REQUIRE_FILE(path, test::debian_bvh("01_01.bvh"));
+    const Cmu c = load_cmu(path);
+    const MarkerTake clean = capture::synthesize_markers(c.take, c.map, c.placement);
+    capture::SynthOptions o;
+    o.noise_mm = 2.0;
+    o.seed = 7;
+    const MarkerTake a = capture::synthesize_markers(c.take, c.map, c.placement, o);
+    const MarkerTake b = capture::synthesize_markers(c.take, c.map, c.placement, o);
+    o.seed = 8;
+    const MarkerTake other = capture::synthesize_markers(c.take, c.map, c.placement, o);
+    EXPECT_EQ(a.positions(), b.positions());
+    EXPECT_NE(a.positions(), other.positions());
+    double sum = 0.0, sum2 = 0.0;
+    for (std::size_t i = 0; i < a.positions().size(); ++i) {
+        const double d = (a.positions()[i] - clean.positions()[i]) * 1e3;
+        sum += d;
+        sum2 += d * d;
+    }
+    const double n = double(a.positions().size());  // 2751 frames x 41 markers x 3 = 338,373 samples
+    const double mean = sum / n, sd = std::sqrt(sum2 / n - mean * mean);
+    EXPECT_NEAR(sd, 2.0, 0.02);   // 1% of sigma: the standard error of sd is sigma / sqrt(2n) = 0.12%
+    EXPECT_NEAR(mean, 0.0, 0.02);
+}
+
+TEST(SynthMarkers, GapsRemoveExactlyTheAskedSamples) {
+    MIMIC_REQUIRE_FILE(path, test::debian_bvh("01_01.bvh"));
+    const Cmu c = load_cmu(path);
+    capture::SynthOptions o;
+    o.gaps = capture::parse_gap_spec("LWRA:1.0:0.5,random:4:0.25");
+    ASSERT_EQ(o.gaps.size(), 5u);
+    const MarkerTake m = capture::synthesize_markers(c.take, c.map, c.placement, o);
+    const std::size_t lwra = std::size_t(m.find("LWRA"));
+    EXPECT_TRUE(m.visible(119, lwra));
+    for (std::size_t f = 120; f < 180; ++f) EXPECT_FALSE(m.visible(f, lwra)) << f;  // 120 Hz: frames 120-179
+    EXPECT_TRUE(m.visible(180, lwra));
+    std::size_t missing = 0;
+    for (std::size_t mk = 0; mk < m.marker_count(); ++mk) missing += gap_stats(m, mk).missing_frames;
+    EXPECT_LE(missing, 60u + 4u * 30u);   // random gaps may overlap
+    EXPECT_GE(missing, 60u + 30u);
+    const MarkerTake again = capture::synthesize_markers(c.take, c.map, c.placement, o);
+    for (std::size_t i = 0; i < m.positions().size(); ++i)
+        ASSERT_EQ(std::isnan(m.positions()[i]), std::isnan(again.positions()[i]));
+
+    EXPECT_THROW(capture::parse_gap_spec("LWRA:1.0"), FormatError);
+    EXPECT_THROW(capture::parse_gap_spec("random:2.5:0.1"), FormatError);
+    EXPECT_THROW(capture::parse_gap_spec("LWRA:x:0.1"), FormatError);
+    o.gaps = capture::parse_gap_spec("NOPE:0:0.1");
+    EXPECT_THROW(capture::synthesize_markers(c.take, c.map, c.placement, o), FormatError);
+}
+
+// Markers synthesized from CMU 01_01 and their HN model (the marker pipeline with its default
+// cleaning: RTS fill, 6 Hz zero-phase low-pass) against the HN model of the same skeleton's joints.
+// They differ by construction, since markers sit on the skin and joints inside; the bounds follow
+// from the cmu41 placement (samples/markersets/cmu41.json):
+// - floor origin: the marker feet (heel, ankle, toe, MT5 centroid) sit 2 cm behind and 1.5 cm
+//   lateral of the ankle-toe midpoint, so the two floor frames are shifted; positions are compared
+//   after expressing the joints' origin in the markers' floor frame (the rotations agree: the
+//   offsets are mirror-symmetric);
+// - head and hands: the head-band and wrist-bar centroids are the head centre and the wrist joint,
+//   so what is left is the low-pass filter on the markers (fast punches and jumps in 01_01);
+// - feet and CoM: the foot centroid is 2 cm from the joints' foot point, the waist centroid 3 cm
+//   behind the hip joints' midpoint (Harrington's ASIS/PSIS positions);
+// - forearm: the elbow marker is 3.5 cm lateral of the elbow joint, over a 20 cm forearm: up to
+//   atan(3.5 / 20) = 10 deg;
+// - arm plane normal: that lateral offset is along the normal itself, so the plane through the
+//   markers tilts by atan(3.5 cm / h), h the distance of the elbow from the shoulder-wrist line: a
+//   few degrees for a bent arm, anything for a straight one (where the normal is undefined and
+//   held). Compared where h > 10 cm: within atan(0.035 / h) + 4 deg (measured + 2.8 deg: the
+//   shoulder marker 4 cm above the joint and the low-pass);
+// - foot directions: the heel -> toe/MT5 line vs the joints' foot axis, 3 deg apart at rest (MT5
+//   is lateral); on the jumps the foot pitches and rolls and the two lines project differently on
+//   the floor (worst 29 deg, one frame of a landing).
+TEST(SynthMarkers, HnOfTheMarkersAgreesWithTheHnOfTheJoints) {
+    MIMIC_REQUIRE_FILE(path, test::debian_bvh("01_01.bvh"));
+    const Cmu c = load_cmu(path);
+    const HumanTake markers = build_human_take(capture::synthesize_markers(c.take, c.map, c.placement));
+    const HumanTake joints = skeleton_human_take(c.take);
+    ASSERT_EQ(markers.hn.size(), joints.hn.size());
+    EXPECT_EQ(markers.marker_set.profile.name, "cmu41");
+    const Eigen::Vector3d shift = markers.calibration.to_floor(joints.calibration.origin);
+    EXPECT_LT(shift.norm(), 0.05);
+
+    struct Stat {
+        double sum2 = 0.0, worst = 0.0;
+        std::size_t n = 0;
+        void add(double v) { sum2 += v * v, worst = std::max(worst, v), ++n; }
+        double rms() const { return n ? std::sqrt(sum2 / double(n)) : 0.0; }
+    };
+    std::array<Stat, kHnElementCount> stat{};
+    double worst_excess = -1e9;  // arm normal error minus its bound, worst over compared frames
+    std::size_t arm_frames = 0;
+    const int sho[2] = {joints.markers.find("LSHOULDER"), joints.markers.find("RSHOULDER")};
+    const int elb[2] = {joints.markers.find("LELBOW"), joints.markers.find("RELBOW")};
+    const int wri[2] = {joints.markers.find("LWRIST"), joints.markers.find("RWRIST")};
+    for (std::size_t f = 0; f < joints.hn.size(); ++f) {
+        for (std::size_t e = 0; e < kHnElementCount; ++e) {
+            const HnElement el = HnElement(e);
+            ASSERT_TRUE(markers.hn[f].is_valid(el)) << f << " " << hn_element_name(el);
+            const Eigen::Vector3d a = markers.hn[f][el], b = joints.hn[f][el];
+            if (el == HnElement::left_arm_normal || el == HnElement::right_arm_normal) {
+                const int side = el == HnElement::left_arm_normal ? 0 : 1;
+                const Eigen::Vector3d S = joints.markers.at(f, std::size_t(sho[side]));
+                const Eigen::Vector3d E = joints.markers.at(f, std::size_t(elb[side]));
+                const Eigen::Vector3d W = joints.markers.at(f, std::size_t(wri[side]));
+                const double h = (E - S).cross((W - S).normalized()).norm();
+                if (h < 0.10) continue;
+                const double bound = std::atan(0.035 / h) * 180.0 / M_PI;
+                worst_excess = std::max(worst_excess, angle_deg(a, b) - bound);
+                ++arm_frames;
+            }
+            stat[e].add(hn_element_is_direction(el) ? angle_deg(a, b) : (a - shift - b).norm());
+        }
+    }
+    for (std::size_t e = 0; e < kHnElementCount; ++e)
+        std::printf("%-20s rms %8.4f  max %8.4f %s\n", std::string(hn_element_name(HnElement(e))).c_str(), stat[e].rms(),
+                    stat[e].worst, hn_element_is_direction(HnElement(e)) ? "deg" : "m");
+    std::printf("arm normals: %zu frames with h > 10 cm, worst error minus bound %.2f deg\n", arm_frames, worst_excess);
+
+    auto rms = [&](HnElement e) { return stat[std::size_t(e)].rms(); };
+    auto worst = [&](HnElement e) { return stat[std::size_t(e)].worst; };
+    // Measured (01_01, 2751 frames): head 1.4 / 9.1 mm, hands 1.8 / 8.4 mm (rms / max).
+    for (HnElement e : {HnElement::head_position, HnElement::left_hand, HnElement::right_hand}) {
+        EXPECT_LT(rms(e), 0.003) << hn_element_name(e);
+        EXPECT_LT(worst(e), 0.015) << hn_element_name(e);
+    }
+    // Head, chest, waist: 0.2-0.6 deg rms, 1.9-3.9 deg worst.
+    for (HnElement e : {HnElement::head_forward, HnElement::chest_normal, HnElement::waist_forward}) {
+        EXPECT_LT(rms(e), 1.0) << hn_element_name(e);
+        EXPECT_LT(worst(e), 5.0) << hn_element_name(e);
+    }
+    // Forearms: the elbow marker's offset shows, 10.0 deg rms, 11.4 worst; atan(0.035/0.197) = 10.1.
+    for (HnElement e : {HnElement::left_forearm, HnElement::right_forearm}) {
+        EXPECT_GT(rms(e), 8.0) << hn_element_name(e);
+        EXPECT_LT(worst(e), 12.5) << hn_element_name(e);
+    }
+    EXPECT_GT(arm_frames, 2000u);
+    EXPECT_LT(worst_excess, 4.0);
+    // Feet 2.5 cm rms, 4.5 cm worst; foot directions 3.8-4.4 deg rms; CoM 3.4 cm rms, 5.7 cm worst.
+    for (HnElement e : {HnElement::left_foot, HnElement::right_foot}) {
+        EXPECT_LT(rms(e), 0.03) << hn_element_name(e);
+        EXPECT_LT(worst(e), 0.05) << hn_element_name(e);
+    }
+    for (HnElement e : {HnElement::left_foot_forward, HnElement::right_foot_forward}) {
+        EXPECT_LT(rms(e), 5.0) << hn_element_name(e);
+        EXPECT_LT(worst(e), 30.0) << hn_element_name(e);
+    }
+    EXPECT_LT(rms(HnElement::com), 0.04);
+    EXPECT_LT(worst(HnElement::com), 0.06);
+}
+
+// The command end to end, as the retarget demo uses it: synthesize cmu41 markers from 01_01 and
+// compute their HN model with `mimic hn`.
+TEST(CliSynthMarkers, TrcAndC3dFromABvhTakeReadBackAndFeedMimicHn) {
+    MIMIC_REQUIRE_FILE(path, test::debian_bvh("01_01.bvh"));
+    const std::string dir = test::temp_dir("cli-synth");
+    const std::string cli = quoted(test::cli_path());
+    std::string out;
+    ASSERT_EQ(test::run_command(cli + " synth-markers " + quoted(path) + " --markerset cmu41 --noise-mm 0.5 --seed 3 "
+                                "--gaps LELB:2:0.3 -o " + quoted(dir + "/01_01.trc"), &out), 0) << out;
+    EXPECT_NE(out.find("dropped the leading T-pose frame"), std::string::npos) << out;
+    const MarkerTake trc = read_marker_file(dir + "/01_01.trc");
+    EXPECT_EQ(trc.marker_count(), 41u);
+    EXPECT_EQ(trc.frame_count(), 2751u);  // 2752 frames less the T-pose
+    EXPECT_EQ(gap_stats(trc, std::size_t(trc.find("LELB"))).missing_frames, 36u);  // 0.3 s at 120 Hz
+
+    ASSERT_EQ(test::run_command(cli + " synth-markers " + quoted(path) + " --z-up -o " + quoted(dir + "/01_01.c3d"), &out), 0) << out;
+    const MarkerTake c3d = read_marker_file(dir + "/01_01.c3d");
+    EXPECT_EQ(c3d.frame_count(), 2751u);
+    EXPECT_EQ(c3d.marker_count(), 41u);
+
+    ASSERT_EQ(test::run_command(cli + " hn " + quoted(dir + "/01_01.trc") + " -o " + quoted(dir + "/hn.csv"), &out), 0) << out;
+    EXPECT_NE(out.find("marker set cmu41 chosen from the labels: 28 of 28 markers"), std::string::npos) << out;
+    EXPECT_NE(out.find("up axis +y"), std::string::npos) << out;
+    std::ifstream csv(dir + "/hn.csv");
+    std::size_t lines = 0;
+    for (std::string line; std::getline(csv, line);) ++lines;
+    EXPECT_EQ(lines, 2752u);  // header + 2751 frames
+    ASSERT_EQ(test::run_command(cli + " hn " + quoted(dir + "/01_01.c3d") + " -o " + quoted(dir + "/hn_z.csv"), &out), 0) << out;
+    EXPECT_NE(out.find("up axis +z"), std::string::npos) << out;
+
+    // Refusals: exit 2, one line naming what was wrong, no output file.
+    EXPECT_EQ(test::run_command(cli + " synth-markers " + quoted(path) + " --gaps LELB:2 -o " + quoted(dir + "/bad.trc"), &out), 2);
+    EXPECT_NE(out.find("--gaps"), std::string::npos) << out;
+    EXPECT_EQ(test::run_command(cli + " synth-markers " + quoted(path) + " --markerset nope -o " + quoted(dir + "/bad.trc"), &out), 2);
+    EXPECT_NE(out.find("nope"), std::string::npos) << out;
+    EXPECT_FALSE(std::filesystem::exists(dir + "/bad.trc"));
+    std::filesystem::remove_all(dir);
+}
