@@ -146,7 +146,7 @@ TEST(SkeletonCharacter, ASkeletonWithoutHandsIsRefusedNamingTheJoint) {
     } catch (const mimic::FormatError& e) {
         const std::string what = e.what();
         EXPECT_NE(what.find("handless.bvh"), std::string::npos) << what;
-        EXPECT_NE(what.find("LeftHand"), std::string::npos) << what;
+        EXPECT_NE(what.find("wrist"), std::string::npos) << what;
     }
 }
 

@@ -22,15 +22,6 @@ std::string lower(std::string s) {
 }
 
 const char* const kSide[2] = {"left", "right"};
-const char* const kSideName[2] = {"Left", "Right"};
-
-// First joint (not an end site) whose lower-case name is one of `names`, in the order of `names`.
-int find_named(const SkeletonTake& take, std::initializer_list<std::string> names) {
-    for (const std::string& wanted : names)
-        for (std::size_t j = 0; j < take.joint_count(); ++j)
-            if (!take.joint(j).end_site && lower(take.joint(j).name) == wanted) return int(j);
-    return -1;
-}
 
 std::vector<int> children_of(const SkeletonTake& take, int j) {
     std::vector<int> out;
@@ -45,10 +36,20 @@ bool descends_from(const SkeletonTake& take, int j, int ancestor) {
     return false;
 }
 
-[[noreturn]] void missing(const SkeletonTake& take, const std::string& role, const std::string& expected) {
-    throw FormatError(take.provenance.file, "no " + role + " joint: expected a joint named " + expected +
-                                                " (a character needs head, chest, both wrists and both ankles)");
-}
+// The joints of the roles the character needs, side 0 left and 1 right.
+struct Roles {
+    int waist, chest, head, head_end;
+    int shoulder[2], elbow[2], wrist[2], hip[2], knee[2], ankle[2];
+    explicit Roles(const SkeletonMap& m)
+        : waist(m[SkeletonRole::pelvis]), chest(m[SkeletonRole::chest]), head(m[SkeletonRole::head]),
+          head_end(m.head_top),
+          shoulder{m[SkeletonRole::left_shoulder], m[SkeletonRole::right_shoulder]},
+          elbow{m[SkeletonRole::left_elbow], m[SkeletonRole::right_elbow]},
+          wrist{m[SkeletonRole::left_wrist], m[SkeletonRole::right_wrist]},
+          hip{m[SkeletonRole::left_hip], m[SkeletonRole::right_hip]},
+          knee{m[SkeletonRole::left_knee], m[SkeletonRole::right_knee]},
+          ankle{m[SkeletonRole::left_ankle], m[SkeletonRole::right_ankle]} {}
+};
 
 // Rotation channels of a joint as axis indices, in the written order ("Zrotation Yrotation
 // Xrotation" -> 2 1 0). Skeletons without channel text (FBX) get Z X Y, which spans every rotation.
@@ -67,11 +68,11 @@ std::vector<int> rotation_axes(const SkeletonJoint& joint, bool is_root) {
 // de Leva (1996), adjusted Zatsiorsky-Seluyanov segment masses of young adult males, % of body
 // mass: head + neck 6.94, trunk 43.46 (lower trunk 11.17), upper arm 2.71, forearm 1.62, hand 0.61,
 // thigh 14.16, shank 4.33, foot 1.37.
-std::vector<double> segment_masses(const SkeletonTake& take, const SkeletonRoles& r, double total) {
+std::vector<double> segment_masses(const SkeletonTake& take, const Roles& r, double total) {
     const std::size_t n = take.joint_count();
     std::vector<double> pct(n, 0.0);
     std::vector<int> spine;  // joints strictly between the root and the head
-    for (int k = take.joint(std::size_t(r.head)).parent; k > 0; k = take.joint(std::size_t(k)).parent)
+    for (int k = take.joint(std::size_t(r.head)).parent; k >= 0 && k != r.waist; k = take.joint(std::size_t(k)).parent)
         spine.push_back(k);
     for (std::size_t j = 0; j < n; ++j)
         if (!take.joint(j).end_site) pct[j] = 0.2;  // clavicles, fingers, toes, hip offsets
@@ -130,37 +131,20 @@ Eigen::Vector3d tait_bryan_angles(const Eigen::Matrix3d& R, int a, int b, int c)
     return {t0, t1, t2};
 }
 
-SkeletonRoles find_skeleton_roles(const SkeletonTake& take) {
-    SkeletonRoles r;
-    if (take.joint_count() == 0) throw FormatError(take.provenance.file, "the skeleton has no joints");
-    r.waist = 0;
-    r.head = find_named(take, {"head"});
-    if (r.head < 0) missing(take, "head", "Head");
-    r.chest = find_named(take, {"spine1", "chest", "spine2", "upperchest", "chest2", "spine"});
-    if (r.chest < 0 || !descends_from(take, r.head, r.chest)) missing(take, "chest", "Spine1 or Chest above the hips and below the head");
-    for (int k : children_of(take, r.head))
-        if (take.joint(std::size_t(k)).end_site) r.head_end = k;
-    for (int s = 0; s < 2; ++s) {
-        const std::string side = kSide[s];
-        const std::string Side = kSideName[s];
-        r.wrist[s] = find_named(take, {side + "hand", side + "wrist"});
-        if (r.wrist[s] < 0) missing(take, side + " wrist", Side + "Hand or " + Side + "Wrist");
-        r.elbow[s] = take.joint(std::size_t(r.wrist[s])).parent;
-        r.shoulder[s] = r.elbow[s] > 0 ? take.joint(std::size_t(r.elbow[s])).parent : -1;
-        if (r.shoulder[s] <= 0) missing(take, side + " shoulder", "a parent of " + Side + "ForeArm / " + Side + "Elbow");
-        r.ankle[s] = find_named(take, {side + "foot", side + "ankle"});
-        if (r.ankle[s] < 0) missing(take, side + " ankle", Side + "Foot or " + Side + "Ankle");
-        r.knee[s] = take.joint(std::size_t(r.ankle[s])).parent;
-        r.hip[s] = r.knee[s] > 0 ? take.joint(std::size_t(r.knee[s])).parent : -1;
-        if (r.hip[s] <= 0) missing(take, side + " hip", "a parent of " + Side + "Leg / " + Side + "Knee");
-    }
-    return r;
+SkeletonCharacter build_skeleton_character(const SkeletonTake& take, const CharacterOptions& options) {
+    return build_skeleton_character(take, map_skeleton(take), options);
 }
 
-SkeletonCharacter build_skeleton_character(const SkeletonTake& take, const CharacterOptions& options) {
+SkeletonCharacter build_skeleton_character(const SkeletonTake& take, const SkeletonMap& skeleton,
+                                           const CharacterOptions& options) {
     SkeletonCharacter ch;
-    ch.roles = find_skeleton_roles(take);
-    const SkeletonRoles& r = ch.roles;
+    ch.skeleton = skeleton;
+    for (std::size_t k = 0; k < kSkeletonRoleCount; ++k)
+        if (skeleton.joint[k] >= 0) ch.role_joints[k] = take.joint(std::size_t(skeleton.joint[k])).name;
+    const Roles r(skeleton);
+    if (take.joint(std::size_t(r.waist)).parent >= 0 && take.joint(std::size_t(r.waist)).parent != 0)
+        throw FormatError(take.provenance.file, "the pelvis joint '" + take.joint(std::size_t(r.waist)).name +
+                                                    "' is not the root or its child: not a humanoid character");
     const std::size_t n = take.joint_count();
 
     // Limb scaling: the offsets of every joint below a shoulder (resp. a hip) are the arm (leg).
@@ -187,18 +171,9 @@ SkeletonCharacter build_skeleton_character(const SkeletonTake& take, const Chara
         }
     }
 
-    // C: file -> character axes. Up from the hips to the head, left from the right hip to the left.
-    const Eigen::Vector3d up_raw = P[std::size_t(r.head)] - P[std::size_t(r.waist)];
-    const Eigen::Vector3d left_raw = P[std::size_t(r.hip[0])] - P[std::size_t(r.hip[1])];
-    if (up_raw.norm() < 1e-6 || left_raw.norm() < 1e-6)
-        throw FormatError(take.provenance.file, "the rest pose has the head on the hips or both hips at one point");
-    const Eigen::Vector3d up = up_raw.normalized();
-    const Eigen::Vector3d left = (left_raw - left_raw.dot(up) * up).normalized();
-    const Eigen::Vector3d forward = left.cross(up);
+    // C: file -> character axes (forward, left, up as rows).
     Eigen::Matrix3d& C = ch.file_to_character;
-    C.row(0) = forward.transpose();
-    C.row(1) = left.transpose();
-    C.row(2) = up.transpose();
+    C = skeleton.rest_axes.transpose();
 
     std::vector<Eigen::Vector3d> Pc(n);
     for (std::size_t j = 0; j < n; ++j) Pc[j] = C * P[j];
@@ -209,13 +184,6 @@ SkeletonCharacter build_skeleton_character(const SkeletonTake& take, const Chara
         double lowest = Pc[std::size_t(r.ankle[s])].z();
         for (std::size_t j = 0; j < n; ++j)
             if (descends_from(take, int(j), r.ankle[s])) lowest = std::min(lowest, Pc[j].z());
-        // The toe end: the descendant farthest forward.
-        double front = -1e9;
-        for (std::size_t j = 0; j < n; ++j)
-            if (descends_from(take, int(j), r.ankle[s]) && Pc[j].x() > front) {
-                front = Pc[j].x();
-                ch.roles.toe_end[s] = int(j);
-            }
         floor_z = std::min(floor_z, lowest);
     }
     const Eigen::Vector3d head_top = r.head_end >= 0 ? Pc[std::size_t(r.head_end)]
@@ -326,7 +294,10 @@ SkeletonCharacter build_skeleton_character(const SkeletonTake& take, const Chara
                                                  {"forearm", in_link(r.wrist[s], forearm)},
                                                  {"arm_normal", in_link(r.wrist[s], N)}};
         const Eigen::Vector3d ankle = Pc[std::size_t(r.ankle[s])];
-        const Eigen::Vector3d toe = Pc[std::size_t(ch.roles.toe_end[s])];
+        // The toe end: the ankle's descendant farthest forward.
+        Eigen::Vector3d toe = ankle;
+        for (std::size_t j = 0; j < n; ++j)
+            if (descends_from(take, int(j), r.ankle[s]) && Pc[j].x() > toe.x()) toe = Pc[j];
         const double toe_length = std::max(toe.x() - ankle.x(), 0.05);
         const double foot_length = toe_length / 0.75;  // the ankle sits about a quarter from the heel
         map[std::string(kSide[s]) + "_foot"] = {

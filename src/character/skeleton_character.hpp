@@ -5,9 +5,11 @@
 // proportions.
 //
 // Construction (docs/validate-character.md):
+// - Roles. Which joint is the head, a wrist, an ankle... comes from the skeleton map
+//   (src/hn/skeleton_map.hpp), the same one the HN model of a skeleton and synth-markers use.
 // - Frames. The skeleton file's axes are turned into the character frame (x forward, y left, z up)
-//   by one rotation C found from the rest pose: up from the root to the head, left from the right hip
-//   to the left hip. Every URDF link frame equals C applied to the joint's rest frame, so at q = 0 the
+//   by the rotation C = SkeletonMap::rest_axes^T (up from the pelvis to the head, left from the
+//   right hip to the left hip). Every URDF link frame equals C applied to the joint's rest frame, so at q = 0 the
 //   character stands in its rest (bind) pose.
 // - Joints. A skeleton joint with rotation channels "A B C" (BVH order, R = R_A R_B R_C) becomes three
 //   revolute joints "<name>_a", "_b", "_c" in that order about C e_A, C e_B, C e_C, the first carrying
@@ -17,12 +19,14 @@
 //   from the joint to its children, so the CoM and inertias are plausible, not measured.
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
 
 #include "formats/skeleton_take.hpp"
+#include "src/hn/skeleton_map.hpp"
 
 namespace mimic::character {
 
@@ -33,28 +37,24 @@ struct CharacterOptions {
     double total_mass_kg = 70.0;
 };
 
-// The skeleton joints that carry HN elements, found by name (Left/Right prefixes; CMU's
-// Hand/ForeArm/Arm and Foot/Leg/UpLeg, or Wrist/Elbow/Shoulder and Ankle/Knee/Hip).
-struct SkeletonRoles {
-    int waist = -1, chest = -1, head = -1, head_end = -1;
-    int shoulder[2] = {-1, -1}, elbow[2] = {-1, -1}, wrist[2] = {-1, -1};  // [0] left, [1] right
-    int hip[2] = {-1, -1}, knee[2] = {-1, -1}, ankle[2] = {-1, -1}, toe_end[2] = {-1, -1};
-};
-
-// FormatError naming the take's file and the missing role (e.g. "no left wrist joint: expected a
-// joint named LeftHand or LeftWrist").
-SkeletonRoles find_skeleton_roles(const SkeletonTake& take);
-
 struct SkeletonCharacter {
     std::string urdf;                  // URDF text
     std::string map_json;              // its robot map (docs/robot-map.md)
     std::vector<std::string> joint_names;  // URDF joint names in file order
     Eigen::Matrix3d file_to_character = Eigen::Matrix3d::Identity();  // C
-    SkeletonRoles roles;
+    SkeletonMap skeleton;              // the roles of the take's joints
+    std::array<std::string, kSkeletonRoleCount> role_joints;  // role -> skeleton joint (= link) name
     double height_m = 0.0;             // sole to head top in the rest pose
+
+    const std::string& skeleton_joint_name(SkeletonRole r) const { return role_joints[std::size_t(r)]; }
 };
 
+// Throws FormatError naming the take's file when a role is missing (map_skeleton) or the rest pose
+// is not a standing humanoid in metres.
 SkeletonCharacter build_skeleton_character(const SkeletonTake& take, const CharacterOptions& options = {});
+// The same with a skeleton map found beforehand.
+SkeletonCharacter build_skeleton_character(const SkeletonTake& take, const SkeletonMap& skeleton,
+                                           const CharacterOptions& options = {});
 
 // The take's own motion as configurations of the character: rows are frames, columns
 // [base x y z, qw qx qy qz, joint angles in character.joint_names order]. Angles are the Tait-Bryan
