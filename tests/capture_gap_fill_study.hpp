@@ -14,6 +14,7 @@
 #include "src/capture/kalman_gap_fill.hpp"
 #include "src/capture/rigid_segment_fill.hpp"
 #include "src/capture/rts_gap_fill.hpp"
+#include "src/hn/hn_take.hpp"
 
 namespace mimic::test {
 
@@ -29,7 +30,8 @@ inline constexpr std::size_t kStudyMarginFrames = 12;  // 0.1 s of data on both 
 inline constexpr std::uint64_t kStudySeed = 20261214;
 
 // Rows per gap length: "kalman", "rts", "linear", "spline" on all trials; "rigid" and, for
-// comparison on the same gaps, "rts@rigid" on the trials where three segment mates stay visible.
+// comparison on the same gaps, "rts@rigid" on the trials where three segment mates stay visible;
+// "pipeline" (build_human_take's cleaning: rigid on long gaps, then RTS) on all trials.
 inline std::vector<GapFillStudyRow> run_gap_fill_study(const MarkerTake& take, const capture::SegmentGroups& groups) {
     using namespace capture;
     std::vector<GapFillStudyRow> rows;
@@ -53,6 +55,12 @@ inline std::vector<GapFillStudyRow> run_gap_fill_study(const MarkerTake& take, c
         add("spline", trials, [](MarkerTake& t, std::size_t m) { cubic_spline_fill_marker(t, m); });
         add("rigid", with_mates, [&](MarkerTake& t, std::size_t m) { rigid_segment_fill_marker(t, m, resolved); });
         add("rts@rigid", with_mates, [](MarkerTake& t, std::size_t m) { rts_fill_marker(t, m); });
+        // What build_human_take does (CleaningOptions defaults): rigid on gaps of 0.3 s and more
+        // where three mates are measured, RTS for the rest.
+        add("pipeline", trials, [&](MarkerTake& t, std::size_t m) {
+            rigid_segment_fill_marker(t, m, resolved, CleaningOptions{}.rigid);
+            rts_fill_marker(t, m, CleaningOptions{}.gap_fill);
+        });
     }
     return rows;
 }

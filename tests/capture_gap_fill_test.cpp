@@ -369,6 +369,12 @@ void expect_temporal_targets(const std::vector<mimic::test::GapFillStudyRow>& ro
         EXPECT_GT(rms(rows, gap_s, "kalman"), rts) << gap_s << " s";
         EXPECT_EQ(mimic::test::find_row(rows, gap_s, "kalman")->score.unfilled, 0u);
         EXPECT_EQ(mimic::test::find_row(rows, gap_s, "rts")->score.unfilled, 0u);
+        // The pipeline's cleaning is the smoother on short gaps and the segment on long ones: never
+        // worse than the smoother alone, much better from 0.5 s.
+        const double pipeline = rms(rows, gap_s, "pipeline");
+        if (gap_s < 0.3) EXPECT_EQ(pipeline, rts) << gap_s << " s";
+        else EXPECT_LT(pipeline, 0.9 * rts) << gap_s << " s";
+        EXPECT_EQ(mimic::test::find_row(rows, gap_s, "pipeline")->score.unfilled, 0u);
     }
 }
 

@@ -141,6 +141,43 @@ TEST(HnCleaning, FillsTheShortGapsOfCmuAndMarksThem) {
     EXPECT_NE(h.notes[1].find("cleaning: 3 missing samples filled"), std::string::npos) << h.notes[1];
 }
 
+TEST(HnCleaning, RebuildsALongGapFromTheSegmentMatesAndMarksIt) {
+    MIMIC_REQUIRE_FILE(path, test::data_file("mocap/cmu_02_05.c3d"));
+    const MarkerTake truth = read_marker_file(path);
+    MarkerTake cut = truth;
+    const std::size_t lfhd = std::size_t(cut.find("LFHD"));
+    for (std::size_t f = 600; f < 720; ++f) cut.set_missing(f, lfhd);  // 1 s; RFHD, LBHD, RBHD stay seen
+    HumanOptions rigid;  // compare the filled samples themselves: no low-pass
+    rigid.cleaning.low_pass = false;
+    HumanOptions smoother_only = rigid;
+    smoother_only.cleaning.rigid_fill = false;
+    const HumanTake h = build_human_take(cut, rigid), s = build_human_take(cut, smoother_only);
+    EXPECT_NE(h.notes[1].find("cleaning: 123 missing samples filled (120 from rigid segments, 3 by the RTS smoother"),
+              std::string::npos) << h.notes[1];
+    EXPECT_NE(s.notes[1].find("cleaning: 123 missing samples filled (0 from rigid segments, 123 by the RTS smoother"),
+              std::string::npos) << s.notes[1];
+    // Errors in the lab frame: undo the calibration of the filled samples.
+    auto error = [&](const HumanTake& t, double& rms) {
+        const FloorCalibration& c = t.calibration;
+        double worst = 0.0, sum2 = 0.0;
+        for (std::size_t f = 600; f < 720; ++f) {
+            EXPECT_TRUE(t.markers.filled(f, lfhd));
+            const Eigen::Vector3d lab = c.rotation.transpose() * (t.markers.at(f, lfhd) / c.scale) + c.origin;
+            const double e = (lab - truth.at(f, lfhd)).norm();
+            worst = std::max(worst, e), sum2 += e * e;
+        }
+        rms = std::sqrt(sum2 / 120.0);
+        return worst;
+    };
+    double rigid_rms = 0.0, smoother_rms = 0.0;
+    const double rigid_worst = error(h, rigid_rms), smoother_worst = error(s, smoother_rms);
+    EXPECT_FALSE(h.markers.filled(599, lfhd));
+    std::printf("LFHD 1 s gap: rigid %.2f mm rms %.2f worst, RTS alone %.2f rms %.2f worst\n", rigid_rms * 1e3,
+                rigid_worst * 1e3, smoother_rms * 1e3, smoother_worst * 1e3);
+    EXPECT_LT(rigid_rms, 0.5 * smoother_rms);
+    EXPECT_LT(rigid_worst, smoother_worst);
+}
+
 TEST(HnStraightArm, NormalStaysFiniteUnitAndContinuous) {
     MIMIC_REQUIRE_FILE(path, test::data_file("mocap/pig_static_trial.c3d"));
     MarkerTake take = read_marker_file(path);

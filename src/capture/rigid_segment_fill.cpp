@@ -91,7 +91,9 @@ std::size_t rigid_segment_fill_marker(MarkerTake& take, std::size_t marker, cons
                                       const RigidSegmentFillOptions& options) {
     const std::size_t min_mates = std::max<std::size_t>(options.min_mates, 3);
     std::size_t filled = 0;
+    const double min_gap_frames = options.min_gap_s * take.rate_hz();
     for (const auto& g : find_gaps(take, marker)) {
+        if (double(g.count) < min_gap_frames) continue;
         // The mate set can change inside a gap; references are searched again only when it does.
         std::vector<std::size_t> mates, refs_before, refs_after;
         for (std::size_t f = g.first; f < g.end(); ++f) {

@@ -33,6 +33,10 @@ struct RigidSegmentFillOptions {
     // A reference whose mates do not fit the current mates within this residual means the
     // "segment" is not rigid there (a mislabel or a soft-tissue swing): it is not used.
     double max_fit_rms_m = 0.01;
+    // Gaps shorter than this are left to the temporal fills: over a short gap the RTS smoother is
+    // more exact than a skin-marker segment (CMU 0.1 s: 1.9 mm vs 3.1 mm), over a long one the
+    // segment wins by far (CMU 1 s: 13 mm vs 89 mm). 0: every gap.
+    double min_gap_s = 0.0;
 };
 
 // Segment groups as marker indices into one take.

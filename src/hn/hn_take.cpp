@@ -58,10 +58,20 @@ HumanTake build_human_take(MarkerTake take, const HumanOptions& options) {
     for (const auto& n : h.marker_set.notes) h.notes.push_back(n);
 
     if (options.cleaning.fill_gaps) {
-        const std::size_t filled = capture::rts_fill(take, options.cleaning.gap_fill);
+        // Rigid first, on the long gaps: where three segment mates are measured it rebuilds the
+        // marker from the segment's own motion (docs/capture-cleaning.md: 6-13 mm RMS over 1 s
+        // gaps on the real takes, where the smoother is off by 5-9 cm); the smoother then
+        // bridges what is left from both sides.
+        std::size_t rigid = 0;
+        if (options.cleaning.rigid_fill && !profile.segments.empty()) {
+            capture::SegmentGroups groups;
+            for (const auto& seg : profile.segments) groups.push_back(seg.markers);
+            rigid = capture::rigid_segment_fill(take, groups, options.cleaning.rigid).filled;
+        }
+        const std::size_t smoothed = capture::rts_fill(take, options.cleaning.gap_fill);
         std::ostringstream s;
-        s << "cleaning: " << filled << " missing samples filled (RTS smoother, gaps up to "
-          << options.cleaning.gap_fill.max_gap_s << " s)";
+        s << "cleaning: " << rigid + smoothed << " missing samples filled (" << rigid << " from rigid segments, "
+          << smoothed << " by the RTS smoother, gaps up to " << options.cleaning.gap_fill.max_gap_s << " s)";
         h.notes.push_back(s.str());
     }
     if (options.cleaning.low_pass) {

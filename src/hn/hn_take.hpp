@@ -10,6 +10,7 @@
 #include "formats/marker_take.hpp"
 #include "src/capture/butterworth.hpp"
 #include "src/capture/floor_calibration.hpp"
+#include "src/capture/rigid_segment_fill.hpp"
 #include "src/capture/rts_gap_fill.hpp"
 #include "src/hn/hn_frame.hpp"
 #include "src/hn/hn_model.hpp"
@@ -17,9 +18,19 @@
 
 namespace mimic {
 
-// Offline cleaning before calibration (thesis 4.2; docs/capture-cleaning.md): gaps filled by the
-// RTS smoother over the constant-acceleration model, then a zero-phase Butterworth low-pass.
+// Offline cleaning before calibration (thesis 4.2; docs/capture-cleaning.md): a marker lost while
+// three of its segment mates are measured is rebuilt from them (the profile's "segments"), the
+// remaining gaps are filled by the RTS smoother over the constant-acceleration model, then a
+// zero-phase Butterworth low-pass.
 struct CleaningOptions {
+    bool rigid_fill = true;          // needs the profile's segments; with fill_gaps only
+    // Gaps of 0.3 s and more (docs/capture-cleaning.md: from 0.25-0.5 s on the segment beats the
+    // smoother on both real takes; below, the smoother is better on the CMU take).
+    capture::RigidSegmentFillOptions rigid = [] {
+        capture::RigidSegmentFillOptions o;
+        o.min_gap_s = 0.3;
+        return o;
+    }();
     bool fill_gaps = true;
     capture::RtsGapFillOptions gap_fill;
     bool low_pass = true;

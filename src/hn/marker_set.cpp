@@ -144,6 +144,16 @@ MarkerSetProfile parse_marker_set(std::string_view json_text, const std::string&
         p.landmarks.push_back(std::move(l));
     }
 
+    if (j.contains("segments")) {
+        if (!j["segments"].is_object()) bad_key(source, "segments", "an object: segment name -> list of marker names");
+        for (const auto& [name, markers] : j["segments"].items()) {
+            SegmentDef s;
+            s.name = name;
+            s.markers = string_list(markers, source, "segments." + name);
+            p.segments.push_back(std::move(s));
+        }
+    }
+
     // Defaults first, then the profile's own rules.
     std::array<bool, kHnElementCount> defined{};
     auto take_rules = [&](const json& elements, const std::string& where) {

@@ -3,7 +3,9 @@
 //   landmarks: name -> list of alternatives, each a list of markers whose centroid is the landmark
 //              (the first alternative whose markers all exist in the take is used for the whole take,
 //              so a landmark never jumps between definitions mid-take);
-//   elements:  HN element -> rule on landmarks (defaults in samples/markersets/hn_elements.json).
+//   elements:  HN element -> rule on landmarks (defaults in samples/markersets/hn_elements.json);
+//   segments:  optional rigid groups, segment name -> markers (gap filling);
+//   placement: optional, where each marker sits on the body (src/capture/marker_placement.hpp).
 // The profile of a take is chosen from its labels (rank_marker_sets) unless the user names one.
 #pragma once
 
@@ -41,6 +43,13 @@ struct HnRule {
     bool neutral = false;
 };
 
+// Markers on one body segment that keep their mutual distances (rigid-segment gap filling,
+// src/capture/rigid_segment_fill.hpp).
+struct SegmentDef {
+    std::string name;
+    std::vector<std::string> markers;
+};
+
 struct MarkerSetProfile {
     std::string name;
     std::string title;
@@ -48,6 +57,7 @@ struct MarkerSetProfile {
     double head_top_offset_m = 0.0;  // top of the head above the highest head marker
     std::vector<LandmarkDef> landmarks;
     std::array<HnRule, kHnElementCount> rules;
+    std::vector<SegmentDef> segments;  // optional "segments": name -> markers
 
     const LandmarkDef* find_landmark(std::string_view landmark) const;
 };
