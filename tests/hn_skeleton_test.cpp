@@ -6,6 +6,7 @@
 
 #include "formats/format_error.hpp"
 #include "formats/skeleton_reader.hpp"
+#include "src/capture/synthetic_markers.hpp"
 #include "src/hn/skeleton_hn.hpp"
 #include "test_support.hpp"
 
@@ -128,6 +129,43 @@ TEST_P(SkeletonHn, RotatedAndZUpCopiesGiveTheSameModel) {
             for (std::size_t e = 0; e < kHnElementCount; ++e)
                 worst = std::max(worst, (copy.hn[f].value[e] - reference.hn[f].value[e]).norm());
         EXPECT_LT(worst, 1e-9);
+    }
+}
+
+// The same takes through markers: cmu41 and Plug-in Gait markers synthesized on the skeleton (with
+// 0.5 mm noise), then the whole marker pipeline (choice of the set from the labels, cleaning,
+// calibration, HN).
+TEST_P(SkeletonHn, SynthesizedMarkersGiveFiniteUnitElementsEveryFrame) {
+    MIMIC_REQUIRE_FILE(path, test::debian_bvh(GetParam().file));
+    SkeletonTake take = read_skeleton(path);
+    drop_tpose_frame(take);
+    const SkeletonMap map = map_skeleton(take);
+    capture::SynthOptions noisy;
+    noisy.noise_mm = 0.5;
+    for (const char* set : {"cmu41", "plug_in_gait"}) {
+        const HumanTake h = build_human_take(capture::synthesize_markers(take, map, find_marker_placement(set), noisy));
+        EXPECT_EQ(h.marker_set.profile.name, set);
+        EXPECT_DOUBLE_EQ(h.marker_set_match, 1.0);
+        ASSERT_EQ(h.hn.size(), take.frame_count());
+        std::size_t held = 0;
+        for (const HnFrame& fr : h.hn) {
+            for (std::size_t e = 0; e < kHnElementCount; ++e) {
+                const HnElement el = HnElement(e);
+                ASSERT_TRUE(fr.is_valid(el)) << set << " " << hn_element_name(el);
+                ASSERT_TRUE(fr[el].allFinite()) << set << " " << hn_element_name(el);
+                if (hn_element_is_direction(el)) {
+                    ASSERT_NEAR(fr[el].norm(), 1.0, 1e-9) << set << " " << hn_element_name(el);
+                }
+            }
+            held += fr.is_held(HnElement::left_arm_normal) + fr.is_held(HnElement::right_arm_normal);
+        }
+        EXPECT_EQ(h.calibration.up_axis, "+y");
+        EXPECT_EQ(h.calibration.standing_found, GetParam().starts_standing) << set;
+        for (std::size_t f = h.calibration.stand_begin; h.calibration.standing_found && f < h.calibration.stand_end; ++f) {
+            EXPECT_LT(angle_deg(h.hn[f][HnElement::head_forward], Eigen::Vector3d::UnitX()), 10.0) << set << " " << f;
+            EXPECT_LT(angle_deg(h.hn[f][HnElement::waist_forward], Eigen::Vector3d::UnitX()), 10.0) << set << " " << f;
+        }
+        std::printf("%s, %s markers: %zu frames, arm normals held in %zu\n", GetParam().file, set, h.hn.size(), held);
     }
 }
 

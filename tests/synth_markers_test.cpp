@@ -259,3 +259,28 @@ TEST(CliSynthMarkers, TrcAndC3dFromABvhTakeReadBackAndFeedMimicHn) {
     EXPECT_FALSE(std::filesystem::exists(dir + "/bad.trc"));
     std::filesystem::remove_all(dir);
 }
+
+TEST(SynthMarkers, PlacementErrorsNameTheKey) {
+    try {
+        find_marker_placement("opensim_tutorial");  // no placement data for the OpenSim set yet
+        FAIL() << "expected a FormatError";
+    } catch (const FormatError& e) {
+        EXPECT_NE(std::string(e.what()).find("has no 'placement'"), std::string::npos) << e.what();
+    }
+    const char* bad_role = R"({"name": "x", "placement": {"A": {"on": "tail", "offset": [0, 0, 0]}}})";
+    const char* bad_offset = R"({"name": "x", "placement": {"A": {"on": "head", "offset": [0, 0, 2]}}})";
+    const char* bad_at = R"({"name": "x", "placement": {"A": {"on": "head", "at": ["head", "neck"]}}})";
+    const char* unknown_key = R"({"name": "x", "placement": {"A": {"on": "head", "offest": [0, 0, 0]}}})";
+    for (const char* text : {bad_role, bad_offset, bad_at, unknown_key}) {
+        try {
+            parse_marker_placement(text, "lab.json");
+            FAIL() << "expected a FormatError for " << text;
+        } catch (const FormatError& e) {
+            const std::string msg = e.what();
+            EXPECT_EQ(msg.rfind("lab.json: key 'placement.A", 0), 0u) << msg;
+            EXPECT_EQ(msg.find('\n'), std::string::npos);
+        }
+    }
+    EXPECT_EQ(find_marker_placement("plug_in_gait").markers.size(), 39u);
+    EXPECT_EQ(find_marker_placement("cmu41").markers.size(), 41u);
+}
