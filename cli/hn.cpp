@@ -1,5 +1,6 @@
 // mimic hn FILE [--markerset NAME|FILE] [--height H] -o hn.csv|hn.json: the Humanoid Normalized
-// model per frame, in the floor frame, scaled to a target height.
+// model per frame, in the floor frame, scaled to a target height. FILE is a marker take (C3D, TRC)
+// or a skeleton take (BVH, FBX: the model from its joints, src/hn/skeleton_hn.hpp).
 #include <iostream>
 #include <memory>
 #include <string>
@@ -7,19 +8,21 @@
 #include "cli/commands.hpp"
 #include "formats/capture_file.hpp"
 #include "formats/format_error.hpp"
+#include "formats/skeleton_reader.hpp"
 #include "src/hn/hn_io.hpp"
 #include "src/hn/hn_take.hpp"
+#include "src/hn/skeleton_hn.hpp"
 
 namespace mimic::cli {
 
 void add_hn_command(CLI::App& app) {
-    auto* cmd = app.add_subcommand("hn", "Compute the Humanoid Normalized model of a marker take");
+    auto* cmd = app.add_subcommand("hn", "Compute the Humanoid Normalized model of a marker or skeleton take");
     struct Args {
         std::string file, output, marker_set;
         double height = 0.0;
     };
     auto a = std::make_shared<Args>();
-    cmd->add_option("FILE", a->file, "marker take: C3D or TRC")->required();
+    cmd->add_option("FILE", a->file, "marker take (C3D, TRC) or skeleton take (BVH, FBX)")->required();
     cmd->add_option("-o,--output", a->output, "output file: .csv or .json")->required();
     cmd->add_option("--markerset", a->marker_set,
                     "marker-set profile: built-in name (cmu41, plug_in_gait, opensim_tutorial) or a JSON file; "
@@ -32,10 +35,18 @@ void add_hn_command(CLI::App& app) {
         const bool json = a->output.size() >= 5 && a->output.substr(a->output.size() - 5) == ".json";
         const bool csv = a->output.size() >= 4 && a->output.substr(a->output.size() - 4) == ".csv";
         if (!json && !csv) throw FormatError(a->output, "output must end in .csv or .json");
-        HumanOptions options;
-        options.marker_set = a->marker_set;
-        options.calibration.target_height_m = a->height;
-        const HumanTake human = build_human_take(read_marker_file(a->file), options);
+        HumanTake human;
+        if (detect_capture_kind(a->file) == CaptureKind::skeleton) {
+            if (!a->marker_set.empty()) throw FormatError(a->file, "--markerset is for marker takes; this is a skeleton take");
+            SkeletonHnOptions options;
+            options.calibration.target_height_m = a->height;
+            human = skeleton_human_take(read_skeleton(a->file), options);
+        } else {
+            HumanOptions options;
+            options.marker_set = a->marker_set;
+            options.calibration.target_height_m = a->height;
+            human = build_human_take(read_marker_file(a->file), options);
+        }
         if (json) write_hn_json(human.hn, human.markers.rate_hz(), a->output, human.notes);
         else write_hn_csv(human.hn, human.markers.rate_hz(), a->output);
         for (const auto& n : human.notes) std::cerr << "mimic hn: " << n << "\n";

@@ -251,6 +251,14 @@ TEST(CliSynthMarkers, TrcAndC3dFromABvhTakeReadBackAndFeedMimicHn) {
     ASSERT_EQ(test::run_command(cli + " hn " + quoted(dir + "/01_01.c3d") + " -o " + quoted(dir + "/hn_z.csv"), &out), 0) << out;
     EXPECT_NE(out.find("up axis +z"), std::string::npos) << out;
 
+    // The skeleton's own HN model, from the BVH directly: as many frames.
+    ASSERT_EQ(test::run_command(cli + " hn " + quoted(path) + " -o " + quoted(dir + "/hn_joints.csv"), &out), 0) << out;
+    EXPECT_NE(out.find("skeleton map cmu_bvh"), std::string::npos) << out;
+    std::ifstream joints_csv(dir + "/hn_joints.csv");
+    lines = 0;
+    for (std::string line; std::getline(joints_csv, line);) ++lines;
+    EXPECT_EQ(lines, 2752u);
+
     // Refusals: exit 2, one line naming what was wrong, no output file.
     EXPECT_EQ(test::run_command(cli + " synth-markers " + quoted(path) + " --gaps LELB:2 -o " + quoted(dir + "/bad.trc"), &out), 2);
     EXPECT_NE(out.find("--gaps"), std::string::npos) << out;
