@@ -7,7 +7,7 @@
 namespace mimic::collision {
 
 std::vector<LinkPair> classify_link_pairs(const robot::RobotModel& model, const CollisionModel& collision,
-                                          const std::vector<ConvexShape>& reference_world, double margin) {
+                                          const std::vector<ConvexShape>& reference_world, double clearance) {
     const int nl = static_cast<int>(collision.links.size());
     std::vector<LinkPair> pairs;
     for (int a = 0; a < nl; ++a) {
@@ -25,7 +25,7 @@ std::vector<LinkPair> classify_link_pairs(const robot::RobotModel& model, const 
                     if (collision.shapes[i].link != a) continue;
                     for (std::size_t j = 0; j < collision.shapes.size(); ++j) {
                         if (collision.shapes[j].link != b) continue;
-                        depth = std::max(depth, penetration_depth(reference_world[i], reference_world[j], margin));
+                        depth = std::max(depth, penetration_depth(reference_world[i], reference_world[j], clearance));
                     }
                 }
                 pair.reference_depth = depth;

@@ -1,6 +1,7 @@
 #include "src/collision/self_collision.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "formats/format_error.hpp"
@@ -15,8 +16,9 @@ SelfCollisionChecker::SelfCollisionChecker(const robot::RobotModel& model, const
     if (reference_q.size() != model.nq)
         throw FormatError(model.source, "self-collision reference posture has " + std::to_string(reference_q.size()) +
                                             " values, the robot has nq = " + std::to_string(model.nq));
-    if (!std::isfinite(options_.margin_m) || options_.margin_m < 0.0)
-        throw FormatError(model.source, "self-collision margin must be finite and >= 0");
+    if (!std::isfinite(options_.margin_m) || options_.margin_m < 0.0 || !std::isfinite(options_.reference_clearance_m) ||
+        options_.reference_clearance_m < 0.0)
+        throw FormatError(model.source, "self-collision margin and reference clearance must be finite and >= 0");
     world_.resize(collision_.shapes.size());
     bound_.resize(collision_.shapes.size());
     for (std::size_t i = 0; i < collision_.shapes.size(); ++i) bound_[i] = collision_.shapes[i].shape.bounding_radius();
@@ -24,7 +26,7 @@ SelfCollisionChecker::SelfCollisionChecker(const robot::RobotModel& model, const
     robot::RobotData reference(model);
     robot::forward_kinematics(model, reference, reference_q);
     place_all(reference);
-    pairs_ = classify_link_pairs(model, collision_, world_, options_.margin_m);
+    pairs_ = classify_link_pairs(model, collision_, world_, options_.margin_m + options_.reference_clearance_m);
 
     std::size_t longest_name = 0;
     for (const CollisionLink& link : collision_.links) longest_name = std::max(longest_name, link.name.size());

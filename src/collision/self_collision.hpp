@@ -25,6 +25,10 @@ namespace mimic::collision {
 
 struct SelfCollisionOptions {
     double margin_m = 0.0;
+    // Link pairs closer than margin_m + this at the reference posture count as in contact there and
+    // are not tested: proxies that touch exactly at a joint (hrp2's hip cylinders at zero) would
+    // otherwise collide at the slightest motion.
+    double reference_clearance_m = 1e-3;
 };
 
 struct SelfCollisionResult {
