@@ -298,6 +298,7 @@ TEST(SelfCollision, H1LoadsAndItsZeroPostureIsFree) {
     SelfCollisionChecker checker(model, zero_posture(model));
     robot::RobotData data(model);
     EXPECT_EQ(checker.collision_model().shapes.size(), 23u);
+    EXPECT_EQ(checker.tested_pairs().size(), 219u);  // 253 - 34 adjacent, none touching at zero
     EXPECT_FALSE(check_at(model, checker, data, zero_posture(model)).colliding);
     Eigen::VectorXd q = zero_posture(model);
     set_joint(model, q, "left_hip_roll_joint", -0.6);
