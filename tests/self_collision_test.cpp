@@ -5,6 +5,7 @@
 #include <cmath>
 #include <fstream>
 #include <algorithm>
+#include <map>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -237,6 +238,48 @@ TEST(SelfCollision, Hrp2RightUpperArmIntoChestHasTheHandComputedDepth) {
     EXPECT_TRUE(m.colliding);
     EXPECT_EQ(m.link_b, "RARM_LINK2");
     EXPECT_NEAR(m.max_depth_m, 0.005, 1e-5);
+}
+
+// hrp2's right hand driven into the front of the chest. Shoulder pitch -pi/2 + delta (upper arm
+// forward, delta below horizontal), upper-arm yaw +pi/2, elbow -pi/2: the forearm then points
+// across the body (+y) at x = 0.25 cos(delta) in the chest frame, and the whole arm is turned by
+// delta about y. Every part's back side enters the chest's front face x = 0.19 (0.355 deep, centre
+// 0.0125), well inside the face in y and z, so each depth is 0.19 - (its smallest x):
+//   forearm cylinder r 0.05:           0.19 - (0.25 cos d - 0.05)
+//   wrist cylinder r 0.04:             0.19 - (0.25 cos d - 0.04)
+//   hand box (0.08 along -x, 0.05 along z, turned by d): 0.19 - (0.21 cos d - 0.025 sin d)
+//   fingers box (0.04 further back, 0.02 x 0.03):         0.19 - (0.20 cos d - 0.015 sin d)
+// At delta = 0.5 the fingers are deepest.
+TEST(SelfCollision, Hrp2RightHandIntoChestIsTheDeepestPair) {
+    const robot::RobotModel model = robot::load_urdf_file(hrp2_path());
+    const Eigen::VectorXd half_sitting = hrp2_half_sitting(model);
+    SelfCollisionChecker checker(model, half_sitting);
+    robot::RobotData data(model);
+    const double d = 0.5;
+    Eigen::VectorXd q = half_sitting;
+    set_joint(model, q, "RARM_JOINT0", -kPi / 2 + d);
+    set_joint(model, q, "RARM_JOINT1", 0.0);
+    set_joint(model, q, "RARM_JOINT2", kPi / 2);
+    set_joint(model, q, "RARM_JOINT3", -kPi / 2);
+    set_joint(model, q, "RARM_JOINT4", 0.0);
+    set_joint(model, q, "RARM_JOINT5", 0.0);
+    const SelfCollisionResult& r = check_at(model, checker, data, q);
+    EXPECT_TRUE(r.colliding);
+    EXPECT_EQ(r.link_a, "CHEST_LINK1");
+    EXPECT_EQ(r.link_b, "RHAND_LINK0");
+    EXPECT_NEAR(r.max_depth_m, 0.19 - 0.20 * std::cos(d) + 0.015 * std::sin(d), 1e-5);  // 0.021675
+    EXPECT_EQ(r.pairs_in_contact, 4);
+    const std::map<std::string, double> expected{{"RARM_LINK3", 0.24 - 0.25 * std::cos(d)},
+                                                 {"RARM_LINK4", 0.23 - 0.25 * std::cos(d)},
+                                                 {"RARM_LINK5", 0.19 - 0.21 * std::cos(d) + 0.025 * std::sin(d)}};
+    const auto names = checker.tested_pair_names();
+    int found = 0;
+    for (std::size_t k = 0; k < names.size(); ++k) {
+        if (names[k].first != "CHEST_LINK1" || !expected.count(names[k].second)) continue;
+        ++found;
+        EXPECT_NEAR(checker.pair_depth(static_cast<int>(k)), expected.at(names[k].second), 1e-5) << names[k].second;
+    }
+    EXPECT_EQ(found, 3);
 }
 
 TEST(SelfCollision, Hrp2HalfSittingIsFreeAndItsContactsAreNotTested) {
