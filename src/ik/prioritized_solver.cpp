@@ -46,6 +46,11 @@ PrioritizedSolver::PrioritizedSolver(int n_variables, int max_rows, int max_leve
     wy_w_.setZero(n_, kmax);
     wy_wt_.setZero(n_, kmax);
     residual_.setZero(max_levels_);
+    level_fixed_.reserve(static_cast<std::size_t>(n_));
+    level_upper_.reserve(static_cast<std::size_t>(n_));
+    z_level_.setZero(n_, n_);
+    ju_.setZero(max_rows_, n_);
+    mult_.setZero(n_);
 }
 
 double PrioritizedSolver::max_level_gain(const SolverSettings& s) {
@@ -197,27 +202,100 @@ bool PrioritizedSolver::take_step(const PrioritizedProblem& p) {
     }
     for (int j = 0; j < n_; ++j) x_[j] = std::min(std::max(x_[j] + alpha * d_[j], lo[j]), hi[j]);
     x_[blocking] = upper ? hi[blocking] : lo[blocking];
-    fix_variable(blocking);
+    ++report_.clamped_variables;
+    fix_variable(blocking, upper);
     return false;
 }
 
 // Removes variable j from the free basis: Z <- (Z H)[:, 1:] with H the reflector taking row j of
 // Z onto e_0, so no remaining column moves j; its row is then set to exactly zero, which keeps the
-// variable bitwise on its bound through every later product.
-void PrioritizedSolver::fix_variable(int j) {
+// variable bitwise on its bound through every later product. The dropped column (the one
+// direction of the old basis that moves j) stays just left of the free columns.
+void PrioritizedSolver::fix_variable(int j, bool upper) {
     fixed_[static_cast<std::size_t>(j)] = 1;
-    ++report_.clamped_variables;
-    z_is_identity_ = false;
     if (r_ == 0) return;
     auto z = z_.middleCols(off_, r_);
     auto c = coords_.head(r_);
     c = z.row(j).transpose();
-    if (c.squaredNorm() == 0.0) return;  // j cannot move within the basis anyway
+    if (c.squaredNorm() == 0.0) return;  // j cannot move within the basis anyway: never released
+    if (!level_saved_) {
+        z_level_.middleCols(off_, r_) = z;
+        level_off_ = off_;
+        level_r_ = r_;
+        level_identity_ = z_is_identity_;
+        level_saved_ = true;
+    }
+    z_is_identity_ = false;
     const double tau = make_householder(c);
     apply_householder_right(z, 0, coords_.segment(1, r_ - 1), tau, work_);
-    z.row(j).setZero();
+    z.row(j).tail(r_ - 1).setZero();
+    level_fixed_.push_back(j);
+    level_upper_.push_back(upper ? 1 : 0);
     ++off_;
     --r_;
+}
+
+// The level's step was accepted with the bounds it fixed on the way: is each of them still
+// wanted? Let U be the dropped columns (U_t moves the t-th fixed variable and none fixed before
+// it, so M = U's rows of the fixed variables is lower triangular) and g = J^T W (J x - dx) the
+// level's gradient, orthogonal to the free basis at the optimum. D = U M^-1 moves exactly one
+// fixed variable by one, and h = D^T g (M^T h = U^T g) is the bound's multiplier (Nocedal &
+// Wright §16.5, eq. 16.42): when moving the variable back into its range (+ at a lower bound,
+// - at an upper one) lowers the level's error, the bound is released, the free basis rebuilt
+// without it and the level solved again. Only bounds fixed by this level are candidates, so a
+// higher level's result never changes (strict priority).
+bool PrioritizedSolver::release_wrong_sign_bound(const PrioritizedProblem& p, int level) {
+    const int count = static_cast<int>(level_fixed_.size());
+    if (count == 0) return false;
+    const auto jac = p.jacobian(level);
+    const int m = static_cast<int>(jac.rows());
+    auto res = e_.head(m);  // W (J x - dx)
+    res.noalias() = jac * x_;
+    res = (res - p.target(level)).cwiseProduct(p.weights(level));
+    const auto u = z_.middleCols(off_ - count, count);
+    auto ju = ju_.topLeftCorner(m, count);
+    ju.noalias() = jac * u;
+    auto h = mult_.head(count);
+    h.noalias() = ju.transpose() * res;
+    for (int a = count - 1; a >= 0; --a) {  // M^T h = U^T g, M^T upper triangular
+        double s = h[a];
+        for (int b = a + 1; b < count; ++b) s -= u(level_fixed_[std::size_t(b)], a) * h[b];
+        h[a] = s / u(level_fixed_[std::size_t(a)], a);
+    }
+    // Tolerance: the multiplier's size relative to |J D| |W res| (rounding of the products).
+    double norm_res = 0.0;
+    for (int r = 0; r < m; ++r) norm_res += res[r] * res[r] / std::max(p.weights(level)[r], 1e-300);
+    norm_res = std::sqrt(norm_res);
+    int release = -1;
+    double most = 0.0;
+    for (int a = 0; a < count; ++a) {
+        const double sign = level_upper_[std::size_t(a)] ? -1.0 : 1.0;
+        const double scale = ju.col(a).norm() / std::abs(u(level_fixed_[std::size_t(a)], a)) * norm_res;
+        const double descent = sign * h[a];  // derivative of the error into the range
+        if (descent < -1e-9 * scale && descent < most) {
+            most = descent;
+            release = a;
+        }
+    }
+    if (release < 0) return false;
+    // Rebuild: the level's starting basis, then every other bound of the level fixed again.
+    off_ = level_off_;
+    r_ = level_r_;
+    z_.middleCols(off_, r_) = z_level_.middleCols(off_, r_);
+    z_is_identity_ = level_identity_;
+    fixed_[std::size_t(level_fixed_[std::size_t(release)])] = 0;
+    level_fixed_.erase(level_fixed_.begin() + release);
+    level_upper_.erase(level_upper_.begin() + release);
+    const int keep = count - 1;
+    for (int t = 0; t < keep; ++t) {  // fix_variable appends: take them from the front
+        const int j = level_fixed_.front();
+        const bool upper = level_upper_.front() != 0;
+        level_fixed_.erase(level_fixed_.begin());
+        level_upper_.erase(level_upper_.begin());
+        fix_variable(j, upper);
+    }
+    ++report_.released_variables;
+    return true;
 }
 
 // After the level's step is accepted: the free basis becomes Z Q's exact null columns plus the
@@ -261,10 +339,14 @@ const SolveReport& PrioritizedSolver::solve(const PrioritizedProblem& p) {
     }
     start(p);
     for (int i = 0; i < p.n_levels(); ++i) {
-        // Each failed ratio test removes one column of the free basis, so the loop ends with an
-        // accepted step after at most r_ + 1 solves (r_ = 0 gives d = 0).
+        // Each failed ratio test removes one column of the free basis; releases are allowed during
+        // the first 2n solves only (against cycling on degenerate bounds), so the loop ends with
+        // an accepted step after at most 2n + r_ + 1 solves (r_ = 0 gives d = 0).
+        level_fixed_.clear();
+        level_upper_.clear();
+        level_saved_ = false;
         bool accepted = false;
-        for (int attempt = 0; attempt <= n_ && !accepted; ++attempt) {
+        for (int attempt = 0; attempt <= 3 * n_ + 1 && !accepted; ++attempt) {
             solve_level(p, i);
             ++report_.level_solves;
             if (!d_.allFinite()) {  // overflow on extreme (finite) input
@@ -273,7 +355,7 @@ const SolveReport& PrioritizedSolver::solve(const PrioritizedProblem& p) {
                 report_.status = SolveStatus::invalid_problem;
                 return report_;
             }
-            accepted = take_step(p);
+            accepted = take_step(p) && !(attempt < 2 * n_ && release_wrong_sign_bound(p, i));
         }
         if (accepted) commit_null_space();
         if (level_damped_) ++report_.damped_levels;

@@ -36,7 +36,8 @@ enum class SolveStatus {
 
 struct SolveReport {
     SolveStatus status = SolveStatus::converged;
-    int clamped_variables = 0;  ///< variables fixed on a bound
+    int clamped_variables = 0;  ///< variables fixed on a bound (a released one counts again if re-fixed)
+    int released_variables = 0; ///< bounds released because their multiplier had the wrong sign
     int damped_levels = 0;      ///< levels whose projected Jacobian had sigma < epsilon
     int level_solves = 0;       ///< level least-squares solves: one per level plus one per clamp
 };
@@ -67,7 +68,8 @@ private:
     void start(const PrioritizedProblem& problem);
     void solve_level(const PrioritizedProblem& problem, int level);
     bool take_step(const PrioritizedProblem& problem);
-    void fix_variable(int j);
+    void fix_variable(int j, bool upper);
+    bool release_wrong_sign_bound(const PrioritizedProblem& problem, int level);
     void commit_null_space();
 
     SolverSettings settings_;
@@ -82,6 +84,19 @@ private:
     int r_ = 0;
     std::vector<unsigned char> fixed_;
     bool z_is_identity_ = true;  // no variable fixed and no level committed yet: Z = I
+
+    // Bounds the current level fixed, in order: the column each one dropped from the free basis
+    // stays at off_ - count + t (t-th fix), so they can be released. The free basis as the level
+    // found it is kept (copied at the level's first fix) to rebuild it on a release.
+    std::vector<int> level_fixed_;
+    std::vector<unsigned char> level_upper_;
+    Eigen::MatrixXd z_level_;
+    int level_off_ = 0;
+    int level_r_ = 0;
+    bool level_identity_ = true;
+    bool level_saved_ = false;
+    Eigen::MatrixXd ju_;       // J times the dropped columns
+    Eigen::VectorXd mult_;     // multipliers of the level's bounds
 
     // Blocked (WY) update of Z: reflector vectors, triangular factor, products.
     Eigen::MatrixXd wy_y_;

@@ -6,164 +6,16 @@
 // Reported: kinematics with every Jacobian the stack needs, one solver iteration (fill + solve +
 // integrate), and a converged, warm-started frame (median and p99, iterations, worst final error).
 #include <algorithm>
-#include <cmath>
-#include <memory>
+#include <chrono>
 #include <vector>
 
 #include <benchmark/benchmark.h>
 
-#include "src/core/source_paths.hpp"
-#include "src/ik/prioritized_solver.hpp"
-#include "src/ik/task_level.hpp"
-#include "src/ik/tasks.hpp"
-#include "src/robot/center_of_mass.hpp"
-#include "src/robot/configuration.hpp"
-#include "src/robot/forward_kinematics.hpp"
-#include "src/robot/frame_jacobian.hpp"
-#include "src/robot/robot_map.hpp"
-#include "src/robot/robot_model.hpp"
-#include "src/robot/urdf_summary.hpp"
-#include "tests/test_support.hpp"
+#include "tests/bench/thesis_stack.hpp"
 
 namespace {
 
-using namespace mimic;
-using namespace mimic::ik;
-using robot::RobotData;
-using robot::RobotModel;
-
-struct Stack {
-    RobotModel model;
-    RobotMap map;
-    std::unique_ptr<RobotData> data;
-    Eigen::VectorXd q0, qmin, qmax, vmax;
-    std::unique_ptr<PoseTask> lfoot, rfoot, lwrist, rwrist;
-    std::unique_ptr<ComGroundTask> com;
-    std::unique_ptr<PositionTask> head;
-    std::unique_ptr<OrientationVectorTask> chest, waist, head_dir;
-    std::unique_ptr<PrioritizedProblem> problem;
-    std::unique_ptr<PrioritizedSolver> solver;
-    double dt = 1.0 / 120.0;
-    int worst_level = -1;  // level of the largest error in the last iteration
-};
-
-void update(Stack& s, const Eigen::VectorXd& q) {
-    robot::forward_kinematics(s.model, *s.data, q);
-    robot::compute_joint_jacobians(s.model, *s.data);
-    robot::center_of_mass(s.model, *s.data);
-}
-
-std::unique_ptr<Stack> make_stack(const std::string& urdf, const RobotMap& map) {
-    auto s = std::make_unique<Stack>();
-    s->model = robot::load_urdf_file(urdf);
-    s->map = map;
-    s->data = std::make_unique<RobotData>(s->model);
-    s->q0 = robot::neutral_configuration(s->model);
-    for (const auto& [name, angle] : map.posture) s->q0[s->model.joints[std::size_t(s->model.joint_index(name))].iq] = angle;
-    const int nj = s->model.num_joints();
-    s->qmin.resize(nj), s->qmax.resize(nj), s->vmax.resize(nj);
-    for (int j = 0; j < nj; ++j) {
-        const auto& jt = s->model.joints[std::size_t(j)];
-        s->qmin[j] = jt.lower, s->qmax[j] = jt.upper, s->vmax[j] = jt.velocity > 0 ? jt.velocity : 5.0;
-    }
-    update(*s, s->q0);
-    auto frame = [&](const std::string& link) { return s->model.frame_index(link); };
-    const auto& M = s->model;
-    const auto& D = *s->data;
-    s->lfoot = std::make_unique<PoseTask>(M, frame(map.left_foot.link), D.oMf[std::size_t(frame(map.left_foot.link))]);
-    s->rfoot = std::make_unique<PoseTask>(M, frame(map.right_foot.link), D.oMf[std::size_t(frame(map.right_foot.link))]);
-    s->com = std::make_unique<ComGroundTask>(M);
-    s->head = std::make_unique<PositionTask>(M, frame(map.head.link));
-    s->lwrist = std::make_unique<PoseTask>(M, frame(map.left_wrist.link));
-    s->rwrist = std::make_unique<PoseTask>(M, frame(map.right_wrist.link));
-    const Eigen::Vector3d x = Eigen::Vector3d::UnitX();
-    s->chest = std::make_unique<OrientationVectorTask>(M, frame(map.chest.link), map.chest.forward, x);
-    s->waist = std::make_unique<OrientationVectorTask>(M, frame(map.waist.link), map.waist.forward, x);
-    s->head_dir = std::make_unique<OrientationVectorTask>(M, frame(map.head.link), map.head.forward, x);
-    s->problem = std::make_unique<PrioritizedProblem>(M.nv, 64, 8);
-    s->solver = std::make_unique<PrioritizedSolver>(M.nv, 64, 8);
-    return s;
-}
-
-// Targets of frame k: the feature values of the reference posture q0 + sinusoids (arms, chest,
-// head, legs), feet kept at their start.
-void set_targets(Stack& s, int k) {
-    Eigen::VectorXd q = s.q0;
-    const double t = k * s.dt;
-    for (int j = 0; j < s.model.num_joints(); ++j) {
-        const auto& jt = s.model.joints[std::size_t(j)];
-        // Legs stay put, so the feet of the reference posture are where the feet tasks hold them
-        // and every target is reachable at once.
-        bool leg = false;
-        for (const char* w : {"LEG", "leg", "hip", "knee", "ankle"}) leg = leg || jt.name.find(w) != std::string::npos;
-        if (leg) continue;
-        const double mid = std::clamp(q[jt.iq], jt.lower, jt.upper);
-        const double amp = 0.15 * std::min(1.0, (jt.upper - jt.lower) / 2.0);
-        q[jt.iq] = std::clamp(mid + amp * std::sin(0.9 * t + 0.7 * j), jt.lower, jt.upper);
-    }
-    update(s, q);
-    const auto& D = *s.data;
-    s.com->target = D.com.head<2>();
-    s.head->target = D.oMf[std::size_t(s.head->frame)].p;
-    s.lwrist->target = D.oMf[std::size_t(s.lwrist->frame)];
-    s.rwrist->target = D.oMf[std::size_t(s.rwrist->frame)];
-    s.chest->target = D.oMf[std::size_t(s.chest->frame)].R * s.chest->axis;
-    s.waist->target = D.oMf[std::size_t(s.waist->frame)].R * s.waist->axis;
-    s.head_dir->target = D.oMf[std::size_t(s.head_dir->frame)].R * s.head_dir->axis;
-}
-
-// One iteration at q: kinematics, fill the 8 levels, bounds, solve, integrate. Returns the largest
-// task error before the step.
-// Joint bounds of one frame: the position limits intersected with what the velocity limits allow
-// from the frame's start; the iterations of a frame share that budget.
-void frame_bounds(Stack& s, const Eigen::VectorXd& q_start, Eigen::VectorXd& lo, Eigen::VectorXd& hi) {
-    const Eigen::VectorXd qj = q_start.tail(s.model.num_joints());
-    lo = s.qmin.cwiseMax(qj - s.vmax * s.dt);
-    hi = s.qmax.cwiseMin(qj + s.vmax * s.dt);
-}
-
-double iterate(Stack& s, Eigen::VectorXd& q, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi) {
-    update(s, q);
-    PrioritizedProblem& p = *s.problem;
-    p.clear();
-    const int feet = p.add_level(12);
-    s.lfoot->fill(s.model, *s.data, q, p, feet, 0);
-    s.rfoot->fill(s.model, *s.data, q, p, feet, 6);
-    s.com->fill(s.model, *s.data, q, p, p.add_level(2));
-    s.head->fill(s.model, *s.data, q, p, p.add_level(3));
-    s.lwrist->fill(s.model, *s.data, q, p, p.add_level(6));
-    s.rwrist->fill(s.model, *s.data, q, p, p.add_level(6));
-    s.chest->fill(s.model, *s.data, q, p, p.add_level(3));
-    s.waist->fill(s.model, *s.data, q, p, p.add_level(3));
-    s.head_dir->fill(s.model, *s.data, q, p, p.add_level(3));
-    double worst = 0.0;
-    for (int l = 0; l < p.n_levels(); ++l) {
-        const double e = p.target(l).cwiseAbs().maxCoeff();
-        if (e > worst) worst = e, s.worst_level = l;
-    }
-    const Eigen::VectorXd no_speed_limit = Eigen::VectorXd::Constant(s.model.num_joints(), 1e9);
-    set_step_bounds(p, q.tail(s.model.num_joints()), lo, hi, no_speed_limit, 1.0);
-    s.solver->solve(p);
-    robot::integrate(s.model, q, s.solver->step(), q);
-    return worst;
-}
-
-Stack* hrp2() {
-    static std::unique_ptr<Stack> s = [] {
-        return make_stack(samples_source_dir() + "/robots/hrp2.urdf", builtin_robot_map("hrp2"));
-    }();
-    return s.get();
-}
-
-Stack* g1() {
-    static std::unique_ptr<Stack> s = []() -> std::unique_ptr<Stack> {
-        const std::string urdf = test::data_file("robots/unitree_g1/g1_29dof_rev_1_0.urdf");
-        if (urdf.empty()) return nullptr;
-        RobotMap map = read_robot_map(samples_source_dir() + "/robots/g1.map.json");
-        return make_stack(urdf, map);
-    }();
-    return s.get();
-}
+using namespace mimic::bench;
 
 Stack* stack_of(const benchmark::State& state) { return state.range(0) == 0 ? hrp2() : g1(); }
 
