@@ -1,5 +1,6 @@
 #include "src/ik/small_dense.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -120,6 +121,12 @@ int jacobi_svd(Eigen::Ref<Eigen::MatrixXd> b, Eigen::Ref<Eigen::MatrixXd> v) {
     // Columns count as orthogonal when |b_p . b_q| <= tol ||b_p|| ||b_q||, tol of the order of
     // the rounding of a dot product of this length (Demmel & Veselic 1992, §4).
     const double tol = static_cast<double>(b.rows()) * std::numeric_limits<double>::epsilon();
+    // A column below rounding of the largest one is a zero singular value already: rotating it
+    // against the others only churns rounding noise (and, once its squared norm underflows, never
+    // passes the test below: 60 sweeps of denormal arithmetic on every rank-deficient level).
+    double largest = 0.0;
+    for (Eigen::Index c = 0; c < cols; ++c) largest = std::max(largest, b.col(c).squaredNorm());
+    const double negligible = largest * tol * tol;
     constexpr int kMaxSweeps = 60;  // quadratic convergence: 5 to 10 sweeps in practice
     int sweep = 0;
     for (; sweep < kMaxSweeps; ++sweep) {
@@ -128,8 +135,9 @@ int jacobi_svd(Eigen::Ref<Eigen::MatrixXd> b, Eigen::Ref<Eigen::MatrixXd> v) {
             for (Eigen::Index q = p + 1; q < cols; ++q) {
                 const double alpha = b.col(p).squaredNorm();
                 const double beta = b.col(q).squaredNorm();
+                if (alpha <= negligible || beta <= negligible) continue;
                 const double gamma = b.col(p).dot(b.col(q));
-                if (gamma == 0.0 || std::abs(gamma) <= tol * std::sqrt(alpha * beta)) continue;
+                if (gamma == 0.0 || std::abs(gamma) <= tol * std::sqrt(alpha) * std::sqrt(beta)) continue;
                 // Rotation that zeroes the (p, q) entry of the 2x2 Gram matrix (Rutishauser).
                 const double zeta = (beta - alpha) / (2.0 * gamma);
                 const double t = (zeta >= 0.0 ? 1.0 : -1.0) / (std::abs(zeta) + std::sqrt(1.0 + zeta * zeta));

@@ -7,6 +7,7 @@
 // integrate), and a converged, warm-started frame (median and p99, iterations, worst final error).
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <vector>
 
 #include <benchmark/benchmark.h>
@@ -28,25 +29,51 @@ void BM_KinematicsForTheStack(benchmark::State& state) {
     }
 }
 
+// The state of frame `frame` of a warm-started run: q solved for frames 0 .. frame - 1.
+Eigen::VectorXd warm_state(Stack& s, int frame) {
+    Eigen::VectorXd q = s.q0;
+    s.frame_step.setZero();
+    for (int k = 0; k < frame; ++k) {
+        set_targets(s, k);
+        solve_frame(s, q, true);
+    }
+    set_targets(s, frame);
+    return q;
+}
+
+// The first iteration of a warm-started frame (targets one frame ahead of q).
 void BM_SolverIteration(benchmark::State& state) {
     Stack* s = stack_of(state);
     if (!s) return state.SkipWithError("robot data missing");
-    set_targets(*s, 40);
-    Eigen::VectorXd q = s->q0, lo, hi;
-    frame_bounds(*s, q, lo, hi);
+    const Eigen::VectorXd q = warm_state(*s, 40);
+    frame_bounds(*s, q, s->lo, s->hi);
+    Eigen::VectorXd qi = q;
     for (auto _ : state) {
-        Eigen::VectorXd qi = q;  // always the same, first iteration of a frame
-        benchmark::DoNotOptimize(iterate(*s, qi, lo, hi));
+        qi = q;  // always the same iteration
+        benchmark::DoNotOptimize(iterate(*s, qi, s->lo, s->hi));
     }
+    state.counters["level_solves"] = s->solver->report().level_solves;
+    state.counters["clamped"] = s->solver->report().clamped_variables;
 }
 
-// A sequence of frames at 120 Hz, each warm-started from the previous solution, iterated until the
-// largest task error is below 1e-6 (m or rad) or 20 iterations.
+double thread_cpu_us() {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return 1e6 * double(t.tv_sec) + 1e-3 * double(t.tv_nsec);
+}
+
+// 600 frames at 120 Hz, each warm-started from the previous solution. Modes (second argument):
+// 0: iterate until the largest task error is below 1e-6 or 20 iterations (session 1's rule);
+// 1: solve_frame's stopping rule (also stop on a damped crawl below 1e-4);
+// 2: that rule and the previous frame's motion as the first guess.
+// Per-frame times are thread CPU time (the machine is shared; wall time is also given).
 void BM_ConvergedFrame(benchmark::State& state) {
     Stack* s = stack_of(state);
     if (!s) return state.SkipWithError("robot data missing");
-    Eigen::VectorXd q = s->q0, lo, hi;
-    std::vector<double> times;
+    const int mode = int(state.range(1));
+    Eigen::VectorXd q = s->q0;
+    s->frame_step.setZero();
+    std::vector<double> cpu, wall;
     double iterations = 0, worst_final = 0;
     int k = 0;
     for (auto _ : state) {
@@ -54,24 +81,35 @@ void BM_ConvergedFrame(benchmark::State& state) {
         set_targets(*s, k++);
         state.ResumeTiming();
         const auto t0 = std::chrono::steady_clock::now();
-        int it = 0;
-        double err = 1.0;
-        frame_bounds(*s, q, lo, hi);
-        while (it < 20 && (err = iterate(*s, q, lo, hi)) > 1e-6) ++it;
-        times.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
-        iterations += it;
-        if (err > worst_final) worst_final = err, state.counters["worst_level"] = s->worst_level + 1;
+        const double c0 = thread_cpu_us();
+        FrameResult r;
+        if (mode == 0) {
+            frame_bounds(*s, q, s->lo, s->hi);
+            while (r.iterations < 20 && (r.error = iterate(*s, q, s->lo, s->hi)) > 1e-6) ++r.iterations;
+        } else {
+            r = solve_frame(*s, q, mode == 2);
+        }
+        cpu.push_back(thread_cpu_us() - c0);
+        wall.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
+        if (mode == 0) r.error = fill_stack(*s, q);  // the error where the frame ends (untimed)
+        iterations += r.iterations;
+        if (r.error > worst_final) worst_final = r.error, state.counters["worst_level"] = s->worst_level + 1;
     }
-    std::sort(times.begin(), times.end());
-    state.counters["median_us"] = times[times.size() / 2];
-    state.counters["p99_us"] = times[std::min(times.size() - 1, times.size() * 99 / 100)];
-    state.counters["iterations"] = iterations / double(times.size());
+    std::sort(cpu.begin(), cpu.end());
+    std::sort(wall.begin(), wall.end());
+    state.counters["median_us"] = cpu[cpu.size() / 2];
+    state.counters["p99_us"] = cpu[std::min(cpu.size() - 1, cpu.size() * 99 / 100)];
+    state.counters["wall_median_us"] = wall[wall.size() / 2];
+    state.counters["iterations"] = iterations / double(cpu.size());
     state.counters["worst_final_error"] = worst_final;
 }
 
 BENCHMARK(BM_KinematicsForTheStack)->Arg(0)->Arg(1)->ArgName("hrp2_0_g1_1");
 BENCHMARK(BM_SolverIteration)->Arg(0)->Arg(1)->ArgName("hrp2_0_g1_1");
-BENCHMARK(BM_ConvergedFrame)->Arg(0)->Arg(1)->ArgName("hrp2_0_g1_1")->Iterations(600);
+BENCHMARK(BM_ConvergedFrame)
+    ->ArgsProduct({{0, 1}, {0, 1, 2}})
+    ->ArgNames({"hrp2_0_g1_1", "mode"})
+    ->Iterations(600);
 
 }  // namespace
 

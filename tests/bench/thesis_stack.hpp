@@ -41,6 +41,8 @@ struct Stack {
     std::unique_ptr<PrioritizedSolver> solver;
     double dt = 1.0 / 120.0;
     int worst_level = -1;  // level of the largest error in the last iteration
+    Eigen::VectorXd lo, hi, no_speed_limit;  // the frame's joint box; speed limits live in it
+    Eigen::VectorXd frame_step;             // sum of the solver steps of the last frame
 };
 
 inline void update(Stack& s, const Eigen::VectorXd& q) {
@@ -62,6 +64,8 @@ inline std::unique_ptr<Stack> make_stack(const std::string& urdf, const RobotMap
         const auto& jt = s->model.joints[std::size_t(j)];
         s->qmin[j] = jt.lower, s->qmax[j] = jt.upper, s->vmax[j] = jt.velocity > 0 ? jt.velocity : 5.0;
     }
+    s->no_speed_limit = Eigen::VectorXd::Constant(nj, 1e9);
+    s->frame_step = Eigen::VectorXd::Zero(s->model.nv);
     update(*s, s->q0);
     auto frame = [&](const std::string& link) { return s->model.frame_index(link); };
     const auto& M = s->model;
@@ -77,7 +81,10 @@ inline std::unique_ptr<Stack> make_stack(const std::string& urdf, const RobotMap
     s->waist = std::make_unique<OrientationVectorTask>(M, frame(map.waist.link), map.waist.forward, x);
     s->head_dir = std::make_unique<OrientationVectorTask>(M, frame(map.head.link), map.head.forward, x);
     s->problem = std::make_unique<PrioritizedProblem>(M.nv, 64, 8);
-    s->solver = std::make_unique<PrioritizedSolver>(M.nv, 64, 8);
+    // Damping only below sigma = 0.005 (lambda_max 0.002, one level's gain <= 273): the stack's
+    // targets are reachable, and with the default 0.05 / 0.02 the errors of the lower levels
+    // crawl (0.5 % per iteration) along projected directions with sigma ~ 1e-3.
+    s->solver = std::make_unique<PrioritizedSolver>(M.nv, 64, 8, SolverSettings{0.005, 0.002});
     return s;
 }
 
@@ -111,17 +118,16 @@ inline void set_targets(Stack& s, int k) {
     s.head_dir->target = D.oMf[std::size_t(s.head_dir->frame)].R * s.head_dir->axis;
 }
 
-// One iteration at q: kinematics, fill the 8 levels, bounds, solve, integrate. Returns the largest
-// task error before the step.
 // Joint bounds of one frame: the position limits intersected with what the velocity limits allow
 // from the frame's start; the iterations of a frame share that budget.
 inline void frame_bounds(Stack& s, const Eigen::VectorXd& q_start, Eigen::VectorXd& lo, Eigen::VectorXd& hi) {
-    const Eigen::VectorXd qj = q_start.tail(s.model.num_joints());
+    const auto qj = q_start.tail(s.model.num_joints());
     lo = s.qmin.cwiseMax(qj - s.vmax * s.dt);
     hi = s.qmax.cwiseMin(qj + s.vmax * s.dt);
 }
 
-inline double iterate(Stack& s, Eigen::VectorXd& q, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi) {
+// Kinematics at q and the 8 levels filled; returns the largest task error (m or rad).
+inline double fill_stack(Stack& s, const Eigen::VectorXd& q) {
     update(s, q);
     PrioritizedProblem& p = *s.problem;
     p.clear();
@@ -137,14 +143,60 @@ inline double iterate(Stack& s, Eigen::VectorXd& q, const Eigen::VectorXd& lo, c
     s.head_dir->fill(s.model, *s.data, q, p, p.add_level(3));
     double worst = 0.0;
     for (int l = 0; l < p.n_levels(); ++l) {
-        const double e = p.target(l).cwiseAbs().maxCoeff();
+        const double e = p.target(l).cwiseAbs().maxCoeff();  // gains are 1: the task errors
         if (e > worst) worst = e, s.worst_level = l;
     }
-    const Eigen::VectorXd no_speed_limit = Eigen::VectorXd::Constant(s.model.num_joints(), 1e9);
-    set_step_bounds(p, q.tail(s.model.num_joints()), lo, hi, no_speed_limit, 1.0);
+    return worst;
+}
+
+// Bounds (the frame's joint box seen from q), solve, integrate q.
+inline void solve_and_step(Stack& s, Eigen::VectorXd& q, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi) {
+    PrioritizedProblem& p = *s.problem;
+    set_step_bounds(p, q.tail(s.model.num_joints()), lo, hi, s.no_speed_limit, 1.0);
     s.solver->solve(p);
     robot::integrate(s.model, q, s.solver->step(), q);
+    s.frame_step += s.solver->step();
+}
+
+// One iteration at q: kinematics, fill the 8 levels, bounds, solve, integrate. Returns the largest
+// task error before the step.
+inline double iterate(Stack& s, Eigen::VectorXd& q, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi) {
+    const double worst = fill_stack(s, q);
+    solve_and_step(s, q, lo, hi);
     return worst;
+}
+
+struct FrameResult {
+    int iterations = 0;   // solver calls
+    double error = 0.0;   // largest task error at the returned q
+};
+
+// One frame to convergence from q (the previous frame's solution). Stops when the largest error
+// is below 1e-6, or when below 1e-4 an iteration removed less than half of it: a gain-1 Newton
+// step on reachable targets converges quadratically, so a linear crawl means the rest of the error
+// lies in directions the damping holds back (sigma << epsilon), which more iterations only creep
+// along. predict: start from q plus the previous frame's motion (targets move smoothly).
+inline FrameResult solve_frame(Stack& s, Eigen::VectorXd& q, bool predict, int max_iterations = 20) {
+    Eigen::VectorXd& lo = s.lo;
+    Eigen::VectorXd& hi = s.hi;
+    frame_bounds(s, q, lo, hi);
+    if (predict) {
+        robot::integrate(s.model, q, s.frame_step, q);
+        auto qj = q.tail(s.model.num_joints());
+        qj = qj.cwiseMax(lo).cwiseMin(hi);
+    }
+    s.frame_step.setZero();
+    FrameResult r;
+    double previous = 0.0;
+    for (;;) {
+        r.error = fill_stack(s, q);
+        if (r.error < 1e-6 || r.iterations >= max_iterations) break;
+        if (r.iterations > 0 && r.error < 1e-4 && r.error > 0.5 * previous) break;
+        previous = r.error;
+        solve_and_step(s, q, lo, hi);
+        ++r.iterations;
+    }
+    return r;
 }
 
 inline Stack* hrp2() {
