@@ -21,6 +21,7 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include "src/robot/robot_map.hpp"
+#include "src/robot/robot_model.hpp"
 #include "test_support.hpp"
 
 namespace {
@@ -170,6 +171,19 @@ TEST_F(Hrp2Model, ThirtyJointsInOpenHrpOrder) {
         }
     }
     EXPECT_EQ(in_file, openhrp_order());
+}
+
+// hrpsys .pos exports and OpenHRP tools index joints by this order: the robot model's q must
+// follow it (urdfdom alone gives CHEST, HEAD, LARM, LHAND, LLEG, RARM, ... by name).
+TEST_F(Hrp2Model, RobotModelOrdersItsJointsAsTheFileAndOpenHrp) {
+    const mimic::robot::RobotModel m = mimic::robot::load_urdf_file(hrp2_urdf());
+    std::vector<std::string> names;
+    for (const auto& joint : m.joints) names.push_back(joint.name);
+    EXPECT_EQ(names, openhrp_order());
+    EXPECT_EQ(names.front(), "RLEG_JOINT0");
+    EXPECT_EQ(names[12], "CHEST_JOINT0");
+    EXPECT_EQ(names.back(), "LHAND_JOINT0");
+    for (int j = 0; j < m.num_joints(); ++j) EXPECT_EQ(m.joints[std::size_t(j)].iq, 7 + j);
 }
 
 TEST_F(Hrp2Model, RangesAreThePublishedTable) {

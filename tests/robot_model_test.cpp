@@ -11,6 +11,7 @@
 
 #include "formats/format_error.hpp"
 #include "src/robot/configuration.hpp"
+#include "src/robot/urdf_joint_order.hpp"
 #include "tests/test_support.hpp"
 
 namespace mimic::robot {
@@ -252,6 +253,46 @@ TEST(RobotModel, MujocoStyleWorldRootWithFloatingJointUsesTheChildAsBase) {
     EXPECT_EQ(m.num_joints(), 0);
     EXPECT_EQ(m.find_frame("world"), -1);
     EXPECT_DOUBLE_EQ(m.total_mass, 5.0);
+}
+
+// urdfdom keeps joints in name order; the model visits children in the file's order instead.
+TEST(RobotModel, JointsFollowTheFileOrderNotTheNameOrder) {
+    const std::string xml = R"(<?xml version="1.0"?>
+<robot name="order">
+  <!-- <joint name="a_commented" type="revolute"> is not a joint -->
+  <link name="base"><inertial><mass value="1"/><inertia ixx="1" iyy="1" izz="1" ixy="0" ixz="0" iyz="0"/></inertial></link>
+  <link name="l1"/><link name="l2"/><link name="l3"/><link name="l4"/>
+  <joint type='revolute' name='zeta'><parent link="base"/><child link="l1"/><axis xyz="0 0 1"/>
+    <limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+  <joint name="beta" type="continuous"><parent link="l1"/><child link="l2"/><axis xyz="0 1 0"/></joint>
+  <joint name="alpha"
+         type="prismatic"><parent link="base"/><child link="l3"/><axis xyz="1 0 0"/>
+    <limit lower="0" upper="1" effort="1" velocity="1"/></joint>
+  <joint name="gamma" type="fixed"><parent link="base"/><child link="l4"/></joint>
+  <transmission name="t"><joint name="alpha"/><actuator name="m"/></transmission>
+</robot>)";
+    EXPECT_EQ(joint_names_in_file_order(xml), (std::vector<std::string>{"zeta", "beta", "alpha", "gamma"}));
+    const RobotModel m = load_urdf_string(xml, "order.urdf");
+    ASSERT_EQ(m.num_joints(), 3);
+    EXPECT_EQ(m.joints[0].name, "zeta");  // by name it would be alpha, beta, zeta
+    EXPECT_EQ(m.joints[1].name, "beta");
+    EXPECT_EQ(m.joints[2].name, "alpha");
+    EXPECT_EQ(m.bodies[2].parent, 1);  // beta's body hangs from zeta's
+    EXPECT_EQ(m.bodies[3].parent, 0);
+}
+
+TEST(RobotModel, G1JointsAreInItsFileOrder) {
+    MIMIC_REQUIRE_FILE(path, test::data_file(kG1));
+    const RobotModel m = load_urdf_file(path);
+    const std::vector<std::string> in_file = joint_names_in_file_order(read_text(path));
+    std::vector<std::string> actuated;
+    for (const auto& name : in_file)
+        if (m.find_joint(name) >= 0) actuated.push_back(name);
+    std::vector<std::string> names;
+    for (const auto& joint : m.joints) names.push_back(joint.name);
+    EXPECT_EQ(names, actuated);
+    EXPECT_EQ(names.front(), "left_hip_pitch_joint");
+    EXPECT_EQ(names[12], "waist_yaw_joint");
 }
 
 }  // namespace

@@ -1,18 +1,24 @@
-// URDF -> RobotModel: walks urdfdom's link tree depth first, starts a body at each actuated joint and
-// merges fixed-joint children (inertia by the parallel-axis theorem) into their parent body.
+// URDF -> RobotModel: walks urdfdom's link tree depth first, children in the order the file writes
+// their joints (urdfdom sorts them by name), starts a body at each actuated joint and merges
+// fixed-joint children (inertia by the parallel-axis theorem) into their parent body. A file
+// written depth first (HRP-2's, Unitree's) therefore gets q in exactly its own joint order.
 #include "src/robot/robot_model.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <limits>
 #include <mutex>
 #include <sstream>
+#include <unordered_map>
+#include <vector>
 
 #include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include "formats/format_error.hpp"
+#include "src/robot/urdf_joint_order.hpp"
 
 namespace mimic::robot {
 namespace {
@@ -98,8 +104,12 @@ urdf::ModelInterfaceSharedPtr parse_urdf(const std::string& xml, const std::stri
 
 class TreeBuilder {
 public:
-    TreeBuilder(RobotModel& model, std::string base_dir, const UrdfOptions& options)
-        : m_(model), base_dir_(std::move(base_dir)), options_(options) {}
+    TreeBuilder(RobotModel& model, std::string base_dir, const UrdfOptions& options,
+                const std::vector<std::string>& joints_in_file_order)
+        : m_(model), base_dir_(std::move(base_dir)), options_(options),
+          unranked_(joints_in_file_order.size()) {
+        for (std::size_t i = 0; i < joints_in_file_order.size(); ++i) file_rank_.emplace(joints_in_file_order[i], i);
+    }
 
     void build(const urdf::ModelInterface& urdf) {
         urdf::LinkConstSharedPtr root = urdf.getRoot();
@@ -134,8 +144,18 @@ private:
         const int frame = static_cast<int>(m_.frames.size()) - 1;
         add_inertia(link, body, body_M_link);
         add_visuals(link, frame);
-        // urdfdom fills child_joints and child_links together, in the same order.
-        for (std::size_t k = 0; k < link.child_joints.size() && k < link.child_links.size(); ++k) {
+        // urdfdom fills child_joints and child_links together, in the same order (by name); visit
+        // them in file order (a joint the scan did not see goes last, in urdfdom's order).
+        const std::size_t children = std::min(link.child_joints.size(), link.child_links.size());
+        std::vector<std::size_t> order(children);
+        std::vector<std::size_t> rank(children);
+        for (std::size_t k = 0; k < children; ++k) {
+            order[k] = k;
+            const urdf::Joint* joint = link.child_joints[k].get();
+            rank[k] = joint ? file_rank(joint->name) : unranked_;
+        }
+        std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return rank[a] < rank[b]; });
+        for (const std::size_t k : order) {
             const urdf::Joint* joint = link.child_joints[k].get();
             const urdf::Link* child = link.child_links[k].get();
             if (!joint || !child) throw FormatError(m_.source, "link '" + link.name + "' has a broken child");
@@ -161,6 +181,11 @@ private:
                     throw FormatError(m_.source, "joint '" + joint->name + "' has an unknown type");
             }
         }
+    }
+
+    std::size_t file_rank(const std::string& joint_name) const {
+        const auto it = file_rank_.find(joint_name);
+        return it == file_rank_.end() ? unranked_ : it->second;
     }
 
     int add_body(const urdf::Joint& joint, int parent, const SE3& parent_M_joint) {
@@ -310,6 +335,8 @@ private:
     RobotModel& m_;
     std::string base_dir_;
     const UrdfOptions& options_;
+    std::unordered_map<std::string, std::size_t> file_rank_;  // joint name -> position in the file
+    std::size_t unranked_ = 0;                                 // rank of joints the scan missed
     std::vector<Accumulator> accumulators_;
 };
 
@@ -342,7 +369,7 @@ RobotModel load_urdf_string(const std::string& xml, const std::string& source, c
     RobotModel model;
     model.name = urdf->getName();
     model.source = source;
-    TreeBuilder builder(model, base_dir, options);
+    TreeBuilder builder(model, base_dir, options, joint_names_in_file_order(xml));
     builder.build(*urdf);
     return model;
 }
