@@ -1,0 +1,160 @@
+// Second baseline for bench_thesis_stack: KDL's ChainIkSolverPos_NR_JL (Newton-Raphson on a
+// chain with joint limits, pseudo-inverse velocity solver) on one wrist chain, root body -> right
+// wrist (hrp2: chest 2 + arm 6 joints; G1: waist 3 + arm 7), against mimic's PrioritizedSolver on
+// the same single 6D task with every other variable (floating base included) frozen. Targets: the
+// right wrist of thesis_stack.hpp's moving reference posture, in the root body's frame; both
+// warm-started from the previous frame, both to 1e-6 (KDL: twist norm; mimic: largest component)
+// or 100 iterations, joint ranges only (no velocity limits: KDL has none).
+#include <algorithm>
+#include <ctime>
+#include <vector>
+
+#include <benchmark/benchmark.h>
+#include <kdl/chain.hpp>
+#include <kdl/chainfksolverpos_recursive.hpp>
+#include <kdl/chainiksolverpos_nr_jl.hpp>
+#include <kdl/chainiksolvervel_pinv.hpp>
+#include <kdl/tree.hpp>
+#include <kdl_parser/kdl_parser.hpp>
+
+#include "tests/bench/thesis_stack.hpp"
+
+namespace {
+
+using namespace mimic::bench;
+
+double thread_cpu_us() {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return 1e6 * double(t.tv_sec) + 1e-3 * double(t.tv_nsec);
+}
+
+double pose_error(const mimic::robot::SE3& m, const mimic::robot::SE3& target) {
+    return std::max((target.p - m.p).norm(), log_so3(target.R * m.R.transpose()).norm());
+}
+
+Stack* stack_of(const benchmark::State& state) { return state.range(0) == 0 ? hrp2() : g1(); }
+std::string urdf_of(const benchmark::State& state) {
+    return state.range(0) == 0 ? mimic::samples_source_dir() + "/robots/hrp2.urdf"
+                               : mimic::test::data_file("robots/unitree_g1/g1_29dof_rev_1_0.urdf");
+}
+
+// The right wrist target of frame k in the root body's frame (the reference keeps q0's base).
+mimic::robot::SE3 wrist_target_in_root(Stack& s, int k) {
+    set_targets(s, k);
+    return mimic::robot::base_placement(s.q0).inverse() * s.rwrist->target;
+}
+
+struct KdlChain {
+    KDL::Chain chain;
+    std::vector<int> joints;  // mimic joint index of each chain joint
+};
+
+bool make_chain(const Stack& s, const std::string& urdf, KdlChain& c) {
+    KDL::Tree tree;
+    if (!kdl_parser::treeFromFile(urdf, tree)) return false;
+    const std::string tip = s.model.frames[std::size_t(s.rwrist->frame)].name;
+    if (!tree.getChain(s.model.bodies[0].name, tip, c.chain)) return false;
+    for (const auto& seg : c.chain.segments)
+        if (seg.getJoint().getType() != KDL::Joint::None) c.joints.push_back(s.model.joint_index(seg.getJoint().getName()));
+    return true;
+}
+
+void report(benchmark::State& state, std::vector<double>& cpu, double iterations, double worst) {
+    std::sort(cpu.begin(), cpu.end());
+    state.counters["median_us"] = cpu[cpu.size() / 2];
+    state.counters["p99_us"] = cpu[std::min(cpu.size() - 1, cpu.size() * 99 / 100)];
+    if (iterations >= 0) state.counters["iterations"] = iterations / double(cpu.size());
+    state.counters["worst_final_error"] = worst;
+}
+
+void BM_KdlChainNrJl(benchmark::State& state) {
+    Stack* s = stack_of(state);
+    if (!s) return state.SkipWithError("robot data missing");
+    KdlChain c;
+    if (!make_chain(*s, urdf_of(state), c)) return state.SkipWithError("KDL could not build the chain");
+    const unsigned n = c.chain.getNrOfJoints();
+    KDL::JntArray qmin(n), qmax(n), q(n), out(n);
+    for (unsigned i = 0; i < n; ++i) {
+        const auto& jt = s->model.joints[std::size_t(c.joints[i])];
+        qmin(i) = jt.lower, qmax(i) = jt.upper, q(i) = s->q0[jt.iq];
+    }
+    KDL::ChainFkSolverPos_recursive fk(c.chain);
+    KDL::ChainIkSolverVel_pinv vel(c.chain);
+    KDL::ChainIkSolverPos_NR_JL ik(c.chain, qmin, qmax, fk, vel, 100, 1e-6);
+    std::vector<double> cpu;
+    double worst = 0.0;
+    int k = 0;
+    for (auto _ : state) {
+        state.PauseTiming();
+        const mimic::robot::SE3 t = wrist_target_in_root(*s, k++);
+        KDL::Frame target;
+        for (int r = 0; r < 3; ++r) {
+            target.p(r) = t.p[r];
+            for (int col = 0; col < 3; ++col) target.M(r, col) = t.R(r, col);
+        }
+        state.ResumeTiming();
+        const double c0 = thread_cpu_us();
+        ik.CartToJnt(q, target, out);
+        cpu.push_back(thread_cpu_us() - c0);
+        q = out;
+        KDL::Frame reached;
+        fk.JntToCart(q, reached);
+        mimic::robot::SE3 m;
+        for (int r = 0; r < 3; ++r) {
+            m.p[r] = reached.p(r);
+            for (int col = 0; col < 3; ++col) m.R(r, col) = reached.M(r, col);
+        }
+        worst = std::max(worst, pose_error(m, t));
+    }
+    report(state, cpu, -1.0, worst);
+}
+
+void BM_MimicOneWrist(benchmark::State& state) {
+    Stack* s = stack_of(state);
+    if (!s) return state.SkipWithError("robot data missing");
+    KdlChain c;
+    if (!make_chain(*s, urdf_of(state), c)) return state.SkipWithError("KDL could not build the chain");
+    const int nj = s->model.num_joints();
+    Eigen::VectorXd lo = Eigen::VectorXd::Zero(nj), hi = Eigen::VectorXd::Zero(nj);  // frozen...
+    Eigen::VectorXd q = s->q0;
+    PrioritizedProblem& p = *s->problem;
+    PoseTask& wrist = *s->rwrist;
+    std::vector<double> cpu;
+    double worst = 0.0, iterations = 0.0;
+    int k = 0;
+    for (auto _ : state) {
+        state.PauseTiming();
+        set_targets(*s, k++);
+        state.ResumeTiming();
+        const double c0 = thread_cpu_us();
+        double err = 0.0;
+        int it = 0;
+        for (;; ++it) {
+            update(*s, q);
+            p.clear();
+            wrist.fill(s->model, *s->data, q, p, p.add_level(6));
+            err = p.target(0).cwiseAbs().maxCoeff();
+            if (err < 1e-6 || it >= 100) break;
+            const auto qj = q.tail(nj);
+            lo = qj, hi = qj;  // ... but the chain's joints, which get their range
+            for (int j : c.joints) lo[j] = s->qmin[j], hi[j] = s->qmax[j];
+            set_step_bounds(p, qj, lo, hi, s->no_speed_limit, 1.0);
+            p.step_min().head(6).setZero();  // the base too
+            p.step_max().head(6).setZero();
+            s->solver->solve(p);
+            robot::integrate(s->model, q, s->solver->step(), q);
+        }
+        cpu.push_back(thread_cpu_us() - c0);
+        iterations += it;
+        worst = std::max(worst, pose_error(s->data->oMf[std::size_t(wrist.frame)], wrist.target));
+    }
+    report(state, cpu, iterations, worst);
+}
+
+BENCHMARK(BM_KdlChainNrJl)->Arg(0)->Arg(1)->ArgName("hrp2_0_g1_1")->Iterations(600);
+BENCHMARK(BM_MimicOneWrist)->Arg(0)->Arg(1)->ArgName("hrp2_0_g1_1")->Iterations(600);
+
+}  // namespace
+
+BENCHMARK_MAIN();
