@@ -56,6 +56,23 @@ void BM_SolverIteration(benchmark::State& state) {
     state.counters["clamped"] = s->solver->report().clamped_variables;
 }
 
+// The same iteration's parts: kinematics + filling the 8 levels, and the solve alone.
+void BM_IterationParts(benchmark::State& state) {
+    Stack* s = stack_of(state);
+    if (!s) return state.SkipWithError("robot data missing");
+    const Eigen::VectorXd q = warm_state(*s, 40);
+    frame_bounds(*s, q, s->lo, s->hi);
+    const bool solve_only = state.range(1) == 1;
+    fill_stack(*s, q);
+    set_step_bounds(*s->problem, q.tail(s->model.num_joints()), s->lo, s->hi, s->no_speed_limit, 1.0);
+    for (auto _ : state) {
+        if (solve_only)
+            benchmark::DoNotOptimize(s->solver->solve(*s->problem).level_solves);
+        else
+            benchmark::DoNotOptimize(fill_stack(*s, q));
+    }
+}
+
 double thread_cpu_us() {
     timespec t{};
     clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
@@ -106,6 +123,7 @@ void BM_ConvergedFrame(benchmark::State& state) {
 
 BENCHMARK(BM_KinematicsForTheStack)->Arg(0)->Arg(1)->ArgName("hrp2_0_g1_1");
 BENCHMARK(BM_SolverIteration)->Arg(0)->Arg(1)->ArgName("hrp2_0_g1_1");
+BENCHMARK(BM_IterationParts)->ArgsProduct({{0, 1}, {0, 1}})->ArgNames({"hrp2_0_g1_1", "fill_0_solve_1"});
 BENCHMARK(BM_ConvergedFrame)
     ->ArgsProduct({{0, 1}, {0, 1, 2}})
     ->ArgNames({"hrp2_0_g1_1", "mode"})
