@@ -531,11 +531,16 @@ TEST(PrioritizedSolver, AllocatesNothingPerSolve) {
     int statuses[4] = {0, 0, 0, 0};
     const long new_before = g_new_calls.load();
     const long malloc_before = g_malloc_calls.load();
-    for (const PrioritizedProblem& p : problems) ++statuses[static_cast<int>(solver.solve(p).status)];
+    int released = 0;  // the release path (basis rebuilt from the level's copy) is covered too
+    for (const PrioritizedProblem& p : problems) {
+        ++statuses[static_cast<int>(solver.solve(p).status)];
+        released += solver.report().released_variables;
+    }
     const long new_calls = g_new_calls.load() - new_before;
     const long malloc_calls = g_malloc_calls.load() - malloc_before;
     EXPECT_EQ(new_calls, 0);
     EXPECT_EQ(malloc_calls, 0);
+    EXPECT_GT(released, 0);
     EXPECT_GT(statuses[static_cast<int>(SolveStatus::limited)] + statuses[static_cast<int>(SolveStatus::singular)], 10);
     EXPECT_GT(statuses[static_cast<int>(SolveStatus::converged)] + statuses[static_cast<int>(SolveStatus::singular)], 10);
 #if !defined(MIMIC_COUNTS_MALLOC)
