@@ -1,6 +1,7 @@
 // Baseline for bench_thesis_stack: DART 6.12's HierarchicalIK (WholeBodyIK, gradient descent on
 // the levels' errors, lower gradients projected into the higher null spaces; dart/dynamics/
-// HierarchicalIK.hpp) against mimic's PrioritizedSolver on the same robot, the same targets and the same four-level stack:
+// HierarchicalIK.hpp) against mimic's PrioritizedSolver on the same robot, the same targets and
+// the same four-level stack:
 //   1 both feet 6D, 2 head position, 3 left wrist 6D, 4 right wrist 6D
 // (DART's stack cannot express the thesis's CoM ground projection or orientation-vector tasks
 // directly, so both solve this subset; the full 8-level stack is in bench_thesis_stack).
