@@ -9,5 +9,6 @@ namespace mimic::cli {
 void add_inspect_command(CLI::App& app);
 void add_hn_command(CLI::App& app);
 void add_robot_command(CLI::App& app);
+void add_retarget_command(CLI::App& app);
 
 }  // namespace mimic::cli

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
     mimic::cli::add_inspect_command(app);
     mimic::cli::add_hn_command(app);
     mimic::cli::add_robot_command(app);
+    mimic::cli::add_retarget_command(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -1,0 +1,81 @@
+// mimic retarget TAKE --robot hrp2|FILE.urdf [--map M] [--stack S] -o DIR: the feet-fixed
+// retargeting of one capture (docs/retarget.md). DIR appears whole or not at all.
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "cli/commands.hpp"
+#include "formats/staged_directory.hpp"
+#include "src/retarget/retarget_take.hpp"
+
+namespace mimic::cli {
+
+namespace {
+
+void print_summary(const retarget::RetargetSummary& s, const std::string& dir) {
+    const eval::RetargetMetrics& m = s.metrics;
+    char line[512];
+    std::snprintf(line, sizeof line, "mimic retarget: %d frames, %.2f s at %.1f Hz -> %s\n", s.frames, s.duration_s,
+                  s.rate_hz, dir.c_str());
+    std::cout << line;
+    std::snprintf(line, sizeof line,
+                  "  RMS: CoM %.2f mm, head %.2f mm, left wrist %.1f mm, right wrist %.1f mm; head %.2f deg, chest "
+                  "%.2f deg, waist %.2f deg\n",
+                  1e3 * m.com.norm.rms(), 1e3 * m.head_position.norm.rms(), 1e3 * m.left_wrist.position.norm.rms(),
+                  1e3 * m.right_wrist.position.norm.rms(), m.head.angle_deg.rms(), m.chest.angle_deg.rms(),
+                  m.waist.angle_deg.rms());
+    std::cout << line;
+    std::snprintf(line, sizeof line,
+                  "  worst: CoM %.2f mm, head %.2f mm, left wrist %.1f mm, right wrist %.1f mm; unreachable wrist "
+                  "frames: left %d, right %d\n",
+                  1e3 * m.worst_com_m, 1e3 * m.worst_head_m, 1e3 * m.worst_left_wrist_m, 1e3 * m.worst_right_wrist_m,
+                  m.left_wrist.unreachable.norm.count(), m.right_wrist.unreachable.norm.count());
+    std::cout << line;
+    std::snprintf(line, sizeof line,
+                  "  violations: joint position %d, joint velocity %d; ZMP inside the support polygon %.1f%% "
+                  "(min margin %.1f mm)\n",
+                  m.violations.joint_position, m.violations.joint_velocity, 100.0 * m.zmp_inside_fraction(),
+                  1e3 * m.zmp_min_margin_m);
+    std::cout << line;
+    std::snprintf(line, sizeof line, "  speed: %.0f frames/s (IK %.1f us/frame median, %.1f p99; %.2f iterations/frame)\n",
+                  m.frames_per_second, m.ik_us_median, m.ik_us_p99, m.iterations_mean);
+    std::cout << line;
+}
+
+}  // namespace
+
+void add_retarget_command(CLI::App& app) {
+    auto* cmd = app.add_subcommand("retarget", "Retarget a capture onto a robot with the feet fixed (thesis chapter 4)");
+    struct Args {
+        std::string take, robot, map, stack, output;
+        retarget::RetargetOptions options;
+        bool raw_head = false;
+    };
+    auto a = std::make_shared<Args>();
+    cmd->add_option("TAKE", a->take, "marker take: C3D or TRC")->required();
+    cmd->add_option("--robot", a->robot, "built-in robot (hrp2) or a URDF file")->required();
+    cmd->add_option("--map", a->map, "robot map JSON (default: the built-in map, or guessed from the URDF)");
+    cmd->add_option("--stack", a->stack, "task stack JSON (default: samples/stacks/feet_fixed.json)");
+    cmd->add_option("-o,--output", a->output, "output folder (replaced as a whole)")->required();
+    cmd->add_option("--markerset", a->options.human.marker_set, "marker-set profile (default: chosen from the labels)");
+    cmd->add_option("--alpha", a->options.com.alpha, "CoM anticipation alpha, double support (thesis: 0.12)")
+        ->check(CLI::Range(0.0, 10.0));
+    cmd->add_option("--beta", a->options.com.beta, "CoM anticipation beta in s, single support (thesis: 0.01)")
+        ->check(CLI::Range(0.0, 10.0));
+    cmd->add_option("--iterations", a->options.ik.max_iterations, "IK iterations per frame at most (default 20)")
+        ->check(CLI::Range(1, 1000));
+    cmd->add_flag("--raw-head", a->raw_head, "track the HN head as it is (no alignment at the standing posture)");
+    cmd->footer("Example: mimic retarget take.c3d --robot hrp2 -o out/take\n"
+                "Writes motion.csv, motion.json, targets.csv, metrics.json and report.md into the folder.");
+    cmd->callback([a] {
+        a->options.align_head = !a->raw_head;
+        const retarget::RobotSetup setup = retarget::load_robot_setup(a->robot, a->map, a->stack);
+        StagedDirectory dir(a->output);
+        const retarget::RetargetSummary summary = retarget::retarget_take(a->take, setup, a->options, dir.staging());
+        dir.commit();
+        print_summary(summary, a->output);
+    });
+}
+
+}  // namespace mimic::cli

@@ -1,0 +1,90 @@
+#include "src/eval/retarget_metrics.hpp"
+
+#include <nlohmann/json.hpp>
+
+namespace mimic::eval {
+
+namespace {
+
+using nlohmann::json;
+
+json position(const PositionRms& p, bool with_z = true) {
+    json j = {{"total", p.norm.rms()}, {"x", p.x.rms()}, {"y", p.y.rms()}};
+    if (with_z) j["z"] = p.z.rms();
+    j["frames"] = p.norm.count();
+    return j;
+}
+
+json direction_deg(const DirectionRms& d) {
+    // An HN orientation vector has no roll (REFERENCE section 2): roll is null, not zero.
+    return {{"total", d.angle_deg.rms()}, {"roll", nullptr}, {"pitch", d.pitch_deg.rms()}, {"yaw", d.yaw_deg.rms()}};
+}
+
+json wrist(const WristMetrics& w) {
+    json j = position(w.position);
+    j["reachable"] = position(w.reachable);
+    j["unreachable"] = position(w.unreachable);
+    j["arm_length_m"] = w.arm_length_m;
+    return j;
+}
+
+}  // namespace
+
+json metrics_to_json(const RetargetMetrics& m) {
+    json j;
+    j["robot"] = m.robot;
+    j["input"] = m.input;
+    j["frames"] = m.frames;
+    j["rate_hz"] = m.rate_hz;
+    j["duration_s"] = m.duration_s;
+    j["rms"] = {
+        {"com_xy_m", position(m.com, false)},
+        {"head_position_m", position(m.head_position)},
+        {"left_wrist_position_m", wrist(m.left_wrist)},
+        {"right_wrist_position_m", wrist(m.right_wrist)},
+        {"left_wrist_orientation_deg", m.left_wrist.orientation_deg.rms()},
+        {"right_wrist_orientation_deg", m.right_wrist.orientation_deg.rms()},
+        {"head_orientation_deg", direction_deg(m.head)},
+        {"chest_orientation_deg", direction_deg(m.chest)},
+        {"waist_orientation_deg", direction_deg(m.waist)},
+        {"left_arm_normal", m.left_wrist.arm_normal.difference.rms()},
+        {"right_arm_normal", m.right_wrist.arm_normal.difference.rms()},
+        {"chest_normal", m.chest.difference.rms()},
+        {"head_normal", m.head.difference.rms()},
+        {"waist_normal", m.waist.difference.rms()},
+    };
+    j["worst"] = {{"com_xy_m", m.worst_com_m},           {"head_position_m", m.worst_head_m},
+                  {"left_wrist_position_m", m.worst_left_wrist_m}, {"right_wrist_position_m", m.worst_right_wrist_m},
+                  {"head_orientation_deg", m.worst_head_deg}, {"chest_orientation_deg", m.worst_chest_deg},
+                  {"waist_orientation_deg", m.worst_waist_deg}};
+    j["violations"] = {{"joint_position", m.violations.joint_position},
+                       {"joint_velocity", m.violations.joint_velocity},
+                       {"worst_position_excess", m.violations.worst_position_excess},
+                       {"worst_velocity_ratio", m.violations.worst_velocity_ratio}};
+    j["zmp"] = {{"inside_support_fraction", m.zmp_inside_fraction()},
+                {"min_margin_m", m.zmp_min_margin_m},
+                {"worst_frame", m.zmp_worst_frame},
+                {"frames_defined", m.zmp_frames}};
+    j["self_collisions"] = {{"checked", m.self_collisions.checked},
+                            {"frames", m.self_collisions.checked ? json(m.self_collisions.frames) : json(nullptr)},
+                            {"first_frame", m.self_collisions.first_frame}};
+    j["ik"] = {{"iterations_mean", m.iterations_mean},
+               {"iterations_max", m.iterations_max},
+               {"frames_at_iteration_cap", m.frames_at_iteration_cap},
+               {"frames_not_converged", m.frames_not_converged},
+               {"non_finite_frames", m.non_finite_frames}};
+    j["stance"] = {{"double_support_frames", m.double_support_frames}, {"single_support_frames", m.single_support_frames}};
+    j["held_targets"] = {{"head_position", m.held_head_position}, {"left_wrist", m.held_left_wrist},
+                         {"right_wrist", m.held_right_wrist},     {"chest", m.held_chest},
+                         {"waist", m.held_waist},                 {"head", m.held_head}};
+    j["timing"] = {{"frames_per_second", m.frames_per_second},
+                   {"ik_us_per_frame_median", m.ik_us_median},
+                   {"ik_us_per_frame_p99", m.ik_us_p99},
+                   {"human_side_s", m.human_seconds},
+                   {"ik_s", m.ik_seconds},
+                   {"evaluation_s", m.evaluation_seconds}};
+    j["notes"] = m.notes;
+    return j;
+}
+
+}  // namespace mimic::eval

@@ -1,0 +1,63 @@
+// The evaluation of one retargeted take (issue 5; REFERENCE sections 10 and 11), as written to
+// metrics.json: task-space RMS against the stack's targets (thesis table 4.1), the normal-vector
+// differences of table 3.3, joint limit violations, the multi-body ZMP against the support
+// polygon, self-collisions, the solver's effort and the speed.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "src/eval/limit_violations.hpp"
+#include "src/eval/self_collisions.hpp"
+#include "src/eval/tracking_error.hpp"
+
+namespace mimic::eval {
+
+struct WristMetrics {
+    PositionRms position;             // all frames
+    PositionRms reachable;            // frames whose target is within the arm's reach
+    PositionRms unreachable;          // the others
+    DirectionRms arm_normal;          // N of eq. 4.14 against the link's arm_normal axis
+    RmsAccumulator orientation_deg;   // whole rotation error of the 6D task
+    double arm_length_m = 0.0;
+};
+
+struct RetargetMetrics {
+    std::string robot, input;
+    int frames = 0;
+    double rate_hz = 0.0, duration_s = 0.0;
+
+    PositionRms com;  // z unused
+    PositionRms head_position;
+    WristMetrics left_wrist, right_wrist;
+    DirectionRms head, chest, waist;
+    // Largest error over the frames (m or deg).
+    double worst_com_m = 0, worst_head_m = 0, worst_left_wrist_m = 0, worst_right_wrist_m = 0;
+    double worst_head_deg = 0, worst_chest_deg = 0, worst_waist_deg = 0;
+
+    LimitViolations violations;
+    int zmp_frames = 0;           // frames where the ZMP is defined (vertical ground force > 0)
+    int zmp_inside_frames = 0;
+    double zmp_min_margin_m = 0;  // signed distance to the support polygon edge, worst frame
+    int zmp_worst_frame = -1;
+    SelfCollisionCount self_collisions;
+
+    double iterations_mean = 0;
+    int iterations_max = 0, frames_at_iteration_cap = 0, frames_not_converged = 0;
+    int double_support_frames = 0, single_support_frames = 0;
+    int held_head_position = 0, held_left_wrist = 0, held_right_wrist = 0, held_chest = 0, held_waist = 0, held_head = 0;
+    int non_finite_frames = 0;   // frames whose solution was not finite and was replaced (should be 0)
+
+    double frames_per_second = 0;     // whole pipeline (read, clean, HN, IK, evaluation)
+    double human_seconds = 0, ik_seconds = 0, evaluation_seconds = 0;
+    double ik_us_median = 0, ik_us_p99 = 0;
+    std::vector<std::string> notes;
+
+    double zmp_inside_fraction() const { return zmp_frames > 0 ? double(zmp_inside_frames) / zmp_frames : 0.0; }
+};
+
+nlohmann::json metrics_to_json(const RetargetMetrics& m);
+
+}  // namespace mimic::eval

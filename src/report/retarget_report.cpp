@@ -1,0 +1,109 @@
+#include "src/report/retarget_report.hpp"
+
+#include <cstdio>
+#include <sstream>
+
+#include "formats/atomic_file.hpp"
+
+namespace mimic::report {
+
+namespace {
+
+std::string num(double v, const char* format = "%.4f") {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, format, v);
+    return buf;
+}
+
+std::string mm(double metres) { return num(metres * 1000.0, "%.2f"); }
+std::string deg(double d) { return num(d, "%.2f"); }
+
+std::string xyz_mm(const eval::PositionRms& p) {
+    return "X " + mm(p.x.rms()) + " Y " + mm(p.y.rms()) + " Z " + mm(p.z.rms());
+}
+
+std::string py_deg(const eval::DirectionRms& d) {
+    return "P " + deg(d.pitch_deg.rms()) + " Y " + deg(d.yaw_deg.rms());
+}
+
+}  // namespace
+
+std::string retarget_report_markdown(const eval::RetargetMetrics& m, const retarget::RobotSetup& s) {
+    std::ostringstream o;
+    o << "# Retargeting report: " << m.input << " on " << m.robot << "\n\n";
+    o << m.frames << " frames at " << num(m.rate_hz, "%.1f") << " Hz (" << num(m.duration_s, "%.2f")
+      << " s); robot " << s.urdf << ", map " << s.map_origin << ", stack " << s.stack.file
+      << " (feet fixed, thesis chapter 4).\n\n";
+
+    o << "## Tracking: RMS between the targets (scaled HN) and the robot\n\n"
+         "In the style of the thesis's table 4.1; the thesis's figures are the HRP-2 dance of section 4.5.2. "
+         "Positions in mm, orientations in degrees (roll, pitch, yaw parts: an HN orientation vector has no "
+         "roll, so only pitch and yaw are compared).\n\n";
+    o << "| property | RMS position (mm) | parts | RMS orientation (deg) | parts | thesis |\n";
+    o << "|---|---|---|---|---|---|\n";
+    o << "| CoM (x, y) | " << mm(m.com.norm.rms()) << " | X " << mm(m.com.x.rms()) << " Y " << mm(m.com.y.rms())
+      << " | - | - | ~0 |\n";
+    o << "| head | " << mm(m.head_position.norm.rms()) << " | " << xyz_mm(m.head_position) << " | "
+      << deg(m.head.angle_deg.rms()) << " | " << py_deg(m.head) << " | ~0 m; 4.09 deg (R 11.8 P 0.22 Y 0.26) |\n";
+    o << "| left wrist | " << mm(m.left_wrist.position.norm.rms()) << " | " << xyz_mm(m.left_wrist.position) << " | "
+      << deg(m.left_wrist.orientation_deg.rms()) << " | - | 20 mm (X 13 Y 20 Z 300) |\n";
+    o << "| right wrist | " << mm(m.right_wrist.position.norm.rms()) << " | " << xyz_mm(m.right_wrist.position)
+      << " | " << deg(m.right_wrist.orientation_deg.rms()) << " | - | 50 mm (X 50 Y 17 Z 80) |\n";
+    o << "| chest | - | - | " << deg(m.chest.angle_deg.rms()) << " | " << py_deg(m.chest)
+      << " | 4.2 deg (R 1.1 P 6.7 Y 4.8) |\n";
+    o << "| waist | - | - | " << deg(m.waist.angle_deg.rms()) << " | " << py_deg(m.waist)
+      << " | 6.4 deg (R 1.1 P 4.62 Y 0.52) |\n\n";
+
+    o << "## Wrist reach\n\n"
+         "A wrist target further from the shoulder than the arm's length cannot be reached; its error is "
+         "reported apart.\n\n";
+    o << "| wrist | arm length (m) | reachable frames | RMS there (mm) | unreachable frames | RMS there (mm) |\n";
+    o << "|---|---|---|---|---|---|\n";
+    for (const auto& [name, w] : {std::pair{"left", &m.left_wrist}, std::pair{"right", &m.right_wrist}}) {
+        o << "| " << name << " | " << num(w->arm_length_m, "%.3f") << " | " << w->reachable.norm.count() << " | "
+          << mm(w->reachable.norm.rms()) << " | " << w->unreachable.norm.count() << " | "
+          << mm(w->unreachable.norm.rms()) << " |\n";
+    }
+
+    o << "\n## HN properties (table 3.3 style: RMS of the norm of the vector difference)\n\n";
+    o << "| property | RMS | thesis table 3.3 |\n|---|---|---|\n";
+    o << "| left arm normal | " << num(m.left_wrist.arm_normal.difference.rms()) << " | 0.103 |\n";
+    o << "| right arm normal | " << num(m.right_wrist.arm_normal.difference.rms()) << " | 0.136 |\n";
+    o << "| chest normal | " << num(m.chest.difference.rms()) << " | 0.110 |\n";
+    o << "| head normal | " << num(m.head.difference.rms()) << " | 0.284 |\n";
+
+    o << "\n## Limits and balance\n\n";
+    o << "- joint position violations: " << m.violations.joint_position << " joint-frames (worst excess "
+      << num(m.violations.worst_position_excess, "%.2e") << ")\n";
+    o << "- joint velocity violations: " << m.violations.joint_velocity << " joint-frames (fastest "
+      << num(100.0 * m.violations.worst_velocity_ratio, "%.1f") << "% of its limit)\n";
+    o << "- multi-body ZMP inside the support polygon: " << num(100.0 * m.zmp_inside_fraction(), "%.1f")
+      << "% of " << m.zmp_frames << " frames; smallest margin " << mm(m.zmp_min_margin_m) << " mm";
+    if (m.zmp_worst_frame >= 0) o << " at frame " << m.zmp_worst_frame;
+    o << "\n- self-collisions: "
+      << (m.self_collisions.checked ? std::to_string(m.self_collisions.frames) + " frames" : std::string("not checked"))
+      << "\n";
+    o << "- stance: " << m.double_support_frames << " frames double support, " << m.single_support_frames
+      << " single support (the robot's feet stay fixed; single support moves the CoM target onto the support "
+         "foot)\n";
+
+    o << "\n## Solver and speed\n\n";
+    o << "- iterations per frame: mean " << num(m.iterations_mean, "%.2f") << ", max " << m.iterations_max << "; "
+      << m.frames_at_iteration_cap << " frames at the cap, " << m.frames_not_converged
+      << " frames not converged to the tolerance (lower-priority tasks that conflict with higher ones stay "
+         "unsolved by design)\n";
+    o << "- whole pipeline " << num(m.frames_per_second, "%.0f") << " frames/s; IK " << num(m.ik_us_median, "%.1f")
+      << " us per frame median, " << num(m.ik_us_p99, "%.1f") << " us p99 (thesis: about 30 ms per frame)\n";
+    if (!m.notes.empty()) {
+        o << "\n## Notes\n\n";
+        for (const auto& n : m.notes) o << "- " << n << "\n";
+    }
+    return o.str();
+}
+
+void write_retarget_report(const eval::RetargetMetrics& m, const retarget::RobotSetup& setup, const std::string& path) {
+    const std::string text = retarget_report_markdown(m, setup);
+    write_file_atomically(path, [&](std::ostream& out) { out << text; });
+}
+
+}  // namespace mimic::report

@@ -1,0 +1,138 @@
+#include "src/retarget/frame_solver.hpp"
+
+#include <limits>
+
+#include "src/robot/center_of_mass.hpp"
+#include "src/robot/configuration.hpp"
+#include "src/robot/forward_kinematics.hpp"
+#include "src/robot/frame_jacobian.hpp"
+
+namespace mimic::retarget {
+
+namespace {
+
+int count_levels(const TaskStack& stack) { return static_cast<int>(stack.levels.size()); }
+
+}  // namespace
+
+FrameSolver::FrameSolver(const RobotSetup& setup, const FrameSolverOptions& options)
+    : setup_(&setup),
+      options_(options),
+      data_(setup.model),
+      problem_(setup.model.nv, setup.stack.total_rows(), count_levels(setup.stack)),
+      solver_(setup.model.nv, setup.stack.total_rows(), count_levels(setup.stack), options.solver),
+      no_speed_limit_(Eigen::VectorXd::Constant(setup.model.num_joints(), std::numeric_limits<double>::infinity())) {
+    const auto& m = setup.model;
+    const auto& map = setup.map;
+    const Eigen::Vector3d x = Eigen::Vector3d::UnitX();
+    int level = 0;
+    for (const auto& tasks : setup.stack.levels) {
+        int row = 0;
+        for (const TaskSpec& spec : tasks) {
+            std::unique_ptr<ik::Task> task;
+            switch (spec.target) {
+                case TargetKind::left_foot:
+                    task = std::make_unique<ik::PoseTask>(m, setup.left_foot_frame, setup.left_foot_pose);
+                    left_foot_ = static_cast<ik::PoseTask*>(task.get());
+                    break;
+                case TargetKind::right_foot:
+                    task = std::make_unique<ik::PoseTask>(m, setup.right_foot_frame, setup.right_foot_pose);
+                    right_foot_ = static_cast<ik::PoseTask*>(task.get());
+                    break;
+                case TargetKind::com:
+                    task = std::make_unique<ik::ComGroundTask>(m);
+                    com_ = static_cast<ik::ComGroundTask*>(task.get());
+                    break;
+                case TargetKind::head_position:
+                    task = std::make_unique<PointPositionTask>(m, setup.head_frame, map.head.offset);
+                    head_position_ = static_cast<PointPositionTask*>(task.get());
+                    break;
+                case TargetKind::left_wrist:
+                    task = std::make_unique<PointPoseTask>(m, setup.left_wrist_frame, map.left_wrist.offset);
+                    left_wrist_ = static_cast<PointPoseTask*>(task.get());
+                    break;
+                case TargetKind::right_wrist:
+                    task = std::make_unique<PointPoseTask>(m, setup.right_wrist_frame, map.right_wrist.offset);
+                    right_wrist_ = static_cast<PointPoseTask*>(task.get());
+                    break;
+                case TargetKind::chest:
+                    task = std::make_unique<ik::OrientationVectorTask>(m, setup.chest_frame, map.chest.forward, x);
+                    chest_ = static_cast<ik::OrientationVectorTask*>(task.get());
+                    break;
+                case TargetKind::waist:
+                    task = std::make_unique<ik::OrientationVectorTask>(m, setup.waist_frame, map.waist.forward, x);
+                    waist_ = static_cast<ik::OrientationVectorTask*>(task.get());
+                    break;
+                case TargetKind::head:
+                    task = std::make_unique<ik::OrientationVectorTask>(m, setup.head_frame, map.head.forward, x);
+                    head_ = static_cast<ik::OrientationVectorTask*>(task.get());
+                    break;
+                case TargetKind::count: break;
+            }
+            task->gain = spec.gain;
+            slots_.push_back({task.get(), level, row, spec.weight});
+            row += task->dimension();
+            owned_.push_back(std::move(task));
+        }
+        level_rows_.push_back(row);
+        ++level;
+    }
+}
+
+void FrameSolver::update(const Eigen::VectorXd& q) {
+    robot::forward_kinematics(setup_->model, data_, q);
+    robot::compute_joint_jacobians(setup_->model, data_);
+    robot::center_of_mass(setup_->model, data_);
+}
+
+void FrameSolver::set_targets(const FrameTargets& t) {
+    if (com_) com_->target = t.com;
+    if (head_position_) head_position_->target = t.head_position;
+    if (left_wrist_) left_wrist_->target = t.left_wrist;
+    if (right_wrist_) right_wrist_->target = t.right_wrist;
+    if (chest_) chest_->target = t.chest;
+    if (waist_) waist_->target = t.waist;
+    if (head_) head_->target = t.head;
+}
+
+// Kinematics at q, every level filled; returns the largest task error (max norm, before gains).
+double FrameSolver::fill(const Eigen::VectorXd& q) {
+    update(q);
+    problem_.clear();
+    for (const int rows : level_rows_) problem_.add_level(rows);
+    double worst = 0.0;
+    for (const Slot& s : slots_) {
+        s.task->fill(setup_->model, data_, q, problem_, s.level, s.first_row);
+        const int d = s.task->dimension();
+        const double e = problem_.target(s.level).segment(s.first_row, d).cwiseAbs().maxCoeff() / s.task->gain;
+        worst = std::max(worst, e);
+        if (s.weight != 1.0) problem_.weights(s.level).segment(s.first_row, d).setConstant(s.weight);
+    }
+    return worst;
+}
+
+FrameSolveStats FrameSolver::solve(const FrameTargets& targets, double dt, Eigen::VectorXd& q) {
+    set_targets(targets);
+    const int nj = setup_->model.num_joints();
+    lo_ = setup_->q_min.cwiseMax(q.tail(nj) - setup_->v_max * dt);
+    hi_ = setup_->q_max.cwiseMin(q.tail(nj) + setup_->v_max * dt);
+    FrameSolveStats stats;
+    stats.max_error = fill(q);
+    while (stats.iterations < options_.max_iterations) {
+        if (stats.max_error < options_.tolerance) {
+            stats.converged = true;
+            break;
+        }
+        ik::set_step_bounds(problem_, q.tail(nj), lo_, hi_, no_speed_limit_, 1.0);
+        solver_.solve(problem_);
+        robot::integrate(setup_->model, q, solver_.step(), q);
+        ++stats.iterations;
+        const double step = solver_.step().cwiseAbs().maxCoeff();
+        stats.max_error = fill(q);
+        if (step < options_.min_step) break;
+    }
+    if (stats.max_error < options_.tolerance) stats.converged = true;
+    return stats;
+}
+
+}  // namespace mimic::retarget

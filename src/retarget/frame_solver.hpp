@@ -1,0 +1,80 @@
+// The per-frame inverse kinematics of a retargeting: the task stack of a RobotSetup turned into
+// task objects once, then for every frame: warm start from the previous solution, iterate
+// (kinematics, fill the levels, bounds, prioritized solve, integrate) until the largest task error
+// is below `tolerance` or the step is negligible, at most `max_iterations` times.
+//
+// Bounds (thesis 4.5.2: "without joint position or velocity limit violations"): each frame's joint
+// motion stays inside the position limits intersected with q_previous +- v_max dt, a budget the
+// iterations of the frame share, so the solved motion never exceeds a velocity limit.
+// One FrameSolver per thread; the RobotSetup is shared. No allocation in solve().
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "src/ik/prioritized_solver.hpp"
+#include "src/ik/task_level.hpp"
+#include "src/ik/tasks.hpp"
+#include "src/retarget/frame_targets.hpp"
+#include "src/retarget/point_tasks.hpp"
+#include "src/retarget/robot_setup.hpp"
+#include "src/robot/robot_data.hpp"
+
+namespace mimic::retarget {
+
+struct FrameSolverOptions {
+    int max_iterations = 20;
+    double tolerance = 1e-6;       // m or rad, largest task error (max norm) that counts as solved
+    double min_step = 1e-7;        // stop when the step's largest entry is below this
+    ik::SolverSettings solver;
+};
+
+struct FrameSolveStats {
+    int iterations = 0;
+    bool converged = false;  // the tolerance was met (not stopped by the cap or a stalled step)
+    double max_error = 0.0;  // largest task error after the last iteration's kinematics
+};
+
+class FrameSolver {
+public:
+    FrameSolver(const RobotSetup& setup, const FrameSolverOptions& options = {});
+    // q: the previous frame's solution in, this frame's out. dt: the frame period (s).
+    FrameSolveStats solve(const FrameTargets& targets, double dt, Eigen::VectorXd& q);
+    // Placements, Jacobians and CoM of the last kinematics update (the final q after solve()).
+    const robot::RobotData& data() const { return data_; }
+    // Kinematics (placements, Jacobians, CoM) at q into data().
+    void update(const Eigen::VectorXd& q);
+
+private:
+    void set_targets(const FrameTargets& targets);
+    double fill(const Eigen::VectorXd& q);
+
+    const RobotSetup* setup_;
+    FrameSolverOptions options_;
+    robot::RobotData data_;
+    struct Slot {
+        ik::Task* task;
+        int level;
+        int first_row;
+        double weight;
+    };
+    std::vector<std::unique_ptr<ik::Task>> owned_;
+    std::vector<Slot> slots_;
+    std::vector<int> level_rows_;
+    ik::PoseTask* left_foot_ = nullptr;
+    ik::PoseTask* right_foot_ = nullptr;
+    ik::ComGroundTask* com_ = nullptr;
+    PointPositionTask* head_position_ = nullptr;
+    PointPoseTask* left_wrist_ = nullptr;
+    PointPoseTask* right_wrist_ = nullptr;
+    ik::OrientationVectorTask* chest_ = nullptr;
+    ik::OrientationVectorTask* waist_ = nullptr;
+    ik::OrientationVectorTask* head_ = nullptr;
+    ik::PrioritizedProblem problem_;
+    ik::PrioritizedSolver solver_;
+    Eigen::VectorXd lo_, hi_, no_speed_limit_;
+};
+
+}  // namespace mimic::retarget

@@ -1,0 +1,296 @@
+#include "src/retarget/retarget_take.hpp"
+
+#include <algorithm>
+#include <chrono>
+
+#include <nlohmann/json.hpp>
+
+#include "formats/atomic_file.hpp"
+#include "formats/capture_file.hpp"
+#include "formats/format_error.hpp"
+#include "formats/motion_csv.hpp"
+#include "formats/motion_json.hpp"
+#include "src/core/version.hpp"
+#include "src/eval/finite_differences.hpp"
+#include "src/eval/multibody_zmp.hpp"
+#include "src/eval/support_polygon.hpp"
+#include "src/report/retarget_report.hpp"
+#include "src/retarget/targets_csv.hpp"
+#include "src/robot/center_of_mass.hpp"
+#include "src/robot/forward_kinematics.hpp"
+
+namespace mimic::retarget {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// A take the stack cannot follow: an HN element that a task needs is never seen.
+void check_transferable(const HumanTake& human, const std::string& input) {
+    if (human.hn.size() < 2) throw FormatError(input, "fewer than 2 frames: nothing to retarget");
+    struct Need {
+        HnElement element;
+        const char* what;
+    };
+    const Need needs[] = {
+        {HnElement::head_position, "the head (head markers)"},
+        {HnElement::left_hand, "the left wrist (left hand/wrist markers)"},
+        {HnElement::right_hand, "the right wrist (right hand/wrist markers)"},
+        {HnElement::left_arm_normal, "the left arm plane (left shoulder, elbow and wrist markers)"},
+        {HnElement::right_arm_normal, "the right arm plane (right shoulder, elbow and wrist markers)"},
+        {HnElement::chest_normal, "the chest (chest and back markers)"},
+        {HnElement::waist_forward, "the waist (pelvis markers)"},
+    };
+    std::string missing;
+    for (const Need& n : needs) {
+        const bool seen = std::any_of(human.hn.begin(), human.hn.end(), [&](const HnFrame& f) { return f.is_valid(n.element); });
+        if (!seen) missing += (missing.empty() ? "" : ", ") + std::string(n.what);
+    }
+    if (!missing.empty()) throw FormatError(input, "cannot retarget: no frame has " + missing);
+}
+
+Eigen::Vector2d sole_centre(const RobotSetup& s, int first_corner) {
+    Eigen::Vector2d c = Eigen::Vector2d::Zero();
+    for (int k = 0; k < 4; ++k) c += s.sole_corners[std::size_t(first_corner + k)];
+    return c / 4.0;
+}
+
+// Head offset of RetargetOptions::align_head: robot head at the start minus the mean HN head over
+// the standing interval (or the first frame).
+Eigen::Vector3d head_offset(const HumanTake& human, const FrameTargets& start) {
+    const std::size_t begin = human.calibration.stand_begin;
+    const std::size_t end = std::max(human.calibration.stand_end, begin + 1);
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    int n = 0;
+    for (std::size_t i = begin; i < end && i < human.hn.size(); ++i) {
+        if (!human.hn[i].is_valid(HnElement::head_position)) continue;
+        sum += human.hn[i][HnElement::head_position];
+        ++n;
+    }
+    return n > 0 ? Eigen::Vector3d(start.head_position - sum / n) : Eigen::Vector3d::Zero();
+}
+
+double percentile(std::vector<double> v, double p) {
+    if (v.empty()) return 0.0;
+    std::sort(v.begin(), v.end());
+    return v[std::min(v.size() - 1, std::size_t(p * double(v.size())))];
+}
+
+struct Solved {
+    Eigen::MatrixXd q;                    // nq x frames
+    std::vector<FrameTargets> targets;
+    std::vector<FrameTargets> robot;      // the robot's features per frame
+    std::vector<char> left_reachable, right_reachable;
+    std::vector<double> ik_us;
+};
+
+void add_wrist(eval::WristMetrics& w, const robot::SE3& target, const robot::SE3& robot, const WristElement& map,
+               bool reachable, double& worst) {
+    const Eigen::Vector3d e = target.p - robot.p;
+    w.position.add(e);
+    (reachable ? w.reachable : w.unreachable).add(e);
+    w.arm_normal.add(target.R * map.arm_normal, robot.R * map.arm_normal);
+    w.orientation_deg.add(eval::rotation_angle_deg(target.R, robot.R));
+    worst = std::max(worst, e.norm());
+}
+
+void tracking_metrics(const RobotSetup& s, const Solved& solved, eval::RetargetMetrics& m) {
+    for (std::size_t i = 0; i < solved.targets.size(); ++i) {
+        const FrameTargets& t = solved.targets[i];
+        const FrameTargets& r = solved.robot[i];
+        const Eigen::Vector2d ec = t.com - r.com;
+        m.com.add(Eigen::Vector3d(ec.x(), ec.y(), 0.0));
+        m.worst_com_m = std::max(m.worst_com_m, ec.norm());
+        m.head_position.add(t.head_position - r.head_position);
+        m.worst_head_m = std::max(m.worst_head_m, (t.head_position - r.head_position).norm());
+        add_wrist(m.left_wrist, t.left_wrist, r.left_wrist, s.map.left_wrist, solved.left_reachable[i], m.worst_left_wrist_m);
+        add_wrist(m.right_wrist, t.right_wrist, r.right_wrist, s.map.right_wrist, solved.right_reachable[i],
+                  m.worst_right_wrist_m);
+        m.head.add(t.head, r.head);
+        m.chest.add(t.chest, r.chest);
+        m.waist.add(t.waist, r.waist);
+        auto angle = [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+            return std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0)) * 180.0 / 3.14159265358979323846;
+        };
+        m.worst_head_deg = std::max(m.worst_head_deg, angle(t.head, r.head));
+        m.worst_chest_deg = std::max(m.worst_chest_deg, angle(t.chest, r.chest));
+        m.worst_waist_deg = std::max(m.worst_waist_deg, angle(t.waist, r.waist));
+        if (t.stance == balance::Stance::double_support) ++m.double_support_frames;
+        else ++m.single_support_frames;
+    }
+    m.left_wrist.arm_length_m = s.left_arm.length_m;
+    m.right_wrist.arm_length_m = s.right_arm.length_m;
+}
+
+void dynamics_metrics(const RobotSetup& s, const Solved& solved, double dt, const RetargetOptions& options,
+                      eval::RetargetMetrics& m) {
+    const int nj = s.model.num_joints();
+    m.violations = eval::count_limit_violations(solved.q.bottomRows(nj), s.q_min, s.q_max, s.v_max, dt);
+    Eigen::MatrixXd v, a;
+    eval::differentiate_motion(s.model, solved.q, dt, v, a);
+    const std::vector<Eigen::Vector2d> polygon =
+        eval::convex_hull(std::vector<Eigen::Vector2d>(s.sole_corners.begin(), s.sole_corners.end()));
+    robot::RobotData data(s.model);
+    m.zmp_min_margin_m = std::numeric_limits<double>::infinity();
+    for (Eigen::Index i = 0; i < solved.q.cols(); ++i) {
+        Eigen::Vector2d zmp;
+        if (!eval::multibody_zmp(s.model, data, solved.q.col(i), v.col(i), a.col(i), zmp)) continue;
+        ++m.zmp_frames;
+        const double margin = eval::signed_distance_to_polygon(polygon, zmp);
+        if (margin >= 0) ++m.zmp_inside_frames;
+        if (margin < m.zmp_min_margin_m) m.zmp_min_margin_m = margin, m.zmp_worst_frame = int(i);
+    }
+    if (m.zmp_frames == 0) m.zmp_min_margin_m = 0;
+    std::function<bool(int)> colliding;
+    if (options.self_collision) {
+        colliding = [&](int i) { return options.self_collision(s, solved.q.col(i)); };
+    }
+    m.self_collisions = eval::count_self_collisions(int(solved.q.cols()), colliding);
+}
+
+Solved solve_take(const HumanTake& human, const RobotSetup& s, const RetargetOptions& options, eval::RetargetMetrics& m) {
+    const double dt = 1.0 / human.markers.rate_hz();
+    const std::size_t n = human.hn.size();
+    Solved out;
+    out.q.resize(s.model.nq, Eigen::Index(n));
+    out.targets.resize(n), out.robot.resize(n);
+    out.left_reachable.resize(n), out.right_reachable.resize(n);
+    out.ik_us.resize(n);
+
+    FrameSolver solver(s, options.ik);
+    Eigen::VectorXd q = s.q_start;
+    solver.update(q);
+    FrameTargets targets = robot_features(s, solver.data());
+    const Eigen::Vector3d offset = options.align_head ? head_offset(human, targets) : Eigen::Vector3d::Zero();
+    balance::StanceDetector stance(options.stance);
+    balance::ComAnticipation com(options.com, targets.com, sole_centre(s, 0), sole_centre(s, 4));
+    HeldCounts held;
+    Eigen::Vector3d last_head = Eigen::Vector3d::Zero();
+    bool has_last_head = false;
+    double iterations = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        const HnFrame& hn = human.hn[i];
+        targets.stance = stance.step(hn, dt);
+        Eigen::Vector2d head_velocity = Eigen::Vector2d::Zero();
+        if (hn.is_valid(HnElement::head_position) && hn[HnElement::head_position].allFinite()) {
+            if (has_last_head) head_velocity = (hn[HnElement::head_position] - last_head).head<2>() / dt;
+            last_head = hn[HnElement::head_position];
+            has_last_head = true;
+        }
+        targets.com = com.step(targets.stance, head_velocity, dt);
+        update_targets(hn, s, offset, targets, held);
+
+        const Eigen::VectorXd q_previous = q;
+        const auto t0 = Clock::now();
+        const FrameSolveStats stats = solver.solve(targets, dt, q);
+        out.ik_us[i] = std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
+        if (!q.allFinite()) {
+            // Never a NaN in the output: keep the previous posture (counted; should not happen).
+            q = q_previous;
+            solver.update(q);
+            ++m.non_finite_frames;
+        }
+        iterations += stats.iterations;
+        m.iterations_max = std::max(m.iterations_max, stats.iterations);
+        if (stats.iterations >= options.ik.max_iterations) ++m.frames_at_iteration_cap;
+        if (!stats.converged) ++m.frames_not_converged;
+
+        out.q.col(Eigen::Index(i)) = q;
+        out.targets[i] = targets;
+        out.robot[i] = robot_features(s, solver.data());
+        const auto& d = solver.data();
+        const double left_d = (targets.left_wrist.p - d.oMi[std::size_t(s.left_arm.shoulder_body)].p).norm();
+        const double right_d = (targets.right_wrist.p - d.oMi[std::size_t(s.right_arm.shoulder_body)].p).norm();
+        out.left_reachable[i] = left_d <= s.left_arm.length_m;
+        out.right_reachable[i] = right_d <= s.right_arm.length_m;
+    }
+    m.iterations_mean = iterations / double(n);
+    m.held_head_position = held.head_position, m.held_left_wrist = held.left_wrist, m.held_right_wrist = held.right_wrist;
+    m.held_chest = held.chest, m.held_waist = held.waist, m.held_head = held.head;
+    return out;
+}
+
+RobotMotion to_motion(const RobotSetup& s, const Eigen::MatrixXd& q, double rate_hz) {
+    RobotMotion motion;
+    motion.robot = s.model.name;
+    motion.rate_hz = rate_hz;
+    for (const auto& j : s.model.joints) motion.joint_names.push_back(j.name);
+    motion.q = q;
+    for (Eigen::Index i = 0; i < q.cols(); ++i) motion.times.push_back(double(i) / rate_hz);
+    return motion;
+}
+
+nlohmann::json provenance(const std::string& input, const RobotSetup& s, const RetargetOptions& o, const HumanTake& human) {
+    return {{"input", input},
+            {"mimic_version", version()},
+            {"robot", s.robot},
+            {"urdf", s.urdf},
+            {"map", s.map_origin},
+            {"stack", s.stack.file},
+            {"marker_set", human.marker_set.profile.name},
+            {"scale", human.calibration.scale},
+            {"options",
+             {{"com_alpha", o.com.alpha},
+              {"com_beta_s", o.com.beta},
+              {"com_max_speed_mps", o.com.max_speed_mps},
+              {"stance_lift_height_m", o.stance.lift_height_m},
+              {"stance_lift_speed_mps", o.stance.lift_speed_mps},
+              {"stance_land_height_m", o.stance.land_height_m},
+              {"stance_land_speed_mps", o.stance.land_speed_mps},
+              {"ik_max_iterations", o.ik.max_iterations},
+              {"ik_tolerance", o.ik.tolerance},
+              {"align_head", o.align_head}}}};
+}
+
+}  // namespace
+
+RetargetSummary retarget_take(const std::string& input, const RobotSetup& setup, const RetargetOptions& options,
+                              const std::filesystem::path& out_dir) {
+    const auto t_start = Clock::now();
+    HumanOptions human_options = options.human;
+    if (human_options.calibration.target_height_m <= 0) human_options.calibration.target_height_m = setup.map.height;
+    const HumanTake human = build_human_take(read_marker_file(input), human_options);
+    check_transferable(human, input);
+    const double rate = human.markers.rate_hz();
+
+    RetargetSummary summary;
+    eval::RetargetMetrics& m = summary.metrics;
+    m.robot = setup.model.name;
+    m.input = input;
+    m.frames = int(human.hn.size());
+    m.rate_hz = rate;
+    m.duration_s = double(human.hn.size() - 1) / rate;
+    m.human_seconds = seconds_since(t_start);
+
+    const auto t_ik = Clock::now();
+    const Solved solved = solve_take(human, setup, options, m);
+    m.ik_seconds = seconds_since(t_ik);
+    const auto t_eval = Clock::now();
+    tracking_metrics(setup, solved, m);
+    dynamics_metrics(setup, solved, 1.0 / rate, options, m);
+    m.evaluation_seconds = seconds_since(t_eval);
+    m.ik_us_median = percentile(solved.ik_us, 0.5);
+    m.ik_us_p99 = percentile(solved.ik_us, 0.99);
+    m.frames_per_second = double(m.frames) / seconds_since(t_start);
+    m.notes = human.notes;
+    m.notes.insert(m.notes.end(), setup.notes.begin(), setup.notes.end());
+    if (options.align_head) m.notes.push_back("head target aligned on the robot's head at the standing posture");
+
+    const RobotMotion motion = to_motion(setup, solved.q, rate);
+    write_motion_csv(motion, (out_dir / "motion.csv").string());
+    write_motion_json(motion, provenance(input, setup, options, human), (out_dir / "motion.json").string());
+    write_targets_csv(solved.targets, rate, (out_dir / "targets.csv").string());
+    const nlohmann::json metrics = eval::metrics_to_json(m);
+    write_file_atomically((out_dir / "metrics.json").string(), [&](std::ostream& o) { o << metrics.dump(2) << '\n'; });
+    if (options.write_report) report::write_retarget_report(m, setup, (out_dir / "report.md").string());
+
+    summary.frames = m.frames;
+    summary.rate_hz = rate;
+    summary.duration_s = m.duration_s;
+    summary.notes = m.notes;
+    return summary;
+}
+
+}  // namespace mimic::retarget

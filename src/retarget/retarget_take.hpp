@@ -1,0 +1,55 @@
+// Retargeting one take with the feet fixed (thesis chapter 4; docs/retarget.md): read, clean,
+// calibrate and scale the markers (the human side, src/hn/hn_take.hpp), the HN model per frame,
+// the CoM target from the anticipation model, the task stack solved per frame, then the
+// evaluation, and every output file written into a folder.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "src/balance/com_anticipation.hpp"
+#include "src/balance/stance_detection.hpp"
+#include "src/eval/retarget_metrics.hpp"
+#include "src/hn/hn_take.hpp"
+#include "src/retarget/frame_solver.hpp"
+#include "src/retarget/robot_setup.hpp"
+
+namespace mimic::retarget {
+
+struct RetargetOptions {
+    HumanOptions human;  // calibration.target_height_m 0: the robot map's height
+    balance::StanceOptions stance;
+    balance::ComAnticipationOptions com;  // alpha, beta (thesis eq. 4.15)
+    FrameSolverOptions ik;                // iteration cap, tolerance, damping
+    // The head target is the HN head plus the constant offset that puts the standing posture's
+    // head on the robot's head at its starting posture: the scaled performer's head does not sit
+    // where the robot's does in half-sitting, and a head task of that high a priority would
+    // otherwise stretch the legs to reach it. Off: the HN head as it is (the thesis's form).
+    bool align_head = true;
+    // Self-collision verdict for frame i of the solved motion (q: configuration); empty: not checked.
+    std::function<bool(const RobotSetup& setup, const Eigen::VectorXd& q)> self_collision;
+    // Also write report.md (the rest is always written).
+    bool write_report = true;
+};
+
+struct RetargetSummary {
+    int frames = 0;
+    double rate_hz = 0.0;
+    double duration_s = 0.0;
+    eval::RetargetMetrics metrics;  // everything in metrics.json
+    std::vector<std::string> notes;
+};
+
+// One take: `input` a C3D or TRC file; every output (motion.csv, motion.json, targets.csv,
+// metrics.json, report.md) written into out_dir, which must exist (stage it with
+// formats/staged_directory.hpp and commit after). Thread-safe for a shared const setup.
+// Throws FormatError("INPUT: what is missing") when the take cannot be transferred (no arm
+// markers, lying down, too few frames).
+RetargetSummary retarget_take(const std::string& input, const RobotSetup& setup, const RetargetOptions& options,
+                              const std::filesystem::path& out_dir);
+
+}  // namespace mimic::retarget

@@ -1,0 +1,162 @@
+#include "src/retarget/robot_setup.hpp"
+
+#include <filesystem>
+
+#include "formats/format_error.hpp"
+#include "src/core/embedded_samples.hpp"
+#include "src/robot/configuration.hpp"
+#include "src/robot/forward_kinematics.hpp"
+#include "src/robot/robot_data.hpp"
+#include "src/robot/robot_map_guess.hpp"
+#include "src/robot/urdf_summary.hpp"
+
+namespace mimic::retarget {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// The built-in map whose "urdf" has the file name of `urdf_path` (so a user's copy of the G1 URDF
+// gets the G1 map); empty when none.
+std::string builtin_map_for_urdf(const std::string& urdf_path) {
+    const std::string name = fs::path(urdf_path).filename().string();
+    for (const auto& p : embedded_samples_in("robots/")) {
+        if (!p.ends_with(".map.json")) continue;
+        const std::string robot = fs::path(p).filename().string();
+        const RobotMap map = builtin_robot_map(robot.substr(0, robot.size() - 9));
+        if (!map.urdf.empty() && fs::path(map.urdf).filename().string() == name) return map.robot;
+    }
+    return {};
+}
+
+// The sole frame of a foot at the current placements: the map's sole frame, or the foot link
+// translated by the sole offset.
+robot::SE3 sole_pose(const robot::RobotModel& model, const robot::RobotData& data, const FootElement& foot) {
+    if (!foot.sole.frame.empty()) return data.oMf[std::size_t(model.frame_index(foot.sole.frame))];
+    robot::SE3 pose = data.oMf[std::size_t(model.frame_index(foot.link))];
+    pose.p = pose.act(foot.sole.offset);
+    return pose;
+}
+
+ArmReach arm_reach(const robot::RobotModel& model, const robot::RobotData& data, int wrist_frame,
+                   const Eigen::Vector3d& wrist_offset, int chest_frame) {
+    std::vector<char> chest_chain(model.bodies.size(), 0);
+    for (int b = model.frames[std::size_t(chest_frame)].body; b >= 0; b = model.bodies[std::size_t(b)].parent)
+        chest_chain[std::size_t(b)] = 1;
+    ArmReach reach;
+    const Eigen::Vector3d wrist = data.oMf[std::size_t(wrist_frame)].act(wrist_offset);
+    int b = model.frames[std::size_t(wrist_frame)].body;
+    Eigen::Vector3d previous = wrist;
+    while (b > 0 && !chest_chain[std::size_t(b)]) {
+        const Eigen::Vector3d origin = data.oMi[std::size_t(b)].p;
+        reach.length_m += (previous - origin).norm();
+        previous = origin;
+        reach.shoulder_body = b;
+        if (chest_chain[std::size_t(model.bodies[std::size_t(b)].parent)]) break;
+        b = model.bodies[std::size_t(b)].parent;
+    }
+    return reach;
+}
+
+void load_model_and_map(RobotSetup& s, const std::string& robot, const std::string& map_file) {
+    std::string map_name;  // built-in map to use when no file is given
+    UrdfSummary summary;
+    if (!fs::exists(robot)) {
+        std::string_view text;
+        const RobotMap builtin = builtin_robot_map(robot);  // FormatError for an unknown name
+        s.urdf = "samples/robots/" + builtin.urdf;
+        if (!embedded_sample("robots/" + builtin.urdf, text))
+            throw FormatError(robot, "the built-in robot's map names " + builtin.urdf +
+                                         ", which is not built in: give its URDF file instead");
+        s.model = robot::load_urdf_string(std::string(text), s.urdf);
+        summary = parse_urdf_summary(std::string(text), s.urdf);
+        map_name = robot;
+    } else {
+        robot::UrdfOptions options;
+        options.package_paths.push_back(fs::path(robot).parent_path().parent_path().string());
+        s.urdf = robot;
+        s.model = robot::load_urdf_file(robot, options);
+        summary = read_urdf_summary(robot);
+        if (map_file.empty()) map_name = builtin_map_for_urdf(robot);
+    }
+    if (!map_file.empty()) {
+        s.map = load_robot_map(map_file, summary);
+        s.map_origin = "given " + map_file;
+    } else if (!map_name.empty()) {
+        s.map = builtin_robot_map(map_name);
+        check_robot_map(s.map, summary);
+        s.map_origin = "built-in samples/robots/" + map_name + ".map.json";
+    } else {
+        RobotMapGuess guess = guess_robot_map(summary);
+        s.map = guess.map;
+        s.map_origin = "guessed from link names";
+        s.notes.push_back("robot map guessed from the URDF link names: check it with `mimic robot inspect`");
+    }
+}
+
+void place_start_posture(RobotSetup& s) {
+    const robot::RobotModel& m = s.model;
+    s.q_start = robot::neutral_configuration(m);
+    for (const auto& [name, angle] : s.map.posture) s.q_start[m.joints[std::size_t(m.joint_index(name))].iq] = angle;
+    robot::RobotData data(m);
+    robot::forward_kinematics(m, data, s.q_start);
+    const robot::SE3 left = sole_pose(m, data, s.map.left_foot);
+    const robot::SE3 right = sole_pose(m, data, s.map.right_foot);
+    const Eigen::Vector3d mid = 0.5 * (left.p + right.p);
+    s.q_start.head<3>() -= mid;
+    robot::forward_kinematics(m, data, s.q_start);
+    s.left_foot_pose = data.oMf[std::size_t(s.left_foot_frame)];
+    s.right_foot_pose = data.oMf[std::size_t(s.right_foot_frame)];
+
+    // Sole rectangles; a guessed map has no sole size: a small default, said in the notes.
+    int c = 0;
+    for (const FootElement* foot : {&s.map.left_foot, &s.map.right_foot}) {
+        double length = foot->sole.length, width = foot->sole.width;
+        if (length <= 0 || width <= 0) {
+            length = 0.2, width = 0.1;
+            s.notes.push_back("no sole size in the map: support polygon from 0.2 x 0.1 m soles");
+        }
+        const robot::SE3 sole = sole_pose(m, data, *foot);
+        for (const double sx : {-0.5, 0.5}) {
+            for (const double sy : {-0.5, 0.5}) {
+                const Eigen::Vector3d local(foot->sole.center.x() + sx * length, foot->sole.center.y() + sy * width, 0.0);
+                s.sole_corners[std::size_t(c++)] = sole.act(local).head<2>();
+            }
+        }
+    }
+    if (s.map.height <= 0.0) {
+        double top = 0.0;
+        for (const auto& f : data.oMf) top = std::max(top, f.p.z());
+        s.map.height = top;
+        s.notes.push_back("no height in the map: using the highest link origin, " + std::to_string(top) + " m");
+    }
+    s.left_arm = arm_reach(m, data, s.left_wrist_frame, s.map.left_wrist.offset, s.chest_frame);
+    s.right_arm = arm_reach(m, data, s.right_wrist_frame, s.map.right_wrist.offset, s.chest_frame);
+}
+
+}  // namespace
+
+RobotSetup load_robot_setup(const std::string& robot, const std::string& map_file, const std::string& stack_file) {
+    RobotSetup s;
+    s.robot = robot;
+    load_model_and_map(s, robot, map_file);
+    s.stack = stack_file.empty() ? builtin_task_stack("feet_fixed") : read_task_stack(stack_file);
+    const robot::RobotModel& m = s.model;
+    s.head_frame = m.frame_index(s.map.head.link);
+    s.chest_frame = m.frame_index(s.map.chest.link);
+    s.waist_frame = m.frame_index(s.map.waist.link);
+    s.left_wrist_frame = m.frame_index(s.map.left_wrist.link);
+    s.right_wrist_frame = m.frame_index(s.map.right_wrist.link);
+    s.left_foot_frame = m.frame_index(s.map.left_foot.link);
+    s.right_foot_frame = m.frame_index(s.map.right_foot.link);
+    const int nj = m.num_joints();
+    s.q_min.resize(nj), s.q_max.resize(nj), s.v_max.resize(nj);
+    for (int j = 0; j < nj; ++j) {
+        const auto& jt = m.joints[std::size_t(j)];
+        s.q_min[j] = jt.lower, s.q_max[j] = jt.upper, s.v_max[j] = jt.velocity > 0 ? jt.velocity : 5.0;
+    }
+    place_start_posture(s);
+    return s;
+}
+
+}  // namespace mimic::retarget

@@ -1,0 +1,60 @@
+// RobotSetup: everything about the robot that one retargeting needs and that does not change from
+// take to take: the kinematic model, the robot map, the task stack, the starting posture placed on
+// the floor, the joint limits as vectors, the fixed feet and their support polygon, and the arms'
+// reach. Immutable after load_robot_setup, so threads of a batch share one.
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "src/retarget/task_stack.hpp"
+#include "src/robot/robot_map.hpp"
+#include "src/robot/robot_model.hpp"
+
+namespace mimic::retarget {
+
+// One arm: the shoulder body (first body of the arm's chain below the chest), the wrist point,
+// and the arm's length (the polyline of joint origins shoulder -> wrist at the starting posture):
+// a wrist target further than that from the shoulder cannot be reached.
+struct ArmReach {
+    int shoulder_body = 0;
+    double length_m = 0.0;
+};
+
+struct RobotSetup {
+    robot::RobotModel model;
+    RobotMap map;
+    TaskStack stack;
+    std::string robot;        // as given: "hrp2" or the URDF path
+    std::string urdf;         // the URDF read (built-in: "samples/robots/hrp2.urdf")
+    std::string map_origin;   // "built-in samples/robots/hrp2.map.json", "given FILE", "guessed ..."
+    std::vector<std::string> notes;
+
+    // The map's posture with the base placed so that the soles' midpoint is at the floor origin
+    // (under the performer's feet centre, the origin of the floor frame) and the soles on z = 0.
+    Eigen::VectorXd q_start;
+    Eigen::VectorXd q_min, q_max, v_max;  // per joint; v_max from the URDF (5 rad/s when it gives none)
+
+    // Frames of the map's links (model frame indices).
+    int head_frame = 0, chest_frame = 0, waist_frame = 0;
+    int left_wrist_frame = 0, right_wrist_frame = 0;
+    int left_foot_frame = 0, right_foot_frame = 0;
+
+    // Feet held where they are at q_start (world poses of the foot links) and the sole rectangles
+    // there (4 corners each, world, on the floor): the support polygon is their convex hull.
+    robot::SE3 left_foot_pose, right_foot_pose;
+    std::array<Eigen::Vector2d, 8> sole_corners;
+    ArmReach left_arm, right_arm;
+};
+
+// robot: a built-in name ("hrp2") or a URDF path. map_file empty: the built-in map of that robot,
+// or for a URDF the built-in map written for a file of the same name (g1_29dof_rev_1_0.urdf), or a
+// map guessed from the link names. stack_file empty: the built-in "feet_fixed" stack.
+// Throws FormatError naming the file and what is wrong (unknown robot, a map link or posture joint
+// missing from the URDF, a bad stack).
+RobotSetup load_robot_setup(const std::string& robot, const std::string& map_file, const std::string& stack_file);
+
+}  // namespace mimic::retarget
