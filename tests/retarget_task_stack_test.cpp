@@ -24,7 +24,7 @@ TEST(TaskStack, BuiltInFeetFixedIsTheThesisStack) {
         ASSERT_EQ(s.levels[std::size_t(l)].size(), 1u);
         EXPECT_EQ(s.levels[std::size_t(l)][0].target, order[l - 1]) << "level " << l + 1;
     }
-    EXPECT_EQ(s.total_rows(), 12 + 2 + 3 + 6 + 6 + 3 + 3 + 3);
+    EXPECT_EQ(s.total_rows(30), 12 + 2 + 3 + 6 + 6 + 3 + 3 + 3);
     EXPECT_EQ(s.file, "samples/stacks/feet_fixed.json");
 }
 

@@ -19,8 +19,8 @@ FrameSolver::FrameSolver(const RobotSetup& setup, const FrameSolverOptions& opti
     : setup_(&setup),
       options_(options),
       data_(setup.model),
-      problem_(setup.model.nv, setup.stack.total_rows(), count_levels(setup.stack)),
-      solver_(setup.model.nv, setup.stack.total_rows(), count_levels(setup.stack), options.solver),
+      problem_(setup.model.nv, setup.stack.total_rows(setup.model.num_joints()), count_levels(setup.stack)),
+      solver_(setup.model.nv, setup.stack.total_rows(setup.model.num_joints()), count_levels(setup.stack), options.solver),
       no_speed_limit_(Eigen::VectorXd::Constant(setup.model.num_joints(), std::numeric_limits<double>::infinity())) {
     const auto& m = setup.model;
     const auto& map = setup.map;
@@ -67,10 +67,15 @@ FrameSolver::FrameSolver(const RobotSetup& setup, const FrameSolverOptions& opti
                     task = std::make_unique<ik::OrientationVectorTask>(m, setup.head_frame, map.head.forward, x);
                     head_ = static_cast<ik::OrientationVectorTask*>(task.get());
                     break;
+                case TargetKind::posture:
+                    task = std::make_unique<ik::PostureTask>(m, setup.q_start.tail(m.num_joints()));
+                    break;
                 case TargetKind::count: break;
             }
             task->gain = spec.gain;
-            slots_.push_back({task.get(), level, row, spec.weight});
+            Eigen::VectorXd weights;
+            if (!spec.weights.empty()) weights = Eigen::Map<const Eigen::VectorXd>(spec.weights.data(), Eigen::Index(spec.weights.size()));
+            slots_.push_back({task.get(), level, row, spec.weight, weights});
             row += task->dimension();
             owned_.push_back(std::move(task));
         }
@@ -106,19 +111,21 @@ double FrameSolver::fill(const Eigen::VectorXd& q) {
         const int d = s.task->dimension();
         const double e = problem_.target(s.level).segment(s.first_row, d).cwiseAbs().maxCoeff() / s.task->gain;
         worst = std::max(worst, e);
-        if (s.weight != 1.0) problem_.weights(s.level).segment(s.first_row, d).setConstant(s.weight);
+        if (s.weights.size() == d) problem_.weights(s.level).segment(s.first_row, d) = s.weights;
+        else if (s.weight != 1.0) problem_.weights(s.level).segment(s.first_row, d).setConstant(s.weight);
     }
     return worst;
 }
 
-FrameSolveStats FrameSolver::solve(const FrameTargets& targets, double dt, Eigen::VectorXd& q) {
+FrameSolveStats FrameSolver::solve(const FrameTargets& targets, double dt, Eigen::VectorXd& q, int max_iterations) {
+    const int cap = max_iterations > 0 ? max_iterations : options_.max_iterations;
     set_targets(targets);
     const int nj = setup_->model.num_joints();
     lo_ = setup_->q_min.cwiseMax(q.tail(nj) - setup_->v_max * dt);
     hi_ = setup_->q_max.cwiseMin(q.tail(nj) + setup_->v_max * dt);
     FrameSolveStats stats;
     stats.max_error = fill(q);
-    while (stats.iterations < options_.max_iterations) {
+    while (stats.iterations < cap) {
         if (stats.max_error < options_.tolerance) {
             stats.converged = true;
             break;

@@ -27,7 +27,7 @@ namespace mimic::retarget {
 struct FrameSolverOptions {
     int max_iterations = 20;
     double tolerance = 1e-6;       // m or rad, largest task error (max norm) that counts as solved
-    double min_step = 1e-7;        // stop when the step's largest entry is below this
+    double min_step = 1e-4;        // rad: stop when the step's largest entry is below this (0.05 mm at 0.5 m)
     ik::SolverSettings solver;
 };
 
@@ -41,7 +41,8 @@ class FrameSolver {
 public:
     FrameSolver(const RobotSetup& setup, const FrameSolverOptions& options = {});
     // q: the previous frame's solution in, this frame's out. dt: the frame period (s).
-    FrameSolveStats solve(const FrameTargets& targets, double dt, Eigen::VectorXd& q);
+    // max_iterations > 0 overrides the options' cap (the first frame's approach, below).
+    FrameSolveStats solve(const FrameTargets& targets, double dt, Eigen::VectorXd& q, int max_iterations = 0);
     // Placements, Jacobians and CoM of the last kinematics update (the final q after solve()).
     const robot::RobotData& data() const { return data_; }
     // Kinematics (placements, Jacobians, CoM) at q into data().
@@ -59,6 +60,7 @@ private:
         int level;
         int first_row;
         double weight;
+        Eigen::VectorXd weights;  // per row; empty: `weight`
     };
     std::vector<std::unique_ptr<ik::Task>> owned_;
     std::vector<Slot> slots_;

@@ -84,7 +84,38 @@ struct Solved {
     std::vector<FrameTargets> robot;      // the robot's features per frame
     std::vector<char> left_reachable, right_reachable;
     std::vector<double> ik_us;
+    std::vector<int> iterations;
+    std::vector<Eigen::Vector2d> zmp;    // per frame; NaN-free: frames without a ZMP hold (0, 0)
+    std::vector<double> zmp_margin;      // signed distance to the support polygon; 0 when undefined
 };
+
+// tracking.csv: per frame, the stance, the task errors (m, deg), the solver's iterations, whether
+// each wrist target is within reach, and the multi-body ZMP with its margin: the data behind the
+// RMS figures, for plots.
+void write_tracking_csv(const Solved& solved, double rate_hz, const std::string& path) {
+    write_file_atomically(path, [&](std::ostream& out) {
+        out.imbue(std::locale::classic());
+        out.precision(6);
+        out << "time,stance,com_error_m,head_error_m,left_wrist_error_m,right_wrist_error_m,left_wrist_deg,"
+               "right_wrist_deg,chest_deg,waist_deg,head_deg,iterations,left_reachable,right_reachable,zmp_x,zmp_y,"
+               "zmp_margin_m\n";
+        auto angle = [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+            return std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0)) * 180.0 / 3.14159265358979323846;
+        };
+        for (std::size_t i = 0; i < solved.targets.size(); ++i) {
+            const FrameTargets& t = solved.targets[i];
+            const FrameTargets& r = solved.robot[i];
+            out << double(i) / rate_hz << ',' << balance::stance_name(t.stance) << ',' << (t.com - r.com).norm() << ','
+                << (t.head_position - r.head_position).norm() << ',' << (t.left_wrist.p - r.left_wrist.p).norm() << ','
+                << (t.right_wrist.p - r.right_wrist.p).norm() << ','
+                << eval::rotation_angle_deg(t.left_wrist.R, r.left_wrist.R) << ','
+                << eval::rotation_angle_deg(t.right_wrist.R, r.right_wrist.R) << ',' << angle(t.chest, r.chest) << ','
+                << angle(t.waist, r.waist) << ',' << angle(t.head, r.head) << ',' << solved.iterations[i] << ','
+                << int(solved.left_reachable[i]) << ',' << int(solved.right_reachable[i]) << ',' << solved.zmp[i].x()
+                << ',' << solved.zmp[i].y() << ',' << solved.zmp_margin[i] << '\n';
+        }
+    });
+}
 
 void add_wrist(eval::WristMetrics& w, const robot::SE3& target, const robot::SE3& robot, const WristElement& map,
                bool reachable, double& worst) {
@@ -124,7 +155,7 @@ void tracking_metrics(const RobotSetup& s, const Solved& solved, eval::RetargetM
     m.right_wrist.arm_length_m = s.right_arm.length_m;
 }
 
-void dynamics_metrics(const RobotSetup& s, const Solved& solved, double dt, const RetargetOptions& options,
+void dynamics_metrics(const RobotSetup& s, Solved& solved, double dt, const RetargetOptions& options,
                       eval::RetargetMetrics& m) {
     const int nj = s.model.num_joints();
     m.violations = eval::count_limit_violations(solved.q.bottomRows(nj), s.q_min, s.q_max, s.v_max, dt);
@@ -134,11 +165,15 @@ void dynamics_metrics(const RobotSetup& s, const Solved& solved, double dt, cons
         eval::convex_hull(std::vector<Eigen::Vector2d>(s.sole_corners.begin(), s.sole_corners.end()));
     robot::RobotData data(s.model);
     m.zmp_min_margin_m = std::numeric_limits<double>::infinity();
+    solved.zmp.assign(std::size_t(solved.q.cols()), Eigen::Vector2d::Zero());
+    solved.zmp_margin.assign(std::size_t(solved.q.cols()), 0.0);
     for (Eigen::Index i = 0; i < solved.q.cols(); ++i) {
         Eigen::Vector2d zmp;
         if (!eval::multibody_zmp(s.model, data, solved.q.col(i), v.col(i), a.col(i), zmp)) continue;
         ++m.zmp_frames;
         const double margin = eval::signed_distance_to_polygon(polygon, zmp);
+        solved.zmp[std::size_t(i)] = zmp;
+        solved.zmp_margin[std::size_t(i)] = margin;
         if (margin >= 0) ++m.zmp_inside_frames;
         if (margin < m.zmp_min_margin_m) m.zmp_min_margin_m = margin, m.zmp_worst_frame = int(i);
     }
@@ -158,6 +193,7 @@ Solved solve_take(const HumanTake& human, const RobotSetup& s, const RetargetOpt
     out.targets.resize(n), out.robot.resize(n);
     out.left_reachable.resize(n), out.right_reachable.resize(n);
     out.ik_us.resize(n);
+    out.iterations.resize(n);
 
     FrameSolver solver(s, options.ik);
     Eigen::VectorXd q = s.q_start;
@@ -182,6 +218,13 @@ Solved solve_take(const HumanTake& human, const RobotSetup& s, const RetargetOpt
         targets.com = com.step(targets.stance, head_velocity, dt);
         update_targets(hn, s, offset, targets, held);
 
+        if (i == 0) {
+            // The motion starts where the robot has converged on the first frame's targets, not
+            // at its starting posture: reaching the first pose is the controller's slow approach
+            // before it plays a trajectory (hrpsys's goto), so the first frame is solved without
+            // the velocity budget (a 1 s step) and with a generous iteration cap.
+            solver.solve(targets, 1.0, q, 10 * options.ik.max_iterations);
+        }
         const Eigen::VectorXd q_previous = q;
         const auto t0 = Clock::now();
         const FrameSolveStats stats = solver.solve(targets, dt, q);
@@ -193,6 +236,7 @@ Solved solve_take(const HumanTake& human, const RobotSetup& s, const RetargetOpt
             ++m.non_finite_frames;
         }
         iterations += stats.iterations;
+        out.iterations[i] = stats.iterations;
         m.iterations_max = std::max(m.iterations_max, stats.iterations);
         if (stats.iterations >= options.ik.max_iterations) ++m.frames_at_iteration_cap;
         if (!stats.converged) ++m.frames_not_converged;
@@ -265,7 +309,7 @@ RetargetSummary retarget_take(const std::string& input, const RobotSetup& setup,
     m.human_seconds = seconds_since(t_start);
 
     const auto t_ik = Clock::now();
-    const Solved solved = solve_take(human, setup, options, m);
+    Solved solved = solve_take(human, setup, options, m);
     m.ik_seconds = seconds_since(t_ik);
     const auto t_eval = Clock::now();
     tracking_metrics(setup, solved, m);
@@ -282,6 +326,7 @@ RetargetSummary retarget_take(const std::string& input, const RobotSetup& setup,
     write_motion_csv(motion, (out_dir / "motion.csv").string());
     write_motion_json(motion, provenance(input, setup, options, human), (out_dir / "motion.json").string());
     write_targets_csv(solved.targets, rate, (out_dir / "targets.csv").string());
+    write_tracking_csv(solved, rate, (out_dir / "tracking.csv").string());
     const nlohmann::json metrics = eval::metrics_to_json(m);
     write_file_atomically((out_dir / "metrics.json").string(), [&](std::ostream& o) { o << metrics.dump(2) << '\n'; });
     if (options.write_report) report::write_retarget_report(m, setup, (out_dir / "report.md").string());

@@ -1,6 +1,7 @@
 #include "src/retarget/robot_setup.hpp"
 
 #include <filesystem>
+#include <tuple>
 
 #include "formats/format_error.hpp"
 #include "src/core/embedded_samples.hpp"
@@ -56,6 +57,34 @@ ArmReach arm_reach(const robot::RobotModel& model, const robot::RobotData& data,
         b = model.bodies[std::size_t(b)].parent;
     }
     return reach;
+}
+
+// The sign of a map's arm_normal against the HN convention (eq. 3.1, docs/hn-model.md):
+// N = (s - e) x (s - w) for shoulder s, elbow e, wrist w, so an elbow bending forward gives a normal
+// pointing to the performer's right (forward x up). The robot's own arm at its starting posture
+// must agree, otherwise every wrist target is the robot's wrist turned half a turn about the
+// forearm. The elbow is the joint origin of the arm chain furthest from the shoulder-wrist line;
+// a straight arm uses the forward-bending convention. Returns true when the map's axis was flipped.
+bool align_arm_normal(const robot::RobotModel& model, const robot::RobotData& data, const ArmReach& reach,
+                      int wrist_frame, WristElement& wrist) {
+    const Eigen::Vector3d s = data.oMi[std::size_t(reach.shoulder_body)].p;
+    const robot::SE3& w_pose = data.oMf[std::size_t(wrist_frame)];
+    const Eigen::Vector3d w = w_pose.act(wrist.offset);
+    const Eigen::Vector3d line = (w - s).normalized();
+    Eigen::Vector3d elbow = s;
+    double best = 0.0;
+    for (int b = model.frames[std::size_t(wrist_frame)].body; b > reach.shoulder_body; b = model.bodies[std::size_t(b)].parent) {
+        const Eigen::Vector3d p = data.oMi[std::size_t(b)].p;
+        const double d = ((p - s) - (p - s).dot(line) * line).norm();
+        if (d > best) best = d, elbow = p;
+    }
+    Eigen::Vector3d n = (s - elbow).normalized().cross((s - w).normalized());
+    if (best < 0.01 * reach.length_m || n.norm() < 1e-6) n = Eigen::Vector3d::UnitX().cross(s - w);
+    if (n.norm() < 1e-9) return false;
+    const Eigen::Vector3d map_normal = w_pose.R * wrist.arm_normal;
+    if (map_normal.dot(n) >= 0) return false;
+    wrist.arm_normal = -wrist.arm_normal;
+    return true;
 }
 
 void load_model_and_map(RobotSetup& s, const std::string& robot, const std::string& map_file) {
@@ -132,6 +161,13 @@ void place_start_posture(RobotSetup& s) {
     }
     s.left_arm = arm_reach(m, data, s.left_wrist_frame, s.map.left_wrist.offset, s.chest_frame);
     s.right_arm = arm_reach(m, data, s.right_wrist_frame, s.map.right_wrist.offset, s.chest_frame);
+    for (auto [side, reach, frame, wrist] : {std::tuple{"left", &s.left_arm, s.left_wrist_frame, &s.map.left_wrist},
+                                             std::tuple{"right", &s.right_arm, s.right_wrist_frame, &s.map.right_wrist}}) {
+        if (align_arm_normal(m, data, *reach, frame, *wrist)) {
+            s.notes.push_back(std::string(side) + "_wrist.arm_normal of the map points against the arm-plane normal "
+                              "(eq. 3.1) of the robot's arm at its starting posture: used reversed");
+        }
+    }
 }
 
 }  // namespace

@@ -29,6 +29,7 @@ constexpr std::array<TargetInfo, std::size_t(TargetKind::count)> kTargets{{
     {"chest", "orientation_vector", 3},
     {"waist", "orientation_vector", 3},
     {"head", "orientation_vector", 3},
+    {"posture", "posture", 0},
 }};
 
 const TargetInfo& info(TargetKind kind) { return kTargets[std::size_t(kind)]; }
@@ -41,7 +42,7 @@ std::string target_list() {
 
 TaskSpec read_task(const JsonField& task) {
     task.require_object("an object {\"type\": ..., \"target\": ...}");
-    task.allow_only({"type", "target", "gain", "weight"});
+    task.allow_only({"type", "target", "gain", "weight", "weights"});
     const JsonField target = task.at("target", "a target name");
     const std::string name = target.string("a target name");
     TaskSpec spec;
@@ -57,6 +58,15 @@ TaskSpec read_task(const JsonField& task) {
         spec.gain = g->number(1e-6, 1.0, "a gain in (0, 1]");
     }
     if (const auto w = task.find("weight")) spec.weight = w->number(1e-9, 1e9, "a positive weight");
+    if (const auto w = task.find("weights")) {
+        const int rows = info(spec.target).rows;
+        if (spec.target == TargetKind::posture) w->fail("no 'weights' for the posture (use 'weight')");
+        const std::string form = "a list of " + std::to_string(rows) + " positive weights (one per row)";
+        if (!w->json().is_array() || int(w->json().size()) != rows) w->fail(form);
+        for (std::size_t r = 0; r < w->json().size(); ++r)
+            spec.weights.push_back(JsonField(w->file(), w->key() + "." + std::to_string(r), w->json()[r])
+                                       .number(1e-9, 1e9, "a positive weight"));
+    }
     return spec;
 }
 
@@ -64,12 +74,12 @@ TaskSpec read_task(const JsonField& task) {
 
 std::string_view target_name(TargetKind kind) { return info(kind).name; }
 std::string_view target_task_type(TargetKind kind) { return info(kind).type; }
-int target_rows(TargetKind kind) { return info(kind).rows; }
+int target_rows(TargetKind kind, int joints) { return kind == TargetKind::posture ? joints : info(kind).rows; }
 
-int TaskStack::total_rows() const {
+int TaskStack::total_rows(int joints) const {
     int n = 0;
     for (const auto& level : levels)
-        for (const auto& t : level) n += target_rows(t.target);
+        for (const auto& t : level) n += target_rows(t.target, joints);
     return n;
 }
 
@@ -114,7 +124,7 @@ TaskStack read_task_stack(const std::string& path) { return parse_task_stack(rea
 TaskStack builtin_task_stack(const std::string& name) {
     std::string_view text;
     if (!embedded_sample("stacks/" + name + ".json", text))
-        throw FormatError(name, "no built-in task stack of that name (built in: feet_fixed)");
+        throw FormatError(name, "no built-in task stack of that name (built in: feet_fixed, thesis_8_levels)");
     const std::string path = "samples/stacks/" + name + ".json";
     return parse_task_stack(parse_json_text(std::string(text), path), path);
 }

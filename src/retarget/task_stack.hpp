@@ -6,6 +6,9 @@
 //   head_position              position             P_h
 //   left_wrist, right_wrist    pose (6D)            P_lh/P_rh with R = [N x V, N, V] (eq. 4.14)
 //   chest, waist, head         orientation_vector   N_c, V_w, V_h
+//   posture                    posture (one row per joint)  the starting posture: at the lowest
+//                              priority it settles the joints no task needs (hands, redundant
+//                              arm and leg motions) instead of letting them drift or chatter
 #pragma once
 
 #include <string>
@@ -16,18 +19,21 @@
 
 namespace mimic::retarget {
 
-enum class TargetKind { left_foot, right_foot, com, head_position, left_wrist, right_wrist, chest, waist, head, count };
+enum class TargetKind { left_foot, right_foot, com, head_position, left_wrist, right_wrist, chest, waist, head, posture, count };
 
 std::string_view target_name(TargetKind kind);
 // "pose", "com_ground", "position" or "orientation_vector".
 std::string_view target_task_type(TargetKind kind);
-// Rows the task puts in its level (6, 2, 3 or 3).
-int target_rows(TargetKind kind);
+// Rows the task puts in its level (6, 2, 3 or 3; the posture: the robot's joint count).
+int target_rows(TargetKind kind, int joints);
 
 struct TaskSpec {
     TargetKind target = TargetKind::com;
     double gain = 1.0;    // fraction of the error removed per iteration, (0, 1]
     double weight = 1.0;  // weight of every row of the task, > 0
+    // Per-row weights (target_rows entries; not for the posture) instead of `weight`, e.g. [1, 1, 1, 0.01, 0.01, 0.01]
+    // for a pose whose position matters more than its rotation; empty: `weight` on every row.
+    std::vector<double> weights;
 };
 
 struct TaskStack {
@@ -35,14 +41,14 @@ struct TaskStack {
     std::string name;
     std::vector<std::vector<TaskSpec>> levels;  // highest priority first
 
-    int total_rows() const;
+    int total_rows(int joints) const;
     // True when some level has a task with this target.
     bool has(TargetKind kind) const;
 };
 
 // Reads and checks a stack file: FormatError "FILE: key 'levels.2.tasks.0.target': expected ..."
 // naming the first problem (unknown target, a type that does not match it, a target used twice,
-// gain outside (0, 1], no levels).
+// gain outside (0, 1], weights of the wrong length, no levels).
 TaskStack read_task_stack(const std::string& path);
 TaskStack parse_task_stack(const nlohmann::json& document, const std::string& path);
 // The built-in stack `name` (samples/stacks/<name>.json, compiled in): "feet_fixed".
