@@ -12,20 +12,37 @@ namespace {
 using namespace mimic;
 using namespace mimic::retarget;
 
-TEST(TaskStack, BuiltInFeetFixedIsTheThesisStack) {
-    const TaskStack s = builtin_task_stack("feet_fixed");
-    ASSERT_EQ(s.levels.size(), 8u);
-    ASSERT_EQ(s.levels[0].size(), 2u);
-    EXPECT_EQ(s.levels[0][0].target, TargetKind::left_foot);
-    EXPECT_EQ(s.levels[0][1].target, TargetKind::right_foot);
-    const TargetKind order[] = {TargetKind::com, TargetKind::head_position, TargetKind::left_wrist,
-                                TargetKind::right_wrist, TargetKind::chest, TargetKind::waist, TargetKind::head};
-    for (int l = 1; l < 8; ++l) {
-        ASSERT_EQ(s.levels[std::size_t(l)].size(), 1u);
-        EXPECT_EQ(s.levels[std::size_t(l)][0].target, order[l - 1]) << "level " << l + 1;
+std::vector<std::vector<TargetKind>> targets_of(const TaskStack& s) {
+    std::vector<std::vector<TargetKind>> out;
+    for (const auto& level : s.levels) {
+        out.emplace_back();
+        for (const auto& t : level) out.back().push_back(t.target);
     }
-    EXPECT_EQ(s.total_rows(30), 12 + 2 + 3 + 6 + 6 + 3 + 3 + 3);
+    return out;
+}
+
+using K = TargetKind;
+
+TEST(TaskStack, BuiltInThesisStackIsChapter4Order) {
+    const TaskStack s = builtin_task_stack("thesis_8_levels");
+    const std::vector<std::vector<K>> expected{{K::left_foot, K::right_foot}, {K::com}, {K::head_position},
+                                               {K::left_wrist}, {K::right_wrist}, {K::chest}, {K::waist},
+                                               {K::head}, {K::posture}};
+    EXPECT_EQ(targets_of(s), expected);
+    EXPECT_EQ(s.total_rows(30), 12 + 2 + 3 + 6 + 6 + 3 + 3 + 3 + 30);
+}
+
+TEST(TaskStack, BuiltInFeetFixedPutsBothWristsInOneLevel) {
+    const TaskStack s = builtin_task_stack("feet_fixed");
+    const std::vector<std::vector<K>> expected{{K::left_foot, K::right_foot}, {K::com}, {K::head_position},
+                                               {K::left_wrist, K::right_wrist}, {K::chest}, {K::waist},
+                                               {K::head}, {K::posture}};
+    EXPECT_EQ(targets_of(s), expected);
     EXPECT_EQ(s.file, "samples/stacks/feet_fixed.json");
+    const std::vector<double> wrist_weights{1, 1, 1, 0.01, 0.01, 0.01};
+    EXPECT_EQ(s.levels[3][0].weights, wrist_weights);
+    EXPECT_EQ(s.levels[3][1].weights, wrist_weights);  // the two wrists alike
+    EXPECT_DOUBLE_EQ(s.levels[7][0].gain, 0.1);
 }
 
 std::string message_of(const std::string& json) {
@@ -54,6 +71,9 @@ TEST(TaskStack, WrongFilesNameTheKey) {
     EXPECT_NE(message_of(R"({"levels": [{"tasks": [{"type": "com_ground", "target": "com"}]},
                                         {"tasks": [{"type": "com_ground", "target": "com"}]}]})")
                   .find("key 'levels.1.tasks.0.target': expected a target not used by an earlier task"),
+              std::string::npos);
+    EXPECT_NE(message_of(R"({"levels": [{"tasks": [{"type": "pose", "target": "left_wrist", "weights": [1, 1]}]}]})")
+                  .find("key 'levels.0.tasks.0.weights': expected a list of 6 positive weights (one per row)"),
               std::string::npos);
     EXPECT_NE(message_of(R"({"levels": [{"tasks": [{"type": "com_ground", "target": "com", "speed": 1}]}]})")
                   .find("speed"),

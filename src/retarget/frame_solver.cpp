@@ -123,6 +123,8 @@ FrameSolveStats FrameSolver::solve(const FrameTargets& targets, double dt, Eigen
     const int nj = setup_->model.num_joints();
     lo_ = setup_->q_min.cwiseMax(q.tail(nj) - setup_->v_max * dt);
     hi_ = setup_->q_max.cwiseMin(q.tail(nj) + setup_->v_max * dt);
+    for (int j = 0; j < nj; ++j)
+        if (setup_->locked[std::size_t(j)]) lo_[j] = hi_[j] = q[7 + j];
     FrameSolveStats stats;
     stats.max_error = fill(q);
     while (stats.iterations < cap) {

@@ -191,6 +191,19 @@ RobotSetup load_robot_setup(const std::string& robot, const std::string& map_fil
         const auto& jt = m.joints[std::size_t(j)];
         s.q_min[j] = jt.lower, s.q_max[j] = jt.upper, s.v_max[j] = jt.velocity > 0 ? jt.velocity : 5.0;
     }
+    std::vector<char> moves_a_frame(m.bodies.size(), 0);
+    for (const int f : {s.head_frame, s.chest_frame, s.waist_frame, s.left_wrist_frame, s.right_wrist_frame,
+                        s.left_foot_frame, s.right_foot_frame}) {
+        for (int b = m.frames[std::size_t(f)].body; b >= 0; b = m.bodies[std::size_t(b)].parent) moves_a_frame[std::size_t(b)] = 1;
+    }
+    s.locked.assign(std::size_t(nj), 0);
+    std::string locked_names;
+    for (int j = 0; j < nj; ++j) {
+        if (moves_a_frame[std::size_t(m.joints[std::size_t(j)].body)]) continue;
+        s.locked[std::size_t(j)] = 1;
+        locked_names += (locked_names.empty() ? "" : ", ") + m.joints[std::size_t(j)].name;
+    }
+    if (!locked_names.empty()) s.notes.push_back("held at the starting posture (they move no mapped frame): " + locked_names);
     place_start_posture(s);
     return s;
 }
