@@ -9,5 +9,12 @@ namespace mimic::cli {
 void add_inspect_command(CLI::App& app);
 void add_hn_command(CLI::App& app);
 void add_robot_command(CLI::App& app);
+void add_batch_command(CLI::App& app);
+
+// Thrown by a command that finished but must exit with a status other than 0 (batch: 3 when some
+// takes failed); main returns `status` without printing anything.
+struct ExitStatus {
+    int status;
+};
 
 }  // namespace mimic::cli

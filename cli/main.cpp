@@ -1,5 +1,5 @@
 // The `mimic` command. Exit status: 0 success, 1 usage error (CLI11), 2 the input or the
-// configuration was refused (the message says which file and why).
+// configuration was refused (the message says which file and why), 3 batch: some takes failed.
 #include <cstdio>
 #include <exception>
 #include <iostream>
@@ -14,10 +14,13 @@ int main(int argc, char** argv) {
     mimic::cli::add_inspect_command(app);
     mimic::cli::add_hn_command(app);
     mimic::cli::add_robot_command(app);
+    mimic::cli::add_batch_command(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
         return app.exit(e);
+    } catch (const mimic::cli::ExitStatus& e) {
+        return e.status;
     } catch (const std::exception& e) {
         std::cerr << "mimic: error: " << e.what() << "\n";
         return 2;

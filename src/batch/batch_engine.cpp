@@ -1,0 +1,120 @@
+#include "batch_engine.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <exception>
+#include <system_error>
+#include <thread>
+
+#include "formats/format_error.hpp"
+#include "formats/staged_directory.hpp"
+
+namespace mimic::batch {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// "<name>.<tag>-<pid>-<n>", the names StagedDirectory and its commit use.
+bool is_leftover(const std::string& entry, const std::string& name) {
+    for (const char* tag : {".partial-", ".old-"}) {
+        const std::string prefix = name + tag;
+        if (entry.size() > prefix.size() && entry.compare(0, prefix.size(), prefix) == 0 &&
+            entry.find_first_not_of("0123456789-", prefix.size()) == std::string::npos)
+            return true;
+    }
+    return false;
+}
+
+TakeRow run_one(const Take& take, const BatchJob& job, const BatchOptions& options) {
+    TakeRow row;
+    row.index = take.index;
+    row.input = take.input;
+    row.status = "failed";
+    const auto start = std::chrono::steady_clock::now();
+    try {
+        StagedDirectory staged(options.out_dir / take.name);
+        row.outcome = job.run(take.input, staged.staging());
+        write_take_record(staged.staging(), job, row.outcome);
+        staged.commit();
+        row.status = "ok";
+        row.output = take.name;
+    } catch (const std::bad_alloc&) {
+        row.outcome = TakeOutcome{};
+        row.outcome.message = "out of memory";
+    } catch (const std::exception& e) {
+        row.outcome = TakeOutcome{};
+        row.outcome.message = e.what();
+    } catch (...) {
+        row.outcome = TakeOutcome{};
+        row.outcome.message = "failed with an unknown exception";
+    }
+    // Every reason names its take, also when it comes from a bug rather than a reader.
+    if (row.status != "ok" && row.outcome.message.rfind(take.input + ":", 0) != 0)
+        row.outcome.message = take.input + ": " + row.outcome.message;
+    row.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return row;
+}
+
+}  // namespace
+
+std::vector<Take> shard_takes(const std::vector<Take>& all, const Shard& shard) {
+    std::vector<Take> mine;
+    for (const auto& t : all)
+        if (shard.owns(t.index)) mine.push_back(t);
+    return mine;
+}
+
+void remove_leftovers(const fs::path& out_dir, const std::string& name) {
+    std::error_code ec;
+    for (fs::directory_iterator it(out_dir, ec), end; !ec && it != end; it.increment(ec))
+        if (is_leftover(it->path().filename().string(), name)) {
+            std::error_code ignored;
+            fs::remove_all(it->path(), ignored);
+        }
+}
+
+std::vector<TakeRow> run_batch(const std::vector<Take>& takes, const BatchJob& job, const BatchOptions& options,
+                               BatchProgress* progress) {
+    std::error_code ec;
+    fs::create_directories(options.out_dir, ec);
+    if (ec || !fs::is_directory(options.out_dir))
+        throw FormatError(options.out_dir.string(), "cannot create the output folder" + (ec ? ": " + ec.message() : ""));
+
+    std::vector<TakeRow> rows(takes.size());
+    std::atomic<std::size_t> next{0};
+    auto worker = [&] {
+        for (std::size_t i; (i = next.fetch_add(1)) < takes.size();) {
+            const Take& take = takes[i];
+            remove_leftovers(options.out_dir, take.name);
+            if (options.resume) {
+                const fs::path done = options.out_dir / take.name;
+                if (auto kept = read_take_record(done, job)) {
+                    rows[i] = TakeRow{take.index, take.input, take.name, "ok", std::move(*kept), true, 0.0};
+                    if (progress) progress->take_kept();
+                    continue;
+                }
+            }
+            rows[i] = run_one(take, job, options);
+            if (progress) {
+                if (rows[i].status == "ok") progress->take_done(rows[i].outcome.frames);
+                else progress->take_failed(rows[i].outcome.message);
+            }
+        }
+    };
+    const unsigned n = std::max(1u, std::min<unsigned>(options.jobs, unsigned(std::max<std::size_t>(1, takes.size()))));
+    std::vector<std::thread> threads;
+    for (unsigned t = 1; t < n; ++t) {
+        try {
+            threads.emplace_back(worker);
+        } catch (const std::system_error&) {
+            break;  // the system refuses more threads: go on with those we have
+        }
+    }
+    worker();
+    for (auto& t : threads) t.join();
+    return rows;
+}
+
+}  // namespace mimic::batch

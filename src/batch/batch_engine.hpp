@@ -1,0 +1,42 @@
+// The batch engine: runs a job on the takes of one shard with N worker threads, each take into
+// its own output folder written whole (StagedDirectory), each failure isolated to its row.
+//
+// Guarantees: a folder <out>/<name> exists only complete; the rows come back in take order and,
+// like the files, do not depend on the thread count or the shard split; --resume keeps the
+// folders a previous run finished and removes what a killed run left (<name>.partial-*,
+// <name>.old-*).
+#pragma once
+
+#include <cstddef>
+#include <filesystem>
+#include <vector>
+
+#include "src/batch/batch_job.hpp"
+#include "src/batch/batch_progress.hpp"
+#include "src/batch/shard.hpp"
+#include "src/batch/take_list.hpp"
+#include "src/batch/take_row.hpp"
+
+namespace mimic::batch {
+
+struct BatchOptions {
+    std::filesystem::path out_dir;
+    unsigned jobs = 1;    // worker threads (>= 1)
+    bool resume = false;  // keep finished folders that carry this job's record
+    Shard shard;
+};
+
+// The takes of `all` that `shard` owns, in order.
+std::vector<Take> shard_takes(const std::vector<Take>& all, const Shard& shard);
+
+// Runs `job` on every take (already the shard's). `progress` may be null. Never throws for a
+// take's failure; throws FormatError only when the output folder itself cannot be created.
+std::vector<TakeRow> run_batch(const std::vector<Take>& takes, const BatchJob& job, const BatchOptions& options,
+                               BatchProgress* progress = nullptr);
+
+// Removes "<name>.partial-*" and "<name>.old-*" beside out_dir/name: leftovers of a run killed
+// before it could clean up. Only the take's owner (its shard) calls this, so a live process of
+// another shard never loses its staging folder.
+void remove_leftovers(const std::filesystem::path& out_dir, const std::string& name);
+
+}  // namespace mimic::batch

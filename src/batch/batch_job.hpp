@@ -1,0 +1,36 @@
+// BatchJob: what `mimic batch` does to one take. The engine (batch_engine.hpp) knows nothing of the
+// work itself; a job says which files it reads, which numbers it adds to the summary, and how to
+// turn one input into the files of one output folder. A second job (retarget) is one more
+// BatchJob; the engine, the sharding, --resume and the summary stay as they are.
+#pragma once
+
+#include <cstddef>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace mimic::batch {
+
+// What a job reports about one finished take (one summary row).
+struct TakeOutcome {
+    std::size_t frames = 0;           // frames processed (progress: frames/s)
+    double seconds = 0.0;             // duration of the take (s), not processing time: rows must
+                                      // not depend on the machine, --jobs or --shard
+    std::string message;              // one line; warnings worth reading (empty when none)
+    std::vector<std::string> values;  // one per BatchJob::columns, already formatted
+};
+
+struct BatchJob {
+    std::string name;                  // "hn", "retarget"
+    std::vector<std::string> columns;  // job-specific summary columns, after the common ones
+    // Files of a folder input that the job takes (by name; e.g. ".c3d" and ".trc").
+    std::function<bool(const std::filesystem::path& file)> accepts;
+    // Reads `input` and writes the take's files into `folder`, an empty private folder that
+    // appears under its final name only after this returns (StagedDirectory). Called from
+    // several threads at once: it must not touch shared mutable state. Throws on failure
+    // (FormatError or anything else); the engine turns that into a "failed" row.
+    std::function<TakeOutcome(const std::string& input, const std::filesystem::path& folder)> run;
+};
+
+}  // namespace mimic::batch

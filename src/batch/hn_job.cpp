@@ -1,0 +1,63 @@
+#include "hn_job.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+#include <filesystem>
+
+#include "formats/capture_file.hpp"
+#include "formats/format_error.hpp"
+#include "src/hn/hn_io.hpp"
+#include "src/robot/robot_map.hpp"
+
+namespace mimic::batch {
+
+namespace {
+
+std::string lower_extension(const std::filesystem::path& p) {
+    std::string e = p.extension().string();
+    std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    return e;
+}
+
+std::string number(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.4f", v);
+    return buf;
+}
+
+}  // namespace
+
+BatchJob make_hn_job(const HumanOptions& options) {
+    BatchJob job;
+    job.name = "hn";
+    job.columns = {"marker_set", "marker_set_match", "performer_height_m", "scale"};
+    job.accepts = [](const std::filesystem::path& f) {
+        const std::string e = lower_extension(f);
+        return e == ".c3d" || e == ".trc";
+    };
+    job.run = [options](const std::string& input, const std::filesystem::path& folder) {
+        MarkerTake take = read_marker_file(input);
+        std::string warnings;
+        for (const auto& w : take.provenance.warnings) warnings += (warnings.empty() ? "" : "; ") + w;
+        const HumanTake human = build_human_take(std::move(take), options);
+        write_hn_csv(human.hn, human.markers.rate_hz(), (folder / "hn.csv").string());
+        write_hn_json(human.hn, human.markers.rate_hz(), (folder / "hn.json").string(), human.notes);
+        TakeOutcome o;
+        o.frames = human.hn.size();
+        o.seconds = human.markers.duration_s();
+        o.message = warnings;
+        o.values = {human.marker_set.profile.name, number(human.marker_set_match),
+                    number(human.calibration.performer_height_m), number(human.calibration.scale)};
+        return o;
+    };
+    return job;
+}
+
+double robot_height_for_hn(const std::string& robot) {
+    const RobotMap map = std::filesystem::is_regular_file(robot) ? read_robot_map(robot) : builtin_robot_map(robot);
+    if (!(map.height > 0)) throw FormatError(robot, "the robot map gives no height to scale the takes to");
+    return map.height;
+}
+
+}  // namespace mimic::batch

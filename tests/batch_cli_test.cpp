@@ -1,0 +1,220 @@
+// `mimic batch` end to end on 30 real takes (the shared ones, turned copies, a BVH the hn job
+// refuses): exit status, summary.csv, identical output for --jobs 1 and 2 and for two shards,
+// a batch killed with SIGKILL and finished with --resume, and refused command lines.
+#include <algorithm>
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <map>
+#include <sstream>
+#include <thread>
+
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include "tests/batch_takes.hpp"
+#include "tests/test_support.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using mimic::test::cli_path;
+using mimic::test::run_command;
+using mimic::test::slurp;
+
+std::string quoted(const std::string& s) { return "'" + s + "'"; }
+
+std::map<std::string, std::string> tree(const fs::path& dir) {
+    std::map<std::string, std::string> files;
+    for (const auto& e : fs::recursive_directory_iterator(dir))
+        if (e.is_regular_file()) files[fs::relative(e.path(), dir).string()] = slurp(e.path().string());
+    return files;
+}
+
+std::vector<std::string> split_lines(const std::string& text) {
+    std::vector<std::string> out;
+    std::istringstream in(text);
+    for (std::string l; std::getline(in, l);) out.push_back(l);
+    return out;
+}
+
+std::size_t index_of(const std::string& row) { return std::stoul(row.substr(0, row.find(','))); }
+
+// 30 inputs: the shared folder (5 takes, one of them fails), 4 turned copies of the CMU take,
+// 20 of the OpenSim walk, and a Debian BVH named directly (not a marker file: fails).
+struct Dataset {
+    fs::path root;
+    std::string args;  // the INPUT arguments, quoted
+    bool ok = false;
+};
+
+Dataset make_dataset(const std::string& tag) {
+    Dataset d;
+    const std::string cmu = mimic::test::data_file("mocap/cmu_02_05.c3d");
+    const std::string walk = mimic::test::data_file("mocap/opensim_subject01_walk1.trc");
+    const std::string bvh = mimic::test::debian_bvh("01_01.bvh");
+    if (cmu.empty() || walk.empty() || bvh.empty()) return d;
+    d.root = mimic::test::temp_dir(tag);
+    mimic::test::turned_copies(cmu, d.root / "in" / "cmu", 4);
+    mimic::test::turned_copies(walk, d.root / "in" / "walk", 20);
+    d.args = quoted(fs::path(cmu).parent_path().string()) + " " + quoted((d.root / "in").string()) + " " + quoted(bvh);
+    d.ok = true;
+    return d;
+}
+
+int batch(const Dataset& d, const std::string& out, const std::string& options, std::string* log = nullptr) {
+    std::string ignored;
+    return run_command(quoted(cli_path()) + " batch " + d.args + " -o " + quoted((d.root / out).string()) + " " + options,
+                       log ? log : &ignored);
+}
+
+TEST(CliBatch, ThirtyTakesSameResultsForJobsAndShardsAndFailuresIsolated) {
+    const Dataset d = make_dataset("cli_batch");
+    if (!d.ok) GTEST_SKIP() << "test data missing: ../shared/data/mocap or assimp-testmodels";
+    std::string log;
+    ASSERT_EQ(batch(d, "two", "--jobs 2", &log), 3) << log;
+    // Not a terminal: plain progress lines, each failure named, a last line with the totals.
+    EXPECT_EQ(log.find('\r'), std::string::npos);
+    EXPECT_NE(log.find("mimic batch: failed: " + mimic::test::debian_bvh("01_01.bvh") + ": "), std::string::npos) << log;
+    EXPECT_NE(log.find("opensim_blanks_for_missing.trc: "), std::string::npos) << log;
+    EXPECT_NE(log.find("mimic batch: 30/30 takes"), std::string::npos) << log;
+    EXPECT_NE(log.find("mimic batch: 28 ok, 2 failed in "), std::string::npos) << log;
+
+    const auto rows = split_lines(slurp((d.root / "two" / "summary.csv").string()));
+    ASSERT_EQ(rows.size(), 31u);
+    EXPECT_EQ(rows[0], "index,input,output,status,frames,seconds,message,marker_set,marker_set_match,performer_height_m,scale");
+    std::size_t failed = 0;
+    for (std::size_t i = 1; i < rows.size(); ++i) {
+        EXPECT_EQ(index_of(rows[i]), i - 1) << rows[i];
+        failed += rows[i].find(",failed,") != std::string::npos;
+    }
+    EXPECT_EQ(failed, 2u);
+    // Same stems in copy_00..copy_19: output folders named apart by their parent folder.
+    const auto files = tree(d.root / "two");
+    EXPECT_EQ(files.size(), 28u * 3u + 1u);
+    EXPECT_TRUE(files.count("copy_00_cmu_02_05/hn.csv"));
+    EXPECT_TRUE(files.count("copy_19_opensim_subject01_walk1/hn.json"));
+    EXPECT_TRUE(files.count("cmu_02_05/hn.csv"));  // the original keeps its plain stem
+    EXPECT_EQ(std::count(files.at("copy_03_cmu_02_05/hn.csv").begin(), files.at("copy_03_cmu_02_05/hn.csv").end(), '\n'),
+              1855);
+
+    ASSERT_EQ(batch(d, "one", "--jobs 1 --quiet", &log), 3);
+    EXPECT_EQ(log, "") << "--quiet prints nothing";
+    EXPECT_EQ(tree(d.root / "one"), files);
+
+    ASSERT_EQ(batch(d, "shards", "--jobs 2 --shard 1/2", &log), 3) << log;
+    EXPECT_NE(log.find("(shard 1 of 2, 30 takes in all)"), std::string::npos) << log;
+    ASSERT_EQ(batch(d, "shards", "--jobs 1 --shard 0/2"), 3);
+    auto merged = split_lines(slurp((d.root / "shards" / "summary.shard-0-of-2.csv").string()));
+    const auto odd = split_lines(slurp((d.root / "shards" / "summary.shard-1-of-2.csv").string()));
+    ASSERT_EQ(merged.size(), 16u);
+    ASSERT_EQ(odd.size(), 16u);
+    merged.insert(merged.end(), odd.begin() + 1, odd.end());
+    std::sort(merged.begin() + 1, merged.end(), [](const std::string& a, const std::string& b) { return index_of(a) < index_of(b); });
+    EXPECT_EQ(merged, rows);
+    auto sharded = tree(d.root / "shards");
+    EXPECT_EQ(sharded.erase("summary.shard-0-of-2.csv") + sharded.erase("summary.shard-1-of-2.csv"), 2u);
+    auto whole = files;
+    whole.erase("summary.csv");
+    EXPECT_EQ(sharded, whole);
+    fs::remove_all(d.root);
+}
+
+// Starts `mimic batch` as a child process with stdout/stderr to /dev/null; returns its pid.
+pid_t spawn_batch(const std::vector<std::string>& args) {
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+        const int null = ::open("/dev/null", O_WRONLY);
+        ::dup2(null, 1);
+        ::dup2(null, 2);
+        std::vector<char*> argv;
+        for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+        argv.push_back(nullptr);
+        ::execv(argv[0], argv.data());
+        ::_exit(127);
+    }
+    return pid;
+}
+
+std::size_t finished_folders(const fs::path& out) {
+    std::size_t n = 0;
+    std::error_code ec;
+    for (fs::directory_iterator it(out, ec), end; !ec && it != end; it.increment(ec))
+        n += fs::exists(it->path() / "batch.json");
+    return n;
+}
+
+TEST(CliBatch, KilledBatchLeavesOnlyCompleteFoldersAndResumeFinishesIt) {
+    MIMIC_REQUIRE_FILE(cmu, mimic::test::data_file("mocap/cmu_02_05.c3d"));
+    const fs::path root = mimic::test::temp_dir("cli_batch_kill");
+    mimic::test::turned_copies(cmu, root / "in", 24);
+    const fs::path clean = root / "clean", killed = root / "killed";
+    std::string log;
+    ASSERT_EQ(run_command(quoted(cli_path()) + " batch " + quoted((root / "in").string()) + " -o " + quoted(clean.string()) +
+                              " --jobs 2 --quiet", &log), 0) << log;
+
+    const pid_t pid = spawn_batch({cli_path(), "batch", (root / "in").string(), "-o", killed.string(), "--jobs", "2"});
+    ASSERT_GT(pid, 0);
+    // Kill it once a few takes are done (at most 60 s of waiting).
+    for (int i = 0; i < 60000 && finished_folders(killed) < 3; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    ASSERT_EQ(::kill(pid, SIGKILL), 0);
+    int status = 0;
+    ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+    ASSERT_TRUE(WIFSIGNALED(status)) << "the batch ended before it could be killed";
+
+    // What the kill left: complete folders equal to the clean run's, staging folders, no summary.
+    std::size_t complete = 0, partial = 0;
+    for (const auto& e : fs::directory_iterator(killed)) {
+        const std::string name = e.path().filename().string();
+        if (name.find(".partial-") != std::string::npos) {
+            ++partial;
+            continue;
+        }
+        ASSERT_TRUE(e.is_directory()) << name;
+        ++complete;
+        EXPECT_EQ(tree(e.path()), tree(clean / name)) << name;
+    }
+    EXPECT_GE(complete, 3u);
+    EXPECT_LT(complete, 24u);
+    EXPECT_FALSE(fs::exists(killed / "summary.csv"));
+    std::cerr << "killed after " << complete << " of 24 takes, " << partial << " staging folders left\n";
+
+    ASSERT_EQ(run_command(quoted(cli_path()) + " batch " + quoted((root / "in").string()) + " -o " + quoted(killed.string()) +
+                              " --jobs 2 --resume", &log), 0) << log;
+    EXPECT_NE(log.find("24 ok (" + std::to_string(complete) + " kept from an earlier run), 0 failed"), std::string::npos) << log;
+    EXPECT_EQ(tree(killed), tree(clean));  // summary.csv included, and no staging folder left
+    fs::remove_all(root);
+}
+
+TEST(CliBatch, RefusedCommandLinesExitWithStatusTwo) {
+    MIMIC_REQUIRE_FILE(cmu, mimic::test::data_file("mocap/cmu_02_05.c3d"));
+    const fs::path root = mimic::test::temp_dir("cli_batch_refused");
+    const std::string base = quoted(cli_path()) + " batch " + quoted(cmu) + " -o " + quoted((root / "out").string());
+    const std::vector<std::pair<std::string, std::string>> cases{
+        {" --shard 2/2", "mimic: error: --shard 2/2: index 2 must be below the count 2 (shards are 0-based: 0 to 1)\n"},
+        {" --shard 1/0", "mimic: error: --shard 1/0: the shard count N must be at least 1\n"},
+        {" --shard two", "mimic: error: --shard two: expected I/N with whole numbers, e.g. 0/4 (shards are 0-based)\n"},
+        {" --do nothing", "mimic: error: --do nothing: unknown job (known: hn)\n"},
+        {" " + quoted((root / "missing.c3d").string()), "mimic: error: " + (root / "missing.c3d").string() + ": no such file or folder\n"},
+    };
+    for (const auto& [extra, message] : cases) {
+        std::string out;
+        EXPECT_EQ(run_command(base + extra, &out), 2) << extra << ": " << out;
+        EXPECT_EQ(out, message) << extra;
+    }
+    std::string out;
+    EXPECT_EQ(run_command(base + " --robot no_such_robot", &out), 2) << out;
+    EXPECT_NE(out.find("no_such_robot"), std::string::npos) << out;
+    EXPECT_FALSE(fs::exists(root / "out")) << "a refused command writes nothing";
+    // With a robot, the takes are scaled to its height: hrp2 is 1.539 m.
+    ASSERT_EQ(run_command(base + " --robot hrp2 --quiet", &out), 0) << out;
+    const auto rows = split_lines(slurp((root / "out" / "summary.csv").string()));
+    ASSERT_EQ(rows.size(), 2u);
+    EXPECT_EQ(rows[1].substr(0, rows[1].find(",cmu41,")).substr(rows[1].find(",ok,")), ",ok,1854,15.442,");
+    fs::remove_all(root);
+}
+
+}  // namespace
