@@ -86,18 +86,23 @@ TEST(CliBatch, ThirtyTakesSameResultsForJobsAndShardsAndFailuresIsolated) {
     const auto rows = split_lines(slurp((d.root / "two" / "summary.csv").string()));
     ASSERT_EQ(rows.size(), 31u);
     EXPECT_EQ(rows[0], "index,input,output,status,frames,seconds,message,marker_set,marker_set_match,performer_height_m,scale");
-    std::size_t failed = 0;
+    std::vector<std::string> failed;
+    bool failed_odd = false, failed_even = false;
     for (std::size_t i = 1; i < rows.size(); ++i) {
         EXPECT_EQ(index_of(rows[i]), i - 1) << rows[i];
-        failed += rows[i].find(",failed,") != std::string::npos;
+        if (rows[i].find(",failed,") == std::string::npos) continue;
+        failed.push_back(fs::path(rows[i].substr(rows[i].find(',') + 1, rows[i].find(",,failed") - rows[i].find(',') - 1)).filename());
+        ((i - 1) % 2 ? failed_odd : failed_even) = true;
     }
-    EXPECT_EQ(failed, 2u);
+    std::sort(failed.begin(), failed.end());
+    EXPECT_EQ(failed, (std::vector<std::string>{"01_01.bvh", "opensim_blanks_for_missing.trc"}));
     // Same stems in copy_00..copy_19: output folders named apart by their parent folder.
     const auto files = tree(d.root / "two");
     EXPECT_EQ(files.size(), 28u * 3u + 1u);
     EXPECT_TRUE(files.count("copy_00_cmu_02_05/hn.csv"));
     EXPECT_TRUE(files.count("copy_19_opensim_subject01_walk1/hn.json"));
-    EXPECT_TRUE(files.count("cmu_02_05/hn.csv"));  // the original keeps its plain stem
+    EXPECT_TRUE(files.count("mocap_cmu_02_05/hn.csv"));  // the original shares the stem too
+    EXPECT_TRUE(files.count("pig_static_trial/hn.csv"));  // a stem of its own stays plain
     EXPECT_EQ(std::count(files.at("copy_03_cmu_02_05/hn.csv").begin(), files.at("copy_03_cmu_02_05/hn.csv").end(), '\n'),
               1855);
 
@@ -105,9 +110,11 @@ TEST(CliBatch, ThirtyTakesSameResultsForJobsAndShardsAndFailuresIsolated) {
     EXPECT_EQ(log, "") << "--quiet prints nothing";
     EXPECT_EQ(tree(d.root / "one"), files);
 
-    ASSERT_EQ(batch(d, "shards", "--jobs 2 --shard 1/2", &log), 3) << log;
+    // A shard exits 3 only when one of its own takes failed.
+    const int odd_status = failed_odd ? 3 : 0, even_status = failed_even ? 3 : 0;
+    ASSERT_EQ(batch(d, "shards", "--jobs 2 --shard 1/2", &log), odd_status) << log;
     EXPECT_NE(log.find("(shard 1 of 2, 30 takes in all)"), std::string::npos) << log;
-    ASSERT_EQ(batch(d, "shards", "--jobs 1 --shard 0/2"), 3);
+    ASSERT_EQ(batch(d, "shards", "--jobs 1 --shard 0/2"), even_status);
     auto merged = split_lines(slurp((d.root / "shards" / "summary.shard-0-of-2.csv").string()));
     const auto odd = split_lines(slurp((d.root / "shards" / "summary.shard-1-of-2.csv").string()));
     ASSERT_EQ(merged.size(), 16u);
@@ -213,7 +220,8 @@ TEST(CliBatch, RefusedCommandLinesExitWithStatusTwo) {
     ASSERT_EQ(run_command(base + " --robot hrp2 --quiet", &out), 0) << out;
     const auto rows = split_lines(slurp((root / "out" / "summary.csv").string()));
     ASSERT_EQ(rows.size(), 2u);
-    EXPECT_EQ(rows[1].substr(0, rows[1].find(",cmu41,")).substr(rows[1].find(",ok,")), ",ok,1854,15.442,");
+    // Performer 1.741 m scaled by 1.539 / 1.741 = 0.8840.
+    EXPECT_EQ(rows[1], "0," + cmu + ",cmu_02_05,ok,1854,15.442,,cmu41,1.0000,1.7410,0.8840");
     fs::remove_all(root);
 }
 
