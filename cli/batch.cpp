@@ -69,6 +69,7 @@ int run(const BatchArgs& a) {
     options.jobs = a.jobs ? a.jobs : std::max(1u, std::thread::hardware_concurrency());
     options.resume = a.resume;
     options.shard = shard;
+    batch::make_output_folder(options.out_dir);  // refused before any progress is drawn
     const auto mode = a.quiet                ? batch::BatchProgress::Mode::quiet
                       : ::isatty(STDERR_FILENO) ? batch::BatchProgress::Mode::terminal
                                                 : batch::BatchProgress::Mode::log;

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <csignal>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <sstream>
 #include <thread>
@@ -213,6 +214,9 @@ TEST(CliBatch, RefusedCommandLinesExitWithStatusTwo) {
         EXPECT_EQ(out, message) << extra;
     }
     std::string out;
+    std::ofstream(root / "a_file") << "x";
+    EXPECT_EQ(run_command(quoted(cli_path()) + " batch " + quoted(cmu) + " -o " + quoted((root / "a_file").string()), &out), 2);
+    EXPECT_EQ(out, "mimic: error: " + (root / "a_file").string() + ": exists and is not a folder\n");
     EXPECT_EQ(run_command(base + " --robot no_such_robot", &out), 2) << out;
     EXPECT_NE(out.find("no_such_robot"), std::string::npos) << out;
     EXPECT_FALSE(fs::exists(root / "out")) << "a refused command writes nothing";

@@ -1,7 +1,9 @@
 // The plan of a batch, before any take runs: --shard parsing, the sorted take list and its
 // output names, the summary line and the progress line.
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 #include <gtest/gtest.h>
@@ -125,6 +127,39 @@ TEST(BatchProgress, LineShowsRatesAndTimeLeft) {
     s.frames = 0;
     s.failed = 0;
     EXPECT_EQ(progress_line(s, 0), "2/20 takes  0.00 takes/s  0 frames/s  --:-- left");
+}
+
+TEST(BatchProgress, LogModeWritesPlainLinesAndTerminalModeRedraws) {
+    std::ostringstream log, tty, quiet;
+    {
+        BatchProgress p(log, BatchProgress::Mode::log, 3, /*log_interval_s=*/3600.0);
+        p.take_done(100);
+        p.take_failed("x.trc: no arm markers");
+        p.take_kept();
+        p.finish();
+        EXPECT_EQ(p.state().done, 3u);
+        EXPECT_EQ(p.state().frames, 100u);
+    }
+    // No carriage return: the failure, then (the interval not reached) only the final line.
+    const std::string l = log.str();
+    EXPECT_EQ(l.find('\r'), std::string::npos) << l;
+    EXPECT_EQ(l.find("mimic batch: failed: x.trc: no arm markers\nmimic batch: 3/3 takes  "), 0u) << l;
+    EXPECT_NE(l.find(" 0:00 left  1 failed\n"), std::string::npos) << l;
+    EXPECT_EQ(std::count(l.begin(), l.end(), '\n'), 2);
+    {
+        BatchProgress p(tty, BatchProgress::Mode::terminal, 2);
+        p.take_done(10);
+        p.take_done(10);
+    }
+    const std::string t = tty.str();
+    EXPECT_EQ(t.find("\r\033[K[############............] 1/2 takes"), 0u) << t;
+    EXPECT_NE(t.find("\r\033[K[########################] 2/2 takes"), std::string::npos) << t;
+    EXPECT_EQ(t.back(), '\n');
+    {
+        BatchProgress p(quiet, BatchProgress::Mode::quiet, 1);
+        p.take_failed("y: z");
+    }
+    EXPECT_EQ(quiet.str(), "");
 }
 
 TEST(BatchEngine, RemovesOnlyTheLeftoversOfTheTakeAsked) {

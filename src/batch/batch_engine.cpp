@@ -75,12 +75,18 @@ void remove_leftovers(const fs::path& out_dir, const std::string& name) {
         }
 }
 
+void make_output_folder(const fs::path& out_dir) {
+    std::error_code ec;
+    if (fs::exists(out_dir, ec) && !fs::is_directory(out_dir, ec))
+        throw FormatError(out_dir.string(), "exists and is not a folder");
+    fs::create_directories(out_dir, ec);
+    if (ec || !fs::is_directory(out_dir))
+        throw FormatError(out_dir.string(), "cannot create the output folder" + (ec ? ": " + ec.message() : ""));
+}
+
 std::vector<TakeRow> run_batch(const std::vector<Take>& takes, const BatchJob& job, const BatchOptions& options,
                                BatchProgress* progress) {
-    std::error_code ec;
-    fs::create_directories(options.out_dir, ec);
-    if (ec || !fs::is_directory(options.out_dir))
-        throw FormatError(options.out_dir.string(), "cannot create the output folder" + (ec ? ": " + ec.message() : ""));
+    make_output_folder(options.out_dir);
 
     std::vector<TakeRow> rows(takes.size());
     std::atomic<std::size_t> next{0};

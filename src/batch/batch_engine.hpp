@@ -34,6 +34,9 @@ std::vector<Take> shard_takes(const std::vector<Take>& all, const Shard& shard);
 std::vector<TakeRow> run_batch(const std::vector<Take>& takes, const BatchJob& job, const BatchOptions& options,
                                BatchProgress* progress = nullptr);
 
+// Creates the batch's output folder (and its parents); FormatError naming it when it cannot.
+void make_output_folder(const std::filesystem::path& out_dir);
+
 // Removes "<name>.partial-*" and "<name>.old-*" beside out_dir/name: leftovers of a run killed
 // before it could clean up. Only the take's owner (its shard) calls this, so a live process of
 // another shard never loses its staging folder.
