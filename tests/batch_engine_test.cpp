@@ -174,6 +174,12 @@ TEST(BatchEngine, ResumeRedoesOnlyMissingOrFailedTakesAndGivesTheSameRows) {
     run_batch(letters(), job, {root, 1, true, {}});
     EXPECT_EQ(calls.load(), 5);
     EXPECT_NE(mimic::test::slurp((root / "take_f" / kTakeRecordFile).string()).find("\"test\""), std::string::npos);
+    // Other options (the job's config) redo every take.
+    BatchJob changed = job;
+    changed.config = "other options";
+    calls = 0;
+    run_batch(letters(), changed, {root, 1, true, {}});
+    EXPECT_EQ(calls.load(), 6);
     fs::remove_all(root);
 }
 

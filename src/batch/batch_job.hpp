@@ -23,6 +23,9 @@ struct TakeOutcome {
 
 struct BatchJob {
     std::string name;                  // "hn", "retarget"
+    // The options that change the outputs ("height 1.539, marker set chosen per take"), kept in
+    // each take's record: --resume redoes a take made with other options.
+    std::string config;
     std::vector<std::string> columns;  // job-specific summary columns, after the common ones
     // Files of a folder input that the job takes (by name; e.g. ".c3d" and ".trc").
     std::function<bool(const std::filesystem::path& file)> accepts;

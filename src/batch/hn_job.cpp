@@ -31,6 +31,10 @@ std::string number(double v) {
 BatchJob make_hn_job(const HumanOptions& options) {
     BatchJob job;
     job.name = "hn";
+    char height[64];
+    std::snprintf(height, sizeof height, "%.6g m", options.calibration.target_height_m);
+    job.config = std::string("height ") + (options.calibration.target_height_m > 0 ? height : "of the performer") +
+                 ", marker set " + (options.marker_set.empty() ? "chosen per take" : options.marker_set);
     job.columns = {"marker_set", "marker_set_match", "performer_height_m", "scale"};
     job.accepts = [](const std::filesystem::path& f) {
         const std::string e = lower_extension(f);

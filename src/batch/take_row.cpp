@@ -65,6 +65,7 @@ void write_summary_csv(const std::string& path, const BatchJob& job, const std::
 void write_take_record(const std::filesystem::path& folder, const BatchJob& job, const TakeOutcome& outcome) {
     nlohmann::json j;
     j["job"] = job.name;
+    j["config"] = job.config;
     j["frames"] = outcome.frames;
     j["seconds"] = outcome.seconds;
     j["message"] = outcome.message;
@@ -81,7 +82,8 @@ std::optional<TakeOutcome> read_take_record(const std::filesystem::path& folder,
     const auto j = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
     if (j.is_discarded() || !j.is_object()) return std::nullopt;
     try {
-        if (j.at("job").get<std::string>() != job.name) return std::nullopt;
+        if (j.at("job").get<std::string>() != job.name || j.at("config").get<std::string>() != job.config)
+            return std::nullopt;
         TakeOutcome o;
         o.frames = j.at("frames").get<std::size_t>();
         o.seconds = j.at("seconds").get<double>();

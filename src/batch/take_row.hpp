@@ -36,7 +36,8 @@ void write_summary_csv(const std::string& path, const BatchJob& job, const std::
 // The record of a finished take, written into its staging folder before commit.
 void write_take_record(const std::filesystem::path& folder, const BatchJob& job, const TakeOutcome& outcome);
 // The outcome recorded in a finished folder, or nothing when the folder has no readable record
-// for this job (made by another tool or another job: the take is then redone).
+// for this job and config (made by another tool, another job or other options: the take is then
+// redone).
 std::optional<TakeOutcome> read_take_record(const std::filesystem::path& folder, const BatchJob& job);
 
 }  // namespace mimic::batch
