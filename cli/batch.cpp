@@ -78,7 +78,7 @@ int run(const BatchArgs& a) {
     progress.finish();
 
     const std::string summary = (options.out_dir / batch::summary_file_name(shard)).string();
-    batch::remove_leftovers(options.out_dir, batch::summary_file_name(shard) + ".tmp");
+    batch::remove_leftovers(options.out_dir, {batch::summary_file_name(shard)});
     batch::write_summary_csv(summary, job, rows);
 
     std::size_t failed = 0, kept = 0;

@@ -164,13 +164,17 @@ TEST(BatchProgress, LogModeWritesPlainLinesAndTerminalModeRedraws) {
 
 TEST(BatchEngine, RemovesOnlyTheLeftoversOfTheTakeAsked) {
     const fs::path root = mimic::test::temp_dir("batch_leftovers");
-    for (const char* d : {"walk", "walk.partial-123-0", "walk.old-9-4", "walk.partial-x", "walk2.partial-1-1", "run.partial-5-5"})
+    for (const char* d : {"walk", "walk.partial-123-0", "walk.old-9-4", "walk.partial-x", "walk2.partial-1-1",
+                          "run.partial-5-5", "a.partial-1-1.partial-2-2", "a.partial-1-1"})
         fs::create_directories(root / d);
-    remove_leftovers(root, "walk");
+    std::ofstream(root / "summary.csv.tmp-77-0") << "half";
+    std::ofstream(root / "summary.shard-0-of-2.csv.tmp-77-1") << "another shard's";
+    remove_leftovers(root, {"walk", "a.partial-1-1", "summary.csv"});
     std::vector<std::string> left;
     for (const auto& e : fs::directory_iterator(root)) left.push_back(e.path().filename().string());
     std::sort(left.begin(), left.end());
-    EXPECT_EQ(left, (std::vector<std::string>{"run.partial-5-5", "walk", "walk.partial-x", "walk2.partial-1-1"}));
+    EXPECT_EQ(left, (std::vector<std::string>{"a.partial-1-1", "run.partial-5-5", "summary.shard-0-of-2.csv.tmp-77-1",
+                                              "walk", "walk.partial-x", "walk2.partial-1-1"}));
     fs::remove_all(root);
 }
 

@@ -4,6 +4,8 @@
 #include <atomic>
 #include <chrono>
 #include <exception>
+#include <set>
+#include <string>
 #include <system_error>
 #include <thread>
 
@@ -16,15 +18,17 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// "<name>.<tag>-<pid>-<n>", the names StagedDirectory and its commit use.
-bool is_leftover(const std::string& entry, const std::string& name) {
-    for (const char* tag : {".partial-", ".old-"}) {
-        const std::string prefix = name + tag;
-        if (entry.size() > prefix.size() && entry.compare(0, prefix.size(), prefix) == 0 &&
-            entry.find_first_not_of("0123456789-", prefix.size()) == std::string::npos)
-            return true;
+// The name a leftover entry "<name>.<tag>-<pid>-<n>" belongs to (tags of StagedDirectory, its
+// commit and write_file_atomically), or empty when the entry is not one.
+std::string leftover_owner(const std::string& entry) {
+    for (const char* tag : {".partial-", ".old-", ".tmp-"}) {
+        const auto at = entry.rfind(tag);
+        if (at == std::string::npos || at == 0) continue;
+        const auto rest = at + std::char_traits<char>::length(tag);
+        if (rest < entry.size() && entry.find_first_not_of("0123456789-", rest) == std::string::npos)
+            return entry.substr(0, at);
     }
-    return false;
+    return {};
 }
 
 TakeRow run_one(const Take& take, const BatchJob& job, const BatchOptions& options) {
@@ -66,13 +70,15 @@ std::vector<Take> shard_takes(const std::vector<Take>& all, const Shard& shard) 
     return mine;
 }
 
-void remove_leftovers(const fs::path& out_dir, const std::string& name) {
+void remove_leftovers(const fs::path& out_dir, const std::set<std::string>& names) {
     std::error_code ec;
-    for (fs::directory_iterator it(out_dir, ec), end; !ec && it != end; it.increment(ec))
-        if (is_leftover(it->path().filename().string(), name)) {
+    for (fs::directory_iterator it(out_dir, ec), end; !ec && it != end; it.increment(ec)) {
+        const std::string owner = leftover_owner(it->path().filename().string());
+        if (!owner.empty() && names.count(owner)) {
             std::error_code ignored;
             fs::remove_all(it->path(), ignored);
         }
+    }
 }
 
 void make_output_folder(const fs::path& out_dir) {
@@ -87,13 +93,15 @@ void make_output_folder(const fs::path& out_dir) {
 std::vector<TakeRow> run_batch(const std::vector<Take>& takes, const BatchJob& job, const BatchOptions& options,
                                BatchProgress* progress) {
     make_output_folder(options.out_dir);
+    std::set<std::string> names;
+    for (const auto& t : takes) names.insert(t.name);
+    remove_leftovers(options.out_dir, names);  // one listing of the folder, not one per take
 
     std::vector<TakeRow> rows(takes.size());
     std::atomic<std::size_t> next{0};
     auto worker = [&] {
         for (std::size_t i; (i = next.fetch_add(1)) < takes.size();) {
             const Take& take = takes[i];
-            remove_leftovers(options.out_dir, take.name);
             if (options.resume) {
                 const fs::path done = options.out_dir / take.name;
                 if (auto kept = read_take_record(done, job)) {

@@ -9,6 +9,8 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <set>
+#include <string>
 #include <vector>
 
 #include "src/batch/batch_job.hpp"
@@ -37,9 +39,9 @@ std::vector<TakeRow> run_batch(const std::vector<Take>& takes, const BatchJob& j
 // Creates the batch's output folder (and its parents); FormatError naming it when it cannot.
 void make_output_folder(const std::filesystem::path& out_dir);
 
-// Removes "<name>.partial-*" and "<name>.old-*" beside out_dir/name: leftovers of a run killed
-// before it could clean up. Only the take's owner (its shard) calls this, so a live process of
-// another shard never loses its staging folder.
-void remove_leftovers(const std::filesystem::path& out_dir, const std::string& name);
+// Removes "<name>.partial-*", "<name>.old-*" and "<name>.tmp-*" for the names given: leftovers
+// of a run killed before it could clean up. Only the owner of a take (its shard) removes them, so
+// a live process of another shard never loses its staging folder. run_batch calls it first.
+void remove_leftovers(const std::filesystem::path& out_dir, const std::set<std::string>& names);
 
 }  // namespace mimic::batch
