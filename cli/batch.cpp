@@ -17,6 +17,7 @@
 #include "cli/commands.hpp"
 #include "src/batch/batch_engine.hpp"
 #include "src/batch/hn_job.hpp"
+#include "src/batch/retarget_job.hpp"
 
 namespace mimic::cli {
 
@@ -24,7 +25,7 @@ namespace {
 
 struct BatchArgs {
     std::vector<std::string> inputs;
-    std::string output, job = "hn", robot, marker_set, shard;
+    std::string output, job = "retarget", robot, map, stack, marker_set, shard;
     unsigned jobs = 0;
     bool resume = false, quiet = false;
 };
@@ -38,6 +39,13 @@ struct JobEntry {
 
 const std::vector<JobEntry>& job_entries() {
     static const std::vector<JobEntry> entries{
+        {"retarget", [](const BatchArgs& a) {
+             if (a.robot.empty()) throw std::invalid_argument("--do retarget needs --robot (hrp2, g1, h1 or a URDF)");
+             retarget::RetargetOptions options;
+             options.human.marker_set = a.marker_set;
+             auto setup = std::make_shared<const retarget::RobotSetup>(retarget::load_robot_setup(a.robot, a.map, a.stack));
+             return batch::make_retarget_job(std::move(setup), options);
+         }},
         {"hn", [](const BatchArgs& a) {
              HumanOptions options;
              options.marker_set = a.marker_set;
@@ -106,8 +114,11 @@ void add_batch_command(CLI::App& app) {
     auto a = std::make_shared<BatchArgs>();
     cmd->add_option("INPUT", a->inputs, "take files, or folders searched recursively")->required();
     cmd->add_option("-o,--output", a->output, "output folder: one folder per take and summary.csv")->required();
-    cmd->add_option("--do", a->job, "the job per take: hn (the Humanoid Normalized model)")->capture_default_str();
-    cmd->add_option("--robot", a->robot, "robot: built-in name (hrp2, g1, h1) or map file; hn: scale to its height");
+    cmd->add_option("--do", a->job, "the job per take: retarget (mimic retarget's outputs) or hn (the Humanoid Normalized model)")
+        ->capture_default_str();
+    cmd->add_option("--robot", a->robot, "robot: built-in name (hrp2, g1, h1) or a URDF (retarget); hn: a name or map file, to scale to its height");
+    cmd->add_option("--map", a->map, "retarget: robot map JSON (default: built-in, or guessed from the URDF)");
+    cmd->add_option("--stack", a->stack, "retarget: task stack, built-in name or JSON file (default: feet_fixed)");
     cmd->add_option("--markerset", a->marker_set, "marker-set profile for every take (default: chosen per take)");
     cmd->add_option("-j,--jobs", a->jobs, "worker threads (default: the machine's hardware threads)")
         ->check(CLI::Range(1u, 4096u));

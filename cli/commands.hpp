@@ -11,6 +11,7 @@ void add_hn_command(CLI::App& app);
 void add_robot_command(CLI::App& app);
 void add_synth_markers_command(CLI::App& app);
 void add_retarget_command(CLI::App& app);
+void add_validate_character_command(CLI::App& app);
 void add_batch_command(CLI::App& app);
 
 // Thrown by a command that finished but must exit with a status other than 0 (batch: 3 when some

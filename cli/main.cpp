@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
     mimic::cli::add_robot_command(app);
     mimic::cli::add_synth_markers_command(app);
     mimic::cli::add_retarget_command(app);
+    mimic::cli::add_validate_character_command(app);
     mimic::cli::add_batch_command(app);
     try {
         app.parse(argc, argv);

@@ -1,13 +1,16 @@
 // The character of the thesis's chapter 3: a URDF built from a skeleton take must move exactly
 // like the take when driven by the take's own angles, so a retargeting onto it can be scored
 // against known joint angles.
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "formats/format_error.hpp"
 #include "formats/skeleton_reader.hpp"
+#include "src/character/character_validation.hpp"
 #include "src/character/skeleton_character.hpp"
 #include "src/robot/forward_kinematics.hpp"
 #include "src/robot/robot_data.hpp"
@@ -148,6 +151,43 @@ TEST(SkeletonCharacter, ASkeletonWithoutHandsIsRefusedNamingTheJoint) {
         EXPECT_NE(what.find("handless.bvh"), std::string::npos) << what;
         EXPECT_NE(what.find("wrist"), std::string::npos) << what;
     }
+}
+
+}  // namespace
+
+namespace {
+
+// Table 3.2's comparison: the take's own motion scores zero; a joint off by 5 deg scores 5 deg,
+// and a constant yaw and shift of the whole take (another floor frame) is removed.
+TEST(CharacterValidation, JointRmsOfTheTakesOwnMotionIsZeroAndAnOffsetShows) {
+    MIMIC_REQUIRE_FILE(path, mimic::test::debian_bvh("01_01.bvh"));
+    mimic::SkeletonTake take = mimic::read_skeleton(path);
+    mimic::drop_tpose_frame(take);
+    const SkeletonCharacter ch = build_skeleton_character(take);
+    const Eigen::MatrixXd reference = character_motion(take, ch);
+    mimic::RobotMotion solved;
+    solved.joint_names = ch.joint_names;
+    solved.rate_hz = take.rate_hz();
+    solved.q = reference.transpose();
+    solved.times.assign(std::size_t(reference.rows()), 0.0);
+    // Another floor frame: turned 30 deg about z and shifted.
+    const Eigen::Quaterniond turn(Eigen::AngleAxisd(0.5235987755982988, Eigen::Vector3d::UnitZ()));
+    for (Eigen::Index f = 0; f < solved.q.cols(); ++f) {
+        solved.q.col(f).head<3>() = turn * Eigen::Vector3d(solved.q.col(f).head<3>()) + Eigen::Vector3d(0.4, -0.2, 0.01);
+        const Eigen::Quaterniond r = turn * Eigen::Quaterniond(solved.q(3, f), solved.q(4, f), solved.q(5, f), solved.q(6, f));
+        solved.q.col(f).segment<4>(3) << r.w(), r.x(), r.y(), r.z();
+    }
+    const std::size_t elbow = std::size_t(std::find(ch.joint_names.begin(), ch.joint_names.end(), "LeftForeArm_y") - ch.joint_names.begin());
+    ASSERT_LT(elbow, ch.joint_names.size());
+    solved.q.row(Eigen::Index(7 + elbow)).array() += 5.0 * std::numbers::pi / 180.0;
+
+    const mimic::character::JointComparison c = mimic::character::compare_with_reference(ch, reference, solved);
+    EXPECT_EQ(c.frames, int(take.frame_count()));
+    EXPECT_NEAR(c.alignment_yaw_deg, 30.0, 1e-6);
+    for (double v : c.waist_position_rms_m) EXPECT_LT(v, 1e-9);
+    for (double v : c.waist_rpy_rms_deg) EXPECT_LT(v, 1e-6);
+    for (const auto& [name, rms] : c.joint_rms_deg) EXPECT_NEAR(rms, name == "LeftForeArm_y" ? 5.0 : 0.0, 1e-9) << name;
+    EXPECT_EQ(c.left_arm_rms_deg.size(), 9U);  // LeftArm, LeftForeArm, LeftHand x 3 rotations
 }
 
 }  // namespace

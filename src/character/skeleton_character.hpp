@@ -14,7 +14,9 @@
 // - Joints. A skeleton joint with rotation channels "A B C" (BVH order, R = R_A R_B R_C) becomes three
 //   revolute joints "<name>_a", "_b", "_c" in that order about C e_A, C e_B, C e_C, the first carrying
 //   the rest offset; the last child link carries the joint's own name. The root is the floating base.
-//   Joints are continuous (no limits): a character's angles are what the take says.
+//   Each joint's range is the range the take itself shows, widened by limit_margin_deg (and always
+//   holding the rest pose): a performer's own range of motion, as the thesis's solver kept its
+//   character within joint limits (section 3.3.2).
 // - Masses. de Leva (1996) segment mass fractions of a 70 kg adult by default; each segment a rod
 //   from the joint to its children, so the CoM and inertias are plausible, not measured.
 #pragma once
@@ -35,6 +37,7 @@ struct CharacterOptions {
     double arm_scale = 1.0;      // upper arm, forearm and hand lengths (thesis 3.4: x0.8)
     double leg_scale = 1.0;      // thigh, shank and foot lengths (thesis 3.4: x1.2)
     double total_mass_kg = 70.0;
+    double limit_margin_deg = 20.0;  // joint ranges: the take's range widened by this much
 };
 
 struct SkeletonCharacter {

@@ -11,7 +11,9 @@
 namespace mimic::ik {
 
 namespace {
-bool selected(std::uint64_t rows, int r) { return r < 64 && ((rows >> r) & 1ULL) != 0; }
+// Rows past 63 (a posture task of a character with 90 joints) have no bit: they are kept when
+// every bit is set, the default "all rows".
+bool selected(std::uint64_t rows, int r) { return r < 64 ? ((rows >> r) & 1ULL) != 0 : rows == ~0ULL; }
 
 void check_frame(const robot::RobotModel& model, int frame) {
     if (frame < 0 || frame >= static_cast<int>(model.frames.size()))
@@ -38,7 +40,6 @@ Task::Task(int full_rows, int nv)
     : full_jacobian_(Eigen::MatrixXd::Zero(full_rows, nv)),
       full_error_(Eigen::VectorXd::Zero(full_rows)),
       frame_jacobian_(Eigen::Matrix<double, 6, Eigen::Dynamic>::Zero(6, nv)) {
-    if (full_rows > 64) throw std::invalid_argument("Task: more than 64 rows cannot be selected by a row mask");
 }
 
 int Task::dimension() const {

@@ -28,7 +28,7 @@ public:
     virtual ~Task() = default;
 
     double gain = 1.0;              ///< fraction of the error removed per step, (0, 1]
-    std::uint64_t rows = ~0ULL;     ///< axis selection: bit r keeps row r
+    std::uint64_t rows = ~0ULL;     ///< axis selection: bit r keeps row r (rows >= 64: kept iff all bits set)
 
     /// Rows the task puts in a level (the selected ones).
     int dimension() const;

@@ -176,7 +176,11 @@ RobotSetup load_robot_setup(const std::string& robot, const std::string& map_fil
     RobotSetup s;
     s.robot = robot;
     load_model_and_map(s, robot, map_file);
-    s.stack = stack_file.empty() ? builtin_task_stack("feet_fixed") : read_task_stack(stack_file);
+    // A stack is a file, or the name of a built-in one (samples/stacks/<name>.json).
+    const bool builtin_stack = stack_file.empty() || (stack_file.find('/') == std::string::npos &&
+                                                      stack_file.find(".json") == std::string::npos &&
+                                                      !std::filesystem::exists(stack_file));
+    s.stack = builtin_stack ? builtin_task_stack(stack_file.empty() ? "feet_fixed" : stack_file) : read_task_stack(stack_file);
     const robot::RobotModel& m = s.model;
     s.head_frame = m.frame_index(s.map.head.link);
     s.chest_frame = m.frame_index(s.map.chest.link);

@@ -1,0 +1,59 @@
+#include "src/batch/retarget_job.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+
+namespace mimic::batch {
+
+namespace {
+
+std::string number(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.6g", v);
+    return buf;
+}
+
+}  // namespace
+
+BatchJob make_retarget_job(std::shared_ptr<const retarget::RobotSetup> setup, const retarget::RetargetOptions& options) {
+    BatchJob job;
+    job.name = "retarget";
+    char alpha_beta[96];
+    std::snprintf(alpha_beta, sizeof alpha_beta, ", alpha %.6g, beta %.6g, iterations %d", options.com.alpha,
+                  options.com.beta, options.ik.max_iterations);
+    job.config = "robot " + setup->robot + " (" + setup->map_origin + "), stack " + setup->stack.name +
+                 ", marker set " + (options.human.marker_set.empty() ? "chosen per take" : options.human.marker_set) +
+                 alpha_beta;
+    job.columns = {"head_rms_m",         "com_rms_m",         "left_wrist_rms_m", "right_wrist_rms_m",
+                   "chest_rms_deg",      "waist_rms_deg",     "head_rms_deg",     "joint_position_violations",
+                   "joint_velocity_violations", "zmp_inside_fraction", "self_collision_frames"};
+    job.accepts = [](const std::filesystem::path& f) {
+        std::string e = f.extension().string();
+        std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+        return e == ".c3d" || e == ".trc";
+    };
+    job.run = [setup, options](const std::string& input, const std::filesystem::path& folder) {
+        const retarget::RetargetSummary s = retarget::retarget_take(input, *setup, options, folder);
+        const eval::RetargetMetrics& m = s.metrics;
+        TakeOutcome o;
+        o.frames = std::size_t(s.frames);
+        o.seconds = s.duration_s;
+        for (const auto& n : m.notes) o.message += (o.message.empty() ? "" : "; ") + n;
+        o.values = {number(m.head_position.norm.rms()),
+                    number(m.com.norm.rms()),
+                    number(m.left_wrist.position.norm.rms()),
+                    number(m.right_wrist.position.norm.rms()),
+                    number(m.chest.angle_deg.rms()),
+                    number(m.waist.angle_deg.rms()),
+                    number(m.head.angle_deg.rms()),
+                    std::to_string(m.violations.joint_position),
+                    std::to_string(m.violations.joint_velocity),
+                    number(m.zmp_inside_fraction()),
+                    m.self_collisions.checked ? std::to_string(m.self_collisions.frames) : std::string()};
+        return o;
+    };
+    return job;
+}
+
+}  // namespace mimic::batch
