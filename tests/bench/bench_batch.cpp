@@ -2,7 +2,9 @@
 // (turned copies of the CMU take, 1854 frames each, read from TRC and written as hn.csv + hn.json)
 // with 1 and 2 worker threads in the same run. takes/s of jobs:2 over jobs:1 is the scaling
 // (ideal 2.0 on this machine's two cores; less when other processes share them or the disk
-// serializes the writes: cores_busy tells which).
+// serializes the writes: cores_busy tells which). With the kernel's autogroup scheduling on
+// (/proc/sys/kernel/sched_autogroup_enabled), a busy shared machine gives the whole process one
+// share of CPU whatever its thread count: cores_busy then stays flat and so does takes/s.
 #include <filesystem>
 
 #include <sys/resource.h>
