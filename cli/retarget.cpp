@@ -65,6 +65,9 @@ void add_retarget_command(CLI::App& app) {
         ->check(CLI::Range(0.0, 10.0));
     cmd->add_option("--iterations", a->options.ik.max_iterations, "IK iterations per frame at most (default 20)")
         ->check(CLI::Range(1, 1000));
+    cmd->add_option("--max-acceleration", a->options.ik.max_acceleration,
+                    "joint acceleration bound in rad/s^2 (default 0: none; see docs/retarget.md)")
+        ->check(CLI::Range(0.0, 1e6));
     cmd->add_flag("--raw-head", a->raw_head, "track the HN head as it is (no alignment at the standing posture)");
     cmd->footer("Example: mimic retarget take.c3d --robot hrp2 -o out/take\n"
                 "Writes motion.csv, motion.json, targets.csv, metrics.json and report.md into the folder.");

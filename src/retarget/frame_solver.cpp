@@ -1,5 +1,6 @@
 #include "src/retarget/frame_solver.hpp"
 
+#include <algorithm>
 #include <limits>
 
 #include "src/robot/center_of_mass.hpp"
@@ -21,7 +22,9 @@ FrameSolver::FrameSolver(const RobotSetup& setup, const FrameSolverOptions& opti
       data_(setup.model),
       problem_(setup.model.nv, setup.stack.total_rows(setup.model.num_joints()), count_levels(setup.stack)),
       solver_(setup.model.nv, setup.stack.total_rows(setup.model.num_joints()), count_levels(setup.stack), options.solver),
-      no_speed_limit_(Eigen::VectorXd::Constant(setup.model.num_joints(), std::numeric_limits<double>::infinity())) {
+      no_speed_limit_(Eigen::VectorXd::Constant(setup.model.num_joints(), std::numeric_limits<double>::infinity())),
+      joint_velocity_(Eigen::VectorXd::Zero(setup.model.num_joints())),
+      q_before_(setup.model.nq) {
     const auto& m = setup.model;
     const auto& map = setup.map;
     const Eigen::Vector3d x = Eigen::Vector3d::UnitX();
@@ -123,8 +126,20 @@ FrameSolveStats FrameSolver::solve(const FrameTargets& targets, double dt, Eigen
     const int nj = setup_->model.num_joints();
     lo_ = setup_->q_min.cwiseMax(q.tail(nj) - setup_->v_max * dt);
     hi_ = setup_->q_max.cwiseMin(q.tail(nj) + setup_->v_max * dt);
-    for (int j = 0; j < nj; ++j)
-        if (setup_->locked[std::size_t(j)]) lo_[j] = hi_[j] = q[7 + j];
+    for (int j = 0; j < nj; ++j) {
+        if (setup_->locked[std::size_t(j)]) {
+            lo_[j] = hi_[j] = q[7 + j];
+            continue;
+        }
+        if (options_.max_acceleration <= 0) continue;
+        const double dv = options_.max_acceleration * dt;
+        const double lo_a = q[7 + j] + (joint_velocity_[j] - dv) * dt;
+        const double hi_a = q[7 + j] + (joint_velocity_[j] + dv) * dt;
+        const double lo_pv = lo_[j], hi_pv = hi_[j];
+        lo_[j] = std::clamp(lo_a, lo_pv, hi_pv);
+        hi_[j] = std::clamp(hi_a, lo_pv, hi_pv);
+    }
+    q_before_ = q;
     FrameSolveStats stats;
     stats.max_error = fill(q);
     while (stats.iterations < cap) {
@@ -141,6 +156,7 @@ FrameSolveStats FrameSolver::solve(const FrameTargets& targets, double dt, Eigen
         if (step < options_.min_step) break;
     }
     if (stats.max_error < options_.tolerance) stats.converged = true;
+    joint_velocity_ = (q.tail(nj) - q_before_.tail(nj)) / dt;
     return stats;
 }
 

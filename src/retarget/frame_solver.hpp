@@ -5,7 +5,12 @@
 //
 // Bounds (thesis 4.5.2: "without joint position or velocity limit violations"): each frame's joint
 // motion stays inside the position limits intersected with q_previous +- v_max dt, a budget the
-// iterations of the frame share, so the solved motion never exceeds a velocity limit.
+// iterations of the frame share, so the solved motion never exceeds a velocity limit. Within that
+// box, the joint acceleration is bounded too: q_prev + (qdot_prev +- a_max dt) dt, where qdot_prev
+// is the last frame's joint velocity. Without it, joints that the lower levels push against a
+// bound reverse at full speed from frame to frame (hundreds of rad/s^2, which the multi-body ZMP
+// sees as a robot about to fall). Position and velocity limits are hard; where the acceleration
+// box does not meet them (a joint arriving fast at its limit), the acceleration gives way.
 // One FrameSolver per thread; the RobotSetup is shared. No allocation in solve().
 #pragma once
 
@@ -27,6 +32,7 @@ namespace mimic::retarget {
 struct FrameSolverOptions {
     int max_iterations = 20;
     double tolerance = 1e-6;       // m or rad, largest task error (max norm) that counts as solved
+    double max_acceleration = 0.0;  // rad/s^2 (m/s^2), every joint; <= 0 (the default): no acceleration bound
     double min_step = 1e-4;        // rad: stop when the step's largest entry is below this (0.05 mm at 0.5 m)
     ik::SolverSettings solver;
 };
@@ -47,6 +53,8 @@ public:
     const robot::RobotData& data() const { return data_; }
     // Kinematics (placements, Jacobians, CoM) at q into data().
     void update(const Eigen::VectorXd& q);
+    // The robot is at rest: the next frame's acceleration bound starts from zero velocity.
+    void reset_velocity() { joint_velocity_.setZero(); }
 
 private:
     void set_targets(const FrameTargets& targets);
@@ -77,6 +85,8 @@ private:
     ik::PrioritizedProblem problem_;
     ik::PrioritizedSolver solver_;
     Eigen::VectorXd lo_, hi_, no_speed_limit_;
+    Eigen::VectorXd joint_velocity_;  // last frame's joint velocity (for the acceleration bound)
+    Eigen::VectorXd q_before_;
 };
 
 }  // namespace mimic::retarget

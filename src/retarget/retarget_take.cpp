@@ -206,6 +206,7 @@ Solved solve_take(const HumanTake& human, const RobotSetup& s, const RetargetOpt
     Eigen::Vector3d last_head = Eigen::Vector3d::Zero();
     bool has_last_head = false;
     double iterations = 0;
+    Eigen::VectorXd q_previous = q;  // allocated once: the frame loop allocates nothing
     for (std::size_t i = 0; i < n; ++i) {
         const HnFrame& hn = human.hn[i];
         targets.stance = stance.step(hn, dt);
@@ -221,11 +222,18 @@ Solved solve_take(const HumanTake& human, const RobotSetup& s, const RetargetOpt
         if (i == 0) {
             // The motion starts where the robot has converged on the first frame's targets, not
             // at its starting posture: reaching the first pose is the controller's slow approach
-            // before it plays a trajectory (hrpsys's goto), so the first frame is solved without
-            // the velocity budget (a 1 s step) and with a generous iteration cap.
-            solver.solve(targets, 1.0, q, 10 * options.ik.max_iterations);
+            // before it plays a trajectory (hrpsys's goto). The approach is solved as up to 2 s
+            // of frames on the first targets with the usual velocity budget, so it stays a
+            // continuous path from the starting posture (one big unbounded step can land in a
+            // twisted solution); it is not part of the output.
+            Eigen::VectorXd before = q;
+            for (int k = 0; k < int(2.0 / dt); ++k) {
+                before = q;
+                if (solver.solve(targets, dt, q).converged || (q - before).cwiseAbs().maxCoeff() < 1e-6) break;
+            }
+            solver.reset_velocity();
         }
-        const Eigen::VectorXd q_previous = q;
+        q_previous = q;
         const auto t0 = Clock::now();
         const FrameSolveStats stats = solver.solve(targets, dt, q);
         out.ik_us[i] = std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
@@ -285,6 +293,7 @@ nlohmann::json provenance(const std::string& input, const RobotSetup& s, const R
               {"stance_land_speed_mps", o.stance.land_speed_mps},
               {"ik_max_iterations", o.ik.max_iterations},
               {"ik_tolerance", o.ik.tolerance},
+              {"ik_max_acceleration", o.ik.max_acceleration},
               {"align_head", o.align_head}}}};
 }
 
