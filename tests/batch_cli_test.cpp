@@ -68,7 +68,7 @@ Dataset make_dataset(const std::string& tag) {
 
 int batch(const Dataset& d, const std::string& out, const std::string& options, std::string* log = nullptr) {
     std::string ignored;
-    return run_command(quoted(cli_path()) + " batch " + d.args + " -o " + quoted((d.root / out).string()) + " " + options,
+    return run_command(quoted(cli_path()) + " batch --do hn " + d.args + " -o " + quoted((d.root / out).string()) + " " + options,
                        log ? log : &ignored);
 }
 
@@ -161,10 +161,10 @@ TEST(CliBatch, KilledBatchLeavesOnlyCompleteFoldersAndResumeFinishesIt) {
     mimic::test::turned_copies(cmu, root / "in", 24);
     const fs::path clean = root / "clean", killed = root / "killed";
     std::string log;
-    ASSERT_EQ(run_command(quoted(cli_path()) + " batch " + quoted((root / "in").string()) + " -o " + quoted(clean.string()) +
+    ASSERT_EQ(run_command(quoted(cli_path()) + " batch --do hn " + quoted((root / "in").string()) + " -o " + quoted(clean.string()) +
                               " --jobs 2 --quiet", &log), 0) << log;
 
-    const pid_t pid = spawn_batch({cli_path(), "batch", (root / "in").string(), "-o", killed.string(), "--jobs", "2"});
+    const pid_t pid = spawn_batch({cli_path(), "batch", "--do", "hn", (root / "in").string(), "-o", killed.string(), "--jobs", "2"});
     ASSERT_GT(pid, 0);
     // Kill it once a few takes are done (at most 60 s of waiting).
     for (int i = 0; i < 60000 && finished_folders(killed) < 3; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(1));
@@ -190,7 +190,7 @@ TEST(CliBatch, KilledBatchLeavesOnlyCompleteFoldersAndResumeFinishesIt) {
     EXPECT_FALSE(fs::exists(killed / "summary.csv"));
     std::cerr << "killed after " << complete << " of 24 takes, " << partial << " staging folders left\n";
 
-    ASSERT_EQ(run_command(quoted(cli_path()) + " batch " + quoted((root / "in").string()) + " -o " + quoted(killed.string()) +
+    ASSERT_EQ(run_command(quoted(cli_path()) + " batch --do hn " + quoted((root / "in").string()) + " -o " + quoted(killed.string()) +
                               " --jobs 2 --resume", &log), 0) << log;
     EXPECT_NE(log.find("24 ok (" + std::to_string(complete) + " kept from an earlier run), 0 failed"), std::string::npos) << log;
     EXPECT_EQ(tree(killed), tree(clean));  // summary.csv included, and no staging folder left
@@ -200,22 +200,24 @@ TEST(CliBatch, KilledBatchLeavesOnlyCompleteFoldersAndResumeFinishesIt) {
 TEST(CliBatch, RefusedCommandLinesExitWithStatusTwo) {
     MIMIC_REQUIRE_FILE(cmu, mimic::test::data_file("mocap/cmu_02_05.c3d"));
     const fs::path root = mimic::test::temp_dir("cli_batch_refused");
-    const std::string base = quoted(cli_path()) + " batch " + quoted(cmu) + " -o " + quoted((root / "out").string());
+    const std::string without_job = quoted(cli_path()) + " batch " + quoted(cmu) + " -o " + quoted((root / "out").string());
+    const std::string base = without_job + " --do hn";
     const std::vector<std::pair<std::string, std::string>> cases{
         {" --shard 2/2", "mimic: error: --shard 2/2: index 2 must be below the count 2 (shards are 0-based: 0 to 1)\n"},
         {" --shard 1/0", "mimic: error: --shard 1/0: the shard count N must be at least 1\n"},
         {" --shard two", "mimic: error: --shard two: expected I/N with whole numbers, e.g. 0/4 (shards are 0-based)\n"},
-        {" --do nothing", "mimic: error: --do nothing: unknown job (known: hn)\n"},
+        {" --do nothing", "mimic: error: --do nothing: unknown job (known: retarget, hn)\n"},
         {" " + quoted((root / "missing.c3d").string()), "mimic: error: " + (root / "missing.c3d").string() + ": no such file or folder\n"},
     };
     for (const auto& [extra, message] : cases) {
         std::string out;
-        EXPECT_EQ(run_command(base + extra, &out), 2) << extra << ": " << out;
+        const bool names_a_job = extra.find("--do") != std::string::npos;
+        EXPECT_EQ(run_command((names_a_job ? without_job : base) + extra, &out), 2) << extra << ": " << out;
         EXPECT_EQ(out, message) << extra;
     }
     std::string out;
     std::ofstream(root / "a_file") << "x";
-    EXPECT_EQ(run_command(quoted(cli_path()) + " batch " + quoted(cmu) + " -o " + quoted((root / "a_file").string()), &out), 2);
+    EXPECT_EQ(run_command(quoted(cli_path()) + " batch --do hn " + quoted(cmu) + " -o " + quoted((root / "a_file").string()), &out), 2);
     EXPECT_EQ(out, "mimic: error: " + (root / "a_file").string() + ": exists and is not a folder\n");
     EXPECT_EQ(run_command(base + " --robot no_such_robot", &out), 2) << out;
     EXPECT_NE(out.find("no_such_robot"), std::string::npos) << out;
@@ -227,6 +229,37 @@ TEST(CliBatch, RefusedCommandLinesExitWithStatusTwo) {
     // Performer 1.741 m scaled by 1.539 / 1.741 = 0.8840.
     EXPECT_EQ(rows[1], "0," + cmu + ",cmu_02_05,ok,1854,15.442,,cmu41,1.0000,1.7410,0.8840");
     fs::remove_all(root);
+}
+
+}  // namespace
+
+namespace {
+
+// The default job retargets: each take's folder is what `mimic retarget` writes, and the summary
+// carries its quality figures; the take without arm markers fails alone.
+TEST(CliBatch, RetargetJobWritesRetargetFoldersAndQualityColumns) {
+    MIMIC_REQUIRE_FILE(still, mimic::test::data_file("mocap/pig_static_trial.c3d"));
+    MIMIC_REQUIRE_FILE(blanks, mimic::test::data_file("mocap/opensim_blanks_for_missing.trc"));
+    const fs::path root = mimic::test::temp_dir("cli_batch_retarget");
+    std::string log;
+    EXPECT_EQ(run_command(quoted(cli_path()) + " batch " + quoted(still) + " " + quoted(blanks) + " --robot hrp2 --jobs 2 -o " +
+                              quoted((root / "out").string()),
+                          &log),
+              3)
+        << log;
+    const auto rows = split_lines(slurp((root / "out" / "summary.csv").string()));
+    ASSERT_EQ(rows.size(), 3U) << log;
+    EXPECT_NE(rows[0].find("head_rms_m,com_rms_m,left_wrist_rms_m"), std::string::npos) << rows[0];
+    EXPECT_NE(rows[0].find("joint_position_violations,joint_velocity_violations,zmp_inside_fraction,self_collision_frames"),
+              std::string::npos) << rows[0];
+    const std::string& ok = rows[1].find("pig_static_trial") != std::string::npos ? rows[1] : rows[2];
+    const std::string& failed = &ok == &rows[1] ? rows[2] : rows[1];
+    EXPECT_NE(ok.find(",ok,498,"), std::string::npos) << ok;
+    EXPECT_NE(ok.find(",0,0,"), std::string::npos) << "zero joint position and velocity violations: " << ok;
+    EXPECT_NE(failed.find(",failed,"), std::string::npos) << failed;
+    for (const char* file : {"motion.csv", "motion.json", "targets.csv", "metrics.json", "report.md"})
+        EXPECT_TRUE(fs::exists(root / "out" / "pig_static_trial" / file)) << file;
+    EXPECT_FALSE(fs::exists(root / "out" / "opensim_blanks_for_missing"));
 }
 
 }  // namespace

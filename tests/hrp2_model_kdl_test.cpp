@@ -202,13 +202,14 @@ TEST_F(Hrp2Model, RangesAreThePublishedTable) {
 
 TEST_F(Hrp2Model, StandsAt1539mWithTheAnkle105mmAboveTheSole) {
     const KDL::JntArray q(tree_.getNrOfJoints());
+    // The head's visual box (its collision proxy is the sphere inside it).
     const auto head = model_->getLink("HEAD_LINK1");
-    ASSERT_TRUE(head->collision != nullptr);
-    const auto* box = dynamic_cast<const urdf::Box*>(head->collision->geometry.get());
+    ASSERT_TRUE(head->visual != nullptr);
+    const auto* box = dynamic_cast<const urdf::Box*>(head->visual->geometry.get());
     ASSERT_TRUE(box != nullptr);
-    const KDL::Vector top_local(head->collision->origin.position.x,
-                                head->collision->origin.position.y,
-                                head->collision->origin.position.z + box->dim.z / 2);
+    const KDL::Vector top_local(head->visual->origin.position.x,
+                                head->visual->origin.position.y,
+                                head->visual->origin.position.z + box->dim.z / 2);
     const double top = (pose(q, "HEAD_LINK1") * top_local).z();
     for (const char* side : {"RLEG", "LLEG"}) {
         const double sole = pose(q, std::string(side) + "_SOLE").p.z();
@@ -219,15 +220,15 @@ TEST_F(Hrp2Model, StandsAt1539mWithTheAnkle105mmAboveTheSole) {
     }
 }
 
-// Axis-aligned bounds of every collision shape at q = 0 (all shapes are unrotated there).
+// Axis-aligned bounds of every visual shape at q = 0 (all shapes are unrotated there).
 TEST_F(Hrp2Model, WidthAndDepthAreThePublishedOnes) {
     const KDL::JntArray q(tree_.getNrOfJoints());
     KDL::Vector lo(1e9, 1e9, 1e9), hi(-1e9, -1e9, -1e9);
     std::vector<urdf::LinkSharedPtr> links;
     model_->getLinks(links);
     for (const auto& link : links) {
-        if (!link->collision) continue;
-        const auto& c = link->collision;
+        if (!link->visual) continue;
+        const auto& c = link->visual;
         KDL::Vector half;
         if (const auto* b = dynamic_cast<const urdf::Box*>(c->geometry.get())) {
             half = KDL::Vector(b->dim.x / 2, b->dim.y / 2, b->dim.z / 2);
@@ -256,9 +257,9 @@ TEST_F(Hrp2Model, InertiasFollowFromTheShapes) {
     int checked = 0;
     for (const auto& link : links) {
         if (!link->inertial) continue;
-        ASSERT_TRUE(link->collision != nullptr) << link->name;
+        ASSERT_TRUE(link->visual != nullptr) << link->name;
         const auto& in = *link->inertial;
-        const auto& shape = *link->collision;
+        const auto& shape = *link->visual;  // the inertia is the visual shape's
         EXPECT_NEAR(in.origin.position.z, shape.origin.position.z, 1e-12) << link->name;
         EXPECT_NEAR(in.origin.position.x, shape.origin.position.x, 1e-12) << link->name;
         double ixx = 0, iyy = 0, izz = 0;

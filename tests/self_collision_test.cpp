@@ -315,7 +315,8 @@ TEST(SelfCollision, G1ZeroPostureIsFreeAndLeftLegCrossingTheRightIsReported) {
     EXPECT_EQ(std::count_if(shapes.begin(), shapes.end(),
                             [](const LinkShape& s) { return s.shape.kind == ShapeKind::Capsule; }),
               24);
-    EXPECT_EQ(checker.tested_pairs().size(), 391u);
+    // 435 pairs - 36 adjacent (3 of them across a shapeless body) - 11 in contact at zero.
+    EXPECT_EQ(checker.tested_pairs().size(), 388u);
     EXPECT_FALSE(check_at(model, checker, data, zero).colliding);
 
     // Left hip rolled toward the right leg (negative roll) by 0.5 rad: the left shin passes through

@@ -409,7 +409,7 @@
     </visual>
     <collision>
       <origin xyz="0.01 0 0.0845" rpy="0 0 0"/>
-      <geometry><box size="0.17 0.16 0.169"/></geometry>
+      <geometry><sphere radius="0.08"/></geometry>
     </collision>
   </link>
   <link name="HEAD_CENTER"/>

@@ -105,13 +105,25 @@ def fmt(v):
 def geometry(shape, size):
     if shape == "box":
         return f'<box size="{fmt(size)}"/>'
+    if shape == "sphere":
+        return f'<sphere radius="{size[0]:.6g}"/>'
     return f'<cylinder radius="{size[0]:.6g}" length="{size[1]:.6g}"/>'
+
+
+# Collision proxies that differ from the visual shape. The head box's lower front edge would dip
+# into the chest box for any head pitch over 18 deg, a contact the real, rounded head does not
+# make: its proxy is the sphere inside the box (at the full 45 deg pitch it clears the chest by 3 mm).
+COLLISION = {
+    "HEAD_LINK1": ("sphere", (0.08,), (0.01, 0.0, HEAD_BOX_HEIGHT / 2)),
+}
 
 
 def link_xml(name, key, material):
     mass, shape, size, centre = LINKS[key]
     ixx, iyy, izz = inertia(mass, shape, size)
     geo = geometry(shape, size)
+    c_shape, c_size, c_centre = COLLISION.get(key, (shape, size, centre))
+    c_geo = geometry(c_shape, c_size)
     return f"""  <link name="{name}">
     <inertial>
       <origin xyz="{fmt(centre)}" rpy="0 0 0"/>
@@ -124,8 +136,8 @@ def link_xml(name, key, material):
       <material name="{material}"/>
     </visual>
     <collision>
-      <origin xyz="{fmt(centre)}" rpy="0 0 0"/>
-      <geometry>{geo}</geometry>
+      <origin xyz="{fmt(c_centre)}" rpy="0 0 0"/>
+      <geometry>{c_geo}</geometry>
     </collision>
   </link>
 """

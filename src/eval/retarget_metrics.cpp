@@ -67,7 +67,10 @@ json metrics_to_json(const RetargetMetrics& m) {
                 {"frames_defined", m.zmp_frames}};
     j["self_collisions"] = {{"checked", m.self_collisions.checked},
                             {"frames", m.self_collisions.checked ? json(m.self_collisions.frames) : json(nullptr)},
-                            {"first_frame", m.self_collisions.first_frame}};
+                            {"first_frame", m.self_collisions.first_frame},
+                            {"max_depth_m", m.self_collisions.max_depth_m},
+                            {"deepest_pair", m.self_collisions.deepest_pair},
+                            {"deepest_frame", m.self_collisions.deepest_frame}};
     j["ik"] = {{"iterations_mean", m.iterations_mean},
                {"iterations_max", m.iterations_max},
                {"frames_at_iteration_cap", m.frames_at_iteration_cap},

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <functional>
+#include <string>
 
 namespace mimic::eval {
 
@@ -11,6 +12,10 @@ struct SelfCollisionCount {
     bool checked = false;
     int frames = 0;        // frames with link penetration
     int first_frame = -1;  // first of them, -1 when none
+    // Deepest penetration over the take and its link pair, when the checker reports depths.
+    double max_depth_m = 0.0;
+    std::string deepest_pair;  // "LINK_A / LINK_B"
+    int deepest_frame = -1;
 };
 
 SelfCollisionCount count_self_collisions(int frame_count, const std::function<bool(int frame)>& colliding);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
@@ -179,10 +180,28 @@ void dynamics_metrics(const RobotSetup& s, Solved& solved, double dt, const Reta
     }
     if (m.zmp_frames == 0) m.zmp_min_margin_m = 0;
     std::function<bool(int)> colliding;
+    std::optional<collision::SelfCollisionChecker> checker;
+    eval::SelfCollisionCount deepest;
+    robot::RobotData collision_data(s.model);
     if (options.self_collision) {
         colliding = [&](int i) { return options.self_collision(s, solved.q.col(i)); };
+    } else if (options.check_self_collisions && s.self_collision) {
+        checker.emplace(*s.self_collision);  // this call's own buffers
+        colliding = [&](int i) {
+            robot::forward_kinematics(s.model, collision_data, solved.q.col(i));
+            const collision::SelfCollisionResult& r = checker->check(collision_data);
+            if (r.colliding && r.max_depth_m > deepest.max_depth_m) {
+                deepest.max_depth_m = r.max_depth_m;
+                deepest.deepest_pair = r.link_a + " / " + r.link_b;
+                deepest.deepest_frame = i;
+            }
+            return r.colliding;
+        };
     }
     m.self_collisions = eval::count_self_collisions(int(solved.q.cols()), colliding);
+    m.self_collisions.max_depth_m = deepest.max_depth_m;
+    m.self_collisions.deepest_pair = deepest.deepest_pair;
+    m.self_collisions.deepest_frame = deepest.deepest_frame;
 }
 
 Solved solve_take(const HumanTake& human, const RobotSetup& s, const RetargetOptions& options, eval::RetargetMetrics& m) {

@@ -30,7 +30,9 @@ struct RetargetOptions {
     // where the robot's does in half-sitting, and a head task of that high a priority would
     // otherwise stretch the legs to reach it. Off: the HN head as it is (the thesis's form).
     bool align_head = true;
-    // Self-collision verdict for frame i of the solved motion (q: configuration); empty: not checked.
+    // Self-collisions are counted with the setup's checker (RobotSetup::self_collision) unless this
+    // is false; `self_collision`, when set, replaces the checker's verdict for configuration q.
+    bool check_self_collisions = true;
     std::function<bool(const RobotSetup& setup, const Eigen::VectorXd& q)> self_collision;
     // Also write report.md (the rest is always written).
     bool write_report = true;

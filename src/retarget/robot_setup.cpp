@@ -209,6 +209,10 @@ RobotSetup load_robot_setup(const std::string& robot, const std::string& map_fil
     }
     if (!locked_names.empty()) s.notes.push_back("held at the starting posture (they move no mapped frame): " + locked_names);
     place_start_posture(s);
+    if (!m.collisions.empty()) {
+        s.self_collision = std::make_shared<const collision::SelfCollisionChecker>(m, s.q_start);
+        for (const auto& w : s.self_collision->warnings()) s.notes.push_back("self-collision: " + w);
+    }
     return s;
 }
 

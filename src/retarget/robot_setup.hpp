@@ -5,11 +5,13 @@
 #pragma once
 
 #include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "src/collision/self_collision.hpp"
 #include "src/retarget/task_stack.hpp"
 #include "src/robot/robot_map.hpp"
 #include "src/robot/robot_model.hpp"
@@ -51,6 +53,11 @@ struct RobotSetup {
     robot::SE3 left_foot_pose, right_foot_pose;
     std::array<Eigen::Vector2d, 8> sole_corners;
     ArmReach left_arm, right_arm;
+
+    // The robot's self-collision checker with its pairs chosen at q_start (docs/self-collision.md):
+    // a prototype that each retargeting copies (a checker owns per-frame buffers). Null when the
+    // URDF has no collision shapes.
+    std::shared_ptr<const collision::SelfCollisionChecker> self_collision;
 };
 
 // robot: a built-in name ("hrp2") or a URDF path. map_file empty: the built-in map of that robot,
