@@ -12,23 +12,8 @@
 #include "src/robot/forward_kinematics.hpp"
 #include "src/robot/frame_jacobian.hpp"
 #include "src/robot/rnea.hpp"
+#include "tests/malloc_counter.hpp"
 #include "tests/test_support.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-// Eigen allocates with std::malloc, not operator new, so count at malloc itself (libstdc++'s
-// operator new calls malloc too). glibc supports replacing malloc; we forward to its own.
-// AddressSanitizer owns malloc, so the sanitizer build skips this test.
-#if !defined(__SANITIZE_ADDRESS__)
-#define MIMIC_COUNT_MALLOC 1
-extern "C" void* __libc_malloc(std::size_t size);
-extern "C" void* malloc(std::size_t size) {
-    g_allocations.fetch_add(1, std::memory_order_relaxed);
-    return __libc_malloc(size);
-}
-#endif
 
 namespace mimic::robot {
 namespace {

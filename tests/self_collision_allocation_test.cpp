@@ -9,21 +9,8 @@
 
 #include "src/collision/self_collision.hpp"
 #include "src/robot/forward_kinematics.hpp"
+#include "tests/malloc_counter.hpp"
 #include "tests/test_support.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-// AddressSanitizer owns malloc, so the sanitizer build skips this test.
-#if !defined(__SANITIZE_ADDRESS__)
-#define MIMIC_COUNT_MALLOC 1
-extern "C" void* __libc_malloc(std::size_t size);
-extern "C" void* malloc(std::size_t size) {
-    g_allocations.fetch_add(1, std::memory_order_relaxed);
-    return __libc_malloc(size);
-}
-#endif
 
 namespace mimic::collision {
 namespace {
