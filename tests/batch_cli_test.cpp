@@ -150,8 +150,13 @@ pid_t spawn_batch(const std::vector<std::string>& args) {
 std::size_t finished_folders(const fs::path& out) {
     std::size_t n = 0;
     std::error_code ec;
-    for (fs::directory_iterator it(out, ec), end; !ec && it != end; it.increment(ec))
+    // Only folders under their final name: a staging folder already holds its batch.json just
+    // before the rename, and counting it let the kill land with only 2 takes complete.
+    for (fs::directory_iterator it(out, ec), end; !ec && it != end; it.increment(ec)) {
+        const std::string name = it->path().filename().string();
+        if (name.find(".partial-") != std::string::npos || name.find(".old-") != std::string::npos) continue;
         n += fs::exists(it->path() / "batch.json");
+    }
     return n;
 }
 
