@@ -45,14 +45,30 @@ void write_motion_csv(const RobotMotion& m, const std::string& path) {
 RobotMotion read_motion_csv(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
     if (!in) throw FormatError(path, "cannot read the file");
-    std::string line;
-    if (!std::getline(in, line)) throw FormatError(path, "empty file: expected a header line");
+    std::ostringstream text;
+    text << in.rdbuf();
+    return parse_motion_csv(text.str(), path);
+}
+
+RobotMotion parse_motion_csv(std::string_view text, const std::string& path) {
+    std::size_t position = 0;
+    // The next line without its '\n' (a '\r' before it is trimmed with the cells); false at the end.
+    auto next_line = [&](std::string_view& line) {
+        if (position >= text.size()) return false;
+        const std::size_t end = text.find('\n', position);
+        line = text.substr(position, end == std::string_view::npos ? std::string_view::npos : end - position);
+        position = end == std::string_view::npos ? text.size() : end + 1;
+        return true;
+    };
+    std::string_view line;
+    if (!next_line(line)) throw FormatError(path, "empty file: expected a header line");
     RobotMotion m;
     std::vector<std::string> header;
-    {
-        std::stringstream cells(std::string(trim(line)));
-        std::string cell;
-        while (std::getline(cells, cell, ',')) header.emplace_back(trim(cell));
+    for (std::size_t start = 0;;) {
+        const std::size_t comma = line.find(',', start);
+        header.emplace_back(trim(line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start)));
+        if (comma == std::string_view::npos) break;
+        start = comma + 1;
     }
     if (header.size() < 8) throw FormatError(path, "line 1: expected the columns time,base_x,...,base_qz first");
     for (std::size_t c = 0; c < 8; ++c)
@@ -63,17 +79,18 @@ RobotMotion read_motion_csv(const std::string& path) {
     const std::size_t columns = header.size();
     std::vector<double> values;
     std::size_t line_number = 1;
-    while (std::getline(in, line)) {
+    while (next_line(line)) {
         ++line_number;
         if (is_blank(line)) continue;
         std::size_t count = 0, start = 0;
-        const std::string_view text(line);
-        while (start <= text.size()) {
-            const std::size_t comma = text.find(',', start);
-            const std::string_view cell = trim(text.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start));
+        while (start <= line.size()) {
+            const std::size_t comma = line.find(',', start);
+            const std::string_view cell = trim(line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start));
             double v = 0;
             if (parse_number(cell, v) != NumberKind::value)
                 throw FormatError(path, "line " + std::to_string(line_number) + ": " + quoted(cell) + " is not a number");
+            if (count == columns)
+                throw FormatError(path, "line " + std::to_string(line_number) + ": more than " + std::to_string(columns) + " values");
             values.push_back(v);
             ++count;
             if (comma == std::string_view::npos) break;

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 
 #include "formats/robot_motion.hpp"
 
@@ -14,5 +15,7 @@ namespace mimic {
 // FormatError when a value is not finite (a motion file never holds a NaN).
 void write_motion_csv(const RobotMotion& motion, const std::string& path);
 RobotMotion read_motion_csv(const std::string& path);
+// The text of a motion CSV; `path` names it in messages.
+RobotMotion parse_motion_csv(std::string_view text, const std::string& path);
 
 }  // namespace mimic

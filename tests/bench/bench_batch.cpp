@@ -1,11 +1,15 @@
-// Batch throughput (issue 5, "batch throughput scaling with --jobs"): the hn job over 12 real takes
-// (turned copies of the CMU take, 1854 frames each, read from TRC and written as hn.csv + hn.json)
-// with 1 and 2 worker threads in the same run. takes/s of jobs:2 over jobs:1 is the scaling
+// Batch throughput (issue 5, "batch throughput scaling with --jobs"), 1 and 2 worker threads in
+// the same run, on turned copies of real takes read from TRC: the retarget job (the main one,
+// onto hrp2: 4 copies of the standing Plug-in Gait trial, 498 frames each, every output file) and
+// the hn job (12 copies of the CMU take, 1854 frames each, written as hn.csv + hn.json). takes/s of jobs:2 over jobs:1 is the scaling
 // (ideal 2.0 on this machine's two cores; less when other processes share them or the disk
 // serializes the writes: cores_busy tells which). With the kernel's autogroup scheduling on
 // (/proc/sys/kernel/sched_autogroup_enabled), a busy shared machine gives the whole process one
 // share of CPU whatever its thread count: cores_busy then stays flat and so does takes/s.
 #include <filesystem>
+#include <map>
+#include <memory>
+#include <string>
 
 #include <sys/resource.h>
 
@@ -13,6 +17,8 @@
 
 #include "src/batch/batch_engine.hpp"
 #include "src/batch/hn_job.hpp"
+#include "src/batch/retarget_job.hpp"
+#include "src/retarget/robot_setup.hpp"
 #include "tests/batch_takes.hpp"
 #include "tests/test_support.hpp"
 
@@ -28,25 +34,23 @@ double process_cpu_s() {
 namespace fs = std::filesystem;
 using namespace mimic::batch;
 
-constexpr int kTakes = 12;
-
-const fs::path& input_dir() {
-    static const fs::path dir = [] {
-        const std::string cmu = mimic::test::data_file("mocap/cmu_02_05.c3d");
-        if (cmu.empty()) return fs::path();
-        const fs::path d = mimic::test::temp_dir("bench_batch");
-        mimic::test::turned_copies(cmu, d / "in", kTakes);
-        return d;
-    }();
+// `count` turned copies of the shared take `name` in a temporary folder (made once per take).
+fs::path input_dir(const std::string& name, int count) {
+    static std::map<std::string, fs::path> dirs;
+    auto& dir = dirs[name];
+    if (dir.empty()) {
+        const std::string source = mimic::test::data_file(name);
+        if (source.empty()) return {};
+        dir = mimic::test::temp_dir("bench_batch_" + fs::path(name).stem().string());
+        mimic::test::turned_copies(source, dir / "in", count);
+    }
     return dir;
 }
 
-void BM_BatchHn(benchmark::State& state) {
-    if (input_dir().empty()) return state.SkipWithError("cmu_02_05.c3d missing");
-    const BatchJob job = make_hn_job({});
-    const auto takes = collect_takes({(input_dir() / "in").string()}, job.accepts);
+void run(benchmark::State& state, const BatchJob& job, const fs::path& dir) {
+    const auto takes = collect_takes({(dir / "in").string()}, job.accepts);
     BatchOptions options;
-    options.out_dir = input_dir() / ("out" + std::to_string(state.range(0)));
+    options.out_dir = dir / ("out" + std::to_string(state.range(0)));
     options.jobs = unsigned(state.range(0));
     std::size_t frames = 0;
     double cpu_s = 0.0;
@@ -65,6 +69,20 @@ void BM_BatchHn(benchmark::State& state) {
     state.counters["cpu_ms/take"] = 1e3 * cpu_s / double(takes.size() * state.iterations());
     state.counters["takes/s"] = benchmark::Counter(double(takes.size() * state.iterations()), benchmark::Counter::kIsRate);
     state.counters["frames/s"] = benchmark::Counter(double(frames), benchmark::Counter::kIsRate);
+}
+
+void BM_BatchRetarget(benchmark::State& state) {
+    const fs::path dir = input_dir("mocap/pig_static_trial.c3d", 4);
+    if (dir.empty()) return state.SkipWithError("pig_static_trial.c3d missing");
+    static const auto setup = std::make_shared<const mimic::retarget::RobotSetup>(mimic::retarget::load_robot_setup("hrp2", "", ""));
+    run(state, make_retarget_job(setup, {}), dir);
+}
+BENCHMARK(BM_BatchRetarget)->ArgName("jobs")->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond)->MinTime(3.0);
+
+void BM_BatchHn(benchmark::State& state) {
+    const fs::path dir = input_dir("mocap/cmu_02_05.c3d", 12);
+    if (dir.empty()) return state.SkipWithError("cmu_02_05.c3d missing");
+    run(state, make_hn_job({}), dir);
 }
 BENCHMARK(BM_BatchHn)->ArgName("jobs")->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond)->MinTime(3.0);
 
