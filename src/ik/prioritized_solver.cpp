@@ -7,8 +7,14 @@
 
 #include "src/ik/small_dense.hpp"
 
+#include <x86intrin.h>
+#include <cstdio>
 namespace mimic::ik {
-
+struct Prof { unsigned long long t[10][6] = {}; unsigned long long n = 0; ~Prof(){ if(!n) return; for(int l=0;l<10;++l){std::printf("L%d",l); for(int c=0;c<6;++c) std::printf(" %8.0f", double(t[l][c])/double(n)); std::printf("\n");} } };
+static Prof g_prof;
+static int g_level = 0;
+#define TIC unsigned long long _t0 = __rdtsc();
+#define TOC(c) { unsigned long long _t1 = __rdtsc(); g_prof.t[g_level][c] += _t1 - _t0; _t0 = _t1; }
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 // Without damping (lambda_max = 0), singular values below this fraction of the largest count as
@@ -51,6 +57,12 @@ PrioritizedSolver::PrioritizedSolver(int n_variables, int max_rows, int max_leve
     z_level_.setZero(n_, n_);
     ju_.setZero(max_rows_, n_);
     mult_.setZero(n_);
+    moved_.reserve(static_cast<std::size_t>(n_));
+    is_moved_.assign(static_cast<std::size_t>(n_), 0);
+    perm_.assign(static_cast<std::size_t>(n_), 0);
+    zs_.setZero(n_, n_);
+    js_.setZero(max_rows_, n_);
+    q_block_.setZero(n_, n_);
 }
 
 double PrioritizedSolver::max_level_gain(const SolverSettings& s) {
@@ -89,6 +101,64 @@ void PrioritizedSolver::start(const PrioritizedProblem& p) {
     z_is_identity_ = (col == n_);
 }
 
+// The free variables the level's Jacobian moves (a nonzero in their column). A humanoid task
+// touches its own chain and the floating base only (a wrist: 14 of 36 variables on HRP-2), and
+// a fixed variable's row of Z is exactly zero, so A = W^1/2 J Z needs only these columns of J.
+void PrioritizedSolver::find_moved_variables(const Eigen::Ref<const Eigen::MatrixXd>& jac) {
+    moved_.clear();
+    for (int j = 0; j < n_; ++j) {
+        bool moves = false;
+        if (!fixed_[static_cast<std::size_t>(j)])
+            for (Eigen::Index a = 0; a < jac.rows() && !moves; ++a) moves = jac(a, j) != 0.0;
+        is_moved_[static_cast<std::size_t>(j)] = moves ? 1 : 0;
+        if (moves) moved_.push_back(j);
+    }
+}
+
+// at = A^T = (W^1/2 J Z)^T, rows [0, qr_rows_). With Z = I the basis is reordered first (a
+// permutation is still an orthonormal basis of the same space): the moved variables lead, so the
+// level's reflectors mix only those columns and its Q is an s x s block (commit_null_space).
+// Rows beyond s stay in the factorisation up to min(m, r), so k and the rank test are those of
+// the whole R, as without the reordering.
+void PrioritizedSolver::fill_projected_jacobian(const PrioritizedProblem& p, int level) {
+    const auto jac = p.jacobian(level);
+    const int m = m_;
+    const int r = r_;
+    find_moved_variables(jac);
+    const int s = static_cast<int>(moved_.size());
+    const auto sqrtw = sqrtw_.head(m);
+    compact_level_ = z_is_identity_;
+    if (compact_level_) {
+        int c = 0;
+        for (int j : moved_) perm_[static_cast<std::size_t>(c++)] = j;
+        for (int j = 0; j < n_; ++j)
+            if (!is_moved_[static_cast<std::size_t>(j)]) perm_[static_cast<std::size_t>(c++)] = j;
+        z_.setZero();
+        for (c = 0; c < n_; ++c) z_(perm_[static_cast<std::size_t>(c)], c) = 1.0;
+        qr_rows_ = std::max(s, std::min(m, r));
+        auto at = at_.topLeftCorner(qr_rows_, m);
+        for (c = 0; c < qr_rows_; ++c) at.row(c) = jac.col(perm_[static_cast<std::size_t>(c)]).transpose();
+    } else {
+        qr_rows_ = r;
+        auto at = at_.topLeftCorner(r, m);
+        const auto z = z_.middleCols(off_, r);
+        if (2 * s >= n_) {  // dense enough: one product
+            at.noalias() = z.transpose() * jac.transpose();
+        } else {
+            auto zs = zs_.topLeftCorner(r, s);
+            auto js = js_.topLeftCorner(m, s);
+            for (int a = 0; a < s; ++a) {
+                const int j = moved_[static_cast<std::size_t>(a)];
+                zs.col(a) = z.row(j).transpose();
+                js.col(a) = jac.col(j);
+            }
+            at.noalias() = zs * js.transpose();
+        }
+    }
+    auto at = at_.topLeftCorner(qr_rows_, m);
+    for (int c = 0; c < m; ++c) at.col(c) *= sqrtw[c];
+}
+
 // The level's step d_ from the current x_ within the free basis Z: the damped least-squares
 // solution of min ||A y - e||, A = W^1/2 J Z, e = W^1/2 (dx - J x), then d = Z y.
 // A^T = Q [R; 0] (Householder), so A = [R^T 0] Q^T: the last r - k columns of Z Q are exactly the
@@ -101,12 +171,11 @@ void PrioritizedSolver::solve_level(const PrioritizedProblem& p, int level) {
     k_ = 0;
     fast_path_ = true;
     level_damped_ = false;
+    compact_level_ = false;
     d_.setZero();
     if (m == 0 || r_ == 0) return;
-    const int r = r_;
-    const int k = std::min(r, m);
+    const int k = std::min(r_, m);
     k_ = k;
-    const auto z = z_.middleCols(off_, r);
 
     auto sqrtw = sqrtw_.head(m);
     sqrtw = p.weights(level).cwiseSqrt();
@@ -114,15 +183,16 @@ void PrioritizedSolver::solve_level(const PrioritizedProblem& p, int level) {
     e.noalias() = jac * x_;
     e = (target - e).cwiseProduct(sqrtw);
 
-    auto at = at_.topLeftCorner(r, m);
-    if (z_is_identity_)
-        at = jac.transpose();
-    else
-        at.noalias() = z.transpose() * jac.transpose();
-    for (int c = 0; c < m; ++c) at.col(c) *= sqrtw[c];
+    TIC
+    fill_projected_jacobian(p, level);
+    TOC(0)
+    const int rows = qr_rows_;
+    const auto z = z_.middleCols(off_, r_);
+    auto at = at_.topLeftCorner(rows, m);
     householder_qr(at, tau_.head(k));
+    TOC(1)
 
-    auto y = coords_.head(r);
+    auto y = coords_.head(rows);
     y.setZero();
     const auto rk = at_.topLeftCorner(k, k);  // R's leading square (all of R when m == k)
     if (m == k && singular_values_exceed(rk, settings_.epsilon, g_.topLeftCorner(k, k))) {
@@ -167,7 +237,8 @@ void PrioritizedSolver::solve_level(const PrioritizedProblem& p, int level) {
         y.head(k).noalias() = v * work_.head(k);
     }
     apply_q(at, tau_.head(k), k, y);
-    d_.noalias() = z * y;
+    d_.noalias() = z.leftCols(rows) * y;
+    TOC(2)
 }
 
 // Ratio test (primal active set, Nocedal & Wright §16.5): take the whole level step when it stays
@@ -304,26 +375,40 @@ void PrioritizedSolver::commit_null_space() {
     if (k_ == 0) return;
     const int r = r_;
     const int k = k_;
+    const int rows = qr_rows_;
     auto z = z_.middleCols(off_, r);
-    // A handful of reflectors: one matrix-vector product and rank-1 update each; more: the
-    // blocked form, whose matrix products run several times faster on this size.
-    if (k >= 4)
-        apply_q_right_blocked(at_.topLeftCorner(r, m_), tau_.head(k), k, z, wy_y_.topLeftCorner(r, k),
-                              wy_t_.topLeftCorner(k, k), wy_w_.leftCols(k), wy_wt_.leftCols(k),
-                              z_is_identity_);
-    else
-        apply_q_right(at_.topLeftCorner(r, m_), tau_.head(k), k, z, work_);
-    z_is_identity_ = false;
+    const auto qr = at_.topLeftCorner(rows, m_);
+    // The damped directions first, from the old basis: Z Q [v_j; 0] = Z (Q [v_j; 0]), one apply_q
+    // on a vector each, so Q's first k columns (the level's range) are never formed.
     int kept = 0;
     if (!fast_path_) {
         for (int j = 0; j < k; ++j) {
             if (keep_[j] == 0.0) continue;
-            kept_.col(kept).noalias() = z.leftCols(k) * v_.col(j).head(k);
+            auto u = coords_.head(rows);
+            u.setZero();
+            u.head(k) = v_.col(j).head(k);
+            apply_q(qr, tau_.head(k), k, u);
+            kept_.col(kept).noalias() = z.leftCols(rows) * u;
             kept_.col(kept) *= keep_[j];
             ++kept;
         }
-        z_.middleCols(off_ + k - kept, kept) = kept_.leftCols(kept);
     }
+    auto wy_y = wy_y_.topLeftCorner(rows, k);
+    auto wy_t = wy_t_.topLeftCorner(k, k);
+    if (compact_level_) {
+        // Z is the permutation P with the moved variables first: Z Q = P diag(Q_s, I), so Q's
+        // null columns are formed on the s x s block and written into those variables' rows.
+        auto q = q_block_.topLeftCorner(rows, rows);
+        q.setIdentity();
+        null_columns_of_zq(qr, tau_.head(k), k, q, wy_y, wy_t, wy_w_.topLeftCorner(rows, k),
+                           wy_wt_.topLeftCorner(rows, k), true);
+        for (int c = k; c < rows; ++c)
+            for (int a = 0; a < rows; ++a) z(perm_[static_cast<std::size_t>(a)], c) = q(a, c);
+    } else {
+        null_columns_of_zq(qr, tau_.head(k), k, z, wy_y, wy_t, wy_w_.leftCols(k), wy_wt_.leftCols(k), false);
+    }
+    z_is_identity_ = false;
+    z_.middleCols(off_ + k - kept, kept) = kept_.leftCols(kept);
     off_ += k - kept;
     r_ = r - k + kept;
 }
@@ -337,7 +422,11 @@ const SolveReport& PrioritizedSolver::solve(const PrioritizedProblem& p) {
         report_.status = SolveStatus::invalid_problem;
         return report_;
     }
-    start(p);
+    ++g_prof.n;
+    { TIC start(p); TOC(4) }
+    int last_with_rows = -1;  // no level below it needs the free basis: its update is skipped
+    for (int i = 0; i < p.n_levels(); ++i)
+        if (p.level(i).rows > 0) last_with_rows = i;
     for (int i = 0; i < p.n_levels(); ++i) {
         // Each failed ratio test removes one column of the free basis; releases are allowed during
         // the first 2n solves only (against cycling on degenerate bounds), so the loop ends with
@@ -346,6 +435,7 @@ const SolveReport& PrioritizedSolver::solve(const PrioritizedProblem& p) {
         level_upper_.clear();
         level_saved_ = false;
         bool accepted = false;
+        g_level = i;
         for (int attempt = 0; attempt <= 3 * n_ + 1 && !accepted; ++attempt) {
             solve_level(p, i);
             ++report_.level_solves;
@@ -357,7 +447,9 @@ const SolveReport& PrioritizedSolver::solve(const PrioritizedProblem& p) {
             }
             accepted = take_step(p) && !(attempt < 2 * n_ && release_wrong_sign_bound(p, i));
         }
-        if (accepted) commit_null_space();
+        TIC
+        if (accepted && i < last_with_rows) commit_null_space();
+        TOC(3)
         if (level_damped_) ++report_.damped_levels;
     }
     for (int i = 0; i < p.n_levels(); ++i) {

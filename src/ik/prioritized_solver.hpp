@@ -71,6 +71,8 @@ private:
     void fix_variable(int j, bool upper);
     bool release_wrong_sign_bound(const PrioritizedProblem& problem, int level);
     void commit_null_space();
+    void find_moved_variables(const Eigen::Ref<const Eigen::MatrixXd>& jac);
+    void fill_projected_jacobian(const PrioritizedProblem& problem, int level);
 
     SolverSettings settings_;
     int n_ = 0;
@@ -122,6 +124,17 @@ private:
     Eigen::MatrixXd kept_;   // damped directions handed to the lower levels
     int m_ = 0;
     int k_ = 0;
+    // Basis columns the level's reflectors act on: the leading qr_rows_ of the free basis. With
+    // Z = I (first level) the basis is first permuted so the variables the level moves lead
+    // (perm_), and its Q is formed on that block alone (compact_level_).
+    int qr_rows_ = 0;
+    bool compact_level_ = false;
+    std::vector<int> moved_;          // free variables with a nonzero column in the level's J
+    std::vector<unsigned char> is_moved_;
+    std::vector<int> perm_;           // Z = I's columns reordered: moved variables first
+    Eigen::MatrixXd zs_;              // Z's rows of the moved variables, transposed (r x s)
+    Eigen::MatrixXd js_;              // J's columns of the moved variables (m x s)
+    Eigen::MatrixXd q_block_;         // Q on the compact block (s x s)
     bool fast_path_ = true;
     bool level_damped_ = false;
 

@@ -15,7 +15,7 @@ double make_householder(Eigen::Ref<Eigen::VectorXd> x) {
     const double mu = std::sqrt(alpha * alpha + tail);
     // beta takes the sign opposite to alpha so alpha - beta does not cancel (dlarfg).
     const double beta = alpha <= 0.0 ? mu : -mu;
-    x.tail(n - 1) /= (alpha - beta);
+    x.tail(n - 1) *= 1.0 / (alpha - beta);  // one division, not n - 1
     x[0] = beta;
     return (beta - alpha) / beta;
 }
@@ -75,11 +75,8 @@ void apply_q_right(const Eigen::Ref<const Eigen::MatrixXd>& qr, const Eigen::Ref
         apply_householder_right(z, static_cast<int>(j), qr.col(j).tail(rows - j - 1), tau[j], work);
 }
 
-void apply_q_right_blocked(const Eigen::Ref<const Eigen::MatrixXd>& qr,
-                           const Eigen::Ref<const Eigen::VectorXd>& tau, int k,
-                           Eigen::Ref<Eigen::MatrixXd> z, Eigen::Ref<Eigen::MatrixXd> y,
-                           Eigen::Ref<Eigen::MatrixXd> t, Eigen::Ref<Eigen::MatrixXd> w,
-                           Eigen::Ref<Eigen::MatrixXd> wt, bool z_is_identity) {
+void form_wy(const Eigen::Ref<const Eigen::MatrixXd>& qr, const Eigen::Ref<const Eigen::VectorXd>& tau, int k,
+             Eigen::Ref<Eigen::MatrixXd> y, Eigen::Ref<Eigen::MatrixXd> t) {
     const Eigen::Index rows = qr.rows();
     // Y: unit lower trapezoidal, the reflectors' vectors.
     for (Eigen::Index j = 0; j < k; ++j) {
@@ -101,12 +98,35 @@ void apply_q_right_blocked(const Eigen::Ref<const Eigen::MatrixXd>& qr,
             col[i] = s;
         }
     }
+}
+
+void apply_q_right_blocked(const Eigen::Ref<const Eigen::MatrixXd>& qr,
+                           const Eigen::Ref<const Eigen::VectorXd>& tau, int k,
+                           Eigen::Ref<Eigen::MatrixXd> z, Eigen::Ref<Eigen::MatrixXd> y,
+                           Eigen::Ref<Eigen::MatrixXd> t, Eigen::Ref<Eigen::MatrixXd> w,
+                           Eigen::Ref<Eigen::MatrixXd> wt, bool z_is_identity) {
+    form_wy(qr, tau, k, y, t);
     if (z_is_identity)
         w = y;
     else
         w.noalias() = z * y;
     wt.noalias() = w * t;  // t is zero below its diagonal
     z.noalias() -= wt * y.transpose();
+}
+
+void null_columns_of_zq(const Eigen::Ref<const Eigen::MatrixXd>& qr,
+                        const Eigen::Ref<const Eigen::VectorXd>& tau, int k, Eigen::Ref<Eigen::MatrixXd> z,
+                        Eigen::Ref<Eigen::MatrixXd> y, Eigen::Ref<Eigen::MatrixXd> t,
+                        Eigen::Ref<Eigen::MatrixXd> w, Eigen::Ref<Eigen::MatrixXd> wt, bool z_is_identity) {
+    const Eigen::Index rows = qr.rows();
+    form_wy(qr, tau, k, y, t);
+    // (z Q)[:, k:] = z[:, k:] - (z Y) T Y[k:, :]^T: the first k columns are never formed.
+    if (z_is_identity)
+        w = y;
+    else
+        w.noalias() = z * y;
+    wt.noalias() = w * t;
+    z.rightCols(rows - k).noalias() -= wt * y.bottomRows(rows - k).transpose();
 }
 
 bool all_finite(const Eigen::Ref<const Eigen::MatrixXd>& a) {

@@ -41,6 +41,20 @@ void apply_q_right_blocked(const Eigen::Ref<const Eigen::MatrixXd>& qr,
                            Eigen::Ref<Eigen::MatrixXd> t, Eigen::Ref<Eigen::MatrixXd> w,
                            Eigen::Ref<Eigen::MatrixXd> wt, bool z_is_identity = false);
 
+/// The compact WY form of Q = H_0 ... H_{k-1} = I - Y T Y^T (dlarft): y (qr.rows() x k) unit
+/// lower trapezoidal, t (k x k) upper triangular.
+void form_wy(const Eigen::Ref<const Eigen::MatrixXd>& qr, const Eigen::Ref<const Eigen::VectorXd>& tau, int k,
+             Eigen::Ref<Eigen::MatrixXd> y, Eigen::Ref<Eigen::MatrixXd> t);
+
+/// z[:, k:] <- (z Q)[:, k:], the columns of z Q past the reflectors' range (the null space of a
+/// level), blocked like apply_q_right_blocked; z[:, :k] is left as it was. Same scratch; z must
+/// have qr.rows() rows when z_is_identity.
+void null_columns_of_zq(const Eigen::Ref<const Eigen::MatrixXd>& qr,
+                        const Eigen::Ref<const Eigen::VectorXd>& tau, int k, Eigen::Ref<Eigen::MatrixXd> z,
+                        Eigen::Ref<Eigen::MatrixXd> y, Eigen::Ref<Eigen::MatrixXd> t,
+                        Eigen::Ref<Eigen::MatrixXd> w, Eigen::Ref<Eigen::MatrixXd> wt,
+                        bool z_is_identity = false);
+
 /// True when every entry is finite (x * 0 is 0 for finite x, NaN otherwise; never overflows).
 bool all_finite(const Eigen::Ref<const Eigen::MatrixXd>& a);
 
