@@ -24,6 +24,9 @@ PrioritizedProblem::PrioritizedProblem(int n_variables, int max_rows, int max_le
 }
 
 void PrioritizedProblem::clear() {
+    // Rows past rows_used_ are kept zero, so add_level need not zero its Jacobian rows: zeroing a
+    // few rows of a column-major matrix is one small memset per column, here once per refill.
+    jacobian_.topRows(rows_used_).setZero();
     levels_.clear();
     rows_used_ = 0;
     step_min_.setConstant(-kInf);
@@ -35,8 +38,7 @@ int PrioritizedProblem::add_level(int rows) {
         throw std::length_error("PrioritizedProblem: level of " + std::to_string(rows) +
                                 " rows exceeds the capacity (" + std::to_string(max_rows()) +
                                 " rows, " + std::to_string(max_levels_) + " levels)");
-    levels_.push_back({rows_used_, rows});
-    jacobian_.middleRows(rows_used_, rows).setZero();
+    levels_.push_back({rows_used_, rows});  // its Jacobian rows are zero already (clear())
     target_.segment(rows_used_, rows).setZero();
     weights_.segment(rows_used_, rows).setOnes();
     rows_used_ += rows;

@@ -54,6 +54,11 @@ void Task::compute(const robot::RobotModel& model, const robot::RobotData& data,
     if (jacobian.rows() != dimension() || error.size() != dimension() || jacobian.cols() != full_jacobian_.cols())
         throw std::invalid_argument("Task::compute: output sizes do not match the selected rows");
     compute_full(model, data, q);
+    if (jacobian.rows() == full_jacobian_.rows()) {  // every row selected: one block copy
+        jacobian = full_jacobian_;
+        error = full_error_;
+        return;
+    }
     int out = 0;
     for (int r = 0; r < full_error_.size(); ++r) {
         if (!selected(rows, r)) continue;
