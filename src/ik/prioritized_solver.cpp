@@ -7,14 +7,8 @@
 
 #include "src/ik/small_dense.hpp"
 
-#include <x86intrin.h>
-#include <cstdio>
 namespace mimic::ik {
-struct Prof { unsigned long long t[10][6] = {}; unsigned long long n = 0; ~Prof(){ if(!n) return; for(int l=0;l<10;++l){std::printf("L%d",l); for(int c=0;c<6;++c) std::printf(" %8.0f", double(t[l][c])/double(n)); std::printf("\n");} } };
-static Prof g_prof;
-static int g_level = 0;
-#define TIC unsigned long long _t0 = __rdtsc();
-#define TOC(c) { unsigned long long _t1 = __rdtsc(); g_prof.t[g_level][c] += _t1 - _t0; _t0 = _t1; }
+
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 // Without damping (lambda_max = 0), singular values below this fraction of the largest count as
@@ -61,7 +55,7 @@ PrioritizedSolver::PrioritizedSolver(int n_variables, int max_rows, int max_leve
     is_moved_.assign(static_cast<std::size_t>(n_), 0);
     perm_.assign(static_cast<std::size_t>(n_), 0);
     zs_.setZero(n_, n_);
-    js_.setZero(max_rows_, n_);
+    js_.setZero(n_, max_rows_);
     q_block_.setZero(n_, n_);
 }
 
@@ -142,18 +136,17 @@ void PrioritizedSolver::fill_projected_jacobian(const PrioritizedProblem& p, int
         qr_rows_ = r;
         auto at = at_.topLeftCorner(r, m);
         const auto z = z_.middleCols(off_, r);
-        if (2 * s >= n_) {  // dense enough: one product
-            at.noalias() = z.transpose() * jac.transpose();
-        } else {
-            auto zs = zs_.topLeftCorner(r, s);
-            auto js = js_.topLeftCorner(m, s);
-            for (int a = 0; a < s; ++a) {
-                const int j = moved_[static_cast<std::size_t>(a)];
-                zs.col(a) = z.row(j).transpose();
-                js.col(a) = jac.col(j);
-            }
-            at.noalias() = zs * js.transpose();
-        }
+        // A(c, b) = J_c . Z_b over the moved variables: dot products of contiguous columns (Z's
+        // rows of the moved variables gathered, s x r, and J's rows, s x m). At these sizes a
+        // matrix product spends more on packing than on arithmetic.
+        auto zs = zs_.topLeftCorner(s, r);
+        auto js = js_.topLeftCorner(s, m);
+        for (int b = 0; b < r; ++b)
+            for (int a = 0; a < s; ++a) zs(a, b) = z(moved_[static_cast<std::size_t>(a)], b);
+        for (int c = 0; c < m; ++c)
+            for (int a = 0; a < s; ++a) js(a, c) = jac(c, moved_[static_cast<std::size_t>(a)]);
+        for (int c = 0; c < m; ++c)
+            for (int b = 0; b < r; ++b) at(b, c) = zs.col(b).dot(js.col(c));
     }
     auto at = at_.topLeftCorner(qr_rows_, m);
     for (int c = 0; c < m; ++c) at.col(c) *= sqrtw[c];
@@ -183,14 +176,11 @@ void PrioritizedSolver::solve_level(const PrioritizedProblem& p, int level) {
     e.noalias() = jac * x_;
     e = (target - e).cwiseProduct(sqrtw);
 
-    TIC
     fill_projected_jacobian(p, level);
-    TOC(0)
     const int rows = qr_rows_;
     const auto z = z_.middleCols(off_, r_);
     auto at = at_.topLeftCorner(rows, m);
     householder_qr(at, tau_.head(k));
-    TOC(1)
 
     auto y = coords_.head(rows);
     y.setZero();
@@ -238,7 +228,6 @@ void PrioritizedSolver::solve_level(const PrioritizedProblem& p, int level) {
     }
     apply_q(at, tau_.head(k), k, y);
     d_.noalias() = z.leftCols(rows) * y;
-    TOC(2)
 }
 
 // Ratio test (primal active set, Nocedal & Wright §16.5): take the whole level step when it stays
@@ -396,16 +385,28 @@ void PrioritizedSolver::commit_null_space() {
     auto wy_y = wy_y_.topLeftCorner(rows, k);
     auto wy_t = wy_t_.topLeftCorner(k, k);
     if (compact_level_) {
-        // Z is the permutation P with the moved variables first: Z Q = P diag(Q_s, I), so Q's
-        // null columns are formed on the s x s block and written into those variables' rows.
-        auto q = q_block_.topLeftCorner(rows, rows);
-        q.setIdentity();
-        null_columns_of_zq(qr, tau_.head(k), k, q, wy_y, wy_t, wy_w_.topLeftCorner(rows, k),
-                           wy_wt_.topLeftCorner(rows, k), true);
-        for (int c = k; c < rows; ++c)
-            for (int a = 0; a < rows; ++a) z(perm_[static_cast<std::size_t>(a)], c) = q(a, c);
+        // Z is the permutation P with the moved variables first: Z Q = P diag(Q_s, I), so only
+        // Q_s's null columns Q_s [0; I] are needed: H_0 (H_1 (... H_{k-1} [0; I])), each
+        // reflector touching the rows from its own down (LAPACK dorg2r's backward order).
+        auto q = q_block_.topLeftCorner(rows, rows - k);
+        q.setZero();
+        for (int c = 0; c < rows - k; ++c) q(k + c, c) = 1.0;
+        for (int j = k - 1; j >= 0; --j) {
+            const double t = tau_[j];
+            if (t == 0.0) continue;
+            const int len = rows - j;
+            const auto ess = qr.col(j).tail(len - 1);
+            for (int c = 0; c < rows - k; ++c) {
+                auto col = q.col(c).tail(len);
+                const double w = t * (col[0] + ess.dot(col.tail(len - 1)));
+                col[0] -= w;
+                col.tail(len - 1) -= w * ess;
+            }
+        }
+        for (int c = 0; c < rows - k; ++c)
+            for (int a = 0; a < rows; ++a) z(perm_[static_cast<std::size_t>(a)], k + c) = q(a, c);
     } else {
-        null_columns_of_zq(qr, tau_.head(k), k, z, wy_y, wy_t, wy_w_.leftCols(k), wy_wt_.leftCols(k), false);
+        null_columns_of_zq(qr, tau_.head(k), k, z, wy_y, wy_t, wy_w_.leftCols(k), wy_wt_.leftCols(k));
     }
     z_is_identity_ = false;
     z_.middleCols(off_ + k - kept, kept) = kept_.leftCols(kept);
@@ -422,8 +423,7 @@ const SolveReport& PrioritizedSolver::solve(const PrioritizedProblem& p) {
         report_.status = SolveStatus::invalid_problem;
         return report_;
     }
-    ++g_prof.n;
-    { TIC start(p); TOC(4) }
+    start(p);
     int last_with_rows = -1;  // no level below it needs the free basis: its update is skipped
     for (int i = 0; i < p.n_levels(); ++i)
         if (p.level(i).rows > 0) last_with_rows = i;
@@ -435,7 +435,6 @@ const SolveReport& PrioritizedSolver::solve(const PrioritizedProblem& p) {
         level_upper_.clear();
         level_saved_ = false;
         bool accepted = false;
-        g_level = i;
         for (int attempt = 0; attempt <= 3 * n_ + 1 && !accepted; ++attempt) {
             solve_level(p, i);
             ++report_.level_solves;
@@ -447,9 +446,7 @@ const SolveReport& PrioritizedSolver::solve(const PrioritizedProblem& p) {
             }
             accepted = take_step(p) && !(attempt < 2 * n_ && release_wrong_sign_bound(p, i));
         }
-        TIC
         if (accepted && i < last_with_rows) commit_null_space();
-        TOC(3)
         if (level_damped_) ++report_.damped_levels;
     }
     for (int i = 0; i < p.n_levels(); ++i) {

@@ -132,8 +132,8 @@ private:
     std::vector<int> moved_;          // free variables with a nonzero column in the level's J
     std::vector<unsigned char> is_moved_;
     std::vector<int> perm_;           // Z = I's columns reordered: moved variables first
-    Eigen::MatrixXd zs_;              // Z's rows of the moved variables, transposed (r x s)
-    Eigen::MatrixXd js_;              // J's columns of the moved variables (m x s)
+    Eigen::MatrixXd zs_;              // Z's rows of the moved variables (s x r)
+    Eigen::MatrixXd js_;              // J's columns of the moved variables, transposed (s x m)
     Eigen::MatrixXd q_block_;         // Q on the compact block (s x s)
     bool fast_path_ = true;
     bool level_damped_ = false;

@@ -68,13 +68,6 @@ void apply_householder_right(Eigen::Ref<Eigen::MatrixXd> z, int first,
     block.rightCols(len - 1).noalias() -= work * essential.transpose();
 }
 
-void apply_q_right(const Eigen::Ref<const Eigen::MatrixXd>& qr, const Eigen::Ref<const Eigen::VectorXd>& tau,
-                   int k, Eigen::Ref<Eigen::MatrixXd> z, Eigen::Ref<Eigen::VectorXd> work) {
-    const Eigen::Index rows = qr.rows();
-    for (Eigen::Index j = 0; j < k; ++j)  // z Q = ((z H_0) H_1) ... H_{k-1}
-        apply_householder_right(z, static_cast<int>(j), qr.col(j).tail(rows - j - 1), tau[j], work);
-}
-
 void form_wy(const Eigen::Ref<const Eigen::MatrixXd>& qr, const Eigen::Ref<const Eigen::VectorXd>& tau, int k,
              Eigen::Ref<Eigen::MatrixXd> y, Eigen::Ref<Eigen::MatrixXd> t) {
     const Eigen::Index rows = qr.rows();
@@ -100,24 +93,10 @@ void form_wy(const Eigen::Ref<const Eigen::MatrixXd>& qr, const Eigen::Ref<const
     }
 }
 
-void apply_q_right_blocked(const Eigen::Ref<const Eigen::MatrixXd>& qr,
-                           const Eigen::Ref<const Eigen::VectorXd>& tau, int k,
-                           Eigen::Ref<Eigen::MatrixXd> z, Eigen::Ref<Eigen::MatrixXd> y,
-                           Eigen::Ref<Eigen::MatrixXd> t, Eigen::Ref<Eigen::MatrixXd> w,
-                           Eigen::Ref<Eigen::MatrixXd> wt, bool z_is_identity) {
-    form_wy(qr, tau, k, y, t);
-    if (z_is_identity)
-        w = y;
-    else
-        w.noalias() = z * y;
-    wt.noalias() = w * t;  // t is zero below its diagonal
-    z.noalias() -= wt * y.transpose();
-}
-
 void null_columns_of_zq(const Eigen::Ref<const Eigen::MatrixXd>& qr,
                         const Eigen::Ref<const Eigen::VectorXd>& tau, int k, Eigen::Ref<Eigen::MatrixXd> z,
                         Eigen::Ref<Eigen::MatrixXd> y, Eigen::Ref<Eigen::MatrixXd> t,
-                        Eigen::Ref<Eigen::MatrixXd> w, Eigen::Ref<Eigen::MatrixXd> wt, bool z_is_identity) {
+                        Eigen::Ref<Eigen::MatrixXd> w, Eigen::Ref<Eigen::MatrixXd> wt) {
     const Eigen::Index rows = qr.rows();
     form_wy(qr, tau, k, y, t);
     // (z Q)[:, k:] = z[:, k:] - (z Y) T Y[k:, :]^T: the first k columns are never formed.
@@ -127,10 +106,6 @@ void null_columns_of_zq(const Eigen::Ref<const Eigen::MatrixXd>& qr,
     const Eigen::Index n = z.rows();
     for (Eigen::Index j = 0; j < k; ++j) {
         auto wj = w.col(j).head(n);
-        if (z_is_identity) {
-            wj = y.col(j);
-            continue;
-        }
         wj = z.col(j);
         for (Eigen::Index c = j + 1; c < rows; ++c)
             if (y(c, j) != 0.0) wj += y(c, j) * z.col(c);

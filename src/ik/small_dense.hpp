@@ -28,32 +28,18 @@ void apply_householder_right(Eigen::Ref<Eigen::MatrixXd> z, int first,
                              const Eigen::Ref<const Eigen::VectorXd>& essential, double tau,
                              Eigen::Ref<Eigen::VectorXd> work);
 
-/// z <- z Q (z has qr.rows() columns), Q = H_0 ... H_{k-1}; work has z.rows() entries.
-void apply_q_right(const Eigen::Ref<const Eigen::MatrixXd>& qr, const Eigen::Ref<const Eigen::VectorXd>& tau,
-                   int k, Eigen::Ref<Eigen::MatrixXd> z, Eigen::Ref<Eigen::VectorXd> work);
-
-/// Same as apply_q_right, blocked (compact WY form, Schreiber & Van Loan 1989; LAPACK dlarft):
-/// Q = I - Y T Y^T, z Q = z - ((z Y) T) Y^T as two matrix products. Scratch: y (qr.rows() x k),
-/// t (k x k), w and wt (z.rows() x k). z_is_identity: z = I (square), then z Y = Y is not formed.
-void apply_q_right_blocked(const Eigen::Ref<const Eigen::MatrixXd>& qr,
-                           const Eigen::Ref<const Eigen::VectorXd>& tau, int k,
-                           Eigen::Ref<Eigen::MatrixXd> z, Eigen::Ref<Eigen::MatrixXd> y,
-                           Eigen::Ref<Eigen::MatrixXd> t, Eigen::Ref<Eigen::MatrixXd> w,
-                           Eigen::Ref<Eigen::MatrixXd> wt, bool z_is_identity = false);
-
 /// The compact WY form of Q = H_0 ... H_{k-1} = I - Y T Y^T (dlarft): y (qr.rows() x k) unit
 /// lower trapezoidal, t (k x k) upper triangular.
 void form_wy(const Eigen::Ref<const Eigen::MatrixXd>& qr, const Eigen::Ref<const Eigen::VectorXd>& tau, int k,
              Eigen::Ref<Eigen::MatrixXd> y, Eigen::Ref<Eigen::MatrixXd> t);
 
 /// z[:, k:] <- (z Q)[:, k:], the columns of z Q past the reflectors' range (the null space of a
-/// level), blocked like apply_q_right_blocked; z[:, :k] is left as it was. Same scratch; z must
-/// have qr.rows() rows when z_is_identity.
+/// level), from the compact WY form (Schreiber & Van Loan 1989): z Q = z - ((z Y) T) Y^T; z[:, :k]
+/// is left as it was. Scratch: y (qr.rows() x k), t (k x k), w and wt (z.rows() x k).
 void null_columns_of_zq(const Eigen::Ref<const Eigen::MatrixXd>& qr,
                         const Eigen::Ref<const Eigen::VectorXd>& tau, int k, Eigen::Ref<Eigen::MatrixXd> z,
                         Eigen::Ref<Eigen::MatrixXd> y, Eigen::Ref<Eigen::MatrixXd> t,
-                        Eigen::Ref<Eigen::MatrixXd> w, Eigen::Ref<Eigen::MatrixXd> wt,
-                        bool z_is_identity = false);
+                        Eigen::Ref<Eigen::MatrixXd> w, Eigen::Ref<Eigen::MatrixXd> wt);
 
 /// True when every entry is finite (x * 0 is 0 for finite x, NaN otherwise; never overflows).
 bool all_finite(const Eigen::Ref<const Eigen::MatrixXd>& a);
