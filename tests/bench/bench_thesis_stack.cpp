@@ -7,7 +7,6 @@
 // integrate), and a converged, warm-started frame (median and p99, iterations, worst final error).
 #include <algorithm>
 #include <chrono>
-#include <ctime>
 #include <vector>
 
 #include <benchmark/benchmark.h>
@@ -17,8 +16,6 @@
 namespace {
 
 using namespace mimic::bench;
-
-Stack* stack_of(const benchmark::State& state) { return state.range(0) == 0 ? hrp2() : g1(); }
 
 void BM_KinematicsForTheStack(benchmark::State& state) {
     Stack* s = stack_of(state);
@@ -71,12 +68,6 @@ void BM_IterationParts(benchmark::State& state) {
         else
             benchmark::DoNotOptimize(fill_stack(*s, q));
     }
-}
-
-double thread_cpu_us() {
-    timespec t{};
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-    return 1e6 * double(t.tv_sec) + 1e-3 * double(t.tv_nsec);
 }
 
 // 600 frames at 120 Hz, each warm-started from the previous solution. Modes (second argument):

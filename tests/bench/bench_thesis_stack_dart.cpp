@@ -13,7 +13,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <ctime>
 #include <limits>
 #include <vector>
 
@@ -33,20 +32,6 @@
 namespace {
 
 using namespace mimic::bench;
-
-double thread_cpu_us() {
-    timespec t{};
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-    return 1e6 * double(t.tv_sec) + 1e-3 * double(t.tv_nsec);
-}
-
-// Largest error of a pose against its target: position (m) and rotation angle (rad).
-double pose_error(const Eigen::Matrix3d& r, const Eigen::Vector3d& p, const mimic::robot::SE3& target,
-                  bool with_rotation) {
-    double e = (target.p - p).norm();
-    if (with_rotation) e = std::max(e, log_so3(target.R * r.transpose()).norm());
-    return e;
-}
 
 // The four targets of frame k, from the stack's moving reference posture.
 struct Targets {
@@ -81,9 +66,9 @@ double fill_four_levels(Stack& s, const Eigen::VectorXd& q) {
     const auto hd = at(s.head->frame);
     mimic::robot::SE3 head_target;
     head_target.p = s.head->target;
-    return std::max({pose_error(lf.R, lf.p, s.lfoot->target, true), pose_error(rf.R, rf.p, s.rfoot->target, true),
-                     pose_error(hd.R, hd.p, head_target, false), pose_error(lw.R, lw.p, s.lwrist->target, true),
-                     pose_error(rw.R, rw.p, s.rwrist->target, true)});
+    return std::max({pose_error(lf, s.lfoot->target), pose_error(rf, s.rfoot->target),
+                     pose_error(hd, head_target, false), pose_error(lw, s.lwrist->target),
+                     pose_error(rw, s.rwrist->target)});
 }
 
 struct DartStack {
@@ -149,24 +134,13 @@ std::unique_ptr<DartStack> make_dart(Stack& s, const std::string& urdf) {
 double dart_error(const DartStack& d, const Targets& t) {
     auto err = [](const dart::dynamics::BodyNode* bn, const mimic::robot::SE3& target, bool rot) {
         const Eigen::Isometry3d& w = bn->getWorldTransform();
-        return pose_error(w.linear(), w.translation(), target, rot);
+        mimic::robot::SE3 m;
+        m.R = w.linear();
+        m.p = w.translation();
+        return pose_error(m, target, rot);
     };
     return std::max({err(d.lfoot, t.lfoot, true), err(d.rfoot, t.rfoot, true), err(d.head, t.head, false),
                      err(d.lwrist, t.lwrist, true), err(d.rwrist, t.rwrist, true)});
-}
-
-Stack* stack_of(const benchmark::State& state) { return state.range(0) == 0 ? hrp2() : g1(); }
-std::string urdf_of(const benchmark::State& state) {
-    return state.range(0) == 0 ? mimic::samples_source_dir() + "/robots/hrp2.urdf"
-                               : mimic::test::data_file("robots/unitree_g1/g1_29dof_rev_1_0.urdf");
-}
-
-void report(benchmark::State& state, std::vector<double>& cpu, double iterations, double worst) {
-    std::sort(cpu.begin(), cpu.end());
-    state.counters["median_us"] = cpu[cpu.size() / 2];
-    state.counters["p99_us"] = cpu[std::min(cpu.size() - 1, cpu.size() * 99 / 100)];
-    state.counters["iterations"] = iterations / double(cpu.size());
-    state.counters["worst_final_error"] = worst;
 }
 
 // DART's WholeBodyIK on the four-level stack, frames of thesis_stack.hpp's moving targets.
@@ -193,7 +167,7 @@ void BM_DartHierarchicalIK(benchmark::State& state) {
         cpu.push_back(thread_cpu_us() - c0);
         worst = std::max(worst, dart_error(*d, t));
     }
-    report(state, cpu, 200.0 * double(cpu.size()), worst);
+    report_frames(state, cpu, 200.0 * double(cpu.size()), worst);
     state.counters["iterations"] = double(wb->getSolver()->getNumMaxIterations());
 }
 
@@ -211,24 +185,12 @@ void BM_MimicFourLevels(benchmark::State& state) {
         set_targets(*s, k++);
         state.ResumeTiming();
         const double c0 = thread_cpu_us();
-        frame_bounds(*s, q, s->lo, s->hi);
-        robot::integrate(s->model, q, s->frame_step, q);  // previous frame's motion as the guess
-        q.tail(s->model.num_joints()) = q.tail(s->model.num_joints()).cwiseMax(s->lo).cwiseMin(s->hi);
-        s->frame_step.setZero();
-        double err = 0.0, previous = 0.0;
-        int it = 0;
-        for (;;) {  // the stopping rule of solve_frame, on this stack's error
-            err = fill_four_levels(*s, q);
-            if (err < 1e-6 || it >= 20 || (it > 0 && err < 1e-4 && err > 0.5 * previous)) break;
-            previous = err;
-            solve_and_step(*s, q, s->lo, s->hi);
-            ++it;
-        }
+        const FrameResult r = solve_frame_with(*s, q, true, fill_four_levels);  // its stopping rule
         cpu.push_back(thread_cpu_us() - c0);
-        iterations += it;
-        worst = std::max(worst, err);
+        iterations += r.iterations;
+        worst = std::max(worst, r.error);
     }
-    report(state, cpu, iterations, worst);
+    report_frames(state, cpu, iterations, worst);
 }
 
 BENCHMARK(BM_DartHierarchicalIK)->Arg(0)->Arg(1)->ArgName("hrp2_0_g1_1")->Iterations(60)->Unit(benchmark::kMillisecond);

@@ -6,7 +6,6 @@
 // warm-started from the previous frame, both to 1e-6 (KDL: twist norm; mimic: largest component)
 // or 100 iterations, joint ranges only (no velocity limits: KDL has none).
 #include <algorithm>
-#include <ctime>
 #include <vector>
 
 #include <benchmark/benchmark.h>
@@ -22,22 +21,6 @@
 namespace {
 
 using namespace mimic::bench;
-
-double thread_cpu_us() {
-    timespec t{};
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-    return 1e6 * double(t.tv_sec) + 1e-3 * double(t.tv_nsec);
-}
-
-double pose_error(const mimic::robot::SE3& m, const mimic::robot::SE3& target) {
-    return std::max((target.p - m.p).norm(), log_so3(target.R * m.R.transpose()).norm());
-}
-
-Stack* stack_of(const benchmark::State& state) { return state.range(0) == 0 ? hrp2() : g1(); }
-std::string urdf_of(const benchmark::State& state) {
-    return state.range(0) == 0 ? mimic::samples_source_dir() + "/robots/hrp2.urdf"
-                               : mimic::test::data_file("robots/unitree_g1/g1_29dof_rev_1_0.urdf");
-}
 
 // The right wrist target of frame k in the root body's frame (the reference keeps q0's base).
 mimic::robot::SE3 wrist_target_in_root(Stack& s, int k) {
@@ -58,14 +41,6 @@ bool make_chain(const Stack& s, const std::string& urdf, KdlChain& c) {
     for (const auto& seg : c.chain.segments)
         if (seg.getJoint().getType() != KDL::Joint::None) c.joints.push_back(s.model.joint_index(seg.getJoint().getName()));
     return true;
-}
-
-void report(benchmark::State& state, std::vector<double>& cpu, double iterations, double worst) {
-    std::sort(cpu.begin(), cpu.end());
-    state.counters["median_us"] = cpu[cpu.size() / 2];
-    state.counters["p99_us"] = cpu[std::min(cpu.size() - 1, cpu.size() * 99 / 100)];
-    if (iterations >= 0) state.counters["iterations"] = iterations / double(cpu.size());
-    state.counters["worst_final_error"] = worst;
 }
 
 void BM_KdlChainNrJl(benchmark::State& state) {
@@ -107,7 +82,7 @@ void BM_KdlChainNrJl(benchmark::State& state) {
         }
         worst = std::max(worst, pose_error(m, t));
     }
-    report(state, cpu, -1.0, worst);
+    report_frames(state, cpu, -1.0, worst);
 }
 
 void BM_MimicOneWrist(benchmark::State& state) {
@@ -149,7 +124,7 @@ void BM_MimicOneWrist(benchmark::State& state) {
         iterations += it;
         worst = std::max(worst, pose_error(s->data->oMf[std::size_t(wrist.frame)], wrist.target));
     }
-    report(state, cpu, iterations, worst);
+    report_frames(state, cpu, iterations, worst);
 }
 
 BENCHMARK(BM_KdlChainNrJl)->Arg(0)->Arg(1)->ArgName("hrp2_0_g1_1")->Iterations(600);

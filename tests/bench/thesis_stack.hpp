@@ -1,12 +1,15 @@
 #pragma once
-// The thesis's 8-level stack on real kinematics (shared by bench_thesis_stack and its DART
-// baseline): the robot, its tasks, moving reachable targets and one solver iteration.
+// The thesis's 8-level stack on real kinematics (shared by bench_thesis_stack and its DART and
+// KDL baselines): the robot, its tasks, moving reachable targets, one solver iteration, a
+// converged frame, and the timing and reporting the three benches share.
 #include <algorithm>
 #include <cmath>
+#include <ctime>
 #include <memory>
+#include <string>
 #include <vector>
 
-#include <string>
+#include <benchmark/benchmark.h>
 
 #include "src/core/source_paths.hpp"
 #include "src/ik/prioritized_solver.hpp"
@@ -176,7 +179,10 @@ struct FrameResult {
 // step on reachable targets converges quadratically, so a linear crawl means the rest of the error
 // lies in directions the damping holds back (sigma << epsilon), which more iterations only creep
 // along. predict: start from q plus the previous frame's motion (targets move smoothly).
-inline FrameResult solve_frame(Stack& s, Eigen::VectorXd& q, bool predict, int max_iterations = 20) {
+// fill: fills the problem at q and returns the error the stopping rule reads (fill_stack for
+// the 8 levels; the DART comparison passes its four-level subset).
+template <class Fill>
+FrameResult solve_frame_with(Stack& s, Eigen::VectorXd& q, bool predict, Fill fill, int max_iterations = 20) {
     Eigen::VectorXd& lo = s.lo;
     Eigen::VectorXd& hi = s.hi;
     frame_bounds(s, q, lo, hi);
@@ -189,7 +195,7 @@ inline FrameResult solve_frame(Stack& s, Eigen::VectorXd& q, bool predict, int m
     FrameResult r;
     double previous = 0.0;
     for (;;) {
-        r.error = fill_stack(s, q);
+        r.error = fill(s, q);
         if (r.error < 1e-6 || r.iterations >= max_iterations) break;
         if (r.iterations > 0 && r.error < 1e-4 && r.error > 0.5 * previous) break;
         previous = r.error;
@@ -197,6 +203,10 @@ inline FrameResult solve_frame(Stack& s, Eigen::VectorXd& q, bool predict, int m
         ++r.iterations;
     }
     return r;
+}
+
+inline FrameResult solve_frame(Stack& s, Eigen::VectorXd& q, bool predict, int max_iterations = 20) {
+    return solve_frame_with(s, q, predict, fill_stack, max_iterations);
 }
 
 inline Stack* hrp2() {
@@ -214,6 +224,36 @@ inline Stack* g1() {
         return make_stack(urdf, map);
     }();
     return s.get();
+}
+
+// Thread CPU time: the machine is shared, wall time counts the other jobs too.
+inline double thread_cpu_us() {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return 1e6 * double(t.tv_sec) + 1e-3 * double(t.tv_nsec);
+}
+
+// Largest error of a pose against its target: position (m) and, with_rotation, angle (rad).
+inline double pose_error(const robot::SE3& m, const robot::SE3& target, bool with_rotation = true) {
+    double e = (target.p - m.p).norm();
+    if (with_rotation) e = std::max(e, log_so3(target.R * m.R.transpose()).norm());
+    return e;
+}
+
+// Benchmarks take the robot as their first argument: 0 hrp2, 1 G1.
+inline Stack* stack_of(const benchmark::State& state) { return state.range(0) == 0 ? hrp2() : g1(); }
+inline std::string urdf_of(const benchmark::State& state) {
+    return state.range(0) == 0 ? samples_source_dir() + "/robots/hrp2.urdf"
+                               : test::data_file("robots/unitree_g1/g1_29dof_rev_1_0.urdf");
+}
+
+// Median and p99 of per-frame CPU times, iterations per frame (if >= 0), worst final error.
+inline void report_frames(benchmark::State& state, std::vector<double>& cpu, double iterations, double worst) {
+    std::sort(cpu.begin(), cpu.end());
+    state.counters["median_us"] = cpu[cpu.size() / 2];
+    state.counters["p99_us"] = cpu[std::min(cpu.size() - 1, cpu.size() * 99 / 100)];
+    if (iterations >= 0) state.counters["iterations"] = iterations / double(cpu.size());
+    state.counters["worst_final_error"] = worst;
 }
 
 }  // namespace mimic::bench
