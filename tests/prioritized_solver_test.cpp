@@ -165,6 +165,43 @@ TEST(PrioritizedSolver, LowerLevelsNeverChangeAHigherLevelsResult) {
                 used, worst, used_limited, static_cast<double>(clamps) / used_limited, worst_limited);
 }
 
+// The same statement, and the box, on stacks with the thesis stack's sparsity on HRP-2 and G1:
+// each level touches only its chain and the base, the case the solver's first-level reordering
+// and its products over the moved variables are for (the dense stacks above never take them).
+TEST(PrioritizedSolver, HumanoidShapedStacksKeepPriorityAndBounds) {
+    for (const StackShape& shape : {mimic::test::hrp2_shape(), mimic::test::g1_shape()}) {
+        const int n = shape.n;
+        PrioritizedProblem p(n, 40, 10), prefix(n, 40, 10);
+        // No damping (lambda_max = 0): the last levels are rank-deficient here (38 rows on 35 or
+        // 36 variables), and the exact statement is about the undamped hierarchy.
+        const mimic::ik::SolverSettings exact{0.05, 0.0};
+        PrioritizedSolver full(n, 40, 10, exact), cut(n, 40, 10, exact);
+        std::mt19937_64 rng(777 + n);
+        int used = 0, clamps = 0, releases = 0, outside = 0, nonfinite = 0;
+        double worst = 0.0;
+        for (int trial = 0; trial < 600; ++trial) {
+            const bool unreachable = trial % 10 == 0;
+            fill_stack(p, shape, rng, unreachable ? 1e6 : 0.3);
+            if (trial % 2 == 1) fill_joint_bounds(p, rng, 0.02, 0.05);
+            full.solve(p);
+            clamps += full.report().clamped_variables;
+            releases += full.report().released_variables;
+            if (!within_bounds(p, full.step())) ++outside;
+            if (!full.step().allFinite()) ++nonfinite;
+            if (unreachable || full.report().damped_levels > 0) continue;
+            worst = std::max(worst, priority_violation(p, full, cut, prefix));
+            ++used;
+        }
+        EXPECT_EQ(outside, 0);
+        EXPECT_EQ(nonfinite, 0);
+        EXPECT_GT(used, 400);
+        EXPECT_GT(clamps, 600);  // the bounds acted: on the first level too
+        EXPECT_LE(worst, 1e-9);
+        std::printf("n = %d humanoid-shaped: %d undamped stacks, worst priority gap %.3g; %d clamps, %d releases, "
+                    "%d outside the box\n", n, used, worst, clamps, releases, outside);
+    }
+}
+
 // With damping active, level 1 hands its damped directions (sigma < epsilon) to the lower levels
 // with weight sqrt(1 - sigma^2/(sigma^2 + lambda^2)) so the step stays continuous through the
 // singularity. What the comparison then means: a lower level may change level 1's residual, but
