@@ -139,14 +139,21 @@ void PrioritizedSolver::fill_projected_jacobian(const PrioritizedProblem& p, int
         // A(c, b) = J_c . Z_b over the moved variables: dot products of contiguous columns (Z's
         // rows of the moved variables gathered, s x r, and J's rows, s x m). At these sizes a
         // matrix product spends more on packing than on arithmetic.
-        auto zs = zs_.topLeftCorner(s, r);
-        auto js = js_.topLeftCorner(s, m);
-        for (int b = 0; b < r; ++b)
-            for (int a = 0; a < s; ++a) zs(a, b) = z(moved_[static_cast<std::size_t>(a)], b);
-        for (int c = 0; c < m; ++c)
-            for (int a = 0; a < s; ++a) js(a, c) = jac(c, moved_[static_cast<std::size_t>(a)]);
-        for (int c = 0; c < m; ++c)
-            for (int b = 0; b < r; ++b) at(b, c) = zs.col(b).dot(js.col(c));
+        if (2 * s >= n_) {  // most variables move (the CoM): Z's columns as they are, no gather
+            auto js = js_.topLeftCorner(n_, m);
+            js = jac.transpose();
+            for (int c = 0; c < m; ++c)
+                for (int b = 0; b < r; ++b) at(b, c) = z.col(b).dot(js.col(c));
+        } else {
+            auto zs = zs_.topLeftCorner(s, r);
+            auto js = js_.topLeftCorner(s, m);
+            for (int b = 0; b < r; ++b)
+                for (int a = 0; a < s; ++a) zs(a, b) = z(moved_[static_cast<std::size_t>(a)], b);
+            for (int c = 0; c < m; ++c)
+                for (int a = 0; a < s; ++a) js(a, c) = jac(c, moved_[static_cast<std::size_t>(a)]);
+            for (int c = 0; c < m; ++c)
+                for (int b = 0; b < r; ++b) at(b, c) = zs.col(b).dot(js.col(c));
+        }
     }
     auto at = at_.topLeftCorner(qr_rows_, m);
     for (int c = 0; c < m; ++c) at.col(c) *= sqrtw[c];
