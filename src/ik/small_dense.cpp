@@ -15,7 +15,7 @@ double make_householder(Eigen::Ref<Eigen::VectorXd> x) {
     const double mu = std::sqrt(alpha * alpha + tail);
     // beta takes the sign opposite to alpha so alpha - beta does not cancel (dlarfg).
     const double beta = alpha <= 0.0 ? mu : -mu;
-    x.tail(n - 1) /= (alpha - beta);
+    x.tail(n - 1) *= 1.0 / (alpha - beta);  // one division, not n - 1
     x[0] = beta;
     return (beta - alpha) / beta;
 }
@@ -68,18 +68,8 @@ void apply_householder_right(Eigen::Ref<Eigen::MatrixXd> z, int first,
     block.rightCols(len - 1).noalias() -= work * essential.transpose();
 }
 
-void apply_q_right(const Eigen::Ref<const Eigen::MatrixXd>& qr, const Eigen::Ref<const Eigen::VectorXd>& tau,
-                   int k, Eigen::Ref<Eigen::MatrixXd> z, Eigen::Ref<Eigen::VectorXd> work) {
-    const Eigen::Index rows = qr.rows();
-    for (Eigen::Index j = 0; j < k; ++j)  // z Q = ((z H_0) H_1) ... H_{k-1}
-        apply_householder_right(z, static_cast<int>(j), qr.col(j).tail(rows - j - 1), tau[j], work);
-}
-
-void apply_q_right_blocked(const Eigen::Ref<const Eigen::MatrixXd>& qr,
-                           const Eigen::Ref<const Eigen::VectorXd>& tau, int k,
-                           Eigen::Ref<Eigen::MatrixXd> z, Eigen::Ref<Eigen::MatrixXd> y,
-                           Eigen::Ref<Eigen::MatrixXd> t, Eigen::Ref<Eigen::MatrixXd> w,
-                           Eigen::Ref<Eigen::MatrixXd> wt, bool z_is_identity) {
+void form_wy(const Eigen::Ref<const Eigen::MatrixXd>& qr, const Eigen::Ref<const Eigen::VectorXd>& tau, int k,
+             Eigen::Ref<Eigen::MatrixXd> y, Eigen::Ref<Eigen::MatrixXd> t) {
     const Eigen::Index rows = qr.rows();
     // Y: unit lower trapezoidal, the reflectors' vectors.
     for (Eigen::Index j = 0; j < k; ++j) {
@@ -101,12 +91,36 @@ void apply_q_right_blocked(const Eigen::Ref<const Eigen::MatrixXd>& qr,
             col[i] = s;
         }
     }
-    if (z_is_identity)
-        w = y;
-    else
-        w.noalias() = z * y;
-    wt.noalias() = w * t;  // t is zero below its diagonal
-    z.noalias() -= wt * y.transpose();
+}
+
+void null_columns_of_zq(const Eigen::Ref<const Eigen::MatrixXd>& qr,
+                        const Eigen::Ref<const Eigen::VectorXd>& tau, int k, Eigen::Ref<Eigen::MatrixXd> z,
+                        Eigen::Ref<Eigen::MatrixXd> y, Eigen::Ref<Eigen::MatrixXd> t,
+                        Eigen::Ref<Eigen::MatrixXd> w, Eigen::Ref<Eigen::MatrixXd> wt) {
+    const Eigen::Index rows = qr.rows();
+    form_wy(qr, tau, k, y, t);
+    // (z Q)[:, k:] = z[:, k:] - (z Y) T Y[k:, :]^T: the first k columns are never formed.
+    // Column operations on the triangular factors (Y unit lower trapezoidal, T upper triangular):
+    // at these sizes (36 x 24 at most) a general matrix product spends more on packing than on
+    // arithmetic.
+    const Eigen::Index n = z.rows();
+    for (Eigen::Index j = 0; j < k; ++j) {
+        auto wj = w.col(j).head(n);
+        wj = z.col(j);
+        for (Eigen::Index c = j + 1; c < rows; ++c)
+            if (y(c, j) != 0.0) wj += y(c, j) * z.col(c);
+    }
+    for (Eigen::Index j = k - 1; j >= 0; --j) {  // wt = w t, t upper triangular
+        auto col = wt.col(j).head(n);
+        col = t(j, j) * w.col(j).head(n);
+        for (Eigen::Index i = 0; i < j; ++i)
+            if (t(i, j) != 0.0) col += t(i, j) * w.col(i).head(n);
+    }
+    for (Eigen::Index c = k; c < rows; ++c) {
+        auto zc = z.col(c);
+        for (Eigen::Index j = 0; j < k; ++j)
+            if (y(c, j) != 0.0) zc -= y(c, j) * wt.col(j).head(n);
+    }
 }
 
 bool all_finite(const Eigen::Ref<const Eigen::MatrixXd>& a) {
