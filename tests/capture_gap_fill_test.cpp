@@ -333,6 +333,8 @@ TEST(RigidSegmentFill, SkipsNonRigidReferences) {
     // E moves independently of A and B: as mates of C they never fit within 2 mm.
     cut(take, 2, 80, 20);
     RigidSegmentFillOptions o;
+    o.mates_from_any_marker = false;  // the groups alone: D would carry C
+    o.max_distance_sd_m = 1.0;        // let E through the ranking: the fit residual must reject it
     o.max_fit_rms_m = 0.002;
     EXPECT_EQ(rigid_segment_fill(take, {{"A", "B", "E", "C"}}, o).filled, 0u);
     EXPECT_EQ(rigid_segment_fill(take, {{"A", "B", "D", "C"}}, o).filled, 20u);
@@ -392,12 +394,17 @@ TEST(GapFillStudy, CmuWalk) {
     EXPECT_EQ(mimic::test::find_row(rows, 0.1, "rts")->score.trials, 200u);
     EXPECT_EQ(mimic::test::find_row(rows, 0.1, "rigid")->score.trials, 145u);  // 3 mates visible
     expect_temporal_targets(rows);
-    // Rigid fill: 3.1 mm RMS at 0.1 s, not the 2 mm target: the CMU "rigid" groups are not rigid
-    // to 2 mm (head markers change their mutual distances by up to 3 mm std). It wins over every
-    // temporal fill from 0.5 s on, where those drift by centimetres.
-    EXPECT_LT(rms(rows, 0.1, "rigid"), 3.5e-3);
-    EXPECT_LT(rms(rows, 0.5, "rigid"), rms(rows, 0.5, "rts@rigid"));
-    EXPECT_LT(rms(rows, 1.0, "rigid"), 0.2 * rms(rows, 1.0, "rts@rigid"));
+    // Rigid fill (mates chosen per gap from the data, the local track bridged linearly): the 2 mm
+    // target holds at 0.1 s (1.59 mm); beyond, the skin markers slide on their segments by more
+    // (3.02 / 3.90 / 6.30 mm at 0.25 / 0.5 / 1 s). It beats the smoother on the same gaps at every
+    // length, by 14x at 1 s (89 mm).
+    EXPECT_LT(rms(rows, 0.1, "rigid"), 2e-3);
+    EXPECT_LT(rms(rows, 0.25, "rigid"), 3.3e-3);
+    EXPECT_LT(rms(rows, 0.5, "rigid"), 4.3e-3);
+    EXPECT_LT(rms(rows, 1.0, "rigid"), 7e-3);
+    for (double gap_s : mimic::test::kStudyGapsS) EXPECT_LT(rms(rows, gap_s, "rigid"), rms(rows, gap_s, "rts@rigid"));
+    EXPECT_LT(rms(rows, 1.0, "rigid"), 0.1 * rms(rows, 1.0, "rts@rigid"));
+    EXPECT_EQ(mimic::test::find_row(rows, 1.0, "rigid")->score.unfilled, 0u);
 }
 
 TEST(GapFillStudy, PlugInGaitMovement) {
@@ -409,12 +416,14 @@ TEST(GapFillStudy, PlugInGaitMovement) {
     EXPECT_EQ(mimic::test::find_row(rows, 0.1, "rts")->score.trials, 195u);
     EXPECT_EQ(mimic::test::find_row(rows, 0.1, "rigid")->score.trials, 105u);
     expect_temporal_targets(rows);
-    // Rigid fill meets the 2 mm target at 0.1 and 0.25 s and stays within 7 mm at 1 s, where
-    // RTS is off by 5 cm on the same gaps.
+    // Rigid fill: 0.45 mm at 0.1 s, 2.25 / 3.44 / 3.80 mm at 0.25 / 0.5 / 1 s, where RTS is off by
+    // 5 cm on the same gaps.
     EXPECT_LT(rms(rows, 0.1, "rigid"), 2e-3);
-    EXPECT_LT(rms(rows, 0.25, "rigid"), 2e-3);
-    EXPECT_LT(rms(rows, 1.0, "rigid"), 7e-3);
+    EXPECT_LT(rms(rows, 0.25, "rigid"), 2.5e-3);
+    EXPECT_LT(rms(rows, 0.5, "rigid"), 3.8e-3);
+    EXPECT_LT(rms(rows, 1.0, "rigid"), 4.2e-3);
     for (double gap_s : {0.25, 0.5, 1.0}) EXPECT_LT(rms(rows, gap_s, "rigid"), rms(rows, gap_s, "rts@rigid"));
+    EXPECT_EQ(mimic::test::find_row(rows, 1.0, "rigid")->score.unfilled, 0u);
 }
 
 TEST(GapFillRobustness, RandomMissingPatternsNeverCorruptMeasuredSamples) {

@@ -1,10 +1,14 @@
 #include "rigid_segment_fill.hpp"
 
 #include <algorithm>
-#include <optional>
+#include <cmath>
+#include <limits>
 
+#include "butterworth.hpp"
 #include "gap_runs.hpp"
+#include "interpolation_gap_fill.hpp"
 #include "rigid_fit.hpp"
+#include "segment_mates.hpp"
 
 namespace mimic::capture {
 
@@ -14,56 +18,106 @@ bool measured(const MarkerTake& take, std::size_t f, std::size_t m) {
     return take.visible(f, m) && !take.filled(f, m);
 }
 
-// Mates of `marker` measured at frame f, from the group (containing marker) with the most of them.
-std::vector<std::size_t> best_mates(const MarkerTake& take, std::size_t f, std::size_t marker,
-                                    const ResolvedSegmentGroups& groups) {
-    std::vector<std::size_t> best, mates;
-    for (const auto& group : groups.groups) {
-        if (std::find(group.begin(), group.end(), marker) == group.end()) continue;
-        mates.clear();
-        for (std::size_t m : group)
-            if (m != marker && measured(take, f, m)) mates.push_back(m);
-        if (mates.size() > best.size()) best = mates;
-    }
-    return best;
-}
-
 Eigen::Matrix3Xd gather(const MarkerTake& take, std::size_t f, const std::vector<std::size_t>& markers) {
     Eigen::Matrix3Xd p(3, Eigen::Index(markers.size()));
     for (std::size_t i = 0; i < markers.size(); ++i) p.col(Eigen::Index(i)) = take.at(f, markers[i]);
     return p;
 }
 
-// Reference frames on one side of a gap: up to `count` frames nearest the gap where the marker
-// and all its mates are measured. step = -1 searches backwards from `start`, +1 forwards.
-std::vector<std::size_t> reference_frames(const MarkerTake& take, std::size_t marker,
-                                          const std::vector<std::size_t>& mates, long start, long step,
-                                          std::size_t count) {
-    std::vector<std::size_t> refs;
-    for (long f = start; f >= 0 && f < long(take.frame_count()) && refs.size() < count; f += step) {
-        const auto uf = std::size_t(f);
-        if (!measured(take, uf, marker)) continue;
-        if (std::all_of(mates.begin(), mates.end(), [&](std::size_t m) { return measured(take, uf, m); }))
-            refs.push_back(uf);
+// Every marker sharing a segment group with `marker`.
+std::vector<std::size_t> candidate_mates(std::size_t marker, const ResolvedSegmentGroups& groups) {
+    std::vector<std::size_t> out;
+    for (const auto& group : groups.groups) {
+        if (std::find(group.begin(), group.end(), marker) == group.end()) continue;
+        for (std::size_t m : group)
+            if (m != marker && std::find(out.begin(), out.end(), m) == out.end()) out.push_back(m);
     }
-    return refs;
+    return out;
 }
 
-// Mean placement of the marker at the current mates' pose, from each reference frame's geometry.
-std::optional<Eigen::Vector3d> place_from(const MarkerTake& take, std::size_t marker,
-                                          const std::vector<std::size_t>& mates,
-                                          const std::vector<std::size_t>& refs, const Eigen::Matrix3Xd& now,
-                                          double max_fit_rms) {
-    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-    std::size_t used = 0;
-    for (std::size_t r : refs) {
-        const RigidFit fit = fit_rigid(gather(take, r, mates), now);
-        if (fit.rms_m > max_fit_rms) continue;
-        sum += fit.transform * Eigen::Vector3d(take.at(r, marker));
-        ++used;
+// The best `max_mates` ranked mates measured at frame f.
+std::vector<std::size_t> mates_at(const MarkerTake& take, std::size_t f, const std::vector<RankedMate>& ranked,
+                                  std::size_t max_mates) {
+    std::vector<std::size_t> out;
+    for (const RankedMate& r : ranked) {
+        if (out.size() == max_mates) break;
+        if (measured(take, f, r.marker)) out.push_back(r.marker);
     }
-    if (used == 0) return std::nullopt;
-    return sum / double(used);
+    return out;
+}
+
+// Bridges the gaps of the one-marker local track. The smoothed spline runs through the low-passed
+// samples (so frame-to-frame jitter of the mates' fit does not set the end slopes) and adds the
+// residual of the two edge samples, interpolated linearly, so the bridge still meets both ends.
+void bridge_local_track(MarkerTake& local, const RigidSegmentFillOptions& options) {
+    InterpolationGapFillOptions bridge;
+    bridge.max_gap_s = std::numeric_limits<double>::infinity();
+    if (options.local_fill == LocalFill::linear) {
+        linear_fill_marker(local, 0, bridge);
+        return;
+    }
+    if (options.local_fill == LocalFill::spline) {
+        cubic_spline_fill_marker(local, 0, bridge);
+        return;
+    }
+    MarkerTake smooth = local;
+    ButterworthOptions lp;
+    lp.cutoff_hz = std::min(options.local_cutoff_hz, 0.45 * local.rate_hz());
+    zero_phase_lowpass(smooth, lp);
+    cubic_spline_fill_marker(smooth, 0, bridge);
+    for (const auto& g : find_gaps(local, 0)) {
+        if (!g.interior()) continue;
+        const Eigen::Vector3d r0 = local.at(g.first - 1, 0) - smooth.at(g.first - 1, 0);
+        const Eigen::Vector3d r1 = local.at(g.end(), 0) - smooth.at(g.end(), 0);
+        for (std::size_t f = g.first; f < g.end(); ++f) {
+            if (!smooth.visible(f, 0)) continue;
+            const double w = double(f - g.first + 1) / double(g.count + 1);
+            local.at(f, 0) = Eigen::Vector3d(smooth.at(f, 0)) + (1.0 - w) * r0 + w * r1;
+            local.mark_filled(f, 0);
+        }
+    }
+}
+
+// Fills frames [first, end) of `marker` (all inside one gap of the marker, every frame with the
+// same measured `mates`) from the marker's track in the mates' frame over [w0, w1).
+std::size_t fill_run(MarkerTake& take, std::size_t marker, const std::vector<std::size_t>& mates, std::size_t first,
+                     std::size_t end, std::size_t w0, std::size_t w1, const RigidSegmentFillOptions& options) {
+    const Eigen::Matrix3Xd reference = gather(take, first, mates);
+    const std::size_t n = w1 - w0;
+    // Pose of the mates (reference -> frame) per window frame; unusable frames keep NaN.
+    std::vector<Eigen::Isometry3d> pose(n);
+    std::vector<unsigned char> pose_ok(n, 0);
+    MarkerTake local({"local"}, take.rate_hz(), n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const std::size_t f = w0 + i;
+        if (!std::all_of(mates.begin(), mates.end(), [&](std::size_t m) { return measured(take, f, m); })) continue;
+        const RigidFit fit = fit_rigid(reference, gather(take, f, mates));
+        if (!(fit.rms_m <= options.max_fit_rms_m)) continue;
+        pose[i] = fit.transform;
+        pose_ok[i] = 1;
+        if (measured(take, f, marker)) local.at(i, 0) = fit.transform.inverse() * Eigen::Vector3d(take.at(f, marker));
+    }
+    // Bridge the local track; what the bridge cannot reach (one side only) holds the nearest sample.
+    bridge_local_track(local, options);
+    std::size_t filled = 0;
+    for (std::size_t f = first; f < end; ++f) {
+        const std::size_t i = f - w0;
+        if (!pose_ok[i]) continue;
+        Eigen::Vector3d c = local.at(i, 0);
+        if (!c.allFinite()) {
+            std::size_t best = n;
+            for (std::size_t j = 0; j < n; ++j)
+                if (local.visible(j, 0) && !local.filled(j, 0) &&
+                    (best == n || (j > i ? j - i : i - j) < (best > i ? best - i : i - best)))
+                    best = j;
+            if (best == n) continue;
+            c = local.at(best, 0);
+        }
+        take.at(f, marker) = pose[i] * c;
+        take.mark_filled(f, marker);
+        ++filled;
+    }
+    return filled;
 }
 
 }  // namespace
@@ -90,34 +144,51 @@ ResolvedSegmentGroups resolve_segment_groups(const MarkerTake& take, const Segme
 std::size_t rigid_segment_fill_marker(MarkerTake& take, std::size_t marker, const ResolvedSegmentGroups& groups,
                                       const RigidSegmentFillOptions& options) {
     const std::size_t min_mates = std::max<std::size_t>(options.min_mates, 3);
-    std::size_t filled = 0;
+    const std::size_t max_mates = std::max(options.max_mates, min_mates);
+    std::vector<std::size_t> candidates = candidate_mates(marker, groups);
+    if (options.mates_from_any_marker) {
+        candidates.clear();
+        for (std::size_t m = 0; m < take.marker_count(); ++m)
+            if (m != marker) candidates.push_back(m);
+    }
+    if (candidates.size() < min_mates) return 0;
+    const std::size_t frames = take.frame_count();
+    const std::size_t rank_window = frames_for(options.rank_window_s, take.rate_hz());
+    const std::size_t local_window = std::max<std::size_t>(frames_for(options.local_window_s, take.rate_hz()), 1);
     const double min_gap_frames = options.min_gap_s * take.rate_hz();
+    std::size_t filled = 0;
     for (const auto& g : find_gaps(take, marker)) {
         if (double(g.count) < min_gap_frames) continue;
-        // The mate set can change inside a gap; references are searched again only when it does.
-        std::vector<std::size_t> mates, refs_before, refs_after;
-        for (std::size_t f = g.first; f < g.end(); ++f) {
-            const auto now_mates = best_mates(take, f, marker, groups);
-            if (now_mates.size() < min_mates) continue;
-            if (now_mates != mates) {
-                mates = now_mates;
-                refs_before = reference_frames(take, marker, mates, long(g.first) - 1, -1, options.reference_frames);
-                refs_after = reference_frames(take, marker, mates, long(g.end()), +1, options.reference_frames);
+        const std::size_t r0 = g.first > rank_window ? g.first - rank_window : 0;
+        const std::size_t r1 = std::min(frames, g.end() + rank_window);
+        const auto ranked = rank_mates_by_rigidity(take, marker, candidates, r0, r1, std::min<std::size_t>(10, rank_window),
+                                                   options.max_distance_sd_m);
+        if (ranked.size() < min_mates) continue;
+        const std::size_t w0 = g.first > local_window ? g.first - local_window : 0;
+        const std::size_t w1 = std::min(frames, g.end() + local_window);
+        // Mates measured throughout the gap: the set that best carries the marker next to the gap.
+        std::vector<std::size_t> pool;
+        for (const RankedMate& r : ranked) {
+            bool throughout = true;
+            for (std::size_t f = g.first; f < g.end() && throughout; ++f) throughout = measured(take, f, r.marker);
+            if (throughout) pool.push_back(r.marker);
+        }
+        if (options.choose_by_prediction && pool.size() >= min_mates) {
+            const auto choice = choose_mates_by_prediction(take, marker, pool, g.first, g.end(),
+                                                           std::min(g.count, rank_window), min_mates, max_mates);
+            if (!choice.mates.empty()) {
+                filled += fill_run(take, marker, choice.mates, g.first, g.end(), w0, w1, options);
+                continue;
             }
-            const Eigen::Matrix3Xd now = gather(take, f, mates);
-            const auto before = place_from(take, marker, mates, refs_before, now, options.max_fit_rms_m);
-            const auto after = place_from(take, marker, mates, refs_after, now, options.max_fit_rms_m);
-            if (!before && !after) continue;
-            Eigen::Vector3d p;
-            if (before && after) {
-                const double w = double(f - g.first + 1) / double(g.count + 1);
-                p = (1.0 - w) * *before + w * *after;
-            } else {
-                p = before ? *before : *after;
-            }
-            take.at(f, marker) = p;
-            take.mark_filled(f, marker);
-            ++filled;
+        }
+        // Otherwise runs of gap frames carried by the same mates (the set changes when a mate is lost).
+        std::size_t f = g.first;
+        while (f < g.end()) {
+            const auto mates = mates_at(take, f, ranked, max_mates);
+            std::size_t e = f + 1;
+            while (e < g.end() && mates_at(take, e, ranked, max_mates) == mates) ++e;
+            if (mates.size() >= min_mates) filled += fill_run(take, marker, mates, f, e, w0, w1, options);
+            f = e;
         }
     }
     return filled;

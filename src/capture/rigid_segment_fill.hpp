@@ -1,10 +1,9 @@
 // Rigid-segment gap filling, as capture suites do it ("rigid body fill" in Vicon Nexus, "cluster
 // fill" elsewhere): markers on one body segment keep their mutual distances, so a lost marker is
-// rebuilt from its visible segment mates. Its coordinates in the mates' frame are taken from the
-// frames nearest the gap where all of them are seen (a least-squares rigid fit, rigid_fit.hpp),
-// and it is placed in each gap frame by the rigid motion of the mates since then. Frames before
-// and after the gap each give a placement; they are blended linearly across the gap, which also
-// follows the slow drift of skin markers over the segment.
+// rebuilt from its visible segment mates. The mates are chosen from the data (those whose distance
+// to the marker varies least, segment_mates.hpp); the marker's coordinates in the mates' frame
+// (a least-squares rigid fit per frame, rigid_fit.hpp) are bridged across the gap from the frames
+// on both sides, and carried back into the lab by the mates' motion in each gap frame.
 //
 // Segment groups are data (marker names per segment, a marker may sit in several groups, e.g. a
 // joint marker on both adjacent segments); the marker-set profiles provide them. Names the take
@@ -21,21 +20,37 @@ namespace mimic::capture {
 
 using SegmentGroups = std::vector<std::vector<std::string>>;
 
+// How the marker's coordinates in its mates' frame are bridged across the gap (they move slowly:
+// skin sliding over the segment). Linear: between the two nearest samples; spline: the natural
+// cubic spline through the samples of local_window_s on both sides.
+enum class LocalFill { linear, spline, smoothed_spline };
+
 struct RigidSegmentFillOptions {
     // Three non-collinear points define a rigid frame; fewer cannot (a rotation is unknown).
     std::size_t min_mates = 3;
-    // Reference frames taken on each side of a gap; their placements are averaged. Skin markers
-    // deform the "rigid" segment slowly (the head markers of the CMU take change their mutual
-    // distances by 1.6-2.9 mm standard deviation), so the frame nearest the gap is the best
-    // reference: averaging 5 or 20 frames was worse on both real takes (docs/capture-cleaning.md);
-    // more only helps on noisy data.
-    std::size_t reference_frames = 1;
-    // A reference whose mates do not fit the current mates within this residual means the
-    // "segment" is not rigid there (a mislabel or a soft-tissue swing): it is not used.
-    double max_fit_rms_m = 0.01;
-    // Gaps shorter than this are left to the temporal fills: over a short gap the RTS smoother is
-    // more exact than a skin-marker segment (CMU 0.1 s: 1.9 mm vs 3.1 mm), over a long one the
-    // segment wins by far (CMU 1 s: 13 mm vs 89 mm). 0: every gap.
+    // The mates are the candidates (the marker's segment groups) whose distances to the marker
+    // vary least over rank_window_s on each side of the gap (segment_mates.hpp); the best
+    // max_mates measured in a gap frame carry it. Candidates whose distance spread exceeds
+    // max_distance_sd_m are not on its rigid body and never used.
+    std::size_t max_mates = 4;
+    double rank_window_s = 1.0;
+    double max_distance_sd_m = 0.02;
+    // Among the mates measured throughout a gap, pick the set (3..max_mates) that best predicts
+    // the marker on the frames next to the gap (segment_mates.hpp); off: the max_mates least spread.
+    bool choose_by_prediction = true;
+    // Candidates: the marker's segment groups, or (true) every marker of the take.
+    bool mates_from_any_marker = true;
+    // The marker is expressed in its mates' frame on the frames around the gap, that local track is
+    // bridged (local_fill), and the bridge is carried back by the mates' rigid motion: the fill
+    // meets the measured samples at both ends and follows the skin's slow slide. A gap with one
+    // side only (start or end of the take) holds the nearest local position.
+    LocalFill local_fill = LocalFill::linear;
+    double local_window_s = 0.25;
+    double local_cutoff_hz = 6.0;  // smoothed_spline: low-pass of the local track
+    // A frame whose mates do not fit the reference pose within this residual means the "segment"
+    // is not rigid there (a mislabel or a soft-tissue swing): it is not used.
+    double max_fit_rms_m = 0.05;
+    // Gaps shorter than this are left to the temporal fills. 0: every gap.
     double min_gap_s = 0.0;
 };
 
