@@ -1,24 +1,23 @@
 // Capture-cleaning speed (issue 3, part 5):
 //   - online, per frame of 41 markers: Kalman step + causal Butterworth, against a plain copy of
-//     the frame (the floor of any per-frame stage); the budget is 5 us per frame with the HN model.
+//     the frame (the floor of any per-frame stage); the budget is 5 us per frame with the HN model
+//     (bench_hn measures the whole online pipeline).
 //   - offline, per take: RTS fill + zero-phase Butterworth, against copying the take and against
 //     linear interpolation; reported as frames per second (items_per_second).
 // Input: cmu_02_05.c3d (1854 frames, 41 markers) with a 0.25 s gap cut in every marker, or a
 // synthetic take of the same size when the data is absent.
 #include <algorithm>
-#include <cstring>
 #include <random>
 #include <vector>
 
 #include <benchmark/benchmark.h>
 
-#include "formats/c3d_reader.hpp"
 #include "src/capture/butterworth.hpp"
 #include "src/capture/interpolation_gap_fill.hpp"
 #include "src/capture/kalman_gap_fill.hpp"
 #include "src/capture/rts_gap_fill.hpp"
 #include "tests/capture_synthetic.hpp"
-#include "tests/test_support.hpp"
+#include "tests/bench/cmu_walk_take.hpp"
 
 namespace {
 
@@ -26,8 +25,8 @@ using mimic::MarkerTake;
 
 const MarkerTake& take_with_gaps() {
     static const MarkerTake take = [] {
-        const std::string path = mimic::test::data_file("mocap/cmu_02_05.c3d");
-        MarkerTake t = path.empty() ? mimic::test::smooth_take(41, 120.0, 1854, 0.5e-3) : mimic::read_c3d(path);
+        const MarkerTake* cmu = mimic::bench::cmu_walk_take();
+        MarkerTake t = cmu ? *cmu : mimic::test::smooth_take(41, 120.0, 1854, 0.5e-3);
         std::mt19937_64 rng(3);
         const std::size_t gap = 30;
         for (std::size_t m = 0; m < t.marker_count(); ++m) {
@@ -39,19 +38,7 @@ const MarkerTake& take_with_gaps() {
     return take;
 }
 
-void BM_OnlineCopyFrame(benchmark::State& state) {
-    const MarkerTake& take = take_with_gaps();
-    const std::size_t n = take.marker_count() * 3;
-    std::vector<double> out(n);
-    std::size_t f = 0;
-    for (auto _ : state) {
-        std::memcpy(out.data(), &take.positions()[f * n], n * sizeof(double));
-        benchmark::DoNotOptimize(out.data());
-        benchmark::ClobberMemory();
-        f = (f + 1) % take.frame_count();
-    }
-    state.SetItemsProcessed(std::int64_t(state.iterations()));
-}
+void BM_OnlineCopyFrame(benchmark::State& state) { mimic::bench::copy_frames(state, take_with_gaps()); }
 BENCHMARK(BM_OnlineCopyFrame);
 
 void BM_OnlineKalmanButterworthFrame(benchmark::State& state) {

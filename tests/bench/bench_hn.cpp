@@ -1,46 +1,30 @@
-// HN model speed (issue 3): the causal per-frame step (HnBuilder::step) on the calibrated CMU take
-// (41 markers), against copying the frame (the floor of any per-frame stage), and the whole human
-// side of a take (clean, calibrate, HN) as frames per second. The online budget is 5 us per frame
-// for cleaning plus HN (bench_capture measures the online cleaning step).
-#include <cstring>
+// Human-side speed (issue 3): on the CMU walk (41 markers), against copying one frame (the floor
+// of any per-frame stage):
+//   - online, per frame: the HN step alone (HnBuilder::step) and the whole online pipeline
+//     (OnlineHumanPipeline::step: Kalman gap fill, causal Butterworth, floor frame, HN); the
+//     budget is 5 us per frame;
+//   - offline, per take: build_human_take (rigid + RTS fill, zero-phase Butterworth, floor
+//     calibration, HN) as frames per second (items_per_second).
 #include <vector>
 
 #include <benchmark/benchmark.h>
 
-#include "formats/c3d_reader.hpp"
 #include "src/hn/hn_take.hpp"
-#include "tests/test_support.hpp"
+#include "src/hn/online_human_pipeline.hpp"
+#include "tests/bench/cmu_walk_take.hpp"
 
 namespace {
 
 using namespace mimic;
 
-const MarkerTake* raw_take() {
-    static const MarkerTake* take = [] {
-        const std::string path = test::data_file("mocap/cmu_02_05.c3d");
-        return path.empty() ? nullptr : new MarkerTake(read_c3d(path));
-    }();
-    return take;
-}
-
 const HumanTake* human_take() {
-    static const HumanTake* human = raw_take() ? new HumanTake(build_human_take(*raw_take())) : nullptr;
+    static const HumanTake* human = bench::cmu_walk_take() ? new HumanTake(build_human_take(*bench::cmu_walk_take())) : nullptr;
     return human;
 }
 
 void BM_CopyFrame(benchmark::State& state) {
-    if (!human_take()) return state.SkipWithError("cmu_02_05.c3d missing");
-    const MarkerTake& take = human_take()->markers;
-    const std::size_t n = take.marker_count() * 3;
-    std::vector<double> out(n);
-    std::size_t f = 0;
-    for (auto _ : state) {
-        std::memcpy(out.data(), &take.positions()[f * n], n * sizeof(double));
-        benchmark::DoNotOptimize(out.data());
-        benchmark::ClobberMemory();
-        f = (f + 1) % take.frame_count();
-    }
-    state.SetItemsProcessed(std::int64_t(state.iterations()));
+    if (!bench::cmu_walk_take()) return state.SkipWithError("cmu_02_05.c3d missing");
+    bench::copy_frames(state, *bench::cmu_walk_take());
 }
 BENCHMARK(BM_CopyFrame);
 
@@ -60,13 +44,39 @@ void BM_HnStep(benchmark::State& state) {
 }
 BENCHMARK(BM_HnStep);
 
-void BM_HumanSideWholeTake(benchmark::State& state) {
-    if (!raw_take()) return state.SkipWithError("cmu_02_05.c3d missing");
+// The raw take streamed through the online pipeline, calibrated from the offline take's standing
+// start (as a live session calibrates before it streams).
+void BM_OnlinePipelineFrame(benchmark::State& state) {
+    if (!human_take()) return state.SkipWithError("cmu_02_05.c3d missing");
+    const HumanTake& h = *human_take();
+    const MarkerTake& raw = *bench::cmu_walk_take();
+    HnBuilder hn(h.marker_set);
+    hn.calibrate_neutral(h.markers, h.calibration.stand_begin, h.calibration.stand_end);
+    OnlineHumanPipeline pipeline(raw.marker_count(), raw.rate_hz(), h.calibration, hn);
+    const std::size_t n = raw.marker_count() * 3;
+    HnFrame frame;
+    std::size_t f = 0;
     for (auto _ : state) {
-        HumanTake h = build_human_take(*raw_take());
+        pipeline.step({&raw.positions()[f * n], n}, frame);
+        benchmark::DoNotOptimize(frame);
+        if (++f == raw.frame_count()) {
+            f = 0;  // the take starts over: so does the stream
+            pipeline.reset();
+        }
+    }
+    state.SetItemsProcessed(std::int64_t(state.iterations()));
+    state.SetLabel(std::to_string(raw.marker_count()) + " markers");
+}
+BENCHMARK(BM_OnlinePipelineFrame);
+
+void BM_HumanSideWholeTake(benchmark::State& state) {
+    if (!bench::cmu_walk_take()) return state.SkipWithError("cmu_02_05.c3d missing");
+    const MarkerTake& raw = *bench::cmu_walk_take();
+    for (auto _ : state) {
+        HumanTake h = build_human_take(raw);
         benchmark::DoNotOptimize(h.hn.data());
     }
-    state.SetItemsProcessed(std::int64_t(state.iterations() * raw_take()->frame_count()));
+    state.SetItemsProcessed(std::int64_t(state.iterations() * raw.frame_count()));
 }
 BENCHMARK(BM_HumanSideWholeTake)->Unit(benchmark::kMillisecond);
 
