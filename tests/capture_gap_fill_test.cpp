@@ -357,16 +357,13 @@ double rms(const std::vector<mimic::test::GapFillStudyRow>& rows, double gap_s, 
     return row ? row->score.rms_m : 0.0;
 }
 
-// Targets shared by both takes: RTS below the cubic spline (a tie within 2% allowed at 0.1 s,
-// where both sit at the noise floor of the edge samples), both far below linear; the online
+// Targets shared by both takes: RTS below the cubic spline at every length (its measurement sigma
+// taken from each track's noise: 0.85-0.96x the spline's error), both far below linear; the online
 // Kalman filter, predicting from one side only, is the worst but fills every sample.
 void expect_temporal_targets(const std::vector<mimic::test::GapFillStudyRow>& rows) {
     for (double gap_s : mimic::test::kStudyGapsS) {
         const double rts = rms(rows, gap_s, "rts"), spline = rms(rows, gap_s, "spline");
-        if (gap_s < 0.2)
-            EXPECT_LT(rts, 1.02 * spline) << gap_s << " s";
-        else
-            EXPECT_LT(rts, spline) << gap_s << " s";
+        EXPECT_LT(rts, spline) << gap_s << " s";
         EXPECT_LT(spline, rms(rows, gap_s, "linear")) << gap_s << " s";
         EXPECT_GT(rms(rows, gap_s, "kalman"), rts) << gap_s << " s";
         EXPECT_EQ(mimic::test::find_row(rows, gap_s, "kalman")->score.unfilled, 0u);

@@ -12,5 +12,8 @@ namespace mimic::capture {
 // Per-coordinate noise standard deviation, m, over all markers and axes (0 when the take has no
 // four consecutive visible samples).
 double estimate_measurement_sigma(const MarkerTake& take);
+// The same from one marker's track.
+double estimate_measurement_sigma(const MarkerTake& take, std::size_t marker);
 
 }  // namespace mimic::capture
+

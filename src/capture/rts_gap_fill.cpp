@@ -2,9 +2,11 @@
 
 #include <Eigen/Cholesky>
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "gap_runs.hpp"
+#include "measurement_noise.hpp"
 
 namespace mimic::capture {
 
@@ -66,7 +68,12 @@ void write_position(MarkerTake& take, std::size_t f, std::size_t marker, const E
 std::size_t rts_fill_marker(MarkerTake& take, std::size_t marker, const RtsGapFillOptions& options) {
     const auto gaps = find_gaps(take, marker);
     if (gaps.empty() || (gaps.size() == 1 && gaps[0].count == take.frame_count())) return 0;
-    const auto model = make_constant_acceleration_model(take.rate_hz(), options.model);
+    ConstantAccelerationOptions model_options = options.model;
+    if (options.measurement_sigma_scale_m > 0.0)
+        model_options.measurement_sigma_m =
+            std::max(std::sqrt(options.measurement_sigma_scale_m * estimate_measurement_sigma(take, marker)),
+                     options.min_measurement_sigma_m);
+    const auto model = make_constant_acceleration_model(take.rate_hz(), model_options);
     const std::size_t max_gap = frames_for(options.max_gap_s, take.rate_hz());
     const std::size_t max_edge = frames_for(options.max_edge_s, take.rate_hz());
 

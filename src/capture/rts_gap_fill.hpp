@@ -28,6 +28,14 @@ struct RtsGapFillOptions {
     // Constant-acceleration extrapolation error grows as t^2 (about 1 cm after 0.1 s for a typical
     // limb marker), so only a short stretch of an edge gap is filled.
     double max_edge_s = 0.1;
+    // > 0: the measurement sigma of each marker is the geometric mean of this scale and the noise
+    // of its own track (estimate_measurement_sigma), at least min_measurement_sigma_m;
+    // 0: model.measurement_sigma_m. The sigma sets how much the smoother trusts the samples at the
+    // gap edges against the model: a noisier track (CMU 02_05: 0.09 mm) wants smoother edges, a
+    // clean one (the Plug-in Gait trial: 0.003 mm) stiffer ones, and a truly noisy one (1 mm) about
+    // its noise. The geometric mean follows all three (docs/capture-cleaning.md has the sweep).
+    double measurement_sigma_scale_m = 5e-3;
+    double min_measurement_sigma_m = 1e-5;
 };
 
 // Fills every marker; returns the number of samples filled.
