@@ -59,7 +59,7 @@ HumanTake build_human_take(MarkerTake take, const HumanOptions& options) {
 
     if (options.cleaning.fill_gaps) {
         // Rigid first, on the long gaps: where three segment mates are measured it rebuilds the
-        // marker from the segment's own motion (docs/capture-cleaning.md: 6-13 mm RMS over 1 s
+        // marker from the segment's own motion (docs/capture-cleaning.md: 3.8-6.3 mm RMS over 1 s
         // gaps on the real takes, where the smoother is off by 5-9 cm); the smoother then
         // bridges what is left from both sides.
         std::size_t rigid = 0;

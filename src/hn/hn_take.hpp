@@ -25,7 +25,8 @@ namespace mimic {
 struct CleaningOptions {
     bool rigid_fill = true;          // needs the profile's segments; with fill_gaps only
     // Gaps of 0.3 s and more (docs/capture-cleaning.md: from 0.25-0.5 s on the segment beats the
-    // smoother on both real takes; below, the smoother is better on the CMU take).
+    // smoother on both real takes; below, the smoother is better on the Plug-in Gait take: 0.14 vs
+    // 0.45 mm at 0.1 s).
     capture::RigidSegmentFillOptions rigid = [] {
         capture::RigidSegmentFillOptions o;
         o.min_gap_s = 0.3;
