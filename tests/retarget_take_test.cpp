@@ -75,7 +75,8 @@ double reachable_rms(const TakeRun& r, const char* wrist) {
     return r.metrics["rms"][wrist]["reachable"]["total"].get<double>();
 }
 
-// Values measured on 2026-12-14 with the solver on main then (docs/retarget.md, "Quality"); the
+// Values measured on 2026-12-14 with the FrameSolver of docs/retarget.md (predictive warm start,
+// level-wise stall rule, light damping, 0.05 rad trust region; "Quality today" there); the
 // bounds leave a margin above them. Where the issue's target (table 4.1 or half of table 3.3) is
 // met the bound is the target itself.
 
@@ -86,12 +87,15 @@ TEST(RetargetTake, Cmu0205OnHrp2) {
     EXPECT_EQ(r.summary.frames, 1854);
     EXPECT_EQ(r.metrics["frames"], 1854);
     EXPECT_DOUBLE_EQ(r.metrics["rate_hz"].get<double>(), 120.0);
-    EXPECT_LE(rms(r, "com_xy_m"), 1e-3);            // measured 0.001 mm
+    EXPECT_LE(rms(r, "com_xy_m"), 1e-3);            // measured 0.05 mm
     // A fast take (right hand 1.2 m/s median, 2.8 m/s peak; the thesis's limit was 1 m/s): the
-    // head lags within the joint velocity limits (measured 5.7 mm, issue target 1 mm).
-    EXPECT_LE(rms(r, "head_position_m"), 8e-3);   // measured 5.4 mm
-    EXPECT_LE(reachable_rms(r, "left_wrist_position_m"), 0.30);   // measured 0.246 m
-    EXPECT_LE(reachable_rms(r, "right_wrist_position_m"), 0.35);  // measured 0.279 m
+    // head lags within the joint velocity limits (issue target 1 mm).
+    EXPECT_LE(rms(r, "head_position_m"), 8e-3);   // measured 4.9 mm
+    EXPECT_LE(reachable_rms(r, "left_wrist_position_m"), 0.30);   // measured 0.246 m (target 0.01)
+    EXPECT_LE(reachable_rms(r, "right_wrist_position_m"), 0.35);  // measured 0.303 m (target 0.01)
+    // The stall rule: about 1.7 iterations per frame (9.4 with "error < 1e-6 or 20 iterations").
+    EXPECT_LE(r.metrics["ik"]["iterations_mean"].get<double>(), 2.5);
+    EXPECT_EQ(r.metrics["ik"]["frames_at_iteration_cap"], 0);
     EXPECT_GT(r.metrics["rms"]["right_wrist_position_m"]["unreachable"]["frames"].get<int>(), 0);
 }
 
@@ -101,24 +105,26 @@ TEST(RetargetTake, PigStaticTrialOnHrp2) {
     const TakeRun r = run(take, hrp2(), "static_hrp2");
     expect_files_and_no_nan(r, hrp2());
     EXPECT_EQ(r.summary.frames, 498);
-    EXPECT_LE(rms(r, "com_xy_m"), 1e-3);         // measured 0.0002 mm
-    EXPECT_LE(rms(r, "head_position_m"), 1e-3);  // measured 0.038 mm
+    EXPECT_LE(rms(r, "com_xy_m"), 1e-3);         // measured 0.00002 mm
+    EXPECT_LE(rms(r, "head_position_m"), 1e-3);  // measured 0.0001 mm
     const double left = reachable_rms(r, "left_wrist_position_m"), right = reachable_rms(r, "right_wrist_position_m");
-    EXPECT_LE(left, 10e-3);   // measured 0.6 mm
-    EXPECT_LE(right, 10e-3);  // measured 0.8 mm
+    EXPECT_LE(left, 10e-3);   // measured 0.001 mm
+    EXPECT_LE(right, 10e-3);  // measured 0.001 mm
     EXPECT_LE(std::abs(left - right), 2e-3);  // the two wrists alike
     EXPECT_EQ(r.metrics["rms"]["left_wrist_position_m"]["unreachable"]["frames"], 0);
-    EXPECT_LE(r.metrics["rms"]["chest_orientation_deg"]["total"].get<double>(), 2.0);  // measured 0.13 deg
-    EXPECT_LE(r.metrics["rms"]["waist_orientation_deg"]["total"].get<double>(), 2.0);  // measured 0.58 deg
-    EXPECT_LE(r.metrics["rms"]["head_orientation_deg"]["total"].get<double>(), 55);    // measured 45 (target 2)
-    // Measured 0.16 with the solver that releases bounds (0.70 before it): the frame-to-frame
-    // chatter at the velocity bound (docs/retarget.md) decides the ZMP. Target 1.
-    EXPECT_GE(r.metrics["zmp"]["inside_support_fraction"].get<double>(), 0.1);
+    EXPECT_LE(r.metrics["rms"]["chest_orientation_deg"]["total"].get<double>(), 2.0);  // measured 0.0001 deg
+    EXPECT_LE(r.metrics["rms"]["waist_orientation_deg"]["total"].get<double>(), 2.0);  // measured 0.0003 deg
+    EXPECT_LE(r.metrics["rms"]["head_orientation_deg"]["total"].get<double>(), 22);    // measured 19.4 (target 2)
+    // Every frame inside (the target): each frame converges to its fixed point in one iteration,
+    // so the motion no longer chatters at the velocity bound (0.16 with the old stopping rule).
+    EXPECT_EQ(r.metrics["zmp"]["inside_support_fraction"].get<double>(), 1.0);
+    EXPECT_EQ(r.metrics["zmp"]["frames_defined"], 498);
+    EXPECT_LE(r.metrics["ik"]["iterations_mean"].get<double>(), 1.2);  // measured 1.00
     // Table 3.3 halved: arm normals <= 0.05, chest <= 0.055 (head 0.14 is not met: measured 0.77).
     EXPECT_LE(rms(r, "left_arm_normal"), 0.05);   // measured 0.009
     EXPECT_LE(rms(r, "right_arm_normal"), 0.05);  // measured 0.011
     EXPECT_LE(rms(r, "chest_normal"), 0.055);     // measured 0.002
-    EXPECT_LE(rms(r, "head_normal"), 0.9);
+    EXPECT_LE(rms(r, "head_normal"), 0.4);  // measured 0.336 (target 0.14)
 }
 
 TEST(RetargetTake, OpenSimWalkOnHrp2) {
@@ -139,8 +145,8 @@ TEST(RetargetTake, Cmu0205OnG1) {
     const TakeRun r = run(take, *g1(), "cmu_g1");
     expect_files_and_no_nan(r, *g1());
     EXPECT_EQ(r.summary.frames, 1854);
-    EXPECT_LE(rms(r, "com_xy_m"), 2e-3);           // measured 1.15 mm (0.41 before the bound release; target 1)
-    EXPECT_LE(rms(r, "head_position_m"), 0.02);    // measured 15.2 mm (target 1)
+    EXPECT_LE(rms(r, "com_xy_m"), 1e-3);           // measured 0.20 mm (1.15 with the damped solver)
+    EXPECT_LE(rms(r, "head_position_m"), 3e-3);    // measured 2.2 mm (15.2 with the damped solver; target 1)
 }
 
 TEST(RetargetTake, PigStaticTrialOnG1) {
@@ -148,15 +154,35 @@ TEST(RetargetTake, PigStaticTrialOnG1) {
     if (!g1()) GTEST_SKIP() << "G1 URDF missing";
     const TakeRun r = run(take, *g1(), "static_g1");
     expect_files_and_no_nan(r, *g1());
-    EXPECT_LE(rms(r, "com_xy_m"), 1e-3);                          // measured 0.001 mm
-    EXPECT_LE(rms(r, "head_position_m"), 0.018);                  // measured 13.6 mm (9.7 before the bound release; target 1)
-    EXPECT_LE(reachable_rms(r, "left_wrist_position_m"), 10e-3);  // measured 1.8 mm
-    EXPECT_LE(reachable_rms(r, "right_wrist_position_m"), 10e-3); // measured 0.1 mm
+    EXPECT_LE(rms(r, "com_xy_m"), 1e-3);                          // measured 0.01 mm
+    EXPECT_LE(rms(r, "head_position_m"), 1e-3);                   // measured 0.0001 mm (13.6 with the damped solver)
+    EXPECT_LE(reachable_rms(r, "left_wrist_position_m"), 10e-3);  // measured 0.36 mm
+    EXPECT_LE(reachable_rms(r, "right_wrist_position_m"), 10e-3); // measured 0.12 mm
     EXPECT_LE(r.metrics["rms"]["chest_orientation_deg"]["total"].get<double>(), 2.0);  // measured 0.0
     EXPECT_LE(r.metrics["rms"]["head_orientation_deg"]["total"].get<double>(), 2.0);   // measured 1.5
-    EXPECT_LE(r.metrics["rms"]["waist_orientation_deg"]["total"].get<double>(), 6.5);  // measured 4.8 (target 2)
+    // Measured 8.3 (target 2): with the head position now held exactly (a higher level), G1 has
+    // no DoF left for the pelvis direction; 0.19 with the damped solver that missed the head by 13.6 mm.
+    EXPECT_LE(r.metrics["rms"]["waist_orientation_deg"]["total"].get<double>(), 9.5);
     EXPECT_LE(rms(r, "left_arm_normal"), 0.05);   // measured 0.047
     EXPECT_LE(rms(r, "head_normal"), 0.14);       // measured 0.026
+}
+
+// The built-in maps give arm_normal in the HN convention (eq. 3.1: an elbow bending forward has
+// its arm-plane normal to the right, -y of the link at the starting posture): no reversal note.
+TEST(RetargetTake, BuiltInMapsAgreeWithTheArmNormalConvention) {
+    auto reversed = [](const RobotSetup& s) {
+        int n = 0;
+        for (const auto& note : s.notes) n += note.find("arm_normal") != std::string::npos;
+        return n;
+    };
+    EXPECT_EQ(reversed(hrp2()), 0);
+    if (g1()) {
+        EXPECT_EQ(reversed(*g1()), 0);
+    }
+    const std::string h1 = test::data_file("robots/unitree_h1/h1_description/urdf/h1.urdf");
+    if (!h1.empty()) {
+        EXPECT_EQ(reversed(load_robot_setup(h1, test::source_dir() + "/samples/robots/h1.map.json", "")), 0);
+    }
 }
 
 TEST(RetargetTake, NoArmMarkersIsRefusedNamingThem) {

@@ -23,8 +23,12 @@ FrameSolver::FrameSolver(const RobotSetup& setup, const FrameSolverOptions& opti
       problem_(setup.model.nv, setup.stack.total_rows(setup.model.num_joints()), count_levels(setup.stack)),
       solver_(setup.model.nv, setup.stack.total_rows(setup.model.num_joints()), count_levels(setup.stack), options.solver),
       no_speed_limit_(Eigen::VectorXd::Constant(setup.model.num_joints(), std::numeric_limits<double>::infinity())),
+      step_limit_(Eigen::VectorXd::Constant(setup.model.num_joints(), options.max_step > 0 ? options.max_step : std::numeric_limits<double>::infinity())),
       joint_velocity_(Eigen::VectorXd::Zero(setup.model.num_joints())),
-      q_before_(setup.model.nq) {
+      q_before_(setup.model.nq),
+      frame_motion_(Eigen::VectorXd::Zero(setup.model.nv)),
+      level_error_(Eigen::VectorXd::Zero(count_levels(setup.stack))),
+      previous_level_error_(Eigen::VectorXd::Zero(count_levels(setup.stack))) {
     const auto& m = setup.model;
     const auto& map = setup.map;
     const Eigen::Vector3d x = Eigen::Vector3d::UnitX();
@@ -72,6 +76,7 @@ FrameSolver::FrameSolver(const RobotSetup& setup, const FrameSolverOptions& opti
                     break;
                 case TargetKind::posture:
                     task = std::make_unique<ik::PostureTask>(m, setup.q_start.tail(m.num_joints()));
+                    posture_ = static_cast<ik::PostureTask*>(task.get());
                     break;
                 case TargetKind::count: break;
             }
@@ -109,19 +114,23 @@ double FrameSolver::fill(const Eigen::VectorXd& q) {
     problem_.clear();
     for (const int rows : level_rows_) problem_.add_level(rows);
     double worst = 0.0;
+    level_error_.setZero();
     for (const Slot& s : slots_) {
         s.task->fill(setup_->model, data_, q, problem_, s.level, s.first_row);
         const int d = s.task->dimension();
         const double e = problem_.target(s.level).segment(s.first_row, d).cwiseAbs().maxCoeff() / s.task->gain;
         worst = std::max(worst, e);
+        level_error_[s.level] = std::max(level_error_[s.level], e);
         if (s.weights.size() == d) problem_.weights(s.level).segment(s.first_row, d) = s.weights;
         else if (s.weight != 1.0) problem_.weights(s.level).segment(s.first_row, d).setConstant(s.weight);
     }
     return worst;
 }
 
-FrameSolveStats FrameSolver::solve(const FrameTargets& targets, double dt, Eigen::VectorXd& q, int max_iterations) {
+FrameSolveStats FrameSolver::solve(const FrameTargets& targets, double dt, Eigen::VectorXd& q, int max_iterations,
+                                   bool settle) {
     const int cap = max_iterations > 0 ? max_iterations : options_.max_iterations;
+    const double stall_ratio = settle ? 1.0 - 1e-9 : options_.stall_ratio;
     set_targets(targets);
     const int nj = setup_->model.num_joints();
     lo_ = setup_->q_min.cwiseMax(q.tail(nj) - setup_->v_max * dt);
@@ -140,22 +149,42 @@ FrameSolveStats FrameSolver::solve(const FrameTargets& targets, double dt, Eigen
         hi_[j] = std::clamp(hi_a, lo_pv, hi_pv);
     }
     q_before_ = q;
+    if (posture_ && options_.posture_follows_previous > 0) {
+        const double f = options_.posture_follows_previous;
+        posture_->target = (1.0 - f) * setup_->q_start.tail(nj) + f * q.tail(nj);
+    }
+    if (options_.predict) {
+        // q (+) the last frame's motion, the joints clamped into this frame's box (the base is free).
+        robot::integrate(setup_->model, q, frame_motion_, q);
+        q.tail(nj) = q.tail(nj).cwiseMax(lo_).cwiseMin(hi_);
+        frame_motion_.tail(nj) = q.tail(nj) - q_before_.tail(nj);
+    } else {
+        frame_motion_.setZero();
+    }
     FrameSolveStats stats;
     stats.max_error = fill(q);
-    while (stats.iterations < cap) {
+    for (;;) {
         if (stats.max_error < options_.tolerance) {
             stats.converged = true;
             break;
         }
-        ik::set_step_bounds(problem_, q.tail(nj), lo_, hi_, no_speed_limit_, 1.0);
+        if (stats.iterations >= cap) break;
+        previous_level_error_ = level_error_;
+        ik::set_step_bounds(problem_, q.tail(nj), lo_, hi_, step_limit_, 1.0);
         solver_.solve(problem_);
         robot::integrate(setup_->model, q, solver_.step(), q);
+        frame_motion_ += solver_.step();
         ++stats.iterations;
         const double step = solver_.step().cwiseAbs().maxCoeff();
         stats.max_error = fill(q);
-        if (step < options_.min_step) break;
+        bool converging = false;
+        for (Eigen::Index l = 0; l < level_error_.size() && !converging; ++l)
+            converging = level_error_[l] >= options_.tolerance && level_error_[l] < stall_ratio * previous_level_error_[l];
+        if (!converging || step < options_.min_step) {
+            stats.converged = true;
+            break;
+        }
     }
-    if (stats.max_error < options_.tolerance) stats.converged = true;
     joint_velocity_ = (q.tail(nj) - q_before_.tail(nj)) / dt;
     return stats;
 }

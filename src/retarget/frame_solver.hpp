@@ -1,7 +1,17 @@
 // The per-frame inverse kinematics of a retargeting: the task stack of a RobotSetup turned into
-// task objects once, then for every frame: warm start from the previous solution, iterate
-// (kinematics, fill the levels, bounds, prioritized solve, integrate) until the largest task error
-// is below `tolerance` or the step is negligible, at most `max_iterations` times.
+// task objects once, then for every frame: warm start from the previous solution plus the previous
+// frame's motion (targets move smoothly, so this predicts the solution to second order), iterate
+// (kinematics, fill the levels, bounds, prioritized solve, integrate) while some level still
+// converges, at most `max_iterations` times.
+//
+// Stopping rule, level by level: a level is done when its error is below `tolerance`, or when the
+// last iteration removed less than the fraction `stall_ratio` of it. A gain-1 Gauss-Newton step on
+// a reachable level removes nearly all of its error (quadratic convergence); an unreachable level
+// converges to its least-squares residual, a fixed point where every further step is tiny, and a
+// level that only crawls (its error in directions the damping or a higher level holds back) would
+// need hundreds of iterations for what the next frame's warm start carries on anyway. The frame
+// stops when every level is done: on a real take most frames take one or two iterations, where
+// "error < tolerance for all" never holds (a lower level is nearly always unreachable).
 //
 // Bounds (thesis 4.5.2: "without joint position or velocity limit violations"): each frame's joint
 // motion stays inside the position limits intersected with q_previous +- v_max dt, a budget the
@@ -31,15 +41,22 @@ namespace mimic::retarget {
 
 struct FrameSolverOptions {
     int max_iterations = 20;
-    double tolerance = 1e-6;       // m or rad, largest task error (max norm) that counts as solved
+    double tolerance = 1e-5;       // m or rad, largest task error (max norm) that counts as solved
     double max_acceleration = 0.0;  // rad/s^2 (m/s^2), every joint; <= 0 (the default): no acceleration bound
     double min_step = 1e-4;        // rad: stop when the step's largest entry is below this (0.05 mm at 0.5 m)
-    ik::SolverSettings solver;
+    // A level is done when an iteration leaves more than this fraction of its error (stalled).
+    double stall_ratio = 0.5;
+    bool predict = true;           // warm start with the previous frame's motion
+    double max_step = 0.05;        // rad per iteration and joint (trust region); <= 0: none
+    // The posture level's target: 0 the starting posture; 1 the previous frame's posture (minimal
+    // joint velocity); in between, that fraction of the way.
+    double posture_follows_previous = 0.0;
+    ik::SolverSettings solver{0.005, 0.002};
 };
 
 struct FrameSolveStats {
     int iterations = 0;
-    bool converged = false;  // the tolerance was met (not stopped by the cap or a stalled step)
+    bool converged = false;  // stopped by the rule (every level below the tolerance or stalled), not by the cap
     double max_error = 0.0;  // largest task error after the last iteration's kinematics
 };
 
@@ -47,14 +64,22 @@ class FrameSolver {
 public:
     FrameSolver(const RobotSetup& setup, const FrameSolverOptions& options = {});
     // q: the previous frame's solution in, this frame's out. dt: the frame period (s).
-    // max_iterations > 0 overrides the options' cap (the first frame's approach, below).
-    FrameSolveStats solve(const FrameTargets& targets, double dt, Eigen::VectorXd& q, int max_iterations = 0);
+    // max_iterations > 0 overrides the options' cap. settle: iterate while any level's error still
+    // decreases at all (stall ratio 1), for the approach to the first frame, where a level that
+    // crawls must still end at its fixed point.
+    FrameSolveStats solve(const FrameTargets& targets, double dt, Eigen::VectorXd& q, int max_iterations = 0,
+                          bool settle = false);
     // Placements, Jacobians and CoM of the last kinematics update (the final q after solve()).
     const robot::RobotData& data() const { return data_; }
     // Kinematics (placements, Jacobians, CoM) at q into data().
     void update(const Eigen::VectorXd& q);
-    // The robot is at rest: the next frame's acceleration bound starts from zero velocity.
-    void reset_velocity() { joint_velocity_.setZero(); }
+    // The robot is at rest: the next frame's acceleration bound and warm start see zero velocity.
+    void reset_velocity() {
+        joint_velocity_.setZero();
+        frame_motion_.setZero();
+    }
+    // Per level, the largest task error (max norm, before gains) at the last kinematics update.
+    const Eigen::VectorXd& level_errors() const { return level_error_; }
 
 private:
     void set_targets(const FrameTargets& targets);
@@ -82,11 +107,14 @@ private:
     ik::OrientationVectorTask* chest_ = nullptr;
     ik::OrientationVectorTask* waist_ = nullptr;
     ik::OrientationVectorTask* head_ = nullptr;
+    ik::PostureTask* posture_ = nullptr;
     ik::PrioritizedProblem problem_;
     ik::PrioritizedSolver solver_;
-    Eigen::VectorXd lo_, hi_, no_speed_limit_;
+    Eigen::VectorXd lo_, hi_, no_speed_limit_, step_limit_;
     Eigen::VectorXd joint_velocity_;  // last frame's joint velocity (for the acceleration bound)
     Eigen::VectorXd q_before_;
+    Eigen::VectorXd frame_motion_;    // nv: the last frame's motion (prediction + steps), the next warm start
+    Eigen::VectorXd level_error_, previous_level_error_;
 };
 
 }  // namespace mimic::retarget

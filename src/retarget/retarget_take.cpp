@@ -248,7 +248,11 @@ Solved solve_take(const HumanTake& human, const RobotSetup& s, const RetargetOpt
             Eigen::VectorXd before = q;
             for (int k = 0; k < int(2.0 / dt); ++k) {
                 before = q;
-                if (solver.solve(targets, dt, q).converged || (q - before).cwiseAbs().maxCoeff() < 1e-6) break;
+                // Each approach frame settles (no early stop on a crawling level) and the approach
+                // ends when a frame no longer moves: then q is the first frame's fixed point.
+                if (solver.solve(targets, dt, q, 0, true).max_error < options.ik.tolerance ||
+                    (q - before).cwiseAbs().maxCoeff() < 1e-6)
+                    break;
             }
             solver.reset_velocity();
         }

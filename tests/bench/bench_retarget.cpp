@@ -1,6 +1,7 @@
 // The whole feet-fixed retargeting of one real take (cmu_02_05.c3d, 1854 frames at 120 Hz) on one
 // core: read, clean, calibrate, HN, CoM anticipation, IK per frame, evaluation (ZMP, metrics) and
-// every output file; against the in-run baseline of the human side alone (read + clean + HN).
+// every output file; against the in-run baselines of the human side alone (read + clean + HN) and
+// of the FrameSolver's old stopping rule.
 // Counter frames_per_second: take frames over the wall time of one iteration.
 #include <filesystem>
 
@@ -38,12 +39,25 @@ void BM_HumanSideOnly(benchmark::State& state) {
     state.counters["frames_per_second"] = benchmark::Counter(double(frames) * double(state.iterations()), benchmark::Counter::kIsRate);
 }
 
-void BM_WholeRetargetHrp2(benchmark::State& state) {
+// The FrameSolver as it was before the stall rule (the in-run baseline of BM_WholeRetargetHrp2):
+// no warm-start prediction, stop only at error < 1e-6, a step < 1e-4 or 20 iterations, the
+// solver's default damping (epsilon 0.05, lambda 0.02), no trust region.
+retarget::RetargetOptions old_stopping_rule() {
+    retarget::RetargetOptions o;
+    o.ik.predict = false;
+    o.ik.stall_ratio = 1.0;
+    o.ik.tolerance = 1e-6;
+    o.ik.max_step = 0.0;
+    o.ik.solver = ik::SolverSettings{};
+    return o;
+}
+
+void whole_retarget(benchmark::State& state, const retarget::RetargetOptions& options) {
     if (take().empty()) return state.SkipWithError("cmu_02_05.c3d missing");
     const std::filesystem::path dir = test::temp_dir("bench_retarget");
     retarget::RetargetSummary summary;
     for (auto _ : state) {
-        summary = retarget::retarget_take(take(), hrp2(), retarget::RetargetOptions{}, dir);
+        summary = retarget::retarget_take(take(), hrp2(), options, dir);
     }
     state.counters["frames_per_second"] =
         benchmark::Counter(double(summary.frames) * double(state.iterations()), benchmark::Counter::kIsRate);
@@ -54,8 +68,12 @@ void BM_WholeRetargetHrp2(benchmark::State& state) {
                                                                  summary.metrics.evaluation_seconds);
 }
 
+void BM_WholeRetargetHrp2(benchmark::State& state) { whole_retarget(state, retarget::RetargetOptions{}); }
+void BM_WholeRetargetHrp2OldStoppingRule(benchmark::State& state) { whole_retarget(state, old_stopping_rule()); }
+
 BENCHMARK(BM_HumanSideOnly)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_WholeRetargetHrp2)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+BENCHMARK(BM_WholeRetargetHrp2OldStoppingRule)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+BENCHMARK(BM_WholeRetargetHrp2)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);
 
 }  // namespace
 
