@@ -87,13 +87,14 @@ TEST(RetargetTake, Cmu0205OnHrp2) {
     EXPECT_EQ(r.summary.frames, 1854);
     EXPECT_EQ(r.metrics["frames"], 1854);
     EXPECT_DOUBLE_EQ(r.metrics["rate_hz"].get<double>(), 120.0);
-    EXPECT_LE(rms(r, "com_xy_m"), 1e-3);            // measured 0.05 mm
-    // A fast take (right hand 1.2 m/s median, 2.8 m/s peak; the thesis's limit was 1 m/s): the
-    // head lags within the joint velocity limits (issue target 1 mm).
-    EXPECT_LE(rms(r, "head_position_m"), 8e-3);   // measured 4.9 mm
-    EXPECT_LE(reachable_rms(r, "left_wrist_position_m"), 0.30);   // measured 0.246 m (target 0.01)
-    EXPECT_LE(reachable_rms(r, "right_wrist_position_m"), 0.35);  // measured 0.303 m (target 0.01)
-    // The stall rule: about 1.7 iterations per frame (9.4 with "error < 1e-6 or 20 iterations").
+    EXPECT_LE(rms(r, "com_xy_m"), 1e-3);            // measured 0.02 mm
+    // A fast take (right hand 1.2 m/s median, 2.8 m/s peak; the thesis's limit was 1 m/s).
+    EXPECT_LE(rms(r, "head_position_m"), 1e-3);   // measured 0.17 mm (5.4 before the consistent first pose)
+    // The wrists lag within the joint velocity limits (target 10 mm; 246 / 279 mm before the
+    // consistent first pose, when the lowest levels were unreachable from the first frame on).
+    EXPECT_LE(reachable_rms(r, "left_wrist_position_m"), 0.07);   // measured 55.8 mm
+    EXPECT_LE(reachable_rms(r, "right_wrist_position_m"), 0.07);  // measured 51.2 mm
+    // The stall rule: about 1.5 iterations per frame (9.4 with "error < 1e-6 or 20 iterations").
     EXPECT_LE(r.metrics["ik"]["iterations_mean"].get<double>(), 2.5);
     EXPECT_EQ(r.metrics["ik"]["frames_at_iteration_cap"], 0);
     EXPECT_GT(r.metrics["rms"]["right_wrist_position_m"]["unreachable"]["frames"].get<int>(), 0);
@@ -114,17 +115,19 @@ TEST(RetargetTake, PigStaticTrialOnHrp2) {
     EXPECT_EQ(r.metrics["rms"]["left_wrist_position_m"]["unreachable"]["frames"], 0);
     EXPECT_LE(r.metrics["rms"]["chest_orientation_deg"]["total"].get<double>(), 2.0);  // measured 0.0001 deg
     EXPECT_LE(r.metrics["rms"]["waist_orientation_deg"]["total"].get<double>(), 2.0);  // measured 0.0003 deg
-    EXPECT_LE(r.metrics["rms"]["head_orientation_deg"]["total"].get<double>(), 22);    // measured 19.4 (target 2)
+    // Measured 0.76 deg (target 2; 45 before the consistent first pose: the CoM and head held
+    // where half-sitting had them took HEAD1's pitch, 19 deg down).
+    EXPECT_LE(r.metrics["rms"]["head_orientation_deg"]["total"].get<double>(), 2.0);
     // Every frame inside (the target): each frame converges to its fixed point in one iteration,
     // so the motion no longer chatters at the velocity bound (0.16 with the old stopping rule).
     EXPECT_EQ(r.metrics["zmp"]["inside_support_fraction"].get<double>(), 1.0);
     EXPECT_EQ(r.metrics["zmp"]["frames_defined"], 498);
     EXPECT_LE(r.metrics["ik"]["iterations_mean"].get<double>(), 1.2);  // measured 1.00
-    // Table 3.3 halved: arm normals <= 0.05, chest <= 0.055 (head 0.14 is not met: measured 0.77).
+    // Table 3.3 halved: arm normals <= 0.05, chest <= 0.055, head <= 0.14.
     EXPECT_LE(rms(r, "left_arm_normal"), 0.05);   // measured 0.009
     EXPECT_LE(rms(r, "right_arm_normal"), 0.05);  // measured 0.011
     EXPECT_LE(rms(r, "chest_normal"), 0.055);     // measured 0.002
-    EXPECT_LE(rms(r, "head_normal"), 0.4);  // measured 0.336 (target 0.14)
+    EXPECT_LE(rms(r, "head_normal"), 0.14);  // measured 0.013 (0.77 before)
 }
 
 TEST(RetargetTake, OpenSimWalkOnHrp2) {
@@ -145,8 +148,10 @@ TEST(RetargetTake, Cmu0205OnG1) {
     const TakeRun r = run(take, *g1(), "cmu_g1");
     expect_files_and_no_nan(r, *g1());
     EXPECT_EQ(r.summary.frames, 1854);
-    EXPECT_LE(rms(r, "com_xy_m"), 1e-3);           // measured 0.20 mm (1.15 with the damped solver)
-    EXPECT_LE(rms(r, "head_position_m"), 3e-3);    // measured 2.2 mm (15.2 with the damped solver; target 1)
+    EXPECT_LE(rms(r, "com_xy_m"), 1e-3);           // measured 0.05 mm (1.15 before)
+    EXPECT_LE(rms(r, "head_position_m"), 1e-3);    // measured 0.20 mm (15.2 before)
+    EXPECT_LE(reachable_rms(r, "left_wrist_position_m"), 0.03);   // measured 19.5 mm (target 10)
+    EXPECT_LE(reachable_rms(r, "right_wrist_position_m"), 0.03);  // measured 18.9 mm (target 10)
 }
 
 TEST(RetargetTake, PigStaticTrialOnG1) {
@@ -154,15 +159,16 @@ TEST(RetargetTake, PigStaticTrialOnG1) {
     if (!g1()) GTEST_SKIP() << "G1 URDF missing";
     const TakeRun r = run(take, *g1(), "static_g1");
     expect_files_and_no_nan(r, *g1());
-    EXPECT_LE(rms(r, "com_xy_m"), 1e-3);                          // measured 0.01 mm
-    EXPECT_LE(rms(r, "head_position_m"), 1e-3);                   // measured 0.0001 mm (13.6 with the damped solver)
-    EXPECT_LE(reachable_rms(r, "left_wrist_position_m"), 10e-3);  // measured 0.36 mm
-    EXPECT_LE(reachable_rms(r, "right_wrist_position_m"), 10e-3); // measured 0.12 mm
+    EXPECT_LE(rms(r, "com_xy_m"), 1e-3);                          // measured 0.00001 mm
+    EXPECT_LE(rms(r, "head_position_m"), 1e-3);                   // measured 0.0001 mm (13.6 before)
+    EXPECT_LE(reachable_rms(r, "left_wrist_position_m"), 10e-3);  // measured 0.001 mm
+    EXPECT_LE(reachable_rms(r, "right_wrist_position_m"), 10e-3); // measured 0.001 mm
     EXPECT_LE(r.metrics["rms"]["chest_orientation_deg"]["total"].get<double>(), 2.0);  // measured 0.0
     EXPECT_LE(r.metrics["rms"]["head_orientation_deg"]["total"].get<double>(), 2.0);   // measured 1.5
-    // Measured 8.3 (target 2): with the head position now held exactly (a higher level), G1 has
-    // no DoF left for the pelvis direction; 0.19 with the damped solver that missed the head by 13.6 mm.
-    EXPECT_LE(r.metrics["rms"]["waist_orientation_deg"]["total"].get<double>(), 9.5);
+    EXPECT_LE(r.metrics["rms"]["waist_orientation_deg"]["total"].get<double>(), 2.0);  // measured 0.001 (4.8 before)
+    // Every frame inside and defined (238 of 498 defined before: the arms chattered).
+    EXPECT_EQ(r.metrics["zmp"]["inside_support_fraction"].get<double>(), 1.0);
+    EXPECT_EQ(r.metrics["zmp"]["frames_defined"], 498);
     EXPECT_LE(rms(r, "left_arm_normal"), 0.05);   // measured 0.047
     EXPECT_LE(rms(r, "head_normal"), 0.14);       // measured 0.026
 }

@@ -119,6 +119,10 @@ double FrameSolver::fill(const Eigen::VectorXd& q) {
         s.task->fill(setup_->model, data_, q, problem_, s.level, s.first_row);
         const int d = s.task->dimension();
         const double e = problem_.target(s.level).segment(s.first_row, d).cwiseAbs().maxCoeff() / s.task->gain;
+        if (free_com_and_head_ && (s.task == com_ || s.task == head_position_)) {
+            problem_.weights(s.level).segment(s.first_row, d).setZero();
+            continue;
+        }
         worst = std::max(worst, e);
         level_error_[s.level] = std::max(level_error_[s.level], e);
         if (s.weights.size() == d) problem_.weights(s.level).segment(s.first_row, d) = s.weights;

@@ -78,6 +78,9 @@ public:
         joint_velocity_.setZero();
         frame_motion_.setZero();
     }
+    // While set, the CoM and head position tasks weigh nothing (the approach to the first pose,
+    // retarget_take.cpp): they follow the robot instead of holding it.
+    void free_com_and_head(bool free) { free_com_and_head_ = free; }
     // Per level, the largest task error (max norm, before gains) at the last kinematics update.
     const Eigen::VectorXd& level_errors() const { return level_error_; }
 
@@ -108,6 +111,7 @@ private:
     ik::OrientationVectorTask* waist_ = nullptr;
     ik::OrientationVectorTask* head_ = nullptr;
     ik::PostureTask* posture_ = nullptr;
+    bool free_com_and_head_ = false;
     ik::PrioritizedProblem problem_;
     ik::PrioritizedSolver solver_;
     Eigen::VectorXd lo_, hi_, no_speed_limit_, step_limit_;

@@ -218,7 +218,7 @@ Solved solve_take(const HumanTake& human, const RobotSetup& s, const RetargetOpt
     Eigen::VectorXd q = s.q_start;
     solver.update(q);
     FrameTargets targets = robot_features(s, solver.data());
-    const Eigen::Vector3d offset = options.align_head ? head_offset(human, targets) : Eigen::Vector3d::Zero();
+    Eigen::Vector3d offset = options.align_head ? head_offset(human, targets) : Eigen::Vector3d::Zero();
     balance::StanceDetector stance(options.stance);
     balance::ComAnticipation com(options.com, targets.com, sole_centre(s, 0), sole_centre(s, 4));
     HeldCounts held;
@@ -245,16 +245,32 @@ Solved solve_take(const HumanTake& human, const RobotSetup& s, const RetargetOpt
             // of frames on the first targets with the usual velocity budget, so it stays a
             // continuous path from the starting posture (one big unbounded step can land in a
             // twisted solution); it is not part of the output.
+            //
+            // During the approach the CoM and the head position follow the robot instead of
+            // leading it: the first pose (the arms where the performer holds them) moves the
+            // robot's CoM, and a CoM held where the starting posture had it would have to be
+            // paid for by the levels below (HRP-2: 10 DoF between waist and head for 11 rows of
+            // CoM, head position and orientations, so the head pitched 19 deg down on a standing
+            // trial). The CoM anticipation then starts from the first pose's CoM and the head
+            // target from its head (align_head), so the first frame's targets are consistent.
             Eigen::VectorXd before = q;
+            solver.free_com_and_head(options.align_head);
             for (int k = 0; k < int(2.0 / dt); ++k) {
                 before = q;
                 // Each approach frame settles (no early stop on a crawling level) and the approach
                 // ends when a frame no longer moves: then q is the first frame's fixed point.
-                if (solver.solve(targets, dt, q, 0, true).max_error < options.ik.tolerance ||
-                    (q - before).cwiseAbs().maxCoeff() < 1e-6)
-                    break;
+                solver.solve(targets, dt, q, 0, true);
+                if ((q - before).cwiseAbs().maxCoeff() < 1e-6) break;
             }
+            solver.free_com_and_head(false);
             solver.reset_velocity();
+            const FrameTargets robot = robot_features(s, solver.data());
+            com = balance::ComAnticipation(options.com, robot.com, sole_centre(s, 0), sole_centre(s, 4));
+            targets.com = com.step(targets.stance, head_velocity, dt);
+            if (options.align_head) {
+                offset += robot.head_position - targets.head_position;
+                targets.head_position = robot.head_position;
+            }
         }
         q_previous = q;
         const auto t0 = Clock::now();
