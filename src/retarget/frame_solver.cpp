@@ -76,7 +76,6 @@ FrameSolver::FrameSolver(const RobotSetup& setup, const FrameSolverOptions& opti
                     break;
                 case TargetKind::posture:
                     task = std::make_unique<ik::PostureTask>(m, setup.q_start.tail(m.num_joints()));
-                    posture_ = static_cast<ik::PostureTask*>(task.get());
                     break;
                 case TargetKind::count: break;
             }
@@ -153,10 +152,6 @@ FrameSolveStats FrameSolver::solve(const FrameTargets& targets, double dt, Eigen
         hi_[j] = std::clamp(hi_a, lo_pv, hi_pv);
     }
     q_before_ = q;
-    if (posture_ && options_.posture_follows_previous > 0) {
-        const double f = options_.posture_follows_previous;
-        posture_->target = (1.0 - f) * setup_->q_start.tail(nj) + f * q.tail(nj);
-    }
     if (options_.predict) {
         // q (+) the last frame's motion, the joints clamped into this frame's box (the base is free).
         robot::integrate(setup_->model, q, frame_motion_, q);

@@ -48,9 +48,8 @@ struct FrameSolverOptions {
     double stall_ratio = 0.5;
     bool predict = true;           // warm start with the previous frame's motion
     double max_step = 0.05;        // rad per iteration and joint (trust region); <= 0: none
-    // The posture level's target: 0 the starting posture; 1 the previous frame's posture (minimal
-    // joint velocity); in between, that fraction of the way.
-    double posture_follows_previous = 0.0;
+    // Damping only below sigma = 0.005 (bench_thesis_stack's): with the solver's default 0.05 /
+    // 0.02 the lower levels crawl and stop at a different place every frame.
     ik::SolverSettings solver{0.005, 0.002};
 };
 
@@ -110,7 +109,6 @@ private:
     ik::OrientationVectorTask* chest_ = nullptr;
     ik::OrientationVectorTask* waist_ = nullptr;
     ik::OrientationVectorTask* head_ = nullptr;
-    ik::PostureTask* posture_ = nullptr;
     bool free_com_and_head_ = false;
     ik::PrioritizedProblem problem_;
     ik::PrioritizedSolver solver_;
