@@ -84,7 +84,9 @@ TEST(SkeletonCharacter, CmuCharacterIsAStandingAdultWithAValidMap) {
     // The map reads and checks against the URDF's names.
     const mimic::RobotMap map = mimic::parse_robot_map(nlohmann::json::parse(ch.map_json), "character.map.json");
     EXPECT_NO_THROW(mimic::check_robot_map(map, mimic::parse_urdf_summary(ch.urdf, "character.urdf")));
-    EXPECT_EQ(map.left_wrist.link, "LeftHand");
+    // The wrist element rides the forearm; its point is the wrist joint, one forearm length on.
+    EXPECT_EQ(map.left_wrist.link, "LeftForeArm");
+    EXPECT_GT(map.left_wrist.offset.y(), 0.2);
     EXPECT_EQ(map.right_foot.link, "RightFoot");
     // Wrist axes are unit and perpendicular (the wrist task needs a rotation).
     EXPECT_NEAR(map.left_wrist.forearm.norm(), 1.0, 1e-12);

@@ -15,6 +15,11 @@
 #include "formats/skeleton_reader.hpp"
 #include "src/capture/marker_placement.hpp"
 #include "src/capture/synthetic_markers.hpp"
+#include "formats/capture_file.hpp"
+#include "src/hn/hn_take.hpp"
+#include "src/hn/skeleton_hn.hpp"
+#include "src/core/embedded_samples.hpp"
+#include "src/robot/robot_map.hpp"
 
 namespace mimic::character {
 
@@ -36,6 +41,26 @@ void write_text(const std::filesystem::path& path, const std::string& text) {
 constexpr std::array<double, 5> kThesisLeftArmDeg = {14.63, 23.90, 11.01, 22.79, 18.59};
 constexpr double kThesisWaistM[3] = {0.024, 0.037, 0.014};
 constexpr double kThesisWaistDeg[3] = {1.53, 3.95, 3.67};
+
+// The joint centres of samples/skeletons/joint_points.json as a marker placement.
+MarkerPlacement joint_point_placement() {
+    std::string_view text;
+    if (!embedded_sample("skeletons/joint_points.json", text))
+        throw FormatError("skeletons/joint_points.json", "built-in file missing from this build");
+    return parse_marker_placement(text, "skeletons/joint_points.json");
+}
+
+// The character's arm normals are the take's own elbow axes with the take's sign
+// (skeleton_character.cpp); load_robot_setup reverses a map's arm normal that disagrees with the
+// bend of the arm at the starting posture, measured from the first body below the chest, which
+// for a skeleton with clavicles is the clavicle, not the shoulder: its plane is then the one of
+// the clavicle, the shoulder and the wrist, and its verdict a coin toss. The map's own sign wins.
+void keep_own_arm_normals(const SkeletonCharacter& ch, retarget::RobotSetup& setup) {
+    const RobotMap own = parse_robot_map(nlohmann::json::parse(ch.map_json), "character.map.json");
+    setup.map.left_wrist.arm_normal = own.left_wrist.arm_normal;
+    setup.map.right_wrist.arm_normal = own.right_wrist.arm_normal;
+    std::erase_if(setup.notes, [](const std::string& n) { return n.find("arm_normal of the map points against") != std::string::npos; });
+}
 
 std::string fixed(double v, int digits) {
     std::ostringstream s;
@@ -228,11 +253,32 @@ ValidationResult validate_character(const std::string& skeleton_take, const Vali
 
     capture::SynthOptions synth;
     synth.noise_mm = options.noise_mm;
-    const MarkerTake markers =
-        capture::synthesize_markers(take, skeleton, find_marker_placement(options.marker_set), synth);
+    retarget::RetargetOptions retarget_options = options.retarget;
+    HumanOptions& human = retarget_options.human;
+    const bool joint_points = options.marker_set == kJointPointsMarkerSet;
+    if (joint_points) {
+        // The skeleton's joint centres as markers (src/hn/skeleton_hn.hpp): exact, so no cleaning.
+        human.profile = skeleton_joint_profile();
+        if (options.noise_mm <= 0) human.cleaning.fill_gaps = false, human.cleaning.low_pass = false;
+    } else if (human.marker_set.empty() && !human.profile) {
+        human.marker_set = options.marker_set;
+    }
+    const MarkerTake markers = capture::synthesize_markers(
+        take, skeleton, joint_points ? joint_point_placement() : find_marker_placement(options.marker_set), synth);
     const std::string markers_file = (out_dir / "markers.trc").string();
     write_trc(markers, markers_file);
     result.frames = int(markers.frame_count());
+
+    // The human side once beforehand, unscaled, for what the characters need from it: the standing
+    // frames and the floor's forward (the HN model's neutral posture, which the character's head,
+    // chest and waist axes must share) and the performer's height. Retargeting onto the take's own
+    // skeleton, the markers are not scaled (target height = performer height: scale 1): the
+    // trunk and head of both characters are the performer's.
+    HumanOptions unscaled = human;
+    unscaled.calibration.target_height_m = 0.0;
+    const HumanTake measured = build_human_take(read_marker_file(markers_file), unscaled);
+    const FloorCalibration& floor = measured.calibration;
+    if (human.calibration.target_height_m <= 0) human.calibration.target_height_m = floor.performer_height_m;
 
     struct Variant { const char* label; double arm, leg; };
     const Variant variants[2] = {{"original", 1.0, 1.0}, {"proportioned", options.arm_scale, options.leg_scale}};
@@ -247,13 +293,19 @@ ValidationResult validate_character(const std::string& skeleton_take, const Vali
         co.name = std::string("character_") + v.label;
         co.arm_scale = v.arm;
         co.leg_scale = v.leg;
+        if (retarget_options.human.hn.neutral_calibration) {
+            co.neutral_begin = floor.stand_begin;
+            co.neutral_end = floor.stand_end;
+            co.neutral_forward = floor.rotation.transpose() * Eigen::Vector3d::UnitX();
+        }
         const SkeletonCharacter ch = build_skeleton_character(take, skeleton, co);
         if (result.character_height_m == 0.0) result.character_height_m = ch.height_m;
         write_text(run.folder / "character.urdf", ch.urdf);
         write_text(run.folder / "character.map.json", ch.map_json);
-        const retarget::RobotSetup setup = retarget::load_robot_setup(
+        retarget::RobotSetup setup = retarget::load_robot_setup(
             (run.folder / "character.urdf").string(), (run.folder / "character.map.json").string(), options.stack);
-        run.summary = retarget::retarget_take(markers_file, setup, options.retarget, run.folder);
+        keep_own_arm_normals(ch, setup);
+        run.summary = retarget::retarget_take(markers_file, setup, retarget_options, run.folder);
         if (v.arm == 1.0 && v.leg == 1.0)
             run.joints = compare_with_reference(ch, character_motion(take, ch), read_motion_csv((run.folder / "motion.csv").string()));
         result.runs.push_back(std::move(run));

@@ -17,13 +17,24 @@
 
 namespace mimic::character {
 
+// ValidationOptions::marker_set naming the skeleton's joint centres (src/hn/skeleton_hn.hpp).
+inline constexpr const char* kJointPointsMarkerSet = "joints";
+
 struct ValidationOptions {
-    std::string marker_set = "cmu41";  // synthesized on the take (src/capture/synthetic_markers.hpp)
+    // Synthesized on the take (src/capture/synthetic_markers.hpp): a marker set (cmu41), or
+    // "joints", the skeleton's joint centres (docs/validate-character.md).
+    std::string marker_set = "cmu41";
     double noise_mm = 0.0;
     double arm_scale = 0.8;            // the proportioned copy (thesis 3.3.2, figure 3.16)
     double leg_scale = 1.2;
     std::string stack = "character";   // built-in stack name or file (samples/stacks/character.json)
-    retarget::RetargetOptions retarget;
+    // human.calibration.target_height_m 0 (the default): the performer's height, scale 1;
+    // align_head off: the head target is the HN head, where the character's own head is.
+    retarget::RetargetOptions retarget = [] {
+        retarget::RetargetOptions o;
+        o.align_head = false;
+        return o;
+    }();
 };
 
 // Table 3.2: RMS between the take's motion and the character's, per joint angle (deg) and for the

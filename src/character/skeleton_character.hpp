@@ -38,6 +38,14 @@ struct CharacterOptions {
     double leg_scale = 1.0;      // thigh, shank and foot lengths (thesis 3.4: x1.2)
     double total_mass_kg = 70.0;
     double limit_margin_deg = 20.0;  // joint ranges: the take's range widened by this much
+    // The neutral posture of the HN model (HnOptions::neutral_calibration): the head, chest and
+    // waist directions of the markers are calibrated to "forward" over the take's standing
+    // frames [neutral_begin, neutral_end) (FloorCalibration::stand_begin/end). The map's forward
+    // axes are then the links' axes that point along `neutral_forward` (the floor's forward, in
+    // the file's axes: FloorCalibration::rotation^T e_x) at those frames, so that the character's
+    // head looks where the HN head looks. An empty interval: the rest pose's forward.
+    std::size_t neutral_begin = 0, neutral_end = 0;
+    Eigen::Vector3d neutral_forward = Eigen::Vector3d::Zero();
 };
 
 struct SkeletonCharacter {

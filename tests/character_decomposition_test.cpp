@@ -1,0 +1,123 @@
+// Where the character validation's HN-property error comes from (docs/validate-character.md):
+// the targets the markers give (synthesized markers -> cleaning -> calibration -> HN model) are
+// compared with the character's own features at the take's true angles, carried into the floor
+// frame. That difference is the marker -> HN error, which no solver can remove; what the
+// retargeting adds to it is the solver's.
+#include <cstdio>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "formats/skeleton_reader.hpp"
+#include "src/capture/marker_placement.hpp"
+#include "src/capture/synthetic_markers.hpp"
+#include "src/character/skeleton_character.hpp"
+#include "src/core/embedded_samples.hpp"
+#include "src/eval/tracking_error.hpp"
+#include "src/hn/hn_take.hpp"
+#include "src/hn/skeleton_hn.hpp"
+#include "src/retarget/frame_targets.hpp"
+#include "src/retarget/robot_setup.hpp"
+#include "src/robot/forward_kinematics.hpp"
+#include "src/robot/robot_map.hpp"
+#include <nlohmann/json.hpp>
+#include "tests/test_support.hpp"
+
+namespace {
+
+using namespace mimic;
+
+struct MarkerToHn {
+    eval::DirectionRms left_arm, right_arm, chest, head;
+};
+
+// markers: "cmu41" or "joints" (the skeleton's joint centres). neutral_axes: the character's
+// head, chest and waist axes taken at the standing frames (CharacterOptions::neutral_*) or at
+// the rest pose.
+MarkerToHn marker_to_hn_error(const std::string& path, const std::string& markers, bool neutral_axes) {
+    SkeletonTake take = read_skeleton(path);
+    drop_tpose_frame(take);
+    const SkeletonMap skeleton = map_skeleton(take);
+    HumanOptions human;
+    MarkerPlacement placement;
+    if (markers == "joints") {
+        std::string_view text;
+        EXPECT_TRUE(embedded_sample("skeletons/joint_points.json", text));
+        placement = parse_marker_placement(text, "joint_points.json");
+        human.profile = skeleton_joint_profile();
+        human.cleaning.fill_gaps = human.cleaning.low_pass = false;
+    } else {
+        placement = find_marker_placement(markers);
+        human.marker_set = markers;
+    }
+    const HumanTake h = build_human_take(capture::synthesize_markers(take, skeleton, placement), human);
+    const FloorCalibration& floor = h.calibration;
+
+    character::CharacterOptions co;
+    if (neutral_axes) {
+        co.neutral_begin = floor.stand_begin;
+        co.neutral_end = floor.stand_end;
+        co.neutral_forward = floor.rotation.transpose() * Eigen::Vector3d::UnitX();
+    }
+    const character::SkeletonCharacter ch = character::build_skeleton_character(take, skeleton, co);
+    if (false) std::printf("map left arm normal %s\n", ch.map_json.substr(ch.map_json.find("left_wrist"), 300).c_str());
+    const std::string dir = test::temp_dir("character_decomposition");
+    std::ofstream(dir + "/c.urdf") << ch.urdf;
+    std::ofstream(dir + "/c.map.json") << ch.map_json;
+    retarget::RobotSetup setup = retarget::load_robot_setup(dir + "/c.urdf", dir + "/c.map.json", "character");
+    for (const auto& n : setup.notes) std::printf("  note: %s\n", n.c_str());
+    {
+        const RobotMap own = parse_robot_map(nlohmann::json::parse(ch.map_json), "c.map.json");
+        setup.map.left_wrist.arm_normal = own.left_wrist.arm_normal;
+        setup.map.right_wrist.arm_normal = own.right_wrist.arm_normal;
+    }
+
+    // The take's motion in the floor frame: floor = s R_floor (file - origin), file = C^T character.
+    const Eigen::MatrixXd reference = character::character_motion(take, ch);
+    const Eigen::Matrix3d floor_from_character = floor.rotation * ch.file_to_character.transpose();
+    robot::RobotData data(setup.model);
+    Eigen::VectorXd q = setup.q_start;
+    retarget::FrameTargets targets;
+    retarget::HeldCounts held;
+    MarkerToHn out;
+    for (std::size_t f = 0; f < h.hn.size(); ++f) {
+        retarget::update_targets(h.hn[f], setup, Eigen::Vector3d::Zero(), targets, held);
+        const Eigen::Index row = Eigen::Index(f);
+        q.head<3>() = floor.to_floor(ch.file_to_character.transpose() * reference.row(row).head<3>().transpose());
+        const Eigen::Quaterniond base(
+            floor_from_character *
+            Eigen::Quaterniond(reference(row, 3), reference(row, 4), reference(row, 5), reference(row, 6)).toRotationMatrix());
+        q.segment<4>(3) << base.w(), base.x(), base.y(), base.z();
+        for (std::size_t k = 0; k < ch.joint_names.size(); ++k)
+            q[setup.model.joints[std::size_t(setup.model.joint_index(ch.joint_names[k]))].iq] = reference(row, Eigen::Index(7 + k));
+        robot::forward_kinematics(setup.model, data, q);
+        const retarget::FrameTargets r = retarget::robot_features(setup, data);
+        const auto& lw = setup.map.left_wrist;
+        const auto& rw = setup.map.right_wrist;
+        if (f == 100) {
+            const Eigen::Vector3d tn = targets.left_wrist.R * lw.arm_normal, rn = r.left_wrist.R * lw.arm_normal;
+            const Eigen::Vector3d tf = targets.left_wrist.R * lw.forearm, rf = r.left_wrist.R * lw.forearm;
+            std::printf("f100 N t %.3f %.3f %.3f r %.3f %.3f %.3f | V t %.3f %.3f %.3f r %.3f %.3f %.3f | hn N %.3f %.3f %.3f\n", tn.x(), tn.y(), tn.z(), rn.x(), rn.y(), rn.z(), tf.x(), tf.y(), tf.z(), rf.x(), rf.y(), rf.z(),
+              h.hn[f][HnElement::left_arm_normal].x(), h.hn[f][HnElement::left_arm_normal].y(), h.hn[f][HnElement::left_arm_normal].z());
+        }
+        out.left_arm.add(targets.left_wrist.R * lw.arm_normal, r.left_wrist.R * lw.arm_normal);
+        out.right_arm.add(targets.right_wrist.R * rw.arm_normal, r.right_wrist.R * rw.arm_normal);
+        out.chest.add(targets.chest, r.chest);
+        out.head.add(targets.head, r.head);
+    }
+    std::printf("%s %s %s: marker->HN RMS left arm %.4f, right arm %.4f, chest %.4f, head %.4f\n",
+                path.substr(path.rfind('/') + 1).c_str(), markers.c_str(), neutral_axes ? "standing axes" : "rest axes",
+                out.left_arm.difference.rms(), out.right_arm.difference.rms(), out.chest.difference.rms(),
+                out.head.difference.rms());
+    return out;
+}
+
+TEST(CharacterDecomposition, MarkerToHnError) {
+    for (const char* name : {"01_01.bvh", "01_03.bvh", "Boxing_Toes.bvh"}) {
+        MIMIC_REQUIRE_FILE(path, test::debian_bvh(name));
+        for (const char* markers : {"cmu41", "joints"})
+            for (bool neutral : {false, true}) marker_to_hn_error(path, markers, neutral);
+    }
+}
+
+}  // namespace
