@@ -23,6 +23,7 @@ void add_validate_character_command(CLI::App& app) {
     cmd->add_option("TAKE", a->file, "skeleton take: BVH or FBX (the leading T-pose of CMU conversions is dropped)")->required();
     cmd->add_option("-o,--output", a->output, "output folder (written whole, or not at all)")->required();
     cmd->add_option("--markerset", a->options.marker_set, "marker set synthesized on the take (default cmu41)");
+    cmd->add_option("--frames", a->options.max_frames, "only the first N frames of the take (default: all)");
     cmd->add_option("--noise-mm", a->options.noise_mm, "Gaussian marker noise, mm per coordinate (default 0)")
         ->check(CLI::Range(0.0, 100.0));
     cmd->add_option("--arm-scale", a->options.arm_scale, "arm length factor of the proportioned copy (default 0.8)")

@@ -86,7 +86,10 @@ TEST(SkeletonCharacter, CmuCharacterIsAStandingAdultWithAValidMap) {
     EXPECT_NO_THROW(mimic::check_robot_map(map, mimic::parse_urdf_summary(ch.urdf, "character.urdf")));
     // The wrist element rides the forearm; its point is the wrist joint, one forearm length on.
     EXPECT_EQ(map.left_wrist.link, "LeftForeArm");
-    EXPECT_GT(map.left_wrist.offset.y(), 0.2);
+    EXPECT_NEAR(map.left_wrist.offset.norm(), 0.1966, 1e-3);
+    // Without the standing frames the arm normal is still the take's own elbow axis (a
+    // one-axis elbow in CMU's skeleton), 29 deg from the rest pose's "flexed forward" -z.
+    EXPECT_NEAR(map.left_wrist.arm_normal.z(), -0.878, 2e-3);
     EXPECT_EQ(map.right_foot.link, "RightFoot");
     // Wrist axes are unit and perpendicular (the wrist task needs a rotation).
     EXPECT_NEAR(map.left_wrist.forearm.norm(), 1.0, 1e-12);

@@ -25,6 +25,7 @@ struct ValidationOptions {
     // "joints", the skeleton's joint centres (docs/validate-character.md).
     std::string marker_set = "cmu41";
     double noise_mm = 0.0;
+    std::size_t max_frames = 0;        // only the take's first frames (after its T-pose); 0: all
     double arm_scale = 0.8;            // the proportioned copy (thesis 3.3.2, figure 3.16)
     double leg_scale = 1.2;
     std::string stack = "character";   // built-in stack name or file (samples/stacks/character.json)
