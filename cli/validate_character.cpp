@@ -22,7 +22,7 @@ void add_validate_character_command(CLI::App& app) {
     auto a = std::make_shared<Args>();
     cmd->add_option("TAKE", a->file, "skeleton take: BVH or FBX (the leading T-pose of CMU conversions is dropped)")->required();
     cmd->add_option("-o,--output", a->output, "output folder (written whole, or not at all)")->required();
-    cmd->add_option("--markerset", a->options.marker_set, "marker set synthesized on the take (default cmu41)");
+    cmd->add_option("--markerset", a->options.marker_set, "marker set synthesized on the take: cmu41 (default), another built-in or profile file, or joints (the skeleton's joint centres)");
     cmd->add_option("--frames", a->options.max_frames, "only the first N frames of the take (default: all)");
     cmd->add_option("--noise-mm", a->options.noise_mm, "Gaussian marker noise, mm per coordinate (default 0)")
         ->check(CLI::Range(0.0, 100.0));
@@ -30,6 +30,9 @@ void add_validate_character_command(CLI::App& app) {
         ->check(CLI::Range(0.3, 3.0));
     cmd->add_option("--leg-scale", a->options.leg_scale, "leg length factor of the proportioned copy (default 1.2)")
         ->check(CLI::Range(0.3, 3.0));
+    cmd->add_option("--limit-margin-deg", a->options.limit_margin_deg,
+                    "joint ranges of the characters: the take's range widened by this (default 20)")
+        ->check(CLI::Range(0.0, 180.0));
     cmd->add_option("--stack", a->options.stack, "task stack: built-in name or JSON file (default: character)");
     cmd->footer(
         "Writes DIR/markers.trc, DIR/original/ and DIR/proportioned/ (character.urdf, character.map.json and the\n"

@@ -60,13 +60,12 @@ MarkerToHn marker_to_hn_error(const std::string& path, const std::string& marker
         co.neutral_forward = floor.rotation.transpose() * Eigen::Vector3d::UnitX();
     }
     const character::SkeletonCharacter ch = character::build_skeleton_character(take, skeleton, co);
-    if (false) std::printf("map left arm normal %s\n", ch.map_json.substr(ch.map_json.find("left_wrist"), 300).c_str());
     const std::string dir = test::temp_dir("character_decomposition");
     std::ofstream(dir + "/c.urdf") << ch.urdf;
     std::ofstream(dir + "/c.map.json") << ch.map_json;
     retarget::RobotSetup setup = retarget::load_robot_setup(dir + "/c.urdf", dir + "/c.map.json", "character");
-    for (const auto& n : setup.notes) std::printf("  note: %s\n", n.c_str());
     {
+        // As validate_character does: the map's own arm-normal signs (character_validation.cpp).
         const RobotMap own = parse_robot_map(nlohmann::json::parse(ch.map_json), "c.map.json");
         setup.map.left_wrist.arm_normal = own.left_wrist.arm_normal;
         setup.map.right_wrist.arm_normal = own.right_wrist.arm_normal;
@@ -94,12 +93,6 @@ MarkerToHn marker_to_hn_error(const std::string& path, const std::string& marker
         const retarget::FrameTargets r = retarget::robot_features(setup, data);
         const auto& lw = setup.map.left_wrist;
         const auto& rw = setup.map.right_wrist;
-        if (f == 100) {
-            const Eigen::Vector3d tn = targets.left_wrist.R * lw.arm_normal, rn = r.left_wrist.R * lw.arm_normal;
-            const Eigen::Vector3d tf = targets.left_wrist.R * lw.forearm, rf = r.left_wrist.R * lw.forearm;
-            std::printf("f100 N t %.3f %.3f %.3f r %.3f %.3f %.3f | V t %.3f %.3f %.3f r %.3f %.3f %.3f | hn N %.3f %.3f %.3f\n", tn.x(), tn.y(), tn.z(), rn.x(), rn.y(), rn.z(), tf.x(), tf.y(), tf.z(), rf.x(), rf.y(), rf.z(),
-              h.hn[f][HnElement::left_arm_normal].x(), h.hn[f][HnElement::left_arm_normal].y(), h.hn[f][HnElement::left_arm_normal].z());
-        }
         out.left_arm.add(targets.left_wrist.R * lw.arm_normal, r.left_wrist.R * lw.arm_normal);
         out.right_arm.add(targets.right_wrist.R * rw.arm_normal, r.right_wrist.R * rw.arm_normal);
         out.chest.add(targets.chest, r.chest);
@@ -112,12 +105,30 @@ MarkerToHn marker_to_hn_error(const std::string& path, const std::string& marker
     return out;
 }
 
-TEST(CharacterDecomposition, MarkerToHnError) {
-    for (const char* name : {"01_01.bvh", "01_03.bvh", "Boxing_Toes.bvh"}) {
-        MIMIC_REQUIRE_FILE(path, test::debian_bvh(name));
-        for (const char* markers : {"cmu41", "joints"})
-            for (bool neutral : {false, true}) marker_to_hn_error(path, markers, neutral);
-    }
+// The head, chest and waist of the HN model are calibrated to "forward" at the standing posture
+// (HnOptions::neutral_calibration); the character's axes must be its links' axes at that posture,
+// not at the rest pose: CMU 01_01's performer stands with the chest 13 deg pitched from the rest
+// pose's. Joint centres then give the character's own HN exactly; cmu41's offsets leave the
+// trunk and head within 0.015 (the markers are rigid on those links) but move the arm plane.
+TEST(CharacterDecomposition, StandingAxesRemoveTheHeadAndChestErrorOfTheMarkers) {
+    MIMIC_REQUIRE_FILE(path, test::debian_bvh("01_01.bvh"));
+    const MarkerToHn rest = marker_to_hn_error(path, "cmu41", false);
+    EXPECT_GT(rest.chest.difference.rms(), 0.2);  // measured 0.2352
+    EXPECT_GT(rest.head.difference.rms(), 0.2);   // 0.2428
+    const MarkerToHn standing = marker_to_hn_error(path, "cmu41", true);
+    EXPECT_LT(standing.chest.difference.rms(), 0.01);  // 0.0057
+    EXPECT_LT(standing.head.difference.rms(), 0.01);   // 0.0050
+    // LSHO 4 cm above the shoulder on the clavicle and LELB 3.5 cm off the elbow tilt the plane
+    // of a nearly straight arm by tens of degrees: 0.394 and 0.517 against the elbow's axis.
+    EXPECT_GT(standing.left_arm.difference.rms(), 0.3);
+    EXPECT_GT(standing.right_arm.difference.rms(), 0.3);
+    const MarkerToHn joints = marker_to_hn_error(path, "joints", true);
+    EXPECT_LT(joints.chest.difference.rms(), 1e-6);
+    EXPECT_LT(joints.head.difference.rms(), 1e-6);
+    // The take's own elbow axis (skeleton_character.cpp): 0.0022 and 0.0646 (the right one not
+    // looked into: held normals of a straight arm, or a second axis of the elbow).
+    EXPECT_LT(joints.left_arm.difference.rms(), 0.01);
+    EXPECT_LT(joints.right_arm.difference.rms(), 0.08);
 }
 
 }  // namespace

@@ -302,6 +302,7 @@ ValidationResult validate_character(const std::string& skeleton_take, const Vali
         co.name = std::string("character_") + v.label;
         co.arm_scale = v.arm;
         co.leg_scale = v.leg;
+        co.limit_margin_deg = options.limit_margin_deg;
         if (retarget_options.human.hn.neutral_calibration) {
             co.neutral_begin = floor.stand_begin;
             co.neutral_end = floor.stand_end;

@@ -28,6 +28,7 @@ struct ValidationOptions {
     std::size_t max_frames = 0;        // only the take's first frames (after its T-pose); 0: all
     double arm_scale = 0.8;            // the proportioned copy (thesis 3.3.2, figure 3.16)
     double leg_scale = 1.2;
+    double limit_margin_deg = 20.0;    // CharacterOptions::limit_margin_deg
     std::string stack = "character";   // built-in stack name or file (samples/stacks/character.json)
     // human.calibration.target_height_m 0 (the default): the performer's height, scale 1;
     // align_head off: the head target is the HN head, where the character's own head is.
