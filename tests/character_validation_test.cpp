@@ -68,4 +68,30 @@ TEST(CharacterValidation, Cmu41MarkersOf01_01MeetHalfOfTable33OnBothCharacters) 
     EXPECT_LT(j.all_joints_rms_deg, 15.0);
 }
 
+// Boxing_Toes' first 8 s (800 frames at 100 Hz) with the joint ranges widened by 90 deg instead
+// of 20: with the take's range + 20 deg, the collars, elbows, neck and head of the solved
+// character sit at their limits over frames 300-750 (the redundant arms wander into another
+// branch than the take's), and the chest and head leave their targets by 22 and 32 deg RMS.
+// Measured: original 0.0356 / 0.0631 / 0.0027 / 0.0098. The proportioned copy (arms x0.8) misses
+// the target there (0.1218 / 0.1200 / 0.1188 / 0.2738): the boxer's guard and punches are out
+// of its reach.
+TEST(CharacterValidation, Cmu41MarkersOfBoxingMeetHalfOfTable33OnTheOriginalWithWideRanges) {
+    MIMIC_REQUIRE_FILE(path, mimic::test::debian_bvh("Boxing_Toes.bvh"));
+    ValidationOptions options;
+    options.max_frames = 800;
+    options.limit_margin_deg = 90.0;
+    const ValidationResult r = validate(path, options, "character_validation_boxing");
+    ASSERT_EQ(r.runs.size(), 2U);
+    const Hn original = hn_rms(r.runs[0]);
+    const Hn proportioned = hn_rms(r.runs[1]);
+    std::printf("original %.4f %.4f %.4f %.4f, proportioned %.4f %.4f %.4f %.4f\n", original.left_arm,
+                original.right_arm, original.chest, original.head, proportioned.left_arm, proportioned.right_arm,
+                proportioned.chest, proportioned.head);
+    // Bounds: the target itself for the arms (the right arm is 7% under it), a margin for the rest.
+    EXPECT_LT(original.left_arm, 0.051);
+    EXPECT_LT(original.right_arm, 0.068);
+    EXPECT_LT(original.chest, 0.01);
+    EXPECT_LT(original.head, 0.02);
+}
+
 }  // namespace
