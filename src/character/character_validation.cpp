@@ -201,8 +201,8 @@ std::string report_md(const ValidationResult& r) {
     std::ostringstream md;
     md << "# Character validation: " << r.input << "\n\n"
        << "The take's own skeleton as a URDF character (" << fixed(r.character_height_m, 3) << " m, "
-       << r.frames << " frames), animated from cmu41 markers synthesized on the take through the\n"
-       << "chapter-3 stack (feet, head position, wrists, chest, waist, head), as in the thesis's section 3.3.2;\n"
+       << r.frames << " frames), animated from " << r.marker_set << " markers synthesized on the take through the\n"
+       << "chapter-3 stack with the base free (head position, wrists, chest, waist, head: the thesis's section 3.3.2 without the feet);\n"
        << "and a copy with other limb lengths. Method: docs/validate-character.md.\n\n"
        << "## HN properties (thesis table 3.3): RMS of the normal-vector difference\n\n"
        << "| property | thesis | target (half) |";
@@ -255,6 +255,7 @@ ValidationResult validate_character(const std::string& skeleton_take, const Vali
                                     const std::filesystem::path& out_dir) {
     ValidationResult result;
     result.input = skeleton_take;
+    result.marker_set = options.marker_set;
     SkeletonTake take = read_skeleton(skeleton_take);
     drop_tpose_frame(take);
     if (options.max_frames > 0 && options.max_frames < take.frame_count()) take = first_frames(take, options.max_frames);

@@ -61,6 +61,7 @@ struct ValidationRun {
 
 struct ValidationResult {
     std::string input;
+    std::string marker_set;
     double character_height_m = 0.0;
     int frames = 0;
     std::vector<ValidationRun> runs;
