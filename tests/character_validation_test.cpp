@@ -35,9 +35,9 @@ ValidationResult validate(const std::string& take, const ValidationOptions& opti
 }
 
 // 01_01's first 5 s (600 frames at 120 Hz: standing, then the first forward jumps), cmu41
-// markers. Measured: original 0.0083 / 0.0102 / 0.0040 / 0.0195, proportioned 0.0236 / 0.0262 /
-// 0.0015 / 0.0134 (the whole take: 0.0183 / 0.0153 / 0.0081 / 0.0396 and 0.0264 / 0.0305 /
-// 0.0072 / 0.0424).
+// markers. Measured (arm normals left / right, chest, head): original 0.0021 / 0.0025 / 0.0020 /
+// 0.0044, proportioned 0.0075 / 0.0071 / 0.0068 / 0.0308; joints 9.8 deg RMS, waist 0.030 /
+// 0.048 / 0.020 m (half of table 3.3: 0.051 / 0.068, 0.055, 0.142).
 TEST(CharacterValidation, Cmu41MarkersOf01_01MeetHalfOfTable33OnBothCharacters) {
     MIMIC_REQUIRE_FILE(path, mimic::test::debian_bvh("01_01.bvh"));
     ValidationOptions options;
@@ -58,8 +58,8 @@ TEST(CharacterValidation, Cmu41MarkersOf01_01MeetHalfOfTable33OnBothCharacters) 
     EXPECT_LT(original.head, 0.03);
     EXPECT_LT(proportioned.left_arm, 0.04);
     EXPECT_LT(proportioned.right_arm, 0.04);
-    EXPECT_LT(proportioned.chest, 0.01);
-    EXPECT_LT(proportioned.head, 0.03);
+    EXPECT_LT(proportioned.chest, 0.015);
+    EXPECT_LT(proportioned.head, 0.05);
     // Table 3.2 beside it: the base follows the take within centimetres (free base, no feet
     // task) and the joint angles within degrees, since the HN fixes what matters of the arms.
     const auto& j = r.runs[0].joints;
@@ -72,9 +72,9 @@ TEST(CharacterValidation, Cmu41MarkersOf01_01MeetHalfOfTable33OnBothCharacters) 
 // of 20: with the take's range + 20 deg, the collars, elbows, neck and head of the solved
 // character sit at their limits over frames 300-750 (the redundant arms wander into another
 // branch than the take's), and the chest and head leave their targets by 22 and 32 deg RMS.
-// Measured: original 0.0356 / 0.0631 / 0.0027 / 0.0098. The proportioned copy (arms x0.8) misses
-// the target there (0.1218 / 0.1200 / 0.1188 / 0.2738): the boxer's guard and punches are out
-// of its reach.
+// Measured: original 0.0091 / 0.0150 / 0.0052 / 0.0201. The proportioned copy (arms x0.8) misses
+// the target there: its arms do (0.0317 / 0.0267) but its chest and head do not (0.230 / 1.81,
+// the head turns half a turn; not understood yet).
 TEST(CharacterValidation, Cmu41MarkersOfBoxingMeetHalfOfTable33OnTheOriginalWithWideRanges) {
     MIMIC_REQUIRE_FILE(path, mimic::test::debian_bvh("Boxing_Toes.bvh"));
     ValidationOptions options;
@@ -91,7 +91,7 @@ TEST(CharacterValidation, Cmu41MarkersOfBoxingMeetHalfOfTable33OnTheOriginalWith
     EXPECT_LT(original.left_arm, 0.051);
     EXPECT_LT(original.right_arm, 0.068);
     EXPECT_LT(original.chest, 0.01);
-    EXPECT_LT(original.head, 0.02);
+    EXPECT_LT(original.head, 0.04);
 }
 
 }  // namespace

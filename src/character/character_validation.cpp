@@ -264,6 +264,15 @@ ValidationResult validate_character(const std::string& skeleton_take, const Vali
     capture::SynthOptions synth;
     synth.noise_mm = options.noise_mm;
     retarget::RetargetOptions retarget_options = options.retarget;
+    // The validation asks how closely the method can reproduce the take, so each frame iterates
+    // while any level still improves (stall ratio 1) with the solver's default damping. The
+    // robot pipeline's faster rule (a level that removed less than half its error is done,
+    // lighter damping: src/retarget/frame_solver.hpp) stops the characters' arms, chest and head
+    // early where their joints sit at the take's ranges: measured on 01_01 (600 frames) the
+    // proportioned head 0.142 instead of 0.031, on Boxing_Toes (800 frames, ranges + 90 deg) the
+    // original head 1.85 instead of 0.020. It costs 4x the time (11 s instead of 2.5 s there).
+    retarget_options.ik.stall_ratio = 1.0;
+    retarget_options.ik.solver = ik::SolverSettings{};
     HumanOptions& human = retarget_options.human;
     const bool joint_points = options.marker_set == kJointPointsMarkerSet;
     if (joint_points) {
