@@ -1,5 +1,6 @@
 // mimic synth-markers TAKE.bvh --markerset NAME -o take.trc|take.c3d [--noise-mm S] [--gaps SPEC]
-// [--seed N] [--z-up]: virtual markers at the marker set's anatomical places on a skeleton take.
+// [--seed N] [--z-up] [--duration S]: virtual markers at the marker set's anatomical places on a skeleton take.
+#include <cmath>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -25,7 +26,7 @@ void add_synth_markers_command(CLI::App& app) {
     auto* cmd = app.add_subcommand("synth-markers", "Place virtual markers of a marker set on a skeleton take (BVH, FBX)");
     struct Args {
         std::string file, output, marker_set = "cmu41", skeleton, gaps;
-        double noise_mm = 0.0;
+        double noise_mm = 0.0, duration_s = 0.0;
         std::uint64_t seed = 1;
         bool z_up = false, keep_tpose = false;
     };
@@ -37,6 +38,9 @@ void add_synth_markers_command(CLI::App& app) {
     cmd->add_option("--noise-mm", a->noise_mm, "Gaussian noise, standard deviation per coordinate in mm")
         ->check(CLI::Range(0.0, 100.0));
     cmd->add_option("--gaps", a->gaps, "samples to remove: MARKER:START:DURATION or random:COUNT:DURATION (s), comma-separated");
+    cmd->add_option("--duration", a->duration_s,
+                    "keep only the take's first S seconds (after the T-pose is dropped): a calm start of a take that later travels")
+        ->check(CLI::PositiveNumber);
     cmd->add_option("--seed", a->seed, "seed of the noise and the random gaps (default 1)");
     cmd->add_flag("--z-up", a->z_up, "write in a Z-up lab frame (BVH is Y-up): (x, y, z) -> (x, -z, y)");
     cmd->add_flag("--keep-tpose", a->keep_tpose, "keep the leading T-pose frame of CMU conversions");
@@ -53,6 +57,10 @@ void add_synth_markers_command(CLI::App& app) {
         SkeletonTake take = read_skeleton(a->file);
         if (!a->keep_tpose && drop_tpose_frame(take))
             std::cerr << "mimic synth-markers: dropped the leading T-pose frame (--keep-tpose keeps it)\n";
+        if (a->duration_s > 0) {
+            const auto frames = std::size_t(std::llround(a->duration_s * take.rate_hz())) + 1;
+            if (frames < take.frame_count()) take = skeleton_frames(take, 0, frames);
+        }
         const SkeletonMap map = map_skeleton(take, a->skeleton);
         for (const auto& n : map.notes) std::cerr << "mimic synth-markers: " << n << "\n";
         MarkerTake markers = capture::synthesize_markers(take, map, placement, options);

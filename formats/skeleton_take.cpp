@@ -133,4 +133,16 @@ std::vector<std::string> joint_tree_lines(const SkeletonTake& take) {
     return lines;
 }
 
+SkeletonTake skeleton_frames(const SkeletonTake& take, std::size_t first, std::size_t count) {
+    first = std::min(first, take.frame_count());
+    count = std::min(count, take.frame_count() - first);
+    SkeletonTake out(take.joints(), take.rate_hz(), count);
+    out.provenance = take.provenance;
+    out.tpose_first_frame = take.tpose_first_frame && first == 0;
+    for (std::size_t f = 0; f < count; ++f)
+        for (std::size_t j = 0; j < take.joint_count(); ++j)
+            out.set_local(f, j, take.translation(first + f, j), take.rotation(first + f, j));
+    return out;
+}
+
 }  // namespace mimic

@@ -98,4 +98,7 @@ bool drop_tpose_frame(SkeletonTake& take);
 //   "            EndSite_LeftToeBase  offset 0.0000 0.0000 0.0671 m  (end site)"
 std::vector<std::string> joint_tree_lines(const SkeletonTake& take);
 
+// Frames [first, first + count) of a take (clipped to its end), same joints, rate and provenance.
+SkeletonTake skeleton_frames(const SkeletonTake& take, std::size_t first, std::size_t count);
+
 }  // namespace mimic

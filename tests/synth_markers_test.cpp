@@ -259,6 +259,19 @@ TEST(CliSynthMarkers, TrcAndC3dFromABvhTakeReadBackAndFeedMimicHn) {
     for (std::string line; std::getline(joints_csv, line);) ++lines;
     EXPECT_EQ(lines, 2752u);
 
+    // --duration keeps the first seconds after the T-pose: 2 s at 120 Hz are 241 frames, and the
+    // first frame's markers are the whole take's.
+    ASSERT_EQ(test::run_command(cli + " synth-markers " + quoted(path) + " --duration 2 -o " + quoted(dir + "/first2s.trc"), &out), 0)
+        << out;
+    const MarkerTake first = read_marker_file(dir + "/first2s.trc");
+    EXPECT_EQ(first.frame_count(), 241u);
+    ASSERT_EQ(first.marker_count(), c3d.marker_count());
+    const MarkerTake whole = read_marker_file(dir + "/01_01.c3d");
+    const std::size_t lelb = std::size_t(first.find("LELB"));
+    // The C3D is Z-up ((x, y, z) -> (x, -z, y)); both are in mm, the TRC to 5 decimals.
+    EXPECT_NEAR(first.at(0, lelb).x(), whole.at(0, lelb).x(), 1e-3);
+    EXPECT_NEAR(first.at(0, lelb).y(), whole.at(0, lelb).z(), 1e-3);
+
     // Refusals: exit 2, one line naming what was wrong, no output file.
     EXPECT_EQ(test::run_command(cli + " synth-markers " + quoted(path) + " --gaps LELB:2 -o " + quoted(dir + "/bad.trc"), &out), 2);
     EXPECT_NE(out.find("--gaps"), std::string::npos) << out;

@@ -42,14 +42,6 @@ constexpr std::array<double, 5> kThesisLeftArmDeg = {14.63, 23.90, 11.01, 22.79,
 constexpr double kThesisWaistM[3] = {0.024, 0.037, 0.014};
 constexpr double kThesisWaistDeg[3] = {1.53, 3.95, 3.67};
 
-SkeletonTake first_frames(const SkeletonTake& take, std::size_t frames) {
-    SkeletonTake out(take.joints(), take.rate_hz(), frames);
-    out.provenance = take.provenance;
-    for (std::size_t f = 0; f < frames; ++f)
-        for (std::size_t j = 0; j < take.joint_count(); ++j) out.set_local(f, j, take.translation(f, j), take.rotation(f, j));
-    return out;
-}
-
 // The joint centres of samples/skeletons/joint_points.json as a marker placement.
 MarkerPlacement joint_point_placement() {
     std::string_view text;
@@ -258,7 +250,7 @@ ValidationResult validate_character(const std::string& skeleton_take, const Vali
     result.marker_set = options.marker_set;
     SkeletonTake take = read_skeleton(skeleton_take);
     drop_tpose_frame(take);
-    if (options.max_frames > 0 && options.max_frames < take.frame_count()) take = first_frames(take, options.max_frames);
+    if (options.max_frames > 0 && options.max_frames < take.frame_count()) take = skeleton_frames(take, 0, options.max_frames);
     const SkeletonMap skeleton = map_skeleton(take);
 
     capture::SynthOptions synth;
