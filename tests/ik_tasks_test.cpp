@@ -1,9 +1,7 @@
 // IK tasks on the Unitree G1 URDF: every task Jacobian equals the central finite difference of
 // the task error along each velocity coordinate (J = -de/dv), axis selection keeps the right rows,
 // and one solver step on tasks built from them removes the expected fraction of the errors.
-#include <atomic>
 #include <cmath>
-#include <cstdlib>
 #include <fstream>
 #include <numbers>
 #include <random>
@@ -19,21 +17,8 @@
 #include "src/robot/frame_jacobian.hpp"
 #include "src/robot/robot_data.hpp"
 #include "src/robot/robot_model.hpp"
+#include "tests/malloc_counter.hpp"
 #include "tests/test_support.hpp"
-
-// Allocation counting at malloc (Eigen and libstdc++'s operator new both end there); glibc lets a
-// program replace malloc, we forward to its own. ASan owns malloc: that build skips the check.
-namespace {
-std::atomic<long> g_mallocs{0};
-}  // namespace
-#if !defined(__SANITIZE_ADDRESS__)
-#define MIMIC_TASKS_COUNT_MALLOC 1
-extern "C" void* __libc_malloc(std::size_t size);
-extern "C" void* malloc(std::size_t size) noexcept {
-    g_mallocs.fetch_add(1, std::memory_order_relaxed);
-    return __libc_malloc(size);
-}
-#endif
 
 namespace mimic::ik {
 namespace {
@@ -212,7 +197,7 @@ TEST_F(G1Tasks, RepeatedSolverStepsOnTasksConvergeToTheTargets) {
 }
 
 TEST_F(G1Tasks, FillingALevelAllocatesNothing) {
-#if !defined(MIMIC_TASKS_COUNT_MALLOC)
+#if !defined(MIMIC_COUNT_MALLOC)
     GTEST_SKIP() << "malloc is owned by the sanitizer in this build; run the normal build";
 #else
     RobotData data(model_);
@@ -226,7 +211,7 @@ TEST_F(G1Tasks, FillingALevelAllocatesNothing) {
     PostureTask posture(model_, Eigen::VectorXd::Zero(model_.num_joints()));
     PrioritizedProblem problem(model_.nv, 64, 4);
     PrioritizedSolver solver(model_.nv, 64, 4);
-    const long before = g_mallocs.load();
+    const long before = g_allocations.load();
     for (int frame = 0; frame < 10; ++frame) {
         update(model_, data, q);
         problem.clear();
@@ -236,10 +221,10 @@ TEST_F(G1Tasks, FillingALevelAllocatesNothing) {
         posture.fill(model_, data, q, problem, problem.add_level(model_.num_joints()));
         solver.solve(problem);
     }
-    EXPECT_EQ(g_mallocs.load() - before, 0);
-    const long check = g_mallocs.load();
+    EXPECT_EQ(g_allocations.load() - before, 0);
+    const long check = g_allocations.load();
     PostureTask another(model_, Eigen::VectorXd::Zero(model_.num_joints()));  // the counter works
-    EXPECT_GT(g_mallocs.load(), check);
+    EXPECT_GT(g_allocations.load(), check);
 #endif
 }
 
