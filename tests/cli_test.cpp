@@ -76,6 +76,22 @@ TEST(CliHn, WritesCsvAndRefusesATakeWithoutArmsLeavingNoFile) {
     std::filesystem::remove_all(dir);
 }
 
+// An FBX skeleton that is not a humanoid (assimp's test model: two bone chains of an armature).
+// The FBX reader takes it (skeleton_reader_test), but no HN model can be built from it: `mimic hn`
+// ends with exit 2 and names the joints it could not find, and writes nothing.
+TEST(CliHn, RefusesAnFbxSkeletonThatIsNotAHumanoid) {
+    MIMIC_REQUIRE_FILE(fbx, std::string("/usr/share/assimp/models/FBX/animation_with_skeleton.fbx"));
+    const std::string dir = mimic::test::temp_dir("cli-hn-fbx");
+    std::string out;
+    EXPECT_EQ(run_command(quoted(cli_path()) + " hn " + quoted(fbx) + " -o " + quoted(dir + "/hn.csv"), &out), 2) << out;
+    EXPECT_EQ(out.find("mimic: error: "), 0u) << out;
+    EXPECT_NE(out.find("animation_with_skeleton.fbx"), std::string::npos) << out;
+    EXPECT_NE(out.find("no joint found for pelvis"), std::string::npos) << out;
+    EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 1) << out;
+    EXPECT_FALSE(std::filesystem::exists(dir + "/hn.csv"));
+    std::filesystem::remove_all(dir);
+}
+
 TEST(CliRobotInspect, BuiltInHrp2AndAGuessedG1) {
     std::string out;
     ASSERT_EQ(run_command(quoted(cli_path()) + " robot inspect hrp2 --json 2>/dev/null", &out), 0) << out;

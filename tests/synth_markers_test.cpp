@@ -121,6 +121,70 @@ TEST(SynthMarkers, GapsRemoveExactlyTheAskedSamples) {
     EXPECT_THROW(capture::synthesize_markers(c.take, c.map, c.placement, o), FormatError);
 }
 
+namespace {
+
+struct Stat {
+    double sum2 = 0.0, worst = 0.0;
+    std::size_t n = 0;
+    void add(double v) { sum2 += v * v, worst = std::max(worst, v), ++n; }
+    double rms() const { return n ? std::sqrt(sum2 / double(n)) : 0.0; }
+};
+
+// The HN model of markers synthesized with `placement` against the HN model of the skeleton's
+// joints, per element (positions in m after moving the joints' floor origin into the markers'
+// floor frame, directions in deg). Arm normals are compared only where the elbow is more than
+// 10 cm off the shoulder-wrist line; `worst_excess` is their worst error minus atan(0.035 / h),
+// the tilt the lateral elbow marker gives the marker plane.
+struct MarkersAgainstJoints {
+    std::array<Stat, kHnElementCount> stat{};
+    double worst_excess = -1e9;
+    std::size_t arm_frames = 0;
+    std::string chosen_set;
+    double floor_shift_m = 0.0;
+    double rms(HnElement e) const { return stat[std::size_t(e)].rms(); }
+    double worst(HnElement e) const { return stat[std::size_t(e)].worst; }
+};
+
+MarkersAgainstJoints compare_markers_with_joints(const Cmu& c, const MarkerPlacement& placement) {
+    MarkersAgainstJoints r;
+    const HumanTake markers = build_human_take(capture::synthesize_markers(c.take, c.map, placement));
+    const HumanTake joints = skeleton_human_take(c.take);
+    EXPECT_EQ(markers.hn.size(), joints.hn.size());
+    r.chosen_set = markers.marker_set.profile.name;
+    const Eigen::Vector3d shift = markers.calibration.to_floor(joints.calibration.origin);
+    r.floor_shift_m = shift.norm();
+    const int sho[2] = {joints.markers.find("LSHOULDER"), joints.markers.find("RSHOULDER")};
+    const int elb[2] = {joints.markers.find("LELBOW"), joints.markers.find("RELBOW")};
+    const int wri[2] = {joints.markers.find("LWRIST"), joints.markers.find("RWRIST")};
+    for (std::size_t f = 0; f < std::min(markers.hn.size(), joints.hn.size()); ++f) {
+        for (std::size_t e = 0; e < kHnElementCount; ++e) {
+            const HnElement el = HnElement(e);
+            EXPECT_TRUE(markers.hn[f].is_valid(el)) << f << " " << hn_element_name(el);
+            if (!markers.hn[f].is_valid(el)) return r;
+            const Eigen::Vector3d a = markers.hn[f][el], b = joints.hn[f][el];
+            if (el == HnElement::left_arm_normal || el == HnElement::right_arm_normal) {
+                const int side = el == HnElement::left_arm_normal ? 0 : 1;
+                const Eigen::Vector3d S = joints.markers.at(f, std::size_t(sho[side]));
+                const Eigen::Vector3d E = joints.markers.at(f, std::size_t(elb[side]));
+                const Eigen::Vector3d W = joints.markers.at(f, std::size_t(wri[side]));
+                const double h = (E - S).cross((W - S).normalized()).norm();
+                if (h < 0.10) continue;
+                const double bound = std::atan(0.035 / h) * 180.0 / M_PI;
+                r.worst_excess = std::max(r.worst_excess, angle_deg(a, b) - bound);
+                ++r.arm_frames;
+            }
+            r.stat[e].add(hn_element_is_direction(el) ? angle_deg(a, b) : (a - shift - b).norm());
+        }
+    }
+    for (std::size_t e = 0; e < kHnElementCount; ++e)
+        std::printf("%-20s rms %8.4f  max %8.4f %s\n", std::string(hn_element_name(HnElement(e))).c_str(), r.stat[e].rms(),
+                    r.stat[e].worst, hn_element_is_direction(HnElement(e)) ? "deg" : "m");
+    std::printf("arm normals: %zu frames with h > 10 cm, worst error minus bound %.2f deg\n", r.arm_frames, r.worst_excess);
+    return r;
+}
+
+}  // namespace
+
 // Markers synthesized from CMU 01_01 and their HN model (the marker pipeline with its default
 // cleaning: RTS fill, 6 Hz zero-phase low-pass) against the HN model of the same skeleton's joints.
 // They differ by construction, since markers sit on the skin and joints inside; the bounds follow
@@ -146,51 +210,14 @@ TEST(SynthMarkers, GapsRemoveExactlyTheAskedSamples) {
 TEST(SynthMarkers, HnOfTheMarkersAgreesWithTheHnOfTheJoints) {
     MIMIC_REQUIRE_FILE(path, test::debian_bvh("01_01.bvh"));
     const Cmu c = load_cmu(path);
-    const HumanTake markers = build_human_take(capture::synthesize_markers(c.take, c.map, c.placement));
-    const HumanTake joints = skeleton_human_take(c.take);
-    ASSERT_EQ(markers.hn.size(), joints.hn.size());
-    EXPECT_EQ(markers.marker_set.profile.name, "cmu41");
-    const Eigen::Vector3d shift = markers.calibration.to_floor(joints.calibration.origin);
-    EXPECT_LT(shift.norm(), 0.05);
+    const MarkersAgainstJoints r = compare_markers_with_joints(c, c.placement);
+    EXPECT_EQ(r.chosen_set, "cmu41");
+    EXPECT_LT(r.floor_shift_m, 0.05);
+    const double worst_excess = r.worst_excess;
+    const std::size_t arm_frames = r.arm_frames;
 
-    struct Stat {
-        double sum2 = 0.0, worst = 0.0;
-        std::size_t n = 0;
-        void add(double v) { sum2 += v * v, worst = std::max(worst, v), ++n; }
-        double rms() const { return n ? std::sqrt(sum2 / double(n)) : 0.0; }
-    };
-    std::array<Stat, kHnElementCount> stat{};
-    double worst_excess = -1e9;  // arm normal error minus its bound, worst over compared frames
-    std::size_t arm_frames = 0;
-    const int sho[2] = {joints.markers.find("LSHOULDER"), joints.markers.find("RSHOULDER")};
-    const int elb[2] = {joints.markers.find("LELBOW"), joints.markers.find("RELBOW")};
-    const int wri[2] = {joints.markers.find("LWRIST"), joints.markers.find("RWRIST")};
-    for (std::size_t f = 0; f < joints.hn.size(); ++f) {
-        for (std::size_t e = 0; e < kHnElementCount; ++e) {
-            const HnElement el = HnElement(e);
-            ASSERT_TRUE(markers.hn[f].is_valid(el)) << f << " " << hn_element_name(el);
-            const Eigen::Vector3d a = markers.hn[f][el], b = joints.hn[f][el];
-            if (el == HnElement::left_arm_normal || el == HnElement::right_arm_normal) {
-                const int side = el == HnElement::left_arm_normal ? 0 : 1;
-                const Eigen::Vector3d S = joints.markers.at(f, std::size_t(sho[side]));
-                const Eigen::Vector3d E = joints.markers.at(f, std::size_t(elb[side]));
-                const Eigen::Vector3d W = joints.markers.at(f, std::size_t(wri[side]));
-                const double h = (E - S).cross((W - S).normalized()).norm();
-                if (h < 0.10) continue;
-                const double bound = std::atan(0.035 / h) * 180.0 / M_PI;
-                worst_excess = std::max(worst_excess, angle_deg(a, b) - bound);
-                ++arm_frames;
-            }
-            stat[e].add(hn_element_is_direction(el) ? angle_deg(a, b) : (a - shift - b).norm());
-        }
-    }
-    for (std::size_t e = 0; e < kHnElementCount; ++e)
-        std::printf("%-20s rms %8.4f  max %8.4f %s\n", std::string(hn_element_name(HnElement(e))).c_str(), stat[e].rms(),
-                    stat[e].worst, hn_element_is_direction(HnElement(e)) ? "deg" : "m");
-    std::printf("arm normals: %zu frames with h > 10 cm, worst error minus bound %.2f deg\n", arm_frames, worst_excess);
-
-    auto rms = [&](HnElement e) { return stat[std::size_t(e)].rms(); };
-    auto worst = [&](HnElement e) { return stat[std::size_t(e)].worst; };
+    auto rms = [&](HnElement e) { return r.rms(e); };
+    auto worst = [&](HnElement e) { return r.worst(e); };
     // Measured (01_01, 2751 frames): head 1.4 / 9.1 mm, hands 1.8 / 8.4 mm (rms / max).
     for (HnElement e : {HnElement::head_position, HnElement::left_hand, HnElement::right_hand}) {
         EXPECT_LT(rms(e), 0.003) << hn_element_name(e);
@@ -219,6 +246,59 @@ TEST(SynthMarkers, HnOfTheMarkersAgreesWithTheHnOfTheJoints) {
     }
     EXPECT_LT(rms(HnElement::com), 0.04);
     EXPECT_LT(worst(HnElement::com), 0.06);
+}
+
+// The same with the OpenSim tutorial set's placement (samples/markersets/opensim_tutorial.json):
+// no hand markers, no back or front-of-head markers, thigh and shank clusters.
+TEST(SynthMarkers, OpenSimTutorialMarkersGiveTheHnOfTheJoints) {
+    MIMIC_REQUIRE_FILE(path, test::debian_bvh("01_01.bvh"));
+    const Cmu c = load_cmu(path);
+    const MarkerPlacement placement = find_marker_placement("opensim_tutorial");
+    ASSERT_EQ(placement.markers.size(), 41u);
+    const MarkerTake m = capture::synthesize_markers(c.take, c.map, placement);
+    const auto ranked = rank_marker_sets(m.names(), builtin_marker_sets());
+    EXPECT_EQ(ranked.front().profile->name, "opensim_tutorial");
+    EXPECT_DOUBLE_EQ(ranked.front().score(), 1.0);
+    const MarkersAgainstJoints r = compare_markers_with_joints(c, placement);
+    EXPECT_EQ(r.chosen_set, "opensim_tutorial");
+    EXPECT_LT(r.floor_shift_m, 0.05);
+    // Measured (01_01, 2751 frames), rms / worst. Head 19.3 / 26.6 mm: by construction, the
+    // centroid of the temples (0.4 of the way from the head joint to the top, 2 cm ahead) and of
+    // Top.Head sits 0.1 head lengths above and 1.3 cm ahead of the joints' head centre.
+    EXPECT_LT(r.rms(HnElement::head_position), 0.025);
+    EXPECT_LT(r.worst(HnElement::head_position), 0.032);
+    // No hand markers: the wrist bar's midpoint is the wrist joint; 6.2-6.3 / 14.8 mm from the
+    // low-pass on the punches and the floor frames' small difference (it is built from the feet).
+    for (HnElement e : {HnElement::left_hand, HnElement::right_hand}) {
+        EXPECT_LT(r.rms(e), 0.008) << hn_element_name(e);
+        EXPECT_LT(r.worst(e), 0.02) << hn_element_name(e);
+    }
+    // Head (temples and top of head), chest (acromia and sternum), waist (ASIS and sacrum):
+    // 0.21-0.50 deg rms, 1.9-3.8 deg worst, as good as the cmu41 set's head band and chest plane.
+    for (HnElement e : {HnElement::head_forward, HnElement::chest_normal, HnElement::waist_forward}) {
+        EXPECT_LT(r.rms(e), 1.0) << hn_element_name(e);
+        EXPECT_LT(r.worst(e), 5.0) << hn_element_name(e);
+    }
+    // The same lateral elbow marker as cmu41: forearms 9.9-10.2 / 11.4 deg, arm normals within
+    // atan(0.035 / h) + 2.7 deg.
+    for (HnElement e : {HnElement::left_forearm, HnElement::right_forearm}) {
+        EXPECT_GT(r.rms(e), 8.0) << hn_element_name(e);
+        EXPECT_LT(r.worst(e), 12.5) << hn_element_name(e);
+    }
+    EXPECT_GT(r.arm_frames, 2000u);
+    EXPECT_LT(r.worst_excess, 4.0);
+    // Feet: heel, midfoot, toe tip centroid 1.3-1.5 / 3.0 cm from the joints' foot point; foot
+    // directions heel -> toe tip 1.9-2.1 / 15.6 deg; CoM (from the ASIS and sacrum) 2.0 / 3.9 cm.
+    for (HnElement e : {HnElement::left_foot, HnElement::right_foot}) {
+        EXPECT_LT(r.rms(e), 0.02) << hn_element_name(e);
+        EXPECT_LT(r.worst(e), 0.035) << hn_element_name(e);
+    }
+    for (HnElement e : {HnElement::left_foot_forward, HnElement::right_foot_forward}) {
+        EXPECT_LT(r.rms(e), 3.0) << hn_element_name(e);
+        EXPECT_LT(r.worst(e), 20.0) << hn_element_name(e);
+    }
+    EXPECT_LT(r.rms(HnElement::com), 0.025);
+    EXPECT_LT(r.worst(HnElement::com), 0.045);
 }
 
 // The command end to end, as the retarget demo uses it: synthesize cmu41 markers from 01_01 and
@@ -283,7 +363,7 @@ TEST(CliSynthMarkers, TrcAndC3dFromABvhTakeReadBackAndFeedMimicHn) {
 
 TEST(SynthMarkers, PlacementErrorsNameTheKey) {
     try {
-        find_marker_placement("opensim_tutorial");  // no placement data for the OpenSim set yet
+        parse_marker_placement(R"({"name": "lab", "landmarks": {}})", "lab.json");  // a profile without placement data
         FAIL() << "expected a FormatError";
     } catch (const FormatError& e) {
         EXPECT_NE(std::string(e.what()).find("has no 'placement'"), std::string::npos) << e.what();
