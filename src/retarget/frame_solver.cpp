@@ -31,7 +31,6 @@ FrameSolver::FrameSolver(const RobotSetup& setup, const FrameSolverOptions& opti
       previous_level_error_(Eigen::VectorXd::Zero(count_levels(setup.stack))) {
     const auto& m = setup.model;
     const auto& map = setup.map;
-    const Eigen::Vector3d x = Eigen::Vector3d::UnitX();
     int level = 0;
     for (const auto& tasks : setup.stack.levels) {
         int row = 0;
@@ -63,16 +62,13 @@ FrameSolver::FrameSolver(const RobotSetup& setup, const FrameSolverOptions& opti
                     right_wrist_ = static_cast<PointPoseTask*>(task.get());
                     break;
                 case TargetKind::chest:
-                    task = std::make_unique<ik::OrientationVectorTask>(m, setup.chest_frame, map.chest.forward, x);
-                    chest_ = static_cast<ik::OrientationVectorTask*>(task.get());
+                    task = direction_task(m, setup.chest_frame, map.chest.forward, chest_target_);
                     break;
                 case TargetKind::waist:
-                    task = std::make_unique<ik::OrientationVectorTask>(m, setup.waist_frame, map.waist.forward, x);
-                    waist_ = static_cast<ik::OrientationVectorTask*>(task.get());
+                    task = direction_task(m, setup.waist_frame, map.waist.forward, waist_target_);
                     break;
                 case TargetKind::head:
-                    task = std::make_unique<ik::OrientationVectorTask>(m, setup.head_frame, map.head.forward, x);
-                    head_ = static_cast<ik::OrientationVectorTask*>(task.get());
+                    task = direction_task(m, setup.head_frame, map.head.forward, head_target_);
                     break;
                 case TargetKind::posture:
                     task = std::make_unique<ik::PostureTask>(m, setup.q_start.tail(m.num_joints()));
@@ -91,6 +87,21 @@ FrameSolver::FrameSolver(const RobotSetup& setup, const FrameSolverOptions& opti
     }
 }
 
+// The chest, waist or head task: the angle error (DirectionTask) or the thesis's cross product
+// (FrameSolverOptions::cross_product_directions); `target` is pointed at the task's target vector.
+std::unique_ptr<ik::Task> FrameSolver::direction_task(const robot::RobotModel& m, int frame, const Eigen::Vector3d& axis,
+                                                      Eigen::Vector3d*& target) const {
+    const Eigen::Vector3d x = Eigen::Vector3d::UnitX();
+    if (options_.cross_product_directions) {
+        auto task = std::make_unique<ik::OrientationVectorTask>(m, frame, axis, x);
+        target = &task->target;
+        return task;
+    }
+    auto task = std::make_unique<DirectionTask>(m, frame, axis, x);
+    target = &task->target;
+    return task;
+}
+
 void FrameSolver::update(const Eigen::VectorXd& q) {
     robot::forward_kinematics(setup_->model, data_, q);
     robot::compute_joint_jacobians(setup_->model, data_);
@@ -102,9 +113,9 @@ void FrameSolver::set_targets(const FrameTargets& t) {
     if (head_position_) head_position_->target = t.head_position;
     if (left_wrist_) left_wrist_->target = t.left_wrist;
     if (right_wrist_) right_wrist_->target = t.right_wrist;
-    if (chest_) chest_->target = t.chest;
-    if (waist_) waist_->target = t.waist;
-    if (head_) head_->target = t.head;
+    if (chest_target_) *chest_target_ = t.chest;
+    if (waist_target_) *waist_target_ = t.waist;
+    if (head_target_) *head_target_ = t.head;
 }
 
 // Kinematics at q, every level filled; returns the largest task error (max norm, before gains).

@@ -32,6 +32,7 @@
 #include "src/ik/prioritized_solver.hpp"
 #include "src/ik/task_level.hpp"
 #include "src/ik/tasks.hpp"
+#include "src/retarget/direction_task.hpp"
 #include "src/retarget/frame_targets.hpp"
 #include "src/retarget/point_tasks.hpp"
 #include "src/retarget/robot_setup.hpp"
@@ -51,6 +52,10 @@ struct FrameSolverOptions {
     // Damping only below sigma = 0.005 (bench_thesis_stack's): with the solver's default 0.05 /
     // 0.02 the lower levels crawl and stop at a different place every frame.
     ik::SolverSettings solver{0.005, 0.002};
+    // Chest, waist and head with the thesis's error V_target x V (REFERENCE section 3) instead of
+    // the angle (src/retarget/direction_task.hpp): for comparison only, it turns a trunk pulled
+    // past 90 degrees half a turn round.
+    bool cross_product_directions = false;
 };
 
 struct FrameSolveStats {
@@ -84,6 +89,8 @@ public:
     const Eigen::VectorXd& level_errors() const { return level_error_; }
 
 private:
+    std::unique_ptr<ik::Task> direction_task(const robot::RobotModel& m, int frame, const Eigen::Vector3d& axis,
+                                             Eigen::Vector3d*& target) const;
     void set_targets(const FrameTargets& targets);
     double fill(const Eigen::VectorXd& q);
 
@@ -106,9 +113,9 @@ private:
     PointPositionTask* head_position_ = nullptr;
     PointPoseTask* left_wrist_ = nullptr;
     PointPoseTask* right_wrist_ = nullptr;
-    ik::OrientationVectorTask* chest_ = nullptr;
-    ik::OrientationVectorTask* waist_ = nullptr;
-    ik::OrientationVectorTask* head_ = nullptr;
+    Eigen::Vector3d* chest_target_ = nullptr;
+    Eigen::Vector3d* waist_target_ = nullptr;
+    Eigen::Vector3d* head_target_ = nullptr;
     bool free_com_and_head_ = false;
     ik::PrioritizedProblem problem_;
     ik::PrioritizedSolver solver_;
