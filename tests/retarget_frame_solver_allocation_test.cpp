@@ -28,8 +28,9 @@ TEST(FrameSolverAllocation, SolvingFramesAllocatesNothing) {
     const double dt = 1.0 / 120.0;
     // Targets of frame k: the starting features with the wrists on 2 cm circles in the sagittal
     // plane, forward and up from where they hang, and the CoM and head swaying 1 cm: reachable
-    // and smooth, as a slow take's would be. (The same circles forward and down left the wrists
-    // up to 2 cm behind from t = 0.75 s on: not investigated yet.)
+    // and smooth, as a slow take's would be. (The same circles forward and down leave the arm's
+    // reach from t = 0.75 s on, the elbow straight at its limit and the head and CoM held:
+    // retarget_arm_reach_test.cpp.)
     auto move = [&](int k) {
         const double t = k * dt;
         const Eigen::Vector3d circle(0.02 * std::sin(2.0 * t), 0.0, 0.02 * (1.0 - std::cos(2.0 * t)));

@@ -25,6 +25,7 @@ json wrist(const WristMetrics& w) {
     j["reachable"] = position(w.reachable);
     j["unreachable"] = position(w.unreachable);
     j["arm_length_m"] = w.arm_length_m;
+    j["beyond_arm_length_frames"] = w.beyond_arm_length_frames;
     return j;
 }
 

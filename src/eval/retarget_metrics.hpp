@@ -17,11 +17,12 @@ namespace mimic::eval {
 
 struct WristMetrics {
     PositionRms position;             // all frames
-    PositionRms reachable;            // frames whose target is within the arm's reach
-    PositionRms unreachable;          // the others
+    PositionRms reachable;            // frames whose target the arm alone reaches, joints in range
+    PositionRms unreachable;          // the others (src/retarget/arm_reach.hpp)
     DirectionRms arm_normal;          // N of eq. 4.14 against the link's arm_normal axis
     RmsAccumulator orientation_deg;   // whole rotation error of the 6D task
     double arm_length_m = 0.0;
+    int beyond_arm_length_frames = 0;  // targets further from the shoulder than the arm's length
 };
 
 struct RetargetMetrics {

@@ -31,6 +31,11 @@ FrameSolver::FrameSolver(const RobotSetup& setup, const FrameSolverOptions& opti
       previous_level_error_(Eigen::VectorXd::Zero(count_levels(setup.stack))) {
     const auto& m = setup.model;
     const auto& map = setup.map;
+    for (const int wrist_frame : {setup.left_wrist_frame, setup.right_wrist_frame}) {
+        const int shoulder = wrist_frame == setup.left_wrist_frame ? setup.left_arm.shoulder_body : setup.right_arm.shoulder_body;
+        for (int b = m.frames[std::size_t(wrist_frame)].body; b >= shoulder && b > 0; b = m.bodies[std::size_t(b)].parent)
+            arm_columns_.push_back(m.bodies[std::size_t(b)].iv);
+    }
     int level = 0;
     for (const auto& tasks : setup.stack.levels) {
         int row = 0;
@@ -48,6 +53,7 @@ FrameSolver::FrameSolver(const RobotSetup& setup, const FrameSolverOptions& opti
                 case TargetKind::com:
                     task = std::make_unique<ik::ComGroundTask>(m);
                     com_ = static_cast<ik::ComGroundTask*>(task.get());
+                    com_level_ = level;
                     break;
                 case TargetKind::head_position:
                     task = std::make_unique<PointPositionTask>(m, setup.head_frame, map.head.offset);
@@ -181,6 +187,10 @@ FrameSolveStats FrameSolver::solve(const FrameTargets& targets, double dt, Eigen
         if (stats.iterations >= cap) break;
         previous_level_error_ = level_error_;
         ik::set_step_bounds(problem_, q.tail(nj), lo_, hi_, step_limit_, 1.0);
+        if (options_.com_yields_arm_bounds && com_level_ >= 0) {
+            for (const int v : arm_columns_)
+                if (problem_.step_min()[v] >= 0.0 || problem_.step_max()[v] <= 0.0) problem_.jacobian(com_level_).col(v).setZero();
+        }
         solver_.solve(problem_);
         robot::integrate(setup_->model, q, solver_.step(), q);
         frame_motion_ += solver_.step();

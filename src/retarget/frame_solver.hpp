@@ -56,6 +56,14 @@ struct FrameSolverOptions {
     // the angle (src/retarget/direction_task.hpp): for comparison only, it turns a trunk pulled
     // past 90 degrees half a turn round.
     bool cross_product_directions = false;
+    // The CoM level leaves the arm joints that sit on a bound of this iteration's box to the
+    // levels below (their CoM columns are zeroed; the CoM they move is corrected at the next
+    // iteration). Why: the solver fixes a variable that a level's step pushes onto a bound for that
+    // level and all lower ones (src/ik/prioritized_solver.hpp), and the CoM's minimum-norm step
+    // moves every arm joint a little, so an arm joint at the edge of its velocity box (a fast
+    // take) was frozen for the wrists by a CoM correction of micrometres: the wrists lagged
+    // 6 cm on targets the arm alone reaches (hrp2 cmu_02_05; docs/retarget.md).
+    bool com_yields_arm_bounds = true;
 };
 
 struct FrameSolveStats {
@@ -124,6 +132,8 @@ private:
     Eigen::VectorXd q_before_;
     Eigen::VectorXd frame_motion_;    // nv: the last frame's motion (prediction + steps), the next warm start
     Eigen::VectorXd level_error_, previous_level_error_;
+    std::vector<int> arm_columns_;  // velocity indices of the arm joints (shoulder to wrist, both arms)
+    int com_level_ = -1;
 };
 
 }  // namespace mimic::retarget

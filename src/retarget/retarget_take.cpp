@@ -16,6 +16,7 @@
 #include "src/eval/multibody_zmp.hpp"
 #include "src/eval/support_polygon.hpp"
 #include "src/report/retarget_report.hpp"
+#include "src/retarget/arm_reach.hpp"
 #include "src/retarget/targets_csv.hpp"
 #include "src/robot/center_of_mass.hpp"
 #include "src/robot/forward_kinematics.hpp"
@@ -83,7 +84,8 @@ struct Solved {
     Eigen::MatrixXd q;                    // nq x frames
     std::vector<FrameTargets> targets;
     std::vector<FrameTargets> robot;      // the robot's features per frame
-    std::vector<char> left_reachable, right_reachable;
+    std::vector<char> left_reachable, right_reachable;     // the arm alone reaches the target (ArmReachCheck)
+    std::vector<char> left_beyond_length, right_beyond_length;  // the target is further than the arm's length
     std::vector<double> ik_us;
     std::vector<int> iterations;
     std::vector<Eigen::Vector2d> zmp;    // per frame; NaN-free: frames without a ZMP hold (0, 0)
@@ -119,8 +121,9 @@ void write_tracking_csv(const Solved& solved, double rate_hz, const std::string&
 }
 
 void add_wrist(eval::WristMetrics& w, const robot::SE3& target, const robot::SE3& robot, const WristElement& map,
-               bool reachable, double& worst) {
+               bool reachable, bool beyond_length, double& worst) {
     const Eigen::Vector3d e = target.p - robot.p;
+    w.beyond_arm_length_frames += beyond_length;
     w.position.add(e);
     (reachable ? w.reachable : w.unreachable).add(e);
     w.arm_normal.add(target.R * map.arm_normal, robot.R * map.arm_normal);
@@ -137,9 +140,10 @@ void tracking_metrics(const RobotSetup& s, const Solved& solved, eval::RetargetM
         m.worst_com_m = std::max(m.worst_com_m, ec.norm());
         m.head_position.add(t.head_position - r.head_position);
         m.worst_head_m = std::max(m.worst_head_m, (t.head_position - r.head_position).norm());
-        add_wrist(m.left_wrist, t.left_wrist, r.left_wrist, s.map.left_wrist, solved.left_reachable[i], m.worst_left_wrist_m);
+        add_wrist(m.left_wrist, t.left_wrist, r.left_wrist, s.map.left_wrist, solved.left_reachable[i],
+                  solved.left_beyond_length[i], m.worst_left_wrist_m);
         add_wrist(m.right_wrist, t.right_wrist, r.right_wrist, s.map.right_wrist, solved.right_reachable[i],
-                  m.worst_right_wrist_m);
+                  solved.right_beyond_length[i], m.worst_right_wrist_m);
         m.head.add(t.head, r.head);
         m.chest.add(t.chest, r.chest);
         m.waist.add(t.waist, r.waist);
@@ -211,10 +215,13 @@ Solved solve_take(const HumanTake& human, const RobotSetup& s, const RetargetOpt
     out.q.resize(s.model.nq, Eigen::Index(n));
     out.targets.resize(n), out.robot.resize(n);
     out.left_reachable.resize(n), out.right_reachable.resize(n);
+    out.left_beyond_length.resize(n), out.right_beyond_length.resize(n);
     out.ik_us.resize(n);
     out.iterations.resize(n);
 
     FrameSolver solver(s, options.ik);
+    ArmReachCheck left_reach(s, s.left_wrist_frame, s.map.left_wrist.offset, s.left_arm);
+    ArmReachCheck right_reach(s, s.right_wrist_frame, s.map.right_wrist.offset, s.right_arm);
     Eigen::VectorXd q = s.q_start;
     solver.update(q);
     FrameTargets targets = robot_features(s, solver.data());
@@ -294,8 +301,15 @@ Solved solve_take(const HumanTake& human, const RobotSetup& s, const RetargetOpt
         const auto& d = solver.data();
         const double left_d = (targets.left_wrist.p - d.oMi[std::size_t(s.left_arm.shoulder_body)].p).norm();
         const double right_d = (targets.right_wrist.p - d.oMi[std::size_t(s.right_arm.shoulder_body)].p).norm();
-        out.left_reachable[i] = left_d <= s.left_arm.length_m;
-        out.right_reachable[i] = right_d <= s.right_arm.length_m;
+        out.left_beyond_length[i] = left_d > s.left_arm.length_m;
+        out.right_beyond_length[i] = right_d > s.right_arm.length_m;
+        // Reachable: the solution is there already, or the arm alone gets there (the check runs
+        // only on the frames the solution misses by more than its tolerance).
+        auto reachable = [&](ArmReachCheck& check, const Eigen::Vector3d& target, const Eigen::Vector3d& reached) {
+            return (target - reached).norm() <= check.tolerance_m || check.residual(d, q, target) <= check.tolerance_m;
+        };
+        out.left_reachable[i] = reachable(left_reach, targets.left_wrist.p, out.robot[i].left_wrist.p);
+        out.right_reachable[i] = reachable(right_reach, targets.right_wrist.p, out.robot[i].right_wrist.p);
     }
     m.iterations_mean = iterations / double(n);
     m.held_head_position = held.head_position, m.held_left_wrist = held.left_wrist, m.held_right_wrist = held.right_wrist;
