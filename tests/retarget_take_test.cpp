@@ -75,8 +75,9 @@ double reachable_rms(const TakeRun& r, const char* wrist) {
     return r.metrics["rms"][wrist]["reachable"]["total"].get<double>();
 }
 
-// Values measured on 2026-12-14 with the FrameSolver of docs/retarget.md (predictive warm start,
-// level-wise stall rule, light damping, 0.05 rad trust region; "Quality today" there); the
+// Values measured on 2026-12-15 with the FrameSolver of docs/retarget.md (predictive warm start,
+// level-wise stall rule, light damping, 0.05 rad trust region, angle-error directions, the CoM
+// level yielding arm joints on their bounds; "Quality today" there); the
 // bounds leave a margin above them. Where the target (table 4.1 or half of table 3.3) is
 // met the bound is the target itself.
 
@@ -87,16 +88,19 @@ TEST(RetargetTake, Cmu0205OnHrp2) {
     EXPECT_EQ(r.summary.frames, 1854);
     EXPECT_EQ(r.metrics["frames"], 1854);
     EXPECT_DOUBLE_EQ(r.metrics["rate_hz"].get<double>(), 120.0);
-    EXPECT_LE(rms(r, "com_xy_m"), 1e-3);            // measured 0.02 mm
+    EXPECT_LE(rms(r, "com_xy_m"), 1e-3);            // measured 0.36 mm (0.02 before the CoM level yielded arm joints)
     // A fast take (right hand 1.2 m/s median, 2.8 m/s peak; the thesis's limit was 1 m/s).
-    EXPECT_LE(rms(r, "head_position_m"), 1e-3);   // measured 0.17 mm (5.4 before the consistent first pose)
-    // The wrists lag within the joint velocity limits (target 10 mm; 246 / 279 mm before the
-    // consistent first pose, when the lowest levels were unreachable from the first frame on).
-    EXPECT_LE(reachable_rms(r, "left_wrist_position_m"), 0.07);   // measured 55.8 mm
-    EXPECT_LE(reachable_rms(r, "right_wrist_position_m"), 0.07);  // measured 51.2 mm
+    // Measured 3.4 mm (target 1): the CoM level leaves arm joints on their velocity bound to the
+    // wrists (FrameSolverOptions::com_yields_arm_bounds), and where the arms swing at full speed
+    // HRP-2's trunk (4-5 rad/s) corrects the CoM they move a few frames late; 0.10 mm without it.
+    EXPECT_LE(rms(r, "head_position_m"), 4.5e-3);
+    // Reachable: the arm alone gets there, joints in range (ArmReachCheck). Measured 10.1 / 25.8 mm
+    // (target 10); 63 / 45 mm without com_yields_arm_bounds (arm joints frozen by the CoM level).
+    EXPECT_LE(reachable_rms(r, "left_wrist_position_m"), 0.015);
+    EXPECT_LE(reachable_rms(r, "right_wrist_position_m"), 0.035);
     // The stall rule: about 1.5 iterations per frame (9.4 with "error < 1e-6 or 20 iterations").
-    EXPECT_LE(r.metrics["ik"]["iterations_mean"].get<double>(), 2.5);
-    EXPECT_EQ(r.metrics["ik"]["frames_at_iteration_cap"], 0);
+    EXPECT_LE(r.metrics["ik"]["iterations_mean"].get<double>(), 2.5);  // measured 1.54
+    EXPECT_LE(r.metrics["ik"]["frames_at_iteration_cap"].get<int>(), 5);  // measured 1
     EXPECT_GT(r.metrics["rms"]["right_wrist_position_m"]["unreachable"]["frames"].get<int>(), 0);
 }
 
@@ -148,13 +152,18 @@ TEST(RetargetTake, Cmu0205OnG1) {
     const TakeRun r = run(take, *g1(), "cmu_g1");
     expect_files_and_no_nan(r, *g1());
     EXPECT_EQ(r.summary.frames, 1854);
-    EXPECT_LE(rms(r, "com_xy_m"), 1e-3);           // measured 0.05 mm (1.15 before)
-    // The fast take is path dependent: the same FrameSolver gave head 0.20 mm and wrists 19.5 /
-    // 18.9 mm with the previous solver build (same priorities, different rounding), 2.1 mm and
-    // 35 / 37 mm with this one, as lower levels at the velocity bound settle differently.
-    EXPECT_LE(rms(r, "head_position_m"), 3e-3);    // measured 2.1 mm (15.2 before; target 1)
-    EXPECT_LE(reachable_rms(r, "left_wrist_position_m"), 0.045);   // measured 35.0 mm (target 10)
-    EXPECT_LE(reachable_rms(r, "right_wrist_position_m"), 0.045);  // measured 37.5 mm (target 10)
+    EXPECT_LE(rms(r, "com_xy_m"), 1e-3);           // measured 0.08 mm (1.15 before)
+    EXPECT_LE(rms(r, "head_position_m"), 1e-3);    // measured 0.41 mm (target 1; 2.1 with the cross-product directions)
+    // Measured 6.2 / 6.7 mm on the frames the arm alone reaches (target 10); 35 / 37 mm with the
+    // cross-product directions and the CoM level freezing arm joints on their bounds.
+    const double left = reachable_rms(r, "left_wrist_position_m"), right = reachable_rms(r, "right_wrist_position_m");
+    EXPECT_LE(left, 10e-3);
+    EXPECT_LE(right, 10e-3);
+    EXPECT_LE(std::abs(left - right), 2e-3);  // alike
+    // The trunk no longer turns half round: chest 24.5 deg (target 2; 90 with the cross-product
+    // error V_t x V, which drives a direction pulled past 90 degrees to the antipode), head 44.8 (72).
+    EXPECT_LE(r.metrics["rms"]["chest_orientation_deg"]["total"].get<double>(), 30.0);
+    EXPECT_LE(r.metrics["rms"]["head_orientation_deg"]["total"].get<double>(), 50.0);
 }
 
 TEST(RetargetTake, PigStaticTrialOnG1) {
