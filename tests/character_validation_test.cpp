@@ -59,7 +59,9 @@ TEST(CharacterValidation, Cmu41MarkersOf01_01MeetHalfOfTable33OnBothCharacters) 
     EXPECT_LT(proportioned.left_arm, 0.04);
     EXPECT_LT(proportioned.right_arm, 0.04);
     EXPECT_LT(proportioned.chest, 0.015);
-    EXPECT_LT(proportioned.head, 0.05);
+    // 0.062 since the chest, waist and head tasks take the angle as error (src/retarget/direction_task.hpp;
+    // 0.031 with the cross product V_t x V, original head 0.0044 -> 0.0000); half of table 3.3: 0.142.
+    EXPECT_LT(proportioned.head, 0.075);
     // Table 3.2 beside it: the base follows the take within centimetres (free base, no feet
     // task) and the joint angles within degrees, since the HN fixes what matters of the arms.
     const auto& j = r.runs[0].joints;
