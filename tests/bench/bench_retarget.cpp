@@ -1,7 +1,7 @@
 // The whole feet-fixed retargeting of one real take (cmu_02_05.c3d, 1854 frames at 120 Hz) on one
 // core: read, clean, calibrate, HN, CoM anticipation, IK per frame, evaluation (ZMP, metrics) and
-// every output file; against the in-run baselines of the human side alone (read + clean + HN) and
-// of the FrameSolver's old stopping rule.
+// every output file; against the in-run baselines of the human side alone (read + clean + HN), of
+// the FrameSolver's old stopping rule and of session 3's FrameSolver.
 // Counter frames_per_second: take frames over the wall time of one iteration.
 #include <filesystem>
 
@@ -68,11 +68,23 @@ void whole_retarget(benchmark::State& state, const retarget::RetargetOptions& op
                                                                  summary.metrics.evaluation_seconds);
 }
 
+// Session 3's FrameSolver (the in-run baseline of this session's changes): the thesis's
+// cross-product error for the chest, waist and head, and the CoM level freezing arm joints on
+// their bounds for the wrists.
+retarget::RetargetOptions session3() {
+    retarget::RetargetOptions o;
+    o.ik.cross_product_directions = true;
+    o.ik.com_yields_arm_bounds = false;
+    return o;
+}
+
 void BM_WholeRetargetHrp2(benchmark::State& state) { whole_retarget(state, retarget::RetargetOptions{}); }
+void BM_WholeRetargetHrp2Session3(benchmark::State& state) { whole_retarget(state, session3()); }
 void BM_WholeRetargetHrp2OldStoppingRule(benchmark::State& state) { whole_retarget(state, old_stopping_rule()); }
 
 BENCHMARK(BM_HumanSideOnly)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_WholeRetargetHrp2OldStoppingRule)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+BENCHMARK(BM_WholeRetargetHrp2Session3)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);
 BENCHMARK(BM_WholeRetargetHrp2)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);
 
 }  // namespace
