@@ -55,12 +55,14 @@ std::string retarget_report_markdown(const eval::RetargetMetrics& m, const retar
       << " | 6.4 deg (R 1.1 P 4.62 Y 0.52) |\n\n";
 
     o << "## Wrist reach\n\n"
-         "A wrist target further from the shoulder than the arm's length cannot be reached; its error is "
-         "reported apart.\n\n";
-    o << "| wrist | arm length (m) | reachable frames | RMS there (mm) | unreachable frames | RMS there (mm) |\n";
-    o << "|---|---|---|---|---|---|\n";
+         "A wrist target is reachable when the arm alone, joints in their ranges, gets the wrist within 2 mm of "
+         "it (the rest of the robot as solved); the others' error is reported apart. Beyond the arm's length: "
+         "targets further from the shoulder than the arm stretched out.\n\n";
+    o << "| wrist | arm length (m) | beyond it (frames) | reachable frames | RMS there (mm) | unreachable frames | RMS there (mm) |\n";
+    o << "|---|---|---|---|---|---|---|\n";
     for (const auto& [name, w] : {std::pair{"left", &m.left_wrist}, std::pair{"right", &m.right_wrist}}) {
-        o << "| " << name << " | " << num(w->arm_length_m, "%.3f") << " | " << w->reachable.norm.count() << " | "
+        o << "| " << name << " | " << num(w->arm_length_m, "%.3f") << " | " << w->beyond_arm_length_frames << " | "
+          << w->reachable.norm.count() << " | "
           << mm(w->reachable.norm.rms()) << " | " << w->unreachable.norm.count() << " | "
           << mm(w->unreachable.norm.rms()) << " |\n";
     }
