@@ -11,6 +11,7 @@
 #include "src/retarget/frame_solver.hpp"
 #include "src/retarget/frame_targets.hpp"
 #include "src/robot/forward_kinematics.hpp"
+#include "tests/malloc_counter.hpp"
 
 namespace mimic::retarget {
 namespace {
@@ -41,6 +42,14 @@ TEST(ArmReach, TargetsNearTheHandAreReachedAndFarOnesLeaveTheirDistance) {
     const Eigen::Vector3d behind = shoulder + Eigen::Vector3d(-0.35, 0.0, 0.1);
     ASSERT_LT((behind - shoulder).norm(), h.setup.left_arm.length_m);
     EXPECT_GT(check.residual(h.data, h.setup.q_start, behind), 0.05);
+#if defined(MIMIC_COUNT_MALLOC)
+    // It runs in the frame loop of retarget_take: no allocation.
+    const long before = g_allocations.load();
+    double sum = 0.0;
+    for (int k = 0; k < 20; ++k) sum += check.residual(h.data, h.setup.q_start, wrist + Eigen::Vector3d(0.01 * k, 0.0, 0.3));
+    EXPECT_EQ(g_allocations.load() - before, 0);
+    EXPECT_GT(sum, 0.0);
+#endif
 }
 
 // The allocation test's circles, solved with the default stack: down and forward, the error the
