@@ -31,7 +31,11 @@ FrameSolver::FrameSolver(const RobotSetup& setup, const FrameSolverOptions& opti
       previous_level_error_(Eigen::VectorXd::Zero(count_levels(setup.stack))) {
     const auto& m = setup.model;
     const auto& map = setup.map;
-    const Eigen::Vector3d x = Eigen::Vector3d::UnitX();
+    for (const int wrist_frame : {setup.left_wrist_frame, setup.right_wrist_frame}) {
+        const int shoulder = wrist_frame == setup.left_wrist_frame ? setup.left_arm.shoulder_body : setup.right_arm.shoulder_body;
+        for (int b = m.frames[std::size_t(wrist_frame)].body; b >= shoulder && b > 0; b = m.bodies[std::size_t(b)].parent)
+            arm_columns_.push_back(m.bodies[std::size_t(b)].iv);
+    }
     int level = 0;
     for (const auto& tasks : setup.stack.levels) {
         int row = 0;
@@ -49,6 +53,7 @@ FrameSolver::FrameSolver(const RobotSetup& setup, const FrameSolverOptions& opti
                 case TargetKind::com:
                     task = std::make_unique<ik::ComGroundTask>(m);
                     com_ = static_cast<ik::ComGroundTask*>(task.get());
+                    com_level_ = level;
                     break;
                 case TargetKind::head_position:
                     task = std::make_unique<PointPositionTask>(m, setup.head_frame, map.head.offset);
@@ -63,16 +68,13 @@ FrameSolver::FrameSolver(const RobotSetup& setup, const FrameSolverOptions& opti
                     right_wrist_ = static_cast<PointPoseTask*>(task.get());
                     break;
                 case TargetKind::chest:
-                    task = std::make_unique<ik::OrientationVectorTask>(m, setup.chest_frame, map.chest.forward, x);
-                    chest_ = static_cast<ik::OrientationVectorTask*>(task.get());
+                    task = direction_task(m, setup.chest_frame, map.chest.forward, chest_target_);
                     break;
                 case TargetKind::waist:
-                    task = std::make_unique<ik::OrientationVectorTask>(m, setup.waist_frame, map.waist.forward, x);
-                    waist_ = static_cast<ik::OrientationVectorTask*>(task.get());
+                    task = direction_task(m, setup.waist_frame, map.waist.forward, waist_target_);
                     break;
                 case TargetKind::head:
-                    task = std::make_unique<ik::OrientationVectorTask>(m, setup.head_frame, map.head.forward, x);
-                    head_ = static_cast<ik::OrientationVectorTask*>(task.get());
+                    task = direction_task(m, setup.head_frame, map.head.forward, head_target_);
                     break;
                 case TargetKind::posture:
                     task = std::make_unique<ik::PostureTask>(m, setup.q_start.tail(m.num_joints()));
@@ -91,6 +93,21 @@ FrameSolver::FrameSolver(const RobotSetup& setup, const FrameSolverOptions& opti
     }
 }
 
+// The chest, waist or head task: the angle error (DirectionTask) or the thesis's cross product
+// (FrameSolverOptions::cross_product_directions); `target` is pointed at the task's target vector.
+std::unique_ptr<ik::Task> FrameSolver::direction_task(const robot::RobotModel& m, int frame, const Eigen::Vector3d& axis,
+                                                      Eigen::Vector3d*& target) const {
+    const Eigen::Vector3d x = Eigen::Vector3d::UnitX();
+    if (options_.cross_product_directions) {
+        auto task = std::make_unique<ik::OrientationVectorTask>(m, frame, axis, x);
+        target = &task->target;
+        return task;
+    }
+    auto task = std::make_unique<DirectionTask>(m, frame, axis, x);
+    target = &task->target;
+    return task;
+}
+
 void FrameSolver::update(const Eigen::VectorXd& q) {
     robot::forward_kinematics(setup_->model, data_, q);
     robot::compute_joint_jacobians(setup_->model, data_);
@@ -102,9 +119,9 @@ void FrameSolver::set_targets(const FrameTargets& t) {
     if (head_position_) head_position_->target = t.head_position;
     if (left_wrist_) left_wrist_->target = t.left_wrist;
     if (right_wrist_) right_wrist_->target = t.right_wrist;
-    if (chest_) chest_->target = t.chest;
-    if (waist_) waist_->target = t.waist;
-    if (head_) head_->target = t.head;
+    if (chest_target_) *chest_target_ = t.chest;
+    if (waist_target_) *waist_target_ = t.waist;
+    if (head_target_) *head_target_ = t.head;
 }
 
 // Kinematics at q, every level filled; returns the largest task error (max norm, before gains).
@@ -170,6 +187,10 @@ FrameSolveStats FrameSolver::solve(const FrameTargets& targets, double dt, Eigen
         if (stats.iterations >= cap) break;
         previous_level_error_ = level_error_;
         ik::set_step_bounds(problem_, q.tail(nj), lo_, hi_, step_limit_, 1.0);
+        if (options_.com_yields_arm_bounds && com_level_ >= 0) {
+            for (const int v : arm_columns_)
+                if (problem_.step_min()[v] >= 0.0 || problem_.step_max()[v] <= 0.0) problem_.jacobian(com_level_).col(v).setZero();
+        }
         solver_.solve(problem_);
         robot::integrate(setup_->model, q, solver_.step(), q);
         frame_motion_ += solver_.step();

@@ -32,6 +32,7 @@
 #include "src/ik/prioritized_solver.hpp"
 #include "src/ik/task_level.hpp"
 #include "src/ik/tasks.hpp"
+#include "src/retarget/direction_task.hpp"
 #include "src/retarget/frame_targets.hpp"
 #include "src/retarget/point_tasks.hpp"
 #include "src/retarget/robot_setup.hpp"
@@ -51,6 +52,18 @@ struct FrameSolverOptions {
     // Damping only below sigma = 0.005 (bench_thesis_stack's): with the solver's default 0.05 /
     // 0.02 the lower levels crawl and stop at a different place every frame.
     ik::SolverSettings solver{0.005, 0.002};
+    // Chest, waist and head with the thesis's error V_target x V (REFERENCE section 3) instead of
+    // the angle (src/retarget/direction_task.hpp): for comparison only, it turns a trunk pulled
+    // past 90 degrees half a turn round.
+    bool cross_product_directions = false;
+    // The CoM level leaves the arm joints that sit on a bound of this iteration's box to the
+    // levels below (their CoM columns are zeroed; the CoM they move is corrected at the next
+    // iteration). Why: the solver fixes a variable that a level's step pushes onto a bound for that
+    // level and all lower ones (src/ik/prioritized_solver.hpp), and the CoM's minimum-norm step
+    // moves every arm joint a little, so an arm joint at the edge of its velocity box (a fast
+    // take) was frozen for the wrists by a CoM correction of micrometres: the wrists lagged
+    // 6 cm on targets the arm alone reaches (hrp2 cmu_02_05; docs/retarget.md).
+    bool com_yields_arm_bounds = true;
 };
 
 struct FrameSolveStats {
@@ -84,6 +97,8 @@ public:
     const Eigen::VectorXd& level_errors() const { return level_error_; }
 
 private:
+    std::unique_ptr<ik::Task> direction_task(const robot::RobotModel& m, int frame, const Eigen::Vector3d& axis,
+                                             Eigen::Vector3d*& target) const;
     void set_targets(const FrameTargets& targets);
     double fill(const Eigen::VectorXd& q);
 
@@ -106,9 +121,9 @@ private:
     PointPositionTask* head_position_ = nullptr;
     PointPoseTask* left_wrist_ = nullptr;
     PointPoseTask* right_wrist_ = nullptr;
-    ik::OrientationVectorTask* chest_ = nullptr;
-    ik::OrientationVectorTask* waist_ = nullptr;
-    ik::OrientationVectorTask* head_ = nullptr;
+    Eigen::Vector3d* chest_target_ = nullptr;
+    Eigen::Vector3d* waist_target_ = nullptr;
+    Eigen::Vector3d* head_target_ = nullptr;
     bool free_com_and_head_ = false;
     ik::PrioritizedProblem problem_;
     ik::PrioritizedSolver solver_;
@@ -117,6 +132,8 @@ private:
     Eigen::VectorXd q_before_;
     Eigen::VectorXd frame_motion_;    // nv: the last frame's motion (prediction + steps), the next warm start
     Eigen::VectorXd level_error_, previous_level_error_;
+    std::vector<int> arm_columns_;  // velocity indices of the arm joints (shoulder to wrist, both arms)
+    int com_level_ = -1;
 };
 
 }  // namespace mimic::retarget
