@@ -37,6 +37,9 @@ PrioritizedSolver::PrioritizedSolver(int n_variables, int max_rows, int max_leve
     e_.setZero(max_rows_);
     sqrtw_.setZero(max_rows_);
     b_.setZero(max_rows_, kmax);
+    tau2_.setZero(kmax);
+    qe_.setZero(max_rows_);
+    svd_.setZero(kmax, kmax);
     v_.setZero(kmax, kmax);
     g_.setZero(kmax, kmax);
     keep_.setZero(kmax);
@@ -191,27 +194,54 @@ void PrioritizedSolver::solve_level(const PrioritizedProblem& p, int level) {
 
     auto y = coords_.head(rows);
     y.setZero();
-    const auto rk = at_.topLeftCorner(k, k);  // R's leading square (all of R when m == k)
-    if (m == k && singular_values_exceed(rk, settings_.epsilon, g_.topLeftCorner(k, k))) {
-        // Undamped and square: R^T y = e by forward substitution, exact least squares.
-        for (int a = 0; a < k; ++a) {
-            double s = e[a];
-            for (int c = 0; c < a; ++c) s -= rk(c, a) * y[c];
-            y[a] = s / rk(a, a);
-        }
-    } else {
-        fast_path_ = false;
+    // The small problem min ||R^T y - e|| + damping. R^T is m x k; with more rows than free
+    // variables (m > k: the 12-row wrists or the 30-row posture late in the stack) it is first
+    // reduced to a k x k triangle, R^T = Q2 [R2; 0] (Householder), which leaves the minimiser
+    // unchanged: ||R^T y - e||^2 = ||R2 y - (Q2^T e)_k||^2 + const, and R2 has the singular values
+    // and right singular vectors of R^T. Then, as for a square level: one Cholesky decides whether
+    // every singular value clears epsilon (exact triangular solve, nothing damped), else the Jacobi
+    // SVD runs on the k x k triangle instead of the m x k block.
+    const bool reduce = m > k;
+    auto es = qe_.head(m);  // the right-hand side in the triangle's row basis (first k entries)
+    es = e;
+    if (reduce) {
         auto b = b_.topLeftCorner(m, k);
         for (int j = 0; j < k; ++j)
             for (int c = 0; c < m; ++c) b(c, j) = (c >= j) ? at(j, c) : 0.0;  // R^T
+        householder_qr(b, tau2_.head(k));
+        apply_qt(b, tau2_.head(k), k, es);
+    }
+    // The upper triangle the step is solved on: R (then R^T y = e) or R2 (then R2 y = Q2^T e).
+    const auto tri = reduce ? b_.topLeftCorner(k, k) : at_.topLeftCorner(k, k);
+    if (singular_values_exceed(tri, settings_.epsilon, g_.topLeftCorner(k, k))) {
+        // Undamped: exact least squares by forward (R^T) or backward (R2) substitution.
+        if (reduce) {
+            for (int a = k - 1; a >= 0; --a) {
+                double s = es[a];
+                for (int c = a + 1; c < k; ++c) s -= tri(a, c) * y[c];
+                y[a] = s / tri(a, a);
+            }
+        } else {
+            for (int a = 0; a < k; ++a) {
+                double s = es[a];
+                for (int c = 0; c < a; ++c) s -= tri(c, a) * y[c];
+                y[a] = s / tri(a, a);
+            }
+        }
+    } else {
+        // The SVD of the k x k triangle as it stands in the small problem: R^T, or R2.
+        auto sq = svd_.topLeftCorner(k, k);
+        for (int j = 0; j < k; ++j)
+            for (int c = 0; c < k; ++c) sq(c, j) = reduce ? (c <= j ? tri(c, j) : 0.0) : (c >= j ? tri(j, c) : 0.0);
+        fast_path_ = false;
         auto v = v_.topLeftCorner(k, k);
-        jacobi_svd(b, v);
+        jacobi_svd(sq, v);
         double sigma_max = 0.0;
-        for (int j = 0; j < k; ++j) sigma_max = std::max(sigma_max, b.col(j).norm());
+        for (int j = 0; j < k; ++j) sigma_max = std::max(sigma_max, sq.col(j).norm());
         const double eps = settings_.epsilon;
         const double lam2_max = settings_.lambda_max * settings_.lambda_max;
         for (int j = 0; j < k; ++j) {
-            const double s = b.col(j).norm();
+            const double s = sq.col(j).norm();
             double gain2 = 0.0;  // 1 / (sigma^2 + lambda^2); y gets V diag(gain2) (U Sigma)^T e
             double keep = 0.0;   // weight of this direction in the lower levels' basis
             if (s >= eps) {
@@ -229,7 +259,7 @@ void PrioritizedSolver::solve_level(const PrioritizedProblem& p, int level) {
                 keep = 1.0;
             }
             keep_[j] = keep;
-            work_[j] = gain2 * b.col(j).dot(e);
+            work_[j] = gain2 * sq.col(j).dot(es.head(k));
         }
         y.head(k).noalias() = v * work_.head(k);
     }

@@ -117,8 +117,11 @@ private:
     Eigen::VectorXd tau_;
     Eigen::VectorXd e_;      // W^1/2 (dx - J x)
     Eigen::VectorXd sqrtw_;
-    Eigen::MatrixXd b_;      // R^T, then U Sigma (general path)
-    Eigen::MatrixXd v_;      // right singular vectors of R^T
+    Eigen::MatrixXd b_;      // R^T (m x k) when m > k, then Q2 R2 in place
+    Eigen::VectorXd tau2_;   // R^T's reflectors
+    Eigen::VectorXd qe_;     // e, then Q2^T e
+    Eigen::MatrixXd svd_;    // the k x k triangle, then U Sigma (damped path)
+    Eigen::MatrixXd v_;      // right singular vectors of the triangle (= those of R^T)
     Eigen::MatrixXd g_;      // Cholesky scratch
     Eigen::VectorXd keep_;   // per singular direction: weight it keeps in the free basis
     Eigen::MatrixXd kept_;   // damped directions handed to the lower levels

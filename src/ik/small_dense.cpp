@@ -54,6 +54,21 @@ void apply_q(const Eigen::Ref<const Eigen::MatrixXd>& qr, const Eigen::Ref<const
     }
 }
 
+void apply_qt(const Eigen::Ref<const Eigen::MatrixXd>& qr, const Eigen::Ref<const Eigen::VectorXd>& tau,
+              int k, Eigen::Ref<Eigen::VectorXd> y) {
+    const Eigen::Index rows = qr.rows();
+    for (Eigen::Index j = 0; j < k; ++j) {  // Q^T y = H_{k-1} (... (H_0 y))
+        const double t = tau[j];
+        if (t == 0.0) continue;
+        const Eigen::Index len = rows - j;
+        auto ess = qr.col(j).tail(len - 1);
+        auto s = y.tail(len);
+        const double w = t * (s[0] + ess.dot(s.tail(len - 1)));
+        s[0] -= w;
+        s.tail(len - 1) -= w * ess;
+    }
+}
+
 void apply_householder_right(Eigen::Ref<Eigen::MatrixXd> z, int first,
                              const Eigen::Ref<const Eigen::VectorXd>& essential, double tau,
                              Eigen::Ref<Eigen::VectorXd> work) {

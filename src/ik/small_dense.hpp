@@ -22,6 +22,10 @@ void householder_qr(Eigen::Ref<Eigen::MatrixXd> a, Eigen::Ref<Eigen::VectorXd> t
 void apply_q(const Eigen::Ref<const Eigen::MatrixXd>& qr, const Eigen::Ref<const Eigen::VectorXd>& tau,
              int k, Eigen::Ref<Eigen::VectorXd> y);
 
+/// y <- Q^T y = H_{k-1} ... H_1 H_0 y (the reflectors are symmetric), y has qr.rows() entries.
+void apply_qt(const Eigen::Ref<const Eigen::MatrixXd>& qr, const Eigen::Ref<const Eigen::VectorXd>& tau,
+              int k, Eigen::Ref<Eigen::VectorXd> y);
+
 /// z <- z H with H the reflector (tau, v = [1; essential]) acting on columns first.. of z;
 /// work has z.rows() entries.
 void apply_householder_right(Eigen::Ref<Eigen::MatrixXd> z, int first,
