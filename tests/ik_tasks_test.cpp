@@ -97,7 +97,7 @@ TEST_F(G1Tasks, JacobiansMatchFiniteDifferencesOfTheErrors) {
     const int torso = model_.frame_index("torso_link");
     const int pelvis = model_.frame_index("pelvis");
     ASSERT_EQ(model_.nv, 35);
-    double worst[6] = {0, 0, 0, 0, 0, 0};
+    double worst[7] = {0, 0, 0, 0, 0, 0, 0};
     for (int trial = 0; trial < 5; ++trial) {
         const Eigen::VectorXd q = random_configuration(model_, rng);
         update(model_, data, q);
@@ -109,6 +109,8 @@ TEST_F(G1Tasks, JacobiansMatchFiniteDifferencesOfTheErrors) {
         PositionTask hand(model_, lhand, data.oMf[lhand].p + Eigen::Vector3d(0.1, -0.05, 0.2));
         OrientationVectorTask chest(model_, torso, Eigen::Vector3d::UnitX(),
                                     Eigen::Vector3d(sym(rng), sym(rng), sym(rng)).normalized());
+        OrientationVectorTask chest2(model_, torso, Eigen::Vector3d::UnitX(), chest.target,
+                                     OrientationVectorRows::target_plane);
         ComGroundTask com(model_, Eigen::Vector2d(sym(rng), sym(rng)) * 0.1);
         Eigen::VectorXd posture_target(model_.num_joints());
         for (int j = 0; j < model_.num_joints(); ++j) posture_target[j] = 0.3 * sym(rng);
@@ -117,11 +119,12 @@ TEST_F(G1Tasks, JacobiansMatchFiniteDifferencesOfTheErrors) {
         waist_selected.target.R = random_rotation(rng, 1.0) * waist_selected.target.R;
         waist_selected.rows = 0b101100;  // rows 2, 3, 5 of [x y z rx ry rz]: z, rx, rz
 
-        Task* tasks[6] = {&pose, &hand, &chest, &com, &posture, &waist_selected};
-        for (int t = 0; t < 6; ++t) worst[t] = std::max(worst[t], jacobian_gap(*tasks[t], model_, data, q));
+        Task* tasks[7] = {&pose, &hand, &chest, &com, &posture, &waist_selected, &chest2};
+        for (int t = 0; t < 7; ++t) worst[t] = std::max(worst[t], jacobian_gap(*tasks[t], model_, data, q));
     }
-    const char* names[6] = {"pose", "position", "orientation vector", "CoM ground", "posture", "pose rows 2,3,5"};
-    for (int t = 0; t < 6; ++t) {
+    const char* names[7] = {"pose", "position", "orientation vector", "CoM ground", "posture", "pose rows 2,3,5",
+                            "orientation, 2 rows"};
+    for (int t = 0; t < 7; ++t) {
         EXPECT_LE(worst[t], 1e-6) << names[t];
         std::printf("%-20s max |J + de/dv| = %.3g\n", names[t], worst[t]);
     }

@@ -109,19 +109,45 @@ void PositionTask::compute_full(const robot::RobotModel& model, const robot::Rob
 }
 
 OrientationVectorTask::OrientationVectorTask(const robot::RobotModel& model, int frame_index,
-                                             const Eigen::Vector3d& frame_axis, const Eigen::Vector3d& target_vector)
-    : Task(3, model.nv), frame(frame_index), axis(frame_axis), target(target_vector) {
+                                             const Eigen::Vector3d& frame_axis, const Eigen::Vector3d& target_vector,
+                                             OrientationVectorRows rows_form)
+    : Task(rows_form == OrientationVectorRows::world ? 3 : 2, model.nv), frame(frame_index), axis(frame_axis),
+      target(target_vector), form(rows_form) {
     check_frame(model, frame);
+}
+
+Eigen::Matrix<double, 2, 3> OrientationVectorTask::plane_basis(const Eigen::Vector3d& v) {
+    const double norm = v.norm();
+    Eigen::Matrix<double, 2, 3> b;
+    if (!(norm > 0.0) || !std::isfinite(norm)) {
+        b << 1, 0, 0, 0, 1, 0;
+        return b;
+    }
+    const Eigen::Vector3d n = v / norm;
+    // b1 from the world axis least aligned with n (|n . axis| <= 1/sqrt(3)): never near-parallel.
+    Eigen::Index least = 0;
+    n.cwiseAbs().minCoeff(&least);
+    const Eigen::Vector3d b1 = n.cross(Eigen::Vector3d::Unit(least)).normalized();
+    b.row(0) = b1.transpose();
+    b.row(1) = n.cross(b1).transpose();
+    return b;
 }
 
 void OrientationVectorTask::compute_full(const robot::RobotModel& model, const robot::RobotData& data,
                                          const Eigen::Ref<const Eigen::VectorXd>&) {
     robot::frame_jacobian(model, data, frame, frame_jacobian_);
     const Eigen::Vector3d v = data.oMf[static_cast<std::size_t>(frame)].R * axis;
-    full_error_ = target.cross(v);
     // de/dt = V_t x (w x V) = -[V_t]x [V]x w.
     const Eigen::Matrix3d m = robot::skew(target) * robot::skew(v);
-    full_jacobian_.noalias() = m * frame_jacobian_.bottomRows(3);
+    if (form == OrientationVectorRows::world) {
+        full_error_ = target.cross(v);
+        full_jacobian_.noalias() = m * frame_jacobian_.bottomRows(3);
+        return;
+    }
+    const Eigen::Matrix<double, 2, 3> b = plane_basis(target);
+    full_error_.noalias() = b * target.cross(v);
+    const Eigen::Matrix<double, 2, 3> bm = b * m;
+    full_jacobian_.noalias() = bm * frame_jacobian_.bottomRows(3);
 }
 
 ComGroundTask::ComGroundTask(const robot::RobotModel& model, const Eigen::Vector2d& target_xy)

@@ -78,15 +78,33 @@ protected:
                       const Eigen::Ref<const Eigen::VectorXd>& q) override;
 };
 
+/// How an orientation-vector task writes its rows.
+enum class OrientationVectorRows {
+    world,        ///< 3 rows, e = V_target x V in world axes (rank 2: V_target^T J = 0)
+    target_plane  ///< 2 rows, the same e and J in a basis (b1, b2) of the plane orthogonal to V_target
+};
+
 /// Orientation vector (the thesis's head, chest, waist tasks): V = R axis (axis fixed in the frame),
 /// e = V_target x V, dV/dt = w x V, so J = [V_target]x [V]x J_ang (3 rows, rank 2).
+///
+/// target_plane: e is orthogonal to V_target, and so is every column of J (J = [V_target]x ...),
+/// so with B = [b1 b2] an orthonormal basis of that plane, ||J dq - e|| = ||B^T J dq - B^T e|| for
+/// every dq: the 2 rows B^T J, B^T e have the same least-squares solution, singular values and
+/// damping as the 3 world rows, with one row fewer and full rank (the solver's cheap undamped path
+/// instead of a rank-deficient 3 x 3 SVD). B depends on V_target only, so J is still -de/dv.
+/// Row weights then act on b1 and b2, not on the world axes.
 class OrientationVectorTask : public Task {
 public:
     OrientationVectorTask(const robot::RobotModel& model, int frame, const Eigen::Vector3d& axis,
-                          const Eigen::Vector3d& target);
+                          const Eigen::Vector3d& target, OrientationVectorRows form = OrientationVectorRows::world);
     int frame;
     Eigen::Vector3d axis;    ///< unit vector in the frame
     Eigen::Vector3d target;  ///< unit vector in the world
+    const OrientationVectorRows form;
+
+    /// Rows 0 and 1 of the result: an orthonormal basis (b1, b2) of the plane orthogonal to v
+    /// (any nonzero v; for v = 0 the world x-y plane), b1 x b2 along v.
+    static Eigen::Matrix<double, 2, 3> plane_basis(const Eigen::Vector3d& v);
 
 protected:
     void compute_full(const robot::RobotModel& model, const robot::RobotData& data,

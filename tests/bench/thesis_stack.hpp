@@ -80,9 +80,12 @@ inline std::unique_ptr<Stack> make_stack(const std::string& urdf, const RobotMap
     s->lwrist = std::make_unique<PoseTask>(M, frame(map.left_wrist.link));
     s->rwrist = std::make_unique<PoseTask>(M, frame(map.right_wrist.link));
     const Eigen::Vector3d x = Eigen::Vector3d::UnitX();
-    s->chest = std::make_unique<OrientationVectorTask>(M, frame(map.chest.link), map.chest.forward, x);
-    s->waist = std::make_unique<OrientationVectorTask>(M, frame(map.waist.link), map.waist.forward, x);
-    s->head_dir = std::make_unique<OrientationVectorTask>(M, frame(map.head.link), map.head.forward, x);
+    // Two rows each (the plane orthogonal to the target): the same least-squares problem as the
+    // three world rows, full rank (tests/ik_orientation_rows_test.cpp).
+    const auto plane = OrientationVectorRows::target_plane;
+    s->chest = std::make_unique<OrientationVectorTask>(M, frame(map.chest.link), map.chest.forward, x, plane);
+    s->waist = std::make_unique<OrientationVectorTask>(M, frame(map.waist.link), map.waist.forward, x, plane);
+    s->head_dir = std::make_unique<OrientationVectorTask>(M, frame(map.head.link), map.head.forward, x, plane);
     s->problem = std::make_unique<PrioritizedProblem>(M.nv, 64, 8);
     // Damping only below sigma = 0.005 (lambda_max 0.002, one level's gain <= 273): the stack's
     // targets are reachable, and with the default 0.05 / 0.02 the errors of the lower levels
@@ -141,9 +144,8 @@ inline double fill_stack(Stack& s, const Eigen::VectorXd& q) {
     s.head->fill(s.model, *s.data, q, p, p.add_level(3));
     s.lwrist->fill(s.model, *s.data, q, p, p.add_level(6));
     s.rwrist->fill(s.model, *s.data, q, p, p.add_level(6));
-    s.chest->fill(s.model, *s.data, q, p, p.add_level(3));
-    s.waist->fill(s.model, *s.data, q, p, p.add_level(3));
-    s.head_dir->fill(s.model, *s.data, q, p, p.add_level(3));
+    for (OrientationVectorTask* t : {s.chest.get(), s.waist.get(), s.head_dir.get()})
+        t->fill(s.model, *s.data, q, p, p.add_level(t->dimension()));
     double worst = 0.0;
     for (int l = 0; l < p.n_levels(); ++l) {
         const double e = p.target(l).cwiseAbs().maxCoeff();  // gains are 1: the task errors
