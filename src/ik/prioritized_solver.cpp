@@ -235,7 +235,7 @@ void PrioritizedSolver::solve_level(const PrioritizedProblem& p, int level) {
             for (int c = 0; c < k; ++c) sq(c, j) = reduce ? (c <= j ? tri(c, j) : 0.0) : (c >= j ? tri(j, c) : 0.0);
         fast_path_ = false;
         auto v = v_.topLeftCorner(k, k);
-        jacobi_svd(sq, v);
+        jacobi_svd(sq, v, keep_.head(k));  // keep_ is scratch until the loop below sets it
         double sigma_max = 0.0;
         for (int j = 0; j < k; ++j) sigma_max = std::max(sigma_max, sq.col(j).norm());
         const double eps = settings_.epsilon;

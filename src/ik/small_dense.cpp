@@ -144,7 +144,7 @@ bool all_finite(const Eigen::Ref<const Eigen::MatrixXd>& a) {
     return acc == 0.0;
 }
 
-int jacobi_svd(Eigen::Ref<Eigen::MatrixXd> b, Eigen::Ref<Eigen::MatrixXd> v) {
+int jacobi_svd(Eigen::Ref<Eigen::MatrixXd> b, Eigen::Ref<Eigen::MatrixXd> v, Eigen::Ref<Eigen::VectorXd> norms) {
     const Eigen::Index cols = b.cols();
     v.setIdentity();
     // Columns count as orthogonal when |b_p . b_q| <= tol ||b_p|| ||b_q||, tol of the order of
@@ -157,13 +157,19 @@ int jacobi_svd(Eigen::Ref<Eigen::MatrixXd> b, Eigen::Ref<Eigen::MatrixXd> v) {
     for (Eigen::Index c = 0; c < cols; ++c) largest = std::max(largest, b.col(c).squaredNorm());
     const double negligible = largest * tol * tol;
     constexpr int kMaxSweeps = 60;  // quadratic convergence: 5 to 10 sweeps in practice
+    // Squared column norms, kept up to date through each rotation instead of recomputed for every
+    // pair: with the rotation below, ||b_p'||^2 = alpha - t gamma and ||b_q'||^2 = beta + t gamma
+    // (Rutishauser's update; de Rijk 1989), which leaves one dot product per pair instead of
+    // three. They are recomputed at the start of every sweep so rounding cannot accumulate.
+    auto norm2 = norms.head(cols);
     int sweep = 0;
     for (; sweep < kMaxSweeps; ++sweep) {
         bool rotated = false;
+        for (Eigen::Index c = 0; c < cols; ++c) norm2[c] = b.col(c).squaredNorm();
         for (Eigen::Index p = 0; p + 1 < cols; ++p) {
             for (Eigen::Index q = p + 1; q < cols; ++q) {
-                const double alpha = b.col(p).squaredNorm();
-                const double beta = b.col(q).squaredNorm();
+                const double alpha = norm2[p];
+                const double beta = norm2[q];
                 if (alpha <= negligible || beta <= negligible) continue;
                 const double gamma = b.col(p).dot(b.col(q));
                 if (gamma == 0.0 || std::abs(gamma) <= tol * std::sqrt(alpha) * std::sqrt(beta)) continue;
@@ -184,6 +190,8 @@ int jacobi_svd(Eigen::Ref<Eigen::MatrixXd> b, Eigen::Ref<Eigen::MatrixXd> v) {
                     v(i, p) = c * vp - s * vq;
                     v(i, q) = s * vp + c * vq;
                 }
+                norm2[p] = std::max(alpha - t * gamma, 0.0);
+                norm2[q] = beta + t * gamma;
                 rotated = true;
             }
         }

@@ -51,8 +51,9 @@ bool all_finite(const Eigen::Ref<const Eigen::MatrixXd>& a);
 /// One-sided Jacobi SVD (Hestenes 1958; Demmel & Veselic 1992, high relative accuracy) of b
 /// (rows >= cols): rotates the columns of b until they are orthogonal, so that on return
 /// b = U diag(sigma) (column j has norm sigma_j) and the input equals b v^T, v orthogonal
-/// (cols x cols, overwritten). Returns the number of sweeps.
-int jacobi_svd(Eigen::Ref<Eigen::MatrixXd> b, Eigen::Ref<Eigen::MatrixXd> v);
+/// (cols x cols, overwritten). norms: scratch of at least cols entries (the squared column norms).
+/// Returns the number of sweeps.
+int jacobi_svd(Eigen::Ref<Eigen::MatrixXd> b, Eigen::Ref<Eigen::MatrixXd> v, Eigen::Ref<Eigen::VectorXd> norms);
 
 /// True when every singular value of the upper-triangular square r exceeds eps: Cholesky of
 /// r r^T - eps^2 I succeeds with positive pivots. g: scratch of r's size.
