@@ -20,7 +20,6 @@
 #include "src/retarget/robot_setup.hpp"
 #include "src/robot/forward_kinematics.hpp"
 #include "src/robot/robot_map.hpp"
-#include <nlohmann/json.hpp>
 #include "tests/test_support.hpp"
 
 namespace {
@@ -63,14 +62,7 @@ MarkerToHn marker_to_hn_error(const std::string& path, const std::string& marker
     const std::string dir = test::temp_dir("character_decomposition");
     std::ofstream(dir + "/c.urdf") << ch.urdf;
     std::ofstream(dir + "/c.map.json") << ch.map_json;
-    retarget::RobotSetup setup = retarget::load_robot_setup(dir + "/c.urdf", dir + "/c.map.json", "character");
-    {
-        // As validate_character does: the map's own arm-normal signs (character_validation.cpp).
-        const RobotMap own = parse_robot_map(nlohmann::json::parse(ch.map_json), "c.map.json");
-        setup.map.left_wrist.arm_normal = own.left_wrist.arm_normal;
-        setup.map.right_wrist.arm_normal = own.right_wrist.arm_normal;
-    }
-
+    const retarget::RobotSetup setup = retarget::load_robot_setup(dir + "/c.urdf", dir + "/c.map.json", "character");
     // The take's motion in the floor frame: floor = s R_floor (file - origin), file = C^T character.
     const Eigen::MatrixXd reference = character::character_motion(take, ch);
     const Eigen::Matrix3d floor_from_character = floor.rotation * ch.file_to_character.transpose();

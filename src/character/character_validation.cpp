@@ -19,7 +19,6 @@
 #include "src/hn/hn_take.hpp"
 #include "src/hn/skeleton_hn.hpp"
 #include "src/core/embedded_samples.hpp"
-#include "src/robot/robot_map.hpp"
 
 namespace mimic::character {
 
@@ -48,18 +47,6 @@ MarkerPlacement joint_point_placement() {
     if (!embedded_sample("skeletons/joint_points.json", text))
         throw FormatError("skeletons/joint_points.json", "built-in file missing from this build");
     return parse_marker_placement(text, "skeletons/joint_points.json");
-}
-
-// The character's arm normals are the take's own elbow axes with the take's sign
-// (skeleton_character.cpp); load_robot_setup reverses a map's arm normal that disagrees with the
-// bend of the arm at the starting posture, measured from the first body below the chest, which
-// for a skeleton with clavicles is the clavicle, not the shoulder: its plane is then the one of
-// the clavicle, the shoulder and the wrist, and its verdict a coin toss. The map's own sign wins.
-void keep_own_arm_normals(const SkeletonCharacter& ch, retarget::RobotSetup& setup) {
-    const RobotMap own = parse_robot_map(nlohmann::json::parse(ch.map_json), "character.map.json");
-    setup.map.left_wrist.arm_normal = own.left_wrist.arm_normal;
-    setup.map.right_wrist.arm_normal = own.right_wrist.arm_normal;
-    std::erase_if(setup.notes, [](const std::string& n) { return n.find("arm_normal of the map points against") != std::string::npos; });
 }
 
 std::string fixed(double v, int digits) {
@@ -314,9 +301,8 @@ ValidationResult validate_character(const std::string& skeleton_take, const Vali
         if (result.character_height_m == 0.0) result.character_height_m = ch.height_m;
         write_text(run.folder / "character.urdf", ch.urdf);
         write_text(run.folder / "character.map.json", ch.map_json);
-        retarget::RobotSetup setup = retarget::load_robot_setup(
+        const retarget::RobotSetup setup = retarget::load_robot_setup(
             (run.folder / "character.urdf").string(), (run.folder / "character.map.json").string(), options.stack);
-        keep_own_arm_normals(ch, setup);
         run.summary = retarget::retarget_take(markers_file, setup, retarget_options, run.folder);
         if (v.arm == 1.0 && v.leg == 1.0)
             run.joints = compare_with_reference(ch, character_motion(take, ch), read_motion_csv((run.folder / "motion.csv").string()));

@@ -1,6 +1,9 @@
 #include "src/retarget/robot_setup.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
+#include <numbers>
 #include <tuple>
 
 #include "formats/format_error.hpp"
@@ -59,27 +62,64 @@ ArmReach arm_reach(const robot::RobotModel& model, const robot::RobotData& data,
     return reach;
 }
 
+// The arm's joint origins at the current placements, from the wrist link's body up to the first
+// body below the chest (reach.shoulder_body), coincident origins (a multi-axis joint) merged.
+std::vector<Eigen::Vector3d> arm_chain_points(const robot::RobotModel& model, const robot::RobotData& data,
+                                              const ArmReach& reach, int wrist_frame) {
+    std::vector<Eigen::Vector3d> points;
+    for (int b = model.frames[std::size_t(wrist_frame)].body;; b = model.bodies[std::size_t(b)].parent) {
+        const Eigen::Vector3d p = data.oMi[std::size_t(b)].p;
+        if (points.empty() || (p - points.back()).norm() > 1e-6) points.push_back(p);
+        if (b <= reach.shoulder_body) break;
+    }
+    return points;
+}
+
 // The sign of a map's arm_normal against the HN convention (eq. 3.1, docs/hn-model.md):
 // N = (s - e) x (s - w) for shoulder s, elbow e, wrist w, so an elbow bending forward gives a normal
 // pointing to the performer's right (forward x up). The robot's own arm at its starting posture
 // must agree, otherwise every wrist target is the robot's wrist turned half a turn about the
-// forearm. The elbow is the joint origin of the arm chain furthest from the shoulder-wrist line;
-// a straight arm uses the forward-bending convention. Returns true when the map's axis was flipped.
+// forearm. Returns true when the map's axis was flipped.
+//
+// s is the shoulder (glenohumeral) joint, the one whose child chain leads to the elbow, not the
+// first body below the chest: on a skeleton with clavicles that is the sternoclavicular joint,
+// and the plane clavicle - shoulder - wrist says nothing of the elbow's bend. Walking from the wrist
+// towards the chest over the joint origins:
+// - the elbow e is the last origin on the forearm line (the line through w along the map's
+//   forearm axis, within max(1 cm, sin 5 deg of its distance to w)): G1's and hrp2's wrist joints
+//   sit on that line, the character's and H1's wrist link is the forearm itself;
+// - the shoulder s is the last origin of the straight run above e (path length within 1% of the
+//   distance: G1's shoulder yaw and roll joints lie along the upper arm, its pitch joint 4 cm
+//   medial, a clavicle off it), so (s - e) is the upper arm's direction.
+// The arm counts as straight, and the forward-bending convention decides, when no origin leaves the
+// forearm line or the "upper arm" found is not 0.6 to 2.5 forearms long: a straight arm with a
+// clavicle would otherwise pass the clavicle off as the upper arm.
 bool align_arm_normal(const robot::RobotModel& model, const robot::RobotData& data, const ArmReach& reach,
                       int wrist_frame, WristElement& wrist) {
-    const Eigen::Vector3d s = data.oMi[std::size_t(reach.shoulder_body)].p;
     const robot::SE3& w_pose = data.oMf[std::size_t(wrist_frame)];
     const Eigen::Vector3d w = w_pose.act(wrist.offset);
-    const Eigen::Vector3d line = (w - s).normalized();
-    Eigen::Vector3d elbow = s;
-    double best = 0.0;
-    for (int b = model.frames[std::size_t(wrist_frame)].body; b > reach.shoulder_body; b = model.bodies[std::size_t(b)].parent) {
-        const Eigen::Vector3d p = data.oMi[std::size_t(b)].p;
-        const double d = ((p - s) - (p - s).dot(line) * line).norm();
-        if (d > best) best = d, elbow = p;
+    const Eigen::Vector3d forearm = w_pose.R * wrist.forearm;
+    const std::vector<Eigen::Vector3d> points = arm_chain_points(model, data, reach, wrist_frame);
+    auto on_forearm_line = [&](const Eigen::Vector3d& p) {
+        const Eigen::Vector3d d = p - w;
+        return (d - d.dot(forearm) * forearm).norm() <= std::max(0.01, std::sin(5.0 * std::numbers::pi / 180.0) * d.norm());
+    };
+    std::size_t e = 0;
+    while (e + 1 < points.size() && on_forearm_line(points[e + 1])) ++e;
+    std::size_t s = e;
+    double path = 0.0;
+    for (std::size_t k = e + 1; k < points.size(); ++k) {
+        path += (points[k] - points[k - 1]).norm();
+        if (path > 1.01 * (points[k] - points[e]).norm()) break;
+        s = k;
     }
-    Eigen::Vector3d n = (s - elbow).normalized().cross((s - w).normalized());
-    if (best < 0.01 * reach.length_m || n.norm() < 1e-6) n = Eigen::Vector3d::UnitX().cross(s - w);
+    const double upper = (points[s] - points[e]).norm(), lower = (points[e] - w).norm();
+    const bool bent = s > e && upper >= 0.6 * lower && upper <= 2.5 * lower;
+    // A straight arm's direction: from the wrist to the last origin on the forearm line.
+    const Eigen::Vector3d arm_top = (points[e] - w).norm() > 1e-3 ? points[e] : points.back();
+    // With e on the forearm line, (s - e) x (s - w) = |w - e| forearm x (s - w).
+    Eigen::Vector3d n = bent ? Eigen::Vector3d(forearm.cross(points[s] - w))
+                             : Eigen::Vector3d(Eigen::Vector3d::UnitX().cross(arm_top - w));
     if (n.norm() < 1e-9) return false;
     const Eigen::Vector3d map_normal = w_pose.R * wrist.arm_normal;
     if (map_normal.dot(n) >= 0) return false;
