@@ -118,10 +118,36 @@ void OrientationVectorTask::compute_full(const robot::RobotModel& model, const r
                                          const Eigen::Ref<const Eigen::VectorXd>&) {
     robot::frame_jacobian(model, data, frame, frame_jacobian_);
     const Eigen::Vector3d v = data.oMf[static_cast<std::size_t>(frame)].R * axis;
-    full_error_ = target.cross(v);
+    const Eigen::Vector3d s = target.cross(v);
     // de/dt = V_t x (w x V) = -[V_t]x [V]x w.
     const Eigen::Matrix3d m = robot::skew(target) * robot::skew(v);
-    full_jacobian_.noalias() = m * frame_jacobian_.bottomRows(3);
+    const double c = target.dot(v);
+    if (c >= 0.0) {
+        full_error_ = s;
+        full_jacobian_.noalias() = m * frame_jacobian_.bottomRows(3);
+        return;
+    }
+    // Past 90 deg, |V_t x V| = sin(theta) falls again and vanishes at V = -V_t: a Gauss-Newton step
+    // on it turns V away from the target, and the task settles, error zero, pointing the opposite
+    // way (seen on the character validation's head, docs/validate-character.md). There the error's
+    // size is g = 2 - sin(theta) along u = (V_t x V) / sin(theta), which rises to 2 at 180 deg and
+    // meets the sine at 90 deg with the same value and slope; e = f s with f = g / sin(theta), and
+    // de = f ds + s df, df = f'(theta) dtheta, dtheta = s.w / sin(theta), f' = -2 cos / sin^2.
+    const double sn = s.norm();
+    if (sn < 1e-9) {
+        // V = -V_t: every turn about an axis across V_t brings it nearer; pick one.
+        Eigen::Vector3d u = target.cross(Eigen::Vector3d::UnitX());
+        if (u.norm() < 0.5) u = target.cross(Eigen::Vector3d::UnitY());
+        u.normalize();
+        full_error_ = 2.0 * u;
+        const Eigen::Matrix3d across = Eigen::Matrix3d::Identity() - target * target.transpose();
+        full_jacobian_.noalias() = -across * frame_jacobian_.bottomRows(3);
+        return;
+    }
+    const double f = (2.0 - sn) / sn;
+    full_error_ = f * s;
+    const Eigen::Matrix3d jm = f * m + (2.0 * c / (sn * sn * sn)) * s * s.transpose();
+    full_jacobian_.noalias() = jm * frame_jacobian_.bottomRows(3);
 }
 
 ComGroundTask::ComGroundTask(const robot::RobotModel& model, const Eigen::Vector2d& target_xy)
