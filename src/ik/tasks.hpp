@@ -79,7 +79,8 @@ protected:
 };
 
 /// Orientation vector (the thesis's head, chest, waist tasks): V = R axis (axis fixed in the frame),
-/// e = V_target x V, dV/dt = w x V, so J = [V_target]x [V]x J_ang (3 rows, rank 2).
+/// e = V_target x V, dV/dt = w x V, so J = [V_target]x [V]x J_ang (3 rows, rank 2). Past 90 deg the
+/// error's size is 2 - sin(theta) instead (tasks.cpp), so that no step ends at V = -V_target.
 class OrientationVectorTask : public Task {
 public:
     OrientationVectorTask(const robot::RobotModel& model, int frame, const Eigen::Vector3d& axis,
