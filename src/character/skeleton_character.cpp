@@ -274,8 +274,8 @@ SkeletonCharacter build_skeleton_character(const SkeletonTake& take, const Skele
 
     // Joint ranges: what the performer did in this take, widened by limit_margin_deg and always
     // containing the rest pose (the starting posture). Without limits a redundant character turns a
-    // spine joint half a turn to serve a higher-priority task and an orientation-vector task then
-    // sits at its unstable 180 deg equilibrium (seen on Boxing_Toes).
+    // spine joint half a turn to serve a higher-priority task. (An orientation-vector task then sat
+    // at 180 deg from its target, where V_t x V vanishes; src/ik/tasks.cpp now grows its error there.)
     std::vector<double> lower, upper;
     SkeletonCharacter angles_only;
     angles_only.joint_names = axis_joint_names(take);
