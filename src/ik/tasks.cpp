@@ -137,16 +137,45 @@ void OrientationVectorTask::compute_full(const robot::RobotModel& model, const r
                                          const Eigen::Ref<const Eigen::VectorXd>&) {
     robot::frame_jacobian(model, data, frame, frame_jacobian_);
     const Eigen::Vector3d v = data.oMf[static_cast<std::size_t>(frame)].R * axis;
+    const Eigen::Vector3d s = target.cross(v);
     // de/dt = V_t x (w x V) = -[V_t]x [V]x w.
     const Eigen::Matrix3d m = robot::skew(target) * robot::skew(v);
+    // The error and its Jacobian in world axes (3 rows); every case below keeps both orthogonal to
+    // V_t, so the target_plane form is the same rows in a basis of that plane.
+    Eigen::Vector3d e;
+    Eigen::Matrix3d de_dw;
+    const double c = target.dot(v);
+    const double sn = s.norm();
+    if (c >= 0.0) {
+        e = s;
+        de_dw = m;
+    } else if (sn < 1e-9) {
+        // Past 90 deg, |V_t x V| = sin(theta) falls again and vanishes at V = -V_t: a Gauss-Newton
+        // step on it turns V away from the target, and the task settles, error zero, pointing the
+        // opposite way (seen on the character validation's head, docs/validate-character.md). There
+        // the error's size is g = 2 - sin(theta) along u = (V_t x V) / sin(theta), which rises to 2
+        // at 180 deg and meets the sine at 90 deg with the same value and slope.
+        // At V = -V_t every turn about an axis across V_t brings it nearer; pick one.
+        Eigen::Vector3d u = target.cross(Eigen::Vector3d::UnitX());
+        if (u.norm() < 0.5) u = target.cross(Eigen::Vector3d::UnitY());
+        u.normalize();
+        e = 2.0 * u;
+        de_dw = -(Eigen::Matrix3d::Identity() - target * target.transpose());
+    } else {
+        // e = f s with f = g / sin(theta); de = f ds + s df, df = f'(theta) dtheta,
+        // dtheta = s.w / sin(theta), f' = -2 cos / sin^2.
+        const double f = (2.0 - sn) / sn;
+        e = f * s;
+        de_dw = f * m + (2.0 * c / (sn * sn * sn)) * s * s.transpose();
+    }
     if (form == OrientationVectorRows::world) {
-        full_error_ = target.cross(v);
-        full_jacobian_.noalias() = m * frame_jacobian_.bottomRows(3);
+        full_error_ = e;
+        full_jacobian_.noalias() = de_dw * frame_jacobian_.bottomRows(3);
         return;
     }
     const Eigen::Matrix<double, 2, 3> b = plane_basis(target);
-    full_error_.noalias() = b * target.cross(v);
-    const Eigen::Matrix<double, 2, 3> bm = b * m;
+    full_error_.noalias() = b * e;
+    const Eigen::Matrix<double, 2, 3> bm = b * de_dw;
     full_jacobian_.noalias() = bm * frame_jacobian_.bottomRows(3);
 }
 

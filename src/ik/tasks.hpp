@@ -85,7 +85,8 @@ enum class OrientationVectorRows {
 };
 
 /// Orientation vector (the thesis's head, chest, waist tasks): V = R axis (axis fixed in the frame),
-/// e = V_target x V, dV/dt = w x V, so J = [V_target]x [V]x J_ang (3 rows, rank 2).
+/// e = V_target x V, dV/dt = w x V, so J = [V_target]x [V]x J_ang (3 rows, rank 2). Past 90 deg the
+/// error's size is 2 - sin(theta) instead (tasks.cpp), so that no step ends at V = -V_target.
 ///
 /// target_plane: e is orthogonal to V_target, and so is every column of J (J = [V_target]x ...),
 /// so with B = [b1 b2] an orthonormal basis of that plane, ||J dq - e|| = ||B^T J dq - B^T e|| for
