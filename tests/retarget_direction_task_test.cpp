@@ -68,8 +68,10 @@ TEST(DirectionTask, TurnsTheChestOntoATarget150DegreesAway) {
 
     DirectionTask angle(s.model, s.chest_frame, s.map.chest.forward, target);
     EXPECT_LT(final_angle_deg(angle, s, target, 30), 0.01);
+    // The cross-product task gets there too since its error past 90 deg is 2 - sin(theta) instead
+    // of sin(theta) (src/ik/tasks.hpp); with sin(theta) it ended at 180 deg, error zero.
     ik::OrientationVectorTask cross(s.model, s.chest_frame, s.map.chest.forward, target);
-    EXPECT_GT(final_angle_deg(cross, s, target, 30), 175.0);
+    EXPECT_LT(final_angle_deg(cross, s, target, 30), 0.01);
 }
 
 }  // namespace

@@ -252,6 +252,12 @@ ValidationResult validate_character(const std::string& skeleton_take, const Vali
     // original head 1.85 instead of 0.020. It costs 4x the time (11 s instead of 2.5 s there).
     retarget_options.ik.stall_ratio = 1.0;
     retarget_options.ik.solver = ik::SolverSettings{};
+    // The chest, waist and head tasks in the thesis's own form, V_target x V (with its past-90-deg
+    // branch, src/ik/tasks.hpp), as in the experiment of its chapter 3 that this reproduces. The
+    // robot pipeline's angle error (src/retarget/direction_task.hpp) gives, on the proportioned
+    // Boxing_Toes (800 frames, ranges + 90 deg), chest / head 0.36 / 0.62 instead of 0.20 / 0.135
+    // (merged tree, session 4); on 01_01 both forms are within the target.
+    retarget_options.ik.cross_product_directions = true;
     HumanOptions& human = retarget_options.human;
     const bool joint_points = options.marker_set == kJointPointsMarkerSet;
     if (joint_points) {

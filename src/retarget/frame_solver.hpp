@@ -52,9 +52,12 @@ struct FrameSolverOptions {
     // Damping only below sigma = 0.005 (bench_thesis_stack's): with the solver's default 0.05 /
     // 0.02 the lower levels crawl and stop at a different place every frame.
     ik::SolverSettings solver{0.005, 0.002};
-    // Chest, waist and head with the thesis's error V_target x V (REFERENCE section 3) instead of
-    // the angle (src/retarget/direction_task.hpp): for comparison only, it turns a trunk pulled
-    // past 90 degrees half a turn round.
+    // Chest, waist and head with the thesis's error V_target x V (REFERENCE section 3,
+    // ik::OrientationVectorTask, whose error past 90 degrees is 2 - sin(theta) so that it no
+    // longer turns a trunk pulled past 90 degrees half a turn round) instead of the angle
+    // (src/retarget/direction_task.hpp). Both are path dependent on fast takes; on cmu_02_05 the
+    // angle gave G1 head 0.31 mm and wrists 14 / 20 mm, the cross product 1.03 mm and 29 / 29 mm.
+    // The character validation uses the cross product (src/character/character_validation.cpp).
     bool cross_product_directions = false;
     // The CoM level leaves the arm joints that sit on a bound of this iteration's box to the
     // levels below (their CoM columns are zeroed; the CoM they move is corrected at the next
