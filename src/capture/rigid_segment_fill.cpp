@@ -120,6 +120,83 @@ std::size_t fill_run(MarkerTake& take, std::size_t marker, const std::vector<std
     return filled;
 }
 
+// Markers measured throughout [first, end) other than the marker and its mates, nearest to the
+// marker at the gap edges first, each kept only while the frames with every kept one measured
+// stay at least 80% of the window's (a neighbour that is often missing would starve the fit).
+std::vector<std::size_t> regression_neighbours(const MarkerTake& take, std::size_t marker,
+                                               const std::vector<std::size_t>& mates, std::size_t first,
+                                               std::size_t end, std::size_t w0, std::size_t w1, std::size_t max) {
+    std::vector<std::pair<double, std::size_t>> ranked;
+    for (std::size_t m = 0; m < take.marker_count(); ++m) {
+        if (m == marker || std::find(mates.begin(), mates.end(), m) != mates.end()) continue;
+        bool throughout = true;
+        for (std::size_t f = first; f < end && throughout; ++f) throughout = measured(take, f, m);
+        if (!throughout) continue;
+        double sum = 0.0;
+        int count = 0;
+        for (std::size_t f : {first > 0 ? first - 1 : first, end}) {
+            if (f >= take.frame_count() || !measured(take, f, m) || !measured(take, f, marker)) continue;
+            sum += (take.at(f, m) - take.at(f, marker)).norm();
+            ++count;
+        }
+        if (count > 0) ranked.push_back({sum / count, m});
+    }
+    std::sort(ranked.begin(), ranked.end());
+    std::vector<unsigned char> usable(w1 - w0, 0);
+    std::size_t base = 0;
+    for (std::size_t f = w0; f < w1; ++f) base += usable[f - w0] = measured(take, f, marker);
+    std::vector<std::size_t> out;
+    for (const auto& [distance, m] : ranked) {
+        if (out.size() == max) break;
+        std::size_t kept = 0;
+        for (std::size_t f = w0; f < w1; ++f) kept += usable[f - w0] && measured(take, f, m);
+        if (10 * kept < 8 * base) continue;
+        for (std::size_t f = w0; f < w1; ++f) usable[f - w0] = usable[f - w0] && measured(take, f, m);
+        out.push_back(m);
+    }
+    return out;
+}
+
+// Fills frames [first, end) like fill_run, the marker's local track bridged by regression on its
+// neighbours' local tracks over [w0, w1) (local_track_regression.hpp).
+std::size_t fill_run_by_regression(MarkerTake& take, std::size_t marker, const std::vector<std::size_t>& mates,
+                                   std::size_t first, std::size_t end, std::size_t w0, std::size_t w1,
+                                   const RigidSegmentFillOptions& options) {
+    const Eigen::Matrix3Xd reference = gather(take, first, mates);
+    const std::size_t n = w1 - w0;
+    const auto neighbours = regression_neighbours(take, marker, mates, first, end, w0, w1, options.max_neighbours);
+    LocalTracks tracks;
+    tracks.target.setConstant(3, Eigen::Index(n), std::numeric_limits<double>::quiet_NaN());
+    tracks.neighbours.assign(neighbours.size(), tracks.target);
+    std::vector<Eigen::Isometry3d> pose(n);
+    std::vector<unsigned char> pose_ok(n, 0);
+    for (std::size_t i = 0; i < n; ++i) {
+        const std::size_t f = w0 + i;
+        if (!std::all_of(mates.begin(), mates.end(), [&](std::size_t m) { return measured(take, f, m); })) continue;
+        const RigidFit fit = fit_rigid(reference, gather(take, f, mates));
+        if (!(fit.rms_m <= options.max_fit_rms_m)) continue;
+        pose[i] = fit.transform;
+        pose_ok[i] = 1;
+        const Eigen::Isometry3d to_local = fit.transform.inverse();
+        const auto c = Eigen::Index(i);
+        if (measured(take, f, marker)) tracks.target.col(c) = to_local * Eigen::Vector3d(take.at(f, marker));
+        for (std::size_t k = 0; k < neighbours.size(); ++k)
+            if (measured(take, f, neighbours[k]))
+                tracks.neighbours[k].col(c) = to_local * Eigen::Vector3d(take.at(f, neighbours[k]));
+    }
+    const LocalTrackBridge bridge =
+        bridge_local_track_by_regression(tracks, first - w0, end - w0, options.regression);
+    std::size_t filled = 0;
+    for (std::size_t f = first; f < end; ++f) {
+        const Eigen::Vector3d c = bridge.fill.col(Eigen::Index(f - first));
+        if (!pose_ok[f - w0] || !c.allFinite()) continue;
+        take.at(f, marker) = pose[f - w0] * c;
+        take.mark_filled(f, marker);
+        ++filled;
+    }
+    return filled;
+}
+
 }  // namespace
 
 ResolvedSegmentGroups resolve_segment_groups(const MarkerTake& take, const SegmentGroups& groups) {
@@ -154,7 +231,10 @@ std::size_t rigid_segment_fill_marker(MarkerTake& take, std::size_t marker, cons
     if (candidates.size() < min_mates) return 0;
     const std::size_t frames = take.frame_count();
     const std::size_t rank_window = frames_for(options.rank_window_s, take.rate_hz());
-    const std::size_t local_window = std::max<std::size_t>(frames_for(options.local_window_s, take.rate_hz()), 1);
+    const bool regression = options.local_fill == LocalFill::regression;
+    const std::size_t local_window = std::max<std::size_t>(
+        frames_for(regression ? options.train_window_s : options.local_window_s, take.rate_hz()), 1);
+    const auto fill = regression ? &fill_run_by_regression : &fill_run;
     const double min_gap_frames = options.min_gap_s * take.rate_hz();
     std::size_t filled = 0;
     for (const auto& g : find_gaps(take, marker)) {
@@ -177,7 +257,7 @@ std::size_t rigid_segment_fill_marker(MarkerTake& take, std::size_t marker, cons
             const auto choice = choose_mates_by_prediction(take, marker, pool, g.first, g.end(),
                                                            std::min(g.count, rank_window), min_mates, max_mates);
             if (!choice.mates.empty()) {
-                filled += fill_run(take, marker, choice.mates, g.first, g.end(), w0, w1, options);
+                filled += fill(take, marker, choice.mates, g.first, g.end(), w0, w1, options);
                 continue;
             }
         }
@@ -187,7 +267,7 @@ std::size_t rigid_segment_fill_marker(MarkerTake& take, std::size_t marker, cons
             const auto mates = mates_at(take, f, ranked, max_mates);
             std::size_t e = f + 1;
             while (e < g.end() && mates_at(take, e, ranked, max_mates) == mates) ++e;
-            if (mates.size() >= min_mates) filled += fill_run(take, marker, mates, f, e, w0, w1, options);
+            if (mates.size() >= min_mates) filled += fill(take, marker, mates, f, e, w0, w1, options);
             f = e;
         }
     }

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "formats/marker_take.hpp"
+#include "local_track_regression.hpp"
 
 namespace mimic::capture {
 
@@ -22,8 +23,10 @@ using SegmentGroups = std::vector<std::vector<std::string>>;
 
 // How the marker's coordinates in its mates' frame are bridged across the gap (they move slowly:
 // skin sliding over the segment). Linear: between the two nearest samples; spline: the natural
-// cubic spline through the samples of local_window_s on both sides.
-enum class LocalFill { linear, spline, smoothed_spline };
+// cubic spline through the samples of local_window_s on both sides; regression: predicted from
+// the neighbouring markers' coordinates in the same frame (marker intercorrelation,
+// local_track_regression.hpp), the edge residuals blended out.
+enum class LocalFill { linear, spline, smoothed_spline, regression };
 
 struct RigidSegmentFillOptions {
     // Three non-collinear points define a rigid frame; fewer cannot (a rotation is unknown).
@@ -44,8 +47,13 @@ struct RigidSegmentFillOptions {
     // bridged (local_fill), and the bridge is carried back by the mates' rigid motion: the fill
     // meets the measured samples at both ends and follows the skin's slow slide. A gap with one
     // side only (start or end of the take) holds the nearest local position.
-    LocalFill local_fill = LocalFill::linear;
+    LocalFill local_fill = LocalFill::regression;
     double local_window_s = 0.25;
+    // regression: learnt on train_window_s on each side of the gap, from up to max_neighbours
+    // markers measured throughout the gap (nearest to the marker first, mates excluded).
+    double train_window_s = 5.0;
+    std::size_t max_neighbours = 8;
+    LocalTrackRegressionOptions regression;
     double local_cutoff_hz = 6.0;  // smoothed_spline: low-pass of the local track
     // A frame whose mates do not fit the reference pose within this residual means the "segment"
     // is not rigid there (a mislabel or a soft-tissue swing): it is not used.

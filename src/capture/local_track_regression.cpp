@@ -1,0 +1,205 @@
+#include "local_track_regression.hpp"
+
+#include <Eigen/Cholesky>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+
+namespace mimic::capture {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// The regression problem of one window: per frame the feature column z = [1, standardised
+// neighbour coordinates] (NaN where a neighbour is missing) and the normal equations over the
+// rows where the target and every feature are measured.
+struct Problem {
+    Eigen::MatrixXd z;                 // dims x frames
+    std::vector<unsigned char> row;    // target and features measured
+    std::vector<std::size_t> prefix;   // prefix[f] = rows before frame f
+    Eigen::MatrixXd gram;              // sum z z^T over the rows
+    Eigen::MatrixXd cross;             // sum z y^T over the rows (dims x 3)
+    std::size_t rows = 0;
+};
+
+Problem make_problem(const LocalTracks& t, std::size_t neighbours) {
+    const auto n = std::size_t(t.target.cols());
+    const auto dims = Eigen::Index(1 + 3 * neighbours);
+    Problem p;
+    p.z.setConstant(dims, Eigen::Index(n), kNaN);
+    for (std::size_t f = 0; f < n; ++f) {
+        p.z(0, Eigen::Index(f)) = 1.0;
+        for (std::size_t k = 0; k < neighbours; ++k)
+            p.z.block<3, 1>(Eigen::Index(1 + 3 * k), Eigen::Index(f)) = t.neighbours[k].col(Eigen::Index(f));
+    }
+    p.row.assign(n, 0);
+    p.prefix.assign(n + 1, 0);
+    for (std::size_t f = 0; f < n; ++f) {
+        p.row[f] = t.target.col(Eigen::Index(f)).allFinite() && p.z.col(Eigen::Index(f)).allFinite();
+        p.prefix[f + 1] = p.prefix[f] + p.row[f];
+    }
+    p.rows = p.prefix[n];
+    // Standardise each coordinate over the rows, so one ridge weight suits neighbours that move by
+    // millimetres and by decimetres alike.
+    for (Eigen::Index d = 1; d < dims; ++d) {
+        double mean = 0.0, m2 = 0.0;
+        std::size_t count = 0;
+        for (std::size_t f = 0; f < n; ++f) {
+            if (!p.row[f]) continue;
+            const double v = p.z(d, Eigen::Index(f));
+            ++count;
+            const double delta = v - mean;
+            mean += delta / double(count);
+            m2 += delta * (v - mean);
+        }
+        const double sd = count > 1 ? std::sqrt(m2 / double(count - 1)) : 0.0;
+        const double scale = std::max(sd, 1e-6);  // a still neighbour: 1 um, not a division by zero
+        p.z.row(d) = (p.z.row(d).array() - mean) / scale;
+    }
+    p.gram.setZero(dims, dims);
+    p.cross.setZero(dims, 3);
+    for (std::size_t f = 0; f < n; ++f) {
+        if (!p.row[f]) continue;
+        const auto z = p.z.col(Eigen::Index(f));
+        p.gram.selfadjointView<Eigen::Lower>().rankUpdate(z);
+        p.cross += z * t.target.col(Eigen::Index(f)).transpose();
+    }
+    p.gram.triangularView<Eigen::StrictlyUpper>() = p.gram.transpose();
+    return p;
+}
+
+// Ridge solution with the first `neighbours` features: W (dims x 3), y ~ W^T z.
+Eigen::MatrixXd solve(const Eigen::MatrixXd& gram, const Eigen::MatrixXd& cross, std::size_t rows,
+                      std::size_t neighbours, double ridge) {
+    const auto dims = Eigen::Index(1 + 3 * neighbours);
+    Eigen::MatrixXd a = gram.topLeftCorner(dims, dims);
+    a.diagonal().tail(dims - 1).array() += ridge * double(rows);
+    return a.ldlt().solve(cross.topRows(dims));
+}
+
+Eigen::Vector3d predict(const Problem& p, const Eigen::MatrixXd& w, std::size_t f) {
+    return w.transpose() * p.z.col(Eigen::Index(f)).head(w.rows());
+}
+
+// The bridge over [first, end): prediction plus the edge residuals blended linearly in time.
+// Frames whose features are missing stay NaN.
+Eigen::Matrix3Xd bridge(const LocalTracks& t, const Problem& p, const Eigen::MatrixXd& w, std::size_t first,
+                        std::size_t end, std::optional<std::size_t> e0, std::optional<std::size_t> e1) {
+    Eigen::Matrix3Xd out;
+    out.setConstant(3, Eigen::Index(end - first), kNaN);
+    if (!e0 && !e1) return out;
+    const Eigen::Vector3d r0 = e0 ? Eigen::Vector3d(t.target.col(Eigen::Index(*e0)) - predict(p, w, *e0)) : Eigen::Vector3d::Zero();
+    const Eigen::Vector3d r1 = e1 ? Eigen::Vector3d(t.target.col(Eigen::Index(*e1)) - predict(p, w, *e1)) : Eigen::Vector3d::Zero();
+    for (std::size_t f = first; f < end; ++f) {
+        const Eigen::Vector3d y = predict(p, w, f);
+        if (!y.allFinite()) continue;
+        double s = e0 ? 0.0 : 1.0;  // weight of the far edge
+        if (e0 && e1) s = double(f - *e0) / double(*e1 - *e0);
+        out.col(Eigen::Index(f - first)) = y + (1.0 - s) * r0 + s * r1;
+    }
+    return out;
+}
+
+// Starts s of pseudo-gaps [s, s + length) whose frames and both edges are rows, spread evenly.
+std::vector<std::size_t> validation_starts(const Problem& p, std::size_t length, std::size_t wanted) {
+    const std::size_t n = p.row.size();
+    std::vector<std::size_t> candidates;
+    for (std::size_t s = 1; s + length < n; ++s)
+        if (p.prefix[s + length + 1] - p.prefix[s - 1] == length + 2) candidates.push_back(s);
+    std::vector<std::size_t> out;
+    for (std::size_t i = 0; i < wanted && !candidates.empty(); ++i) {
+        const std::size_t s = candidates[(2 * i + 1) * candidates.size() / (2 * wanted)];
+        if (out.empty() || out.back() != s) out.push_back(s);
+    }
+    return out;
+}
+
+}  // namespace
+
+LocalTrackBridge bridge_local_track_by_regression(const LocalTracks& tracks, std::size_t first, std::size_t end,
+                                                  const LocalTrackRegressionOptions& options) {
+    LocalTrackBridge result;
+    const auto n = std::size_t(tracks.target.cols());
+    end = std::min(end, n);
+    first = std::min(first, end);
+    std::vector<std::size_t> counts;
+    for (std::size_t k : options.neighbour_counts)
+        if (k <= tracks.neighbours.size()) counts.push_back(k);
+    if (counts.empty()) counts.push_back(0);
+    std::sort(counts.begin(), counts.end());
+    counts.erase(std::unique(counts.begin(), counts.end()), counts.end());
+    std::vector<double> ridges = options.ridge;
+    if (ridges.empty()) ridges.push_back(0.0);
+
+    const Problem p = make_problem(tracks, counts.back());
+    std::optional<std::size_t> e0, e1;
+    for (std::size_t f = first; f-- > 0;)
+        if (p.row[f]) {
+            e0 = f;
+            break;
+        }
+    for (std::size_t f = end; f < n; ++f)
+        if (p.row[f]) {
+            e1 = f;
+            break;
+        }
+
+    // Pseudo-gaps as long as the gap, shorter where the training frames leave no room.
+    std::size_t length = end - first;
+    std::vector<std::size_t> starts = validation_starts(p, length, options.validation_gaps);
+    while (starts.empty() && length > 2) {
+        length = length * 3 / 4;
+        starts = validation_starts(p, length, options.validation_gaps);
+    }
+    struct Fold {
+        std::size_t start;
+        Eigen::MatrixXd gram, cross;
+    };
+    std::vector<Fold> folds;
+    for (std::size_t s : starts) {
+        Fold fold{s, p.gram, p.cross};
+        for (std::size_t f = s; f < s + length; ++f) {
+            const auto z = p.z.col(Eigen::Index(f));
+            fold.gram.noalias() -= z * z.transpose();
+            fold.cross.noalias() -= z * tracks.target.col(Eigen::Index(f)).transpose();
+        }
+        folds.push_back(std::move(fold));
+    }
+
+    double best = std::numeric_limits<double>::infinity();
+    std::size_t scored = 0;
+    for (std::size_t k : counts) {
+        for (double ridge : ridges) {
+            double sum = 0.0;
+            std::size_t samples = 0;
+            for (const Fold& fold : folds) {
+                const Eigen::MatrixXd w = solve(fold.gram, fold.cross, p.rows - length, k, ridge);
+                const Eigen::Matrix3Xd fill = bridge(tracks, p, w, fold.start, fold.start + length, fold.start - 1,
+                                                     fold.start + length);
+                sum += (fill - tracks.target.middleCols(Eigen::Index(fold.start), Eigen::Index(length)))
+                           .colwise()
+                           .squaredNorm()
+                           .sum();
+                samples += length;
+            }
+            const double score = samples > 0 ? sum / double(samples) : 0.0;
+            if (std::isfinite(score) && score < best) {
+                best = score;
+                result.neighbours = k;
+                result.ridge = ridge;
+                scored = samples;
+            }
+            if (k == 0) break;  // the mean alone: the ridge does not act
+        }
+        if (folds.empty()) break;  // nothing to choose by: the straight bridge
+    }
+    result.validation_rms_m = scored > 0 ? std::sqrt(best) : 0.0;
+    result.validation_gaps = folds.size();
+    const Eigen::MatrixXd w = solve(p.gram, p.cross, p.rows, result.neighbours, result.ridge);
+    result.fill = bridge(tracks, p, w, first, end, e0, e1);
+    return result;
+}
+
+}  // namespace mimic::capture

@@ -1,0 +1,56 @@
+// Bridging a gap in a marker's local track (its position in its segment mates' frame) by marker
+// intercorrelation: Gløersen & Federolf, "Predicting missing marker trajectories in human motion
+// data using marker intercorrelations", PLoS ONE 11(3), 2016, applied in the mates' frame.
+//
+// Why: a skin marker slides on its segment with the neighbouring joint's angle (the CMU elbow and
+// back markers, the Plug-in Gait iliac spines), so its local track is not a straight line across a
+// long gap. The markers of the adjacent segment, seen in the same local frame, encode that joint
+// angle; a linear map from their local coordinates to the marker's, learnt on the take's own
+// frames where all are measured, predicts the slide inside the gap. The prediction's residual at
+// the two gap edges is blended out linearly, so the bridge meets the measured samples at both ends
+// (with no neighbour, the map is the mean and the bridge is the straight line between the edges).
+//
+// How many neighbours and how much ridge regularisation are chosen by cross-validation on the
+// gap's own problem: gaps of the same length cut from the training frames (never from inside the
+// real gap), each bridged by a fit that leaves it out, scored against the measured samples.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace mimic::capture {
+
+struct LocalTrackRegressionOptions {
+    // Neighbour counts tried (features are 3 coordinates per neighbour, in the order given:
+    // nearest first); 0 is the straight bridge.
+    std::vector<std::size_t> neighbour_counts = {0, 1, 2, 3, 4, 6, 8};
+    // Ridge weights tried, per training row, on standardised features (the intercept is free).
+    std::vector<double> ridge = {1e-3, 1e-2, 1e-1, 1.0};
+    // Pseudo-gaps cut from the training frames to score each setting.
+    std::size_t validation_gaps = 8;
+};
+
+// One window of frames: the marker's local track and each neighbour's, 3 x frames, NaN where not
+// measured. Neighbours nearest first.
+struct LocalTracks {
+    Eigen::Matrix3Xd target;
+    std::vector<Eigen::Matrix3Xd> neighbours;
+};
+
+struct LocalTrackBridge {
+    Eigen::Matrix3Xd fill;                 // 3 x gap frames, NaN where not bridged
+    std::size_t neighbours = 0;            // the setting chosen
+    double ridge = 0.0;
+    double validation_rms_m = 0.0;         // its error on the pseudo-gaps (0: none could be cut)
+    std::size_t validation_gaps = 0;
+};
+
+// Bridges target frames [first, end) (missing there). Frames of the gap where a chosen
+// neighbour is missing are left NaN; a gap with one measured side holds that side's residual.
+// Without any measured edge the result is all NaN.
+LocalTrackBridge bridge_local_track_by_regression(const LocalTracks& tracks, std::size_t first, std::size_t end,
+                                                  const LocalTrackRegressionOptions& options = {});
+
+}  // namespace mimic::capture
