@@ -368,11 +368,11 @@ void expect_temporal_targets(const std::vector<mimic::test::GapFillStudyRow>& ro
         EXPECT_GT(rms(rows, gap_s, "kalman"), rts) << gap_s << " s";
         EXPECT_EQ(mimic::test::find_row(rows, gap_s, "kalman")->score.unfilled, 0u);
         EXPECT_EQ(mimic::test::find_row(rows, gap_s, "rts")->score.unfilled, 0u);
-        // The pipeline's cleaning is the smoother on short gaps and the segment on long ones: never
-        // worse than the smoother alone, much better from 0.5 s.
+        // The pipeline's cleaning is the smoother on short gaps and the segment from 0.2 s on: never
+        // worse than the smoother alone, under 0.6 x its error from 0.25 s (0.05-0.5 x measured).
         const double pipeline = rms(rows, gap_s, "pipeline");
-        if (gap_s < 0.3) EXPECT_EQ(pipeline, rts) << gap_s << " s";
-        else EXPECT_LT(pipeline, 0.9 * rts) << gap_s << " s";
+        if (gap_s < 0.2) EXPECT_EQ(pipeline, rts) << gap_s << " s";
+        else EXPECT_LT(pipeline, 0.6 * rts) << gap_s << " s";
         EXPECT_EQ(mimic::test::find_row(rows, gap_s, "pipeline")->score.unfilled, 0u);
     }
 }
@@ -391,16 +391,20 @@ TEST(GapFillStudy, CmuWalk) {
     EXPECT_EQ(mimic::test::find_row(rows, 0.1, "rts")->score.trials, 200u);
     EXPECT_EQ(mimic::test::find_row(rows, 0.1, "rigid")->score.trials, 145u);  // 3 mates visible
     expect_temporal_targets(rows);
-    // Rigid fill (mates chosen per gap from the data, the local track bridged linearly): the 2 mm
-    // target holds at 0.1 s (1.59 mm); beyond, the skin markers slide on their segments by more
-    // (3.02 / 3.90 / 6.30 mm at 0.25 / 0.5 / 1 s). It beats the smoother on the same gaps at every
-    // length, by 14x at 1 s (89 mm).
+    // Rigid fill (mates chosen per gap from the data, the local track bridged by regression on the
+    // neighbours): 1.56 / 2.58 / 2.80 / 3.77 mm at 0.1 / 0.25 / 0.5 / 1 s. The 2 mm target holds
+    // at 0.1 s; beyond, a few trials whose truth holds a centimetre glitch of the capture (LFRM
+    // near frames 43 and 904, RBHD at 289) carry a fifth of the squared error. The straight local
+    // bridge (the fill before) is beaten from 0.25 s on (3.02 / 3.90 / 6.30 mm), the smoother on
+    // the same gaps at every length, by 24x at 1 s (89.8 mm).
     EXPECT_LT(rms(rows, 0.1, "rigid"), 2e-3);
-    EXPECT_LT(rms(rows, 0.25, "rigid"), 3.3e-3);
-    EXPECT_LT(rms(rows, 0.5, "rigid"), 4.3e-3);
-    EXPECT_LT(rms(rows, 1.0, "rigid"), 7e-3);
+    EXPECT_LT(rms(rows, 0.25, "rigid"), 2.8e-3);
+    EXPECT_LT(rms(rows, 0.5, "rigid"), 3.1e-3);
+    EXPECT_LT(rms(rows, 1.0, "rigid"), 4.1e-3);
+    for (double gap_s : {0.25, 0.5, 1.0}) EXPECT_LT(rms(rows, gap_s, "rigid"), 0.9 * rms(rows, gap_s, "rigid-linear"));
+    EXPECT_LT(rms(rows, 1.0, "rigid"), 0.7 * rms(rows, 1.0, "rigid-linear"));
     for (double gap_s : mimic::test::kStudyGapsS) EXPECT_LT(rms(rows, gap_s, "rigid"), rms(rows, gap_s, "rts@rigid"));
-    EXPECT_LT(rms(rows, 1.0, "rigid"), 0.1 * rms(rows, 1.0, "rts@rigid"));
+    EXPECT_LT(rms(rows, 1.0, "rigid"), 0.05 * rms(rows, 1.0, "rts@rigid"));
     EXPECT_EQ(mimic::test::find_row(rows, 1.0, "rigid")->score.unfilled, 0u);
 }
 
@@ -413,12 +417,16 @@ TEST(GapFillStudy, PlugInGaitMovement) {
     EXPECT_EQ(mimic::test::find_row(rows, 0.1, "rts")->score.trials, 195u);
     EXPECT_EQ(mimic::test::find_row(rows, 0.1, "rigid")->score.trials, 105u);
     expect_temporal_targets(rows);
-    // Rigid fill: 0.45 mm at 0.1 s, 2.25 / 3.44 / 3.80 mm at 0.25 / 0.5 / 1 s, where RTS is off by
-    // 5 cm on the same gaps.
-    EXPECT_LT(rms(rows, 0.1, "rigid"), 2e-3);
-    EXPECT_LT(rms(rows, 0.25, "rigid"), 2.5e-3);
-    EXPECT_LT(rms(rows, 0.5, "rigid"), 3.8e-3);
-    EXPECT_LT(rms(rows, 1.0, "rigid"), 4.2e-3);
+    // Rigid fill: 0.24 / 1.15 / 1.98 / 2.42 mm at 0.1 / 0.25 / 0.5 / 1 s (the straight local
+    // bridge: 0.45 / 2.25 / 3.44 / 3.80 mm), where RTS is off by 5 cm on the same gaps at 1 s. The
+    // 2 mm target holds up to 0.5 s (1.98 mm); at 1 s the left wrist and the iliac spines, learnt from a
+    // 2.7 s take, miss by 4-6 mm.
+    EXPECT_LT(rms(rows, 0.1, "rigid"), 0.4e-3);
+    EXPECT_LT(rms(rows, 0.25, "rigid"), 1.4e-3);
+    EXPECT_LT(rms(rows, 0.5, "rigid"), 2.1e-3);
+    EXPECT_LT(rms(rows, 1.0, "rigid"), 2.7e-3);
+    for (double gap_s : mimic::test::kStudyGapsS)
+        EXPECT_LT(rms(rows, gap_s, "rigid"), 0.7 * rms(rows, gap_s, "rigid-linear")) << gap_s << " s";
     for (double gap_s : {0.25, 0.5, 1.0}) EXPECT_LT(rms(rows, gap_s, "rigid"), rms(rows, gap_s, "rts@rigid"));
     EXPECT_EQ(mimic::test::find_row(rows, 1.0, "rigid")->score.unfilled, 0u);
 }

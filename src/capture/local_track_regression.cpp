@@ -83,21 +83,46 @@ Eigen::Vector3d predict(const Problem& p, const Eigen::MatrixXd& w, std::size_t 
     return w.transpose() * p.z.col(Eigen::Index(f)).head(w.rows());
 }
 
-// The bridge over [first, end): prediction plus the edge residuals blended linearly in time.
-// Frames whose features are missing stay NaN.
+// The edge residual (target - prediction) on one side of [first, end): the median, per coordinate,
+// over the `count` nearest rows on that side, looked for within 3 count frames of the edge.
+std::optional<Eigen::Vector3d> edge_residual(const LocalTracks& t, const Problem& p, const Eigen::MatrixXd& w,
+                                             std::size_t first, std::size_t end, bool before, std::size_t count) {
+    const std::size_t n = p.row.size();
+    Eigen::Matrix3Xd r(3, Eigen::Index(count));
+    Eigen::Index found = 0;
+    for (std::size_t step = 0; step < 3 * count && std::size_t(found) < count; ++step) {
+        if (before ? step >= first : end + step >= n) break;
+        const std::size_t f = before ? first - 1 - step : end + step;
+        if (!p.row[f]) continue;
+        r.col(found++) = t.target.col(Eigen::Index(f)) - predict(p, w, f);
+    }
+    if (found == 0) return std::nullopt;
+    Eigen::Vector3d median;
+    for (int a = 0; a < 3; ++a) {
+        std::vector<double> v;
+        for (Eigen::Index i = 0; i < found; ++i) v.push_back(r(a, i));
+        std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(v.size() / 2), v.end());
+        median[a] = v[v.size() / 2];
+    }
+    return median;
+}
+
+// The bridge over [first, end): prediction plus the edge residuals blended linearly in time
+// between the last frame before and the first after. Frames whose features are missing stay NaN.
 Eigen::Matrix3Xd bridge(const LocalTracks& t, const Problem& p, const Eigen::MatrixXd& w, std::size_t first,
-                        std::size_t end, std::optional<std::size_t> e0, std::optional<std::size_t> e1) {
+                        std::size_t end, std::size_t edge_frames) {
     Eigen::Matrix3Xd out;
     out.setConstant(3, Eigen::Index(end - first), kNaN);
-    if (!e0 && !e1) return out;
-    const Eigen::Vector3d r0 = e0 ? Eigen::Vector3d(t.target.col(Eigen::Index(*e0)) - predict(p, w, *e0)) : Eigen::Vector3d::Zero();
-    const Eigen::Vector3d r1 = e1 ? Eigen::Vector3d(t.target.col(Eigen::Index(*e1)) - predict(p, w, *e1)) : Eigen::Vector3d::Zero();
+    const auto r0 = edge_residual(t, p, w, first, end, true, edge_frames);
+    const auto r1 = edge_residual(t, p, w, first, end, false, edge_frames);
+    if (!r0 && !r1) return out;
     for (std::size_t f = first; f < end; ++f) {
         const Eigen::Vector3d y = predict(p, w, f);
         if (!y.allFinite()) continue;
-        double s = e0 ? 0.0 : 1.0;  // weight of the far edge
-        if (e0 && e1) s = double(f - *e0) / double(*e1 - *e0);
-        out.col(Eigen::Index(f - first)) = y + (1.0 - s) * r0 + s * r1;
+        double s = r0 ? 0.0 : 1.0;  // weight of the far edge
+        if (r0 && r1) s = double(f + 1 - first) / double(end - first + 1);
+        out.col(Eigen::Index(f - first)) = y + (1.0 - s) * r0.value_or(Eigen::Vector3d::Zero()) +
+                                           s * r1.value_or(Eigen::Vector3d::Zero());
     }
     return out;
 }
@@ -130,22 +155,13 @@ LocalTrackBridge bridge_local_track_by_regression(const LocalTracks& tracks, std
     if (counts.empty()) counts.push_back(0);
     std::sort(counts.begin(), counts.end());
     counts.erase(std::unique(counts.begin(), counts.end()), counts.end());
+    std::vector<std::size_t> edges;
+    for (std::size_t e : options.edge_frames) edges.push_back(std::max<std::size_t>(e, 1));
+    if (edges.empty()) edges.push_back(1);
     std::vector<double> ridges = options.ridge;
     if (ridges.empty()) ridges.push_back(0.0);
 
     const Problem p = make_problem(tracks, counts.back());
-    std::optional<std::size_t> e0, e1;
-    for (std::size_t f = first; f-- > 0;)
-        if (p.row[f]) {
-            e0 = f;
-            break;
-        }
-    for (std::size_t f = end; f < n; ++f)
-        if (p.row[f]) {
-            e1 = f;
-            break;
-        }
-
     // Pseudo-gaps as long as the gap, shorter where the training frames leave no room.
     std::size_t length = end - first;
     std::vector<std::size_t> starts = validation_starts(p, length, options.validation_gaps);
@@ -172,24 +188,27 @@ LocalTrackBridge bridge_local_track_by_regression(const LocalTracks& tracks, std
     std::size_t scored = 0;
     for (std::size_t k : counts) {
         for (double ridge : ridges) {
-            double sum = 0.0;
+            std::vector<double> sums(edges.size(), 0.0);
             std::size_t samples = 0;
             for (const Fold& fold : folds) {
                 const Eigen::MatrixXd w = solve(fold.gram, fold.cross, p.rows - length, k, ridge);
-                const Eigen::Matrix3Xd fill = bridge(tracks, p, w, fold.start, fold.start + length, fold.start - 1,
-                                                     fold.start + length);
-                sum += (fill - tracks.target.middleCols(Eigen::Index(fold.start), Eigen::Index(length)))
-                           .colwise()
-                           .squaredNorm()
-                           .sum();
+                const auto truth = tracks.target.middleCols(Eigen::Index(fold.start), Eigen::Index(length));
+                for (std::size_t e = 0; e < edges.size(); ++e)
+                    sums[e] += (bridge(tracks, p, w, fold.start, fold.start + length, edges[e]) - truth)
+                                   .colwise()
+                                   .squaredNorm()
+                                   .sum();
                 samples += length;
             }
-            const double score = samples > 0 ? sum / double(samples) : 0.0;
-            if (std::isfinite(score) && score < best) {
-                best = score;
-                result.neighbours = k;
-                result.ridge = ridge;
-                scored = samples;
+            for (std::size_t e = 0; e < edges.size(); ++e) {
+                const double score = samples > 0 ? sums[e] / double(samples) : 0.0;
+                if (std::isfinite(score) && score < best) {
+                    best = score;
+                    result.neighbours = k;
+                    result.ridge = ridge;
+                    result.edge_frames = edges[e];
+                    scored = samples;
+                }
             }
             if (k == 0) break;  // the mean alone: the ridge does not act
         }
@@ -198,7 +217,7 @@ LocalTrackBridge bridge_local_track_by_regression(const LocalTracks& tracks, std
     result.validation_rms_m = scored > 0 ? std::sqrt(best) : 0.0;
     result.validation_gaps = folds.size();
     const Eigen::MatrixXd w = solve(p.gram, p.cross, p.rows, result.neighbours, result.ridge);
-    result.fill = bridge(tracks, p, w, first, end, e0, e1);
+    result.fill = bridge(tracks, p, w, first, end, result.edge_frames);
     return result;
 }
 

@@ -25,9 +25,13 @@ namespace mimic::capture {
 struct LocalTrackRegressionOptions {
     // Neighbour counts tried (features are 3 coordinates per neighbour, in the order given:
     // nearest first); 0 is the straight bridge.
-    std::vector<std::size_t> neighbour_counts = {0, 1, 2, 3, 4, 6, 8};
+    std::vector<std::size_t> neighbour_counts = {0, 1, 2, 3, 4, 6, 8, 12, 16};
     // Ridge weights tried, per training row, on standardised features (the intercept is free).
     std::vector<double> ridge = {1e-3, 1e-2, 1e-1, 1.0};
+    // The residual at each gap edge: the median over this many measured frames next to the edge
+    // (1: the edge sample itself, so the fill meets it exactly; more: a one-frame glitch at the
+    // edge, as the CMU take has, is not carried into the whole fill).
+    std::vector<std::size_t> edge_frames = {1, 3, 5, 9};
     // Pseudo-gaps cut from the training frames to score each setting.
     std::size_t validation_gaps = 8;
 };
@@ -43,6 +47,7 @@ struct LocalTrackBridge {
     Eigen::Matrix3Xd fill;                 // 3 x gap frames, NaN where not bridged
     std::size_t neighbours = 0;            // the setting chosen
     double ridge = 0.0;
+    std::size_t edge_frames = 1;
     double validation_rms_m = 0.0;         // its error on the pseudo-gaps (0: none could be cut)
     std::size_t validation_gaps = 0;
 };

@@ -37,7 +37,10 @@ struct RigidSegmentFillOptions {
     // max_distance_sd_m are not on its rigid body and never used.
     std::size_t max_mates = 4;
     double rank_window_s = 1.0;
-    double max_distance_sd_m = 0.02;
+    // 5 cm: the regression bridge (below) follows a mate set that is not quite rigid, so a foot
+    // marker with two foot mates may take a shank marker as the third (2 cm left 90 of the 195
+    // Plug-in Gait study gaps to the smoother; docs/capture-cleaning.md).
+    double max_distance_sd_m = 0.05;
     // Among the mates measured throughout a gap, pick the set (3..max_mates) that best predicts
     // the marker on the frames next to the gap (segment_mates.hpp); off: the max_mates least spread.
     bool choose_by_prediction = true;
@@ -52,7 +55,7 @@ struct RigidSegmentFillOptions {
     // regression: learnt on train_window_s on each side of the gap, from up to max_neighbours
     // markers measured throughout the gap (nearest to the marker first, mates excluded).
     double train_window_s = 5.0;
-    std::size_t max_neighbours = 8;
+    std::size_t max_neighbours = 16;
     LocalTrackRegressionOptions regression;
     double local_cutoff_hz = 6.0;  // smoothed_spline: low-pass of the local track
     // A frame whose mates do not fit the reference pose within this residual means the "segment"

@@ -24,12 +24,12 @@ namespace mimic {
 // zero-phase Butterworth low-pass.
 struct CleaningOptions {
     bool rigid_fill = true;          // needs the profile's segments; with fill_gaps only
-    // Gaps of 0.3 s and more (docs/capture-cleaning.md: from 0.25-0.5 s on the segment beats the
-    // smoother on both real takes; below, the smoother is better on the Plug-in Gait take: 0.14 vs
-    // 0.45 mm at 0.1 s).
+    // Gaps of 0.2 s and more (docs/capture-cleaning.md: at 0.25 s the segment beats the smoother
+    // on both real takes by 2x or more; at 0.1 s the smoother is better on the Plug-in Gait take,
+    // 0.14 vs 0.24 mm, the segment on CMU, 1.56 vs 1.94 mm).
     capture::RigidSegmentFillOptions rigid = [] {
         capture::RigidSegmentFillOptions o;
-        o.min_gap_s = 0.3;
+        o.min_gap_s = 0.2;
         return o;
     }();
     bool fill_gaps = true;

@@ -1,0 +1,113 @@
+// The local-track regression bridge (src/capture/local_track_regression.*): a marker sliding on
+// its segment with a joint angle that a neighbour's local track encodes.
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <numbers>
+
+#include <gtest/gtest.h>
+
+#include "src/capture/local_track_regression.hpp"
+
+using namespace mimic::capture;
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// 600 frames at 120 Hz of a gait-like knee angle theta(t) (1 Hz, plus a slower 0.37 Hz term so no
+// two cycles are alike). The neighbour (a shank marker in the thigh's frame) swings on a 0.4 m
+// circle with theta; the target (a thigh skin marker) slides by 8 mm per radian along the thigh
+// and 3 mm per radian sideways: linear in the neighbour's coordinates only to first order.
+LocalTracks sliding_marker(std::size_t frames = 600) {
+    LocalTracks t;
+    t.target.resize(3, Eigen::Index(frames));
+    t.neighbours.assign(2, Eigen::Matrix3Xd(3, Eigen::Index(frames)));
+    for (std::size_t f = 0; f < frames; ++f) {
+        const double s = double(f) / 120.0;
+        const double theta = 0.6 + 0.5 * std::sin(2.0 * std::numbers::pi * s) + 0.2 * std::sin(2.0 * std::numbers::pi * 0.37 * s);
+        const auto c = Eigen::Index(f);
+        t.neighbours[0].col(c) = Eigen::Vector3d(0.4 * std::sin(theta), 0.02, -0.4 * std::cos(theta));
+        t.neighbours[1].col(c) = Eigen::Vector3d(0.1, -0.05 + 0.001 * std::sin(7.0 * s), 0.3);  // still: no information
+        t.target.col(c) = Eigen::Vector3d(0.05, 0.07 + 0.003 * theta, -0.2 + 0.008 * theta);
+    }
+    return t;
+}
+
+double rms_error(const Eigen::Matrix3Xd& fill, const Eigen::Matrix3Xd& truth) {
+    return std::sqrt((fill - truth).colwise().squaredNorm().mean());
+}
+
+}  // namespace
+
+TEST(LocalTrackRegression, FollowsASlideTheNeighbourEncodes) {
+    const LocalTracks truth = sliding_marker();
+    LocalTracks cut = truth;
+    const std::size_t first = 300, end = 420;  // 1 s: a whole knee cycle
+    cut.target.middleCols(first, end - first).setConstant(kNaN);
+    const LocalTrackBridge bridge = bridge_local_track_by_regression(cut, first, end);
+    const Eigen::Matrix3Xd expected = truth.target.middleCols(first, end - first);
+    ASSERT_EQ(bridge.fill.cols(), Eigen::Index(end - first));
+    ASSERT_TRUE(bridge.fill.allFinite());
+    // The straight bridge (no neighbour) misses the slide by millimetres over the cycle...
+    LocalTrackRegressionOptions straight;
+    straight.neighbour_counts = {0};
+    const double straight_rms = rms_error(bridge_local_track_by_regression(cut, first, end, straight).fill, expected);
+    EXPECT_GT(straight_rms, 1.5e-3);
+    // ...(3.18 mm) the regression on the shank marker follows it within 0.2 mm (0.107 mm: the map
+    // is linear in sin/cos of theta only to first order, the residual is the curvature).
+    std::printf("straight %.3f mm, regression %.3f mm (%zu neighbours, ridge %g, %zu edge frames), validation %.3f mm\n",
+                straight_rms * 1e3, rms_error(bridge.fill, expected) * 1e3, bridge.neighbours, bridge.ridge,
+                bridge.edge_frames, bridge.validation_rms_m * 1e3);
+    EXPECT_GE(bridge.neighbours, 1u);
+    EXPECT_LT(rms_error(bridge.fill, expected), 0.2e-3);
+    EXPECT_LT(rms_error(bridge.fill, expected), 0.05 * straight_rms);
+    EXPECT_EQ(bridge.validation_gaps, 8u);
+    EXPECT_LT(bridge.validation_rms_m, 0.2e-3);  // 0.076 mm on the pseudo-gaps
+}
+
+TEST(LocalTrackRegression, StraightBridgeMeetsBothEdges) {
+    // No neighbour: the mean plus the edge residuals blended linearly is the straight line
+    // between the two edge samples.
+    LocalTracks t;
+    t.target.resize(3, 50);
+    for (Eigen::Index f = 0; f < 50; ++f) t.target.col(f) = Eigen::Vector3d(0.001 * double(f * f), 0.2, -0.01 * double(f));
+    const Eigen::Vector3d a = t.target.col(19), b = t.target.col(30);
+    t.target.middleCols(20, 10).setConstant(kNaN);
+    LocalTrackRegressionOptions o;
+    o.edge_frames = {1};
+    const LocalTrackBridge bridge = bridge_local_track_by_regression(t, 20, 30, o);
+    EXPECT_EQ(bridge.neighbours, 0u);
+    for (Eigen::Index i = 0; i < 10; ++i) {
+        const double s = double(i + 1) / 11.0;
+        EXPECT_LT((bridge.fill.col(i) - ((1.0 - s) * a + s * b)).norm(), 1e-12) << i;
+    }
+}
+
+TEST(LocalTrackRegression, OneSidedAndEmptyAndMissingNeighbour) {
+    LocalTracks truth = sliding_marker(300);
+    // A gap running to the end: the residual of the one measured side is held.
+    LocalTracks end_gap = truth;
+    end_gap.target.rightCols(60).setConstant(kNaN);
+    const auto held = bridge_local_track_by_regression(end_gap, 240, 300);
+    ASSERT_TRUE(held.fill.allFinite());
+    EXPECT_LT(rms_error(held.fill, truth.target.rightCols(60)), 0.5e-3);
+    // The neighbour lost in part of the gap: those frames stay NaN, the others are bridged.
+    LocalTracks lost = truth;
+    lost.target.middleCols(100, 40).setConstant(kNaN);
+    lost.neighbours[0].middleCols(110, 5).setConstant(kNaN);
+    const auto partial = bridge_local_track_by_regression(lost, 100, 140);
+    EXPECT_GE(partial.neighbours, 1u);
+    EXPECT_TRUE(std::isnan(partial.fill(0, 12)));
+    EXPECT_TRUE(partial.fill.col(0).allFinite());
+    EXPECT_TRUE(partial.fill.col(39).allFinite());
+    // Nothing measured at all: nothing to bridge from, all NaN, no crash.
+    LocalTracks empty = truth;
+    empty.target.setConstant(kNaN);
+    const auto none = bridge_local_track_by_regression(empty, 100, 140);
+    EXPECT_EQ(none.fill.cols(), 40);
+    EXPECT_TRUE(none.fill.array().isNaN().all());
+    // Out-of-range gap bounds are clamped to the window.
+    const auto clamped = bridge_local_track_by_regression(lost, 100, 10000);
+    EXPECT_EQ(clamped.fill.cols(), 200);
+}
