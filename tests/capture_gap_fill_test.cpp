@@ -392,7 +392,7 @@ TEST(GapFillStudy, CmuWalk) {
     EXPECT_EQ(mimic::test::find_row(rows, 0.1, "rigid")->score.trials, 145u);  // 3 mates visible
     expect_temporal_targets(rows);
     // Rigid fill (mates chosen per gap from the data, the local track bridged by regression on the
-    // neighbours): 1.56 / 2.58 / 2.80 / 3.77 mm at 0.1 / 0.25 / 0.5 / 1 s. The 2 mm target holds
+    // neighbours): 1.45 / 2.51 / 2.74 / 3.77 mm at 0.1 / 0.25 / 0.5 / 1 s. The 2 mm target holds
     // at 0.1 s; beyond, a few trials whose truth holds a centimetre glitch of the capture (LFRM
     // near frames 43 and 904, RBHD at 289) carry a fifth of the squared error. The straight local
     // bridge (the fill before) is beaten from 0.25 s on (3.02 / 3.90 / 6.30 mm), the smoother on
@@ -417,9 +417,9 @@ TEST(GapFillStudy, PlugInGaitMovement) {
     EXPECT_EQ(mimic::test::find_row(rows, 0.1, "rts")->score.trials, 195u);
     EXPECT_EQ(mimic::test::find_row(rows, 0.1, "rigid")->score.trials, 105u);
     expect_temporal_targets(rows);
-    // Rigid fill: 0.24 / 1.15 / 1.98 / 2.42 mm at 0.1 / 0.25 / 0.5 / 1 s (the straight local
+    // Rigid fill: 0.23 / 1.16 / 1.99 / 2.42 mm at 0.1 / 0.25 / 0.5 / 1 s (the straight local
     // bridge: 0.45 / 2.25 / 3.44 / 3.80 mm), where RTS is off by 5 cm on the same gaps at 1 s. The
-    // 2 mm target holds up to 0.5 s (1.98 mm); at 1 s the left wrist and the iliac spines, learnt from a
+    // 2 mm target holds up to 0.5 s (1.99 mm); at 1 s the left wrist and the iliac spines, learnt from a
     // 2.7 s take, miss by 4-6 mm.
     EXPECT_LT(rms(rows, 0.1, "rigid"), 0.4e-3);
     EXPECT_LT(rms(rows, 0.25, "rigid"), 1.4e-3);

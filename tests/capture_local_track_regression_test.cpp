@@ -54,7 +54,7 @@ TEST(LocalTrackRegression, FollowsASlideTheNeighbourEncodes) {
     straight.neighbour_counts = {0};
     const double straight_rms = rms_error(bridge_local_track_by_regression(cut, first, end, straight).fill, expected);
     EXPECT_GT(straight_rms, 1.5e-3);
-    // ...(3.18 mm) the regression on the shank marker follows it within 0.2 mm (0.107 mm: the map
+    // ...(3.18 mm) the regression on the shank marker follows it within 0.2 mm (0.14 mm: the map
     // is linear in sin/cos of theta only to first order, the residual is the curvature).
     std::printf("straight %.3f mm, regression %.3f mm (%zu neighbours, ridge %g, %zu edge frames), validation %.3f mm\n",
                 straight_rms * 1e3, rms_error(bridge.fill, expected) * 1e3, bridge.neighbours, bridge.ridge,
@@ -62,8 +62,8 @@ TEST(LocalTrackRegression, FollowsASlideTheNeighbourEncodes) {
     EXPECT_GE(bridge.neighbours, 1u);
     EXPECT_LT(rms_error(bridge.fill, expected), 0.2e-3);
     EXPECT_LT(rms_error(bridge.fill, expected), 0.05 * straight_rms);
-    EXPECT_EQ(bridge.validation_gaps, 8u);
-    EXPECT_LT(bridge.validation_rms_m, 0.2e-3);  // 0.076 mm on the pseudo-gaps
+    EXPECT_EQ(bridge.validation_gaps, 16u);
+    EXPECT_LT(bridge.validation_rms_m, 0.2e-3);  // 0.086 mm on the pseudo-gaps
 }
 
 TEST(LocalTrackRegression, StraightBridgeMeetsBothEdges) {

@@ -33,7 +33,7 @@ struct LocalTrackRegressionOptions {
     // edge, as the CMU take has, is not carried into the whole fill).
     std::vector<std::size_t> edge_frames = {1, 3, 5, 9};
     // Pseudo-gaps cut from the training frames to score each setting.
-    std::size_t validation_gaps = 8;
+    std::size_t validation_gaps = 16;
 };
 
 // One window of frames: the marker's local track and each neighbour's, 3 x frames, NaN where not

@@ -26,7 +26,7 @@ struct CleaningOptions {
     bool rigid_fill = true;          // needs the profile's segments; with fill_gaps only
     // Gaps of 0.2 s and more (docs/capture-cleaning.md: at 0.25 s the segment beats the smoother
     // on both real takes by 2x or more; at 0.1 s the smoother is better on the Plug-in Gait take,
-    // 0.14 vs 0.24 mm, the segment on CMU, 1.56 vs 1.94 mm).
+    // 0.14 vs 0.23 mm, the segment on CMU, 1.45 vs 1.94 mm).
     capture::RigidSegmentFillOptions rigid = [] {
         capture::RigidSegmentFillOptions o;
         o.min_gap_s = 0.2;
