@@ -79,13 +79,27 @@ Eigen::MatrixXd solve(const Eigen::MatrixXd& gram, const Eigen::MatrixXd& cross,
     return a.ldlt().solve(cross.topRows(dims));
 }
 
-Eigen::Vector3d predict(const Problem& p, const Eigen::MatrixXd& w, std::size_t f) {
-    return w.transpose() * p.z.col(Eigen::Index(f)).head(w.rows());
+// The map's prediction over frames [lo, lo + y.cols()): one product for the whole span, which
+// every edge setting then reuses.
+struct Prediction {
+    Eigen::Matrix3Xd y;
+    std::size_t lo = 0;
+    Eigen::Vector3d at(std::size_t f) const { return y.col(Eigen::Index(f - lo)); }
+};
+
+// The span a bridge over [first, end) with edge medians over up to `edge_frames` reads.
+Prediction predict_span(const Problem& p, const Eigen::MatrixXd& w, std::size_t first, std::size_t end,
+                        std::size_t edge_frames) {
+    Prediction out;
+    out.lo = first > 3 * edge_frames ? first - 3 * edge_frames : 0;
+    const std::size_t hi = std::min(p.row.size(), end + 3 * edge_frames);
+    out.y = w.transpose() * p.z.block(0, Eigen::Index(out.lo), w.rows(), Eigen::Index(hi - out.lo));
+    return out;
 }
 
 // The edge residual (target - prediction) on one side of [first, end): the median, per coordinate,
 // over the `count` nearest rows on that side, looked for within 3 count frames of the edge.
-std::optional<Eigen::Vector3d> edge_residual(const LocalTracks& t, const Problem& p, const Eigen::MatrixXd& w,
+std::optional<Eigen::Vector3d> edge_residual(const LocalTracks& t, const Problem& p, const Prediction& y,
                                              std::size_t first, std::size_t end, bool before, std::size_t count) {
     const std::size_t n = p.row.size();
     Eigen::Matrix3Xd r(3, Eigen::Index(count));
@@ -94,30 +108,29 @@ std::optional<Eigen::Vector3d> edge_residual(const LocalTracks& t, const Problem
         if (before ? step >= first : end + step >= n) break;
         const std::size_t f = before ? first - 1 - step : end + step;
         if (!p.row[f]) continue;
-        r.col(found++) = t.target.col(Eigen::Index(f)) - predict(p, w, f);
+        r.col(found++) = t.target.col(Eigen::Index(f)) - y.at(f);
     }
     if (found == 0) return std::nullopt;
     Eigen::Vector3d median;
     for (int a = 0; a < 3; ++a) {
-        std::vector<double> v;
-        for (Eigen::Index i = 0; i < found; ++i) v.push_back(r(a, i));
-        std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(v.size() / 2), v.end());
-        median[a] = v[v.size() / 2];
+        Eigen::RowVectorXd v = r.row(a).head(found);
+        std::nth_element(v.begin(), v.begin() + found / 2, v.end());
+        median[a] = v[found / 2];
     }
     return median;
 }
 
 // The bridge over [first, end): prediction plus the edge residuals blended linearly in time
 // between the last frame before and the first after. Frames whose features are missing stay NaN.
-Eigen::Matrix3Xd bridge(const LocalTracks& t, const Problem& p, const Eigen::MatrixXd& w, std::size_t first,
+Eigen::Matrix3Xd bridge(const LocalTracks& t, const Problem& p, const Prediction& prediction, std::size_t first,
                         std::size_t end, std::size_t edge_frames) {
     Eigen::Matrix3Xd out;
     out.setConstant(3, Eigen::Index(end - first), kNaN);
-    const auto r0 = edge_residual(t, p, w, first, end, true, edge_frames);
-    const auto r1 = edge_residual(t, p, w, first, end, false, edge_frames);
+    const auto r0 = edge_residual(t, p, prediction, first, end, true, edge_frames);
+    const auto r1 = edge_residual(t, p, prediction, first, end, false, edge_frames);
     if (!r0 && !r1) return out;
     for (std::size_t f = first; f < end; ++f) {
-        const Eigen::Vector3d y = predict(p, w, f);
+        const Eigen::Vector3d y = prediction.at(f);
         if (!y.allFinite()) continue;
         double s = r0 ? 0.0 : 1.0;  // weight of the far edge
         if (r0 && r1) s = double(f + 1 - first) / double(end - first + 1);
@@ -158,6 +171,7 @@ LocalTrackBridge bridge_local_track_by_regression(const LocalTracks& tracks, std
     std::vector<std::size_t> edges;
     for (std::size_t e : options.edge_frames) edges.push_back(std::max<std::size_t>(e, 1));
     if (edges.empty()) edges.push_back(1);
+    const std::size_t max_edge = *std::max_element(edges.begin(), edges.end());
     std::vector<double> ridges = options.ridge;
     if (ridges.empty()) ridges.push_back(0.0);
 
@@ -192,9 +206,10 @@ LocalTrackBridge bridge_local_track_by_regression(const LocalTracks& tracks, std
             std::size_t samples = 0;
             for (const Fold& fold : folds) {
                 const Eigen::MatrixXd w = solve(fold.gram, fold.cross, p.rows - length, k, ridge);
+                const Prediction y = predict_span(p, w, fold.start, fold.start + length, max_edge);
                 const auto truth = tracks.target.middleCols(Eigen::Index(fold.start), Eigen::Index(length));
                 for (std::size_t e = 0; e < edges.size(); ++e)
-                    sums[e] += (bridge(tracks, p, w, fold.start, fold.start + length, edges[e]) - truth)
+                    sums[e] += (bridge(tracks, p, y, fold.start, fold.start + length, edges[e]) - truth)
                                    .colwise()
                                    .squaredNorm()
                                    .sum();
@@ -217,7 +232,7 @@ LocalTrackBridge bridge_local_track_by_regression(const LocalTracks& tracks, std
     result.validation_rms_m = scored > 0 ? std::sqrt(best) : 0.0;
     result.validation_gaps = folds.size();
     const Eigen::MatrixXd w = solve(p.gram, p.cross, p.rows, result.neighbours, result.ridge);
-    result.fill = bridge(tracks, p, w, first, end, result.edge_frames);
+    result.fill = bridge(tracks, p, predict_span(p, w, first, end, result.edge_frames), first, end, result.edge_frames);
     return result;
 }
 

@@ -4,6 +4,8 @@
 //     (bench_hn measures the whole online pipeline).
 //   - offline, per take: RTS fill + zero-phase Butterworth, against copying the take and against
 //     linear interpolation; reported as frames per second (items_per_second).
+//   - offline, per take: the rigid-segment fill of that gap in every marker, the local track
+//     bridged by regression on the neighbours (the default) against the straight bridge.
 // Input: cmu_02_05.c3d (1854 frames, 41 markers) with a 0.25 s gap cut in every marker, or a
 // synthetic take of the same size when the data is absent.
 #include <algorithm>
@@ -15,6 +17,7 @@
 #include "src/capture/butterworth.hpp"
 #include "src/capture/interpolation_gap_fill.hpp"
 #include "src/capture/kalman_gap_fill.hpp"
+#include "src/capture/rigid_segment_fill.hpp"
 #include "src/capture/rts_gap_fill.hpp"
 #include "tests/capture_synthetic.hpp"
 #include "tests/bench/cmu_walk_take.hpp"
@@ -97,6 +100,31 @@ void BM_OfflineRtsZeroPhase(benchmark::State& state) {
     state.SetItemsProcessed(std::int64_t(state.iterations() * take.frame_count()));
 }
 BENCHMARK(BM_OfflineRtsZeroPhase)->Unit(benchmark::kMicrosecond);
+
+// Every marker a candidate mate (the default), so the groups only need to name the markers.
+void rigid_fill_every_gap(benchmark::State& state, mimic::capture::LocalFill bridge) {
+    const MarkerTake& take = take_with_gaps();
+    mimic::capture::RigidSegmentFillOptions options;
+    options.local_fill = bridge;
+    std::size_t filled = 0;
+    for (auto _ : state) {
+        MarkerTake work = take;
+        filled = mimic::capture::rigid_segment_fill(work, {take.names()}, options).filled;
+        benchmark::DoNotOptimize(work.positions().data());
+    }
+    state.SetItemsProcessed(std::int64_t(state.iterations() * take.frame_count()));
+    state.SetLabel(std::to_string(filled) + " samples filled");
+}
+
+void BM_OfflineRigidStraightBridge(benchmark::State& state) {
+    rigid_fill_every_gap(state, mimic::capture::LocalFill::linear);
+}
+BENCHMARK(BM_OfflineRigidStraightBridge)->Unit(benchmark::kMillisecond);
+
+void BM_OfflineRigidRegressionBridge(benchmark::State& state) {
+    rigid_fill_every_gap(state, mimic::capture::LocalFill::regression);
+}
+BENCHMARK(BM_OfflineRigidRegressionBridge)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
