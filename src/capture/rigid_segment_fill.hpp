@@ -2,8 +2,10 @@
 // fill" elsewhere): markers on one body segment keep their mutual distances, so a lost marker is
 // rebuilt from its visible segment mates. The mates are chosen from the data (those whose distance
 // to the marker varies least, segment_mates.hpp); the marker's coordinates in the mates' frame
-// (a least-squares rigid fit per frame, rigid_fit.hpp) are bridged across the gap from the frames
-// on both sides, and carried back into the lab by the mates' motion in each gap frame.
+// (a least-squares rigid fit per frame, rigid_fit.hpp) are bridged across the gap (by default
+// predicted from the neighbouring markers' coordinates in the same frame, learnt on the take's own
+// frames: local_track_regression.hpp), and carried back into the lab by the mates' motion in each
+// gap frame.
 //
 // Segment groups are data (marker names per segment, a marker may sit in several groups, e.g. a
 // joint marker on both adjacent segments); the marker-set profiles provide them. Names the take
