@@ -380,6 +380,10 @@ void expect_temporal_targets(const std::vector<mimic::test::GapFillStudyRow>& ro
 }  // namespace
 
 TEST(GapFillStudy, CmuWalk) {
+#if defined(__SANITIZE_ADDRESS__)
+    GTEST_SKIP() << "the study takes over 10 min under ASan/UBSan: its values are asserted in the optimized "
+                    "build, GapFillStudy.OneLongGapPerMarker runs the same fill on the real take here";
+#endif
     MIMIC_REQUIRE_FILE(path, mimic::test::data_file("mocap/cmu_02_05.c3d"));
     std::size_t visible = 0;
     const auto rows = study(path, mimic::test::cmu41_segment_groups(), &visible);
@@ -409,6 +413,10 @@ TEST(GapFillStudy, CmuWalk) {
 }
 
 TEST(GapFillStudy, PlugInGaitMovement) {
+#if defined(__SANITIZE_ADDRESS__)
+    GTEST_SKIP() << "the study takes over 10 min under ASan/UBSan: its values are asserted in the optimized "
+                    "build, GapFillStudy.OneLongGapPerMarker runs the same fill on the real take here";
+#endif
     MIMIC_REQUIRE_FILE(path, mimic::test::data_file("mocap/pig_movement_trial.c3d"));
     std::size_t visible = 0;
     const auto rows = study(path, mimic::test::plug_in_gait_segment_groups(), &visible);
@@ -429,6 +437,24 @@ TEST(GapFillStudy, PlugInGaitMovement) {
         EXPECT_LT(rms(rows, gap_s, "rigid"), 0.7 * rms(rows, gap_s, "rigid-linear")) << gap_s << " s";
     for (double gap_s : {0.25, 0.5, 1.0}) EXPECT_LT(rms(rows, gap_s, "rigid"), rms(rows, gap_s, "rts@rigid"));
     EXPECT_EQ(mimic::test::find_row(rows, 1.0, "rigid")->score.unfilled, 0u);
+}
+
+// The study's rigid fill on a fifth of its 1 s CMU gaps (one per marker), cheap enough for every
+// build, the sanitizer ones included.
+TEST(GapFillStudy, OneLongGapPerMarker) {
+    MIMIC_REQUIRE_FILE(path, mimic::test::data_file("mocap/cmu_02_05.c3d"));
+    const MarkerTake take = read_c3d(path);
+    const auto resolved = resolve_segment_groups(take, mimic::test::cmu41_segment_groups());
+    std::vector<GapTrial> with_mates;
+    for (const auto& t : plan_gap_trials(take, fully_visible_markers(take), 120, 1, 12, 77))
+        if (mates_visible_throughout(take, t, resolved, 3)) with_mates.push_back(t);
+    const GapFillScore score = score_gap_fill(
+        take, with_mates, [&](MarkerTake& t, std::size_t m) { rigid_segment_fill_marker(t, m, resolved); });
+    std::printf("one 1 s gap per marker: %zu gaps, rigid %.2f mm RMS, max %.1f mm\n", score.trials,
+                score.rms_m * 1e3, score.max_m * 1e3);
+    EXPECT_EQ(score.trials, 29u);  // of 40 fully visible markers, 29 keep three profile mates
+    EXPECT_EQ(score.unfilled, 0u);
+    EXPECT_LT(score.rms_m, 4.5e-3);  // 3.93 mm (the study: 3.77 mm on its 145 gaps of 1 s)
 }
 
 TEST(GapFillRobustness, RandomMissingPatternsNeverCorruptMeasuredSamples) {
