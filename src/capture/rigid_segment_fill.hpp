@@ -2,8 +2,10 @@
 // fill" elsewhere): markers on one body segment keep their mutual distances, so a lost marker is
 // rebuilt from its visible segment mates. The mates are chosen from the data (those whose distance
 // to the marker varies least, segment_mates.hpp); the marker's coordinates in the mates' frame
-// (a least-squares rigid fit per frame, rigid_fit.hpp) are bridged across the gap from the frames
-// on both sides, and carried back into the lab by the mates' motion in each gap frame.
+// (a least-squares rigid fit per frame, rigid_fit.hpp) are bridged across the gap (by default
+// predicted from the neighbouring markers' coordinates in the same frame, learnt on the take's own
+// frames: local_track_regression.hpp), and carried back into the lab by the mates' motion in each
+// gap frame.
 //
 // Segment groups are data (marker names per segment, a marker may sit in several groups, e.g. a
 // joint marker on both adjacent segments); the marker-set profiles provide them. Names the take
@@ -15,6 +17,7 @@
 #include <vector>
 
 #include "formats/marker_take.hpp"
+#include "local_track_regression.hpp"
 
 namespace mimic::capture {
 
@@ -22,8 +25,10 @@ using SegmentGroups = std::vector<std::vector<std::string>>;
 
 // How the marker's coordinates in its mates' frame are bridged across the gap (they move slowly:
 // skin sliding over the segment). Linear: between the two nearest samples; spline: the natural
-// cubic spline through the samples of local_window_s on both sides.
-enum class LocalFill { linear, spline, smoothed_spline };
+// cubic spline through the samples of local_window_s on both sides; regression: predicted from
+// the neighbouring markers' coordinates in the same frame (marker intercorrelation,
+// local_track_regression.hpp), the edge residuals blended out.
+enum class LocalFill { linear, spline, smoothed_spline, regression };
 
 struct RigidSegmentFillOptions {
     // Three non-collinear points define a rigid frame; fewer cannot (a rotation is unknown).
@@ -34,7 +39,10 @@ struct RigidSegmentFillOptions {
     // max_distance_sd_m are not on its rigid body and never used.
     std::size_t max_mates = 4;
     double rank_window_s = 1.0;
-    double max_distance_sd_m = 0.02;
+    // 5 cm: the regression bridge (below) follows a mate set that is not quite rigid, so a foot
+    // marker with two foot mates may take a shank marker as the third (2 cm left 90 of the 195
+    // Plug-in Gait study gaps to the smoother; docs/capture-cleaning.md).
+    double max_distance_sd_m = 0.05;
     // Among the mates measured throughout a gap, pick the set (3..max_mates) that best predicts
     // the marker on the frames next to the gap (segment_mates.hpp); off: the max_mates least spread.
     bool choose_by_prediction = true;
@@ -44,8 +52,13 @@ struct RigidSegmentFillOptions {
     // bridged (local_fill), and the bridge is carried back by the mates' rigid motion: the fill
     // meets the measured samples at both ends and follows the skin's slow slide. A gap with one
     // side only (start or end of the take) holds the nearest local position.
-    LocalFill local_fill = LocalFill::linear;
+    LocalFill local_fill = LocalFill::regression;
     double local_window_s = 0.25;
+    // regression: learnt on train_window_s on each side of the gap, from up to max_neighbours
+    // markers measured throughout the gap (nearest to the marker first, mates excluded).
+    double train_window_s = 5.0;
+    std::size_t max_neighbours = 16;
+    LocalTrackRegressionOptions regression;
     double local_cutoff_hz = 6.0;  // smoothed_spline: low-pass of the local track
     // A frame whose mates do not fit the reference pose within this residual means the "segment"
     // is not rigid there (a mislabel or a soft-tissue swing): it is not used.
