@@ -34,9 +34,9 @@ void print_summary(const retarget::RetargetSummary& s, const std::string& dir) {
     std::cout << line;
     std::snprintf(line, sizeof line,
                   "  violations: joint position %d, joint velocity %d; ZMP inside the support polygon %.1f%% "
-                  "(min margin %.1f mm)\n",
-                  m.violations.joint_position, m.violations.joint_velocity, 100.0 * m.zmp_inside_fraction(),
-                  1e3 * m.zmp_min_margin_m);
+                  "of %d frames (min margin %.1f mm), %d frames with the feet unloaded\n",
+                  m.violations.joint_position, m.violations.joint_velocity, 100.0 * m.zmp_inside_fraction(), m.zmp_frames,
+                  1e3 * m.zmp_min_margin_m, m.zmp_unloaded_frames);
     std::cout << line;
     std::snprintf(line, sizeof line, "  speed: %.0f frames/s (IK %.1f us/frame median, %.1f p99; %.2f iterations/frame)\n",
                   m.frames_per_second, m.ik_us_median, m.ik_us_p99, m.iterations_mean);

@@ -107,6 +107,11 @@ TEST(RetargetTake, Cmu0205OnHrp2) {
     EXPECT_LE(r.metrics["ik"]["iterations_mean"].get<double>(), 2.5);  // measured 1.54
     EXPECT_LE(r.metrics["ik"]["frames_at_iteration_cap"].get<int>(), 5);  // measured 1
     EXPECT_GT(r.metrics["rms"]["right_wrist_position_m"]["unreachable"]["frames"].get<int>(), 0);
+    // Every frame has a ZMP or is counted as unloaded (vertical ground force under a tenth of the
+    // weight, where the ZMP would lie metres away): measured 1721 + 133.
+    const int defined = r.metrics["zmp"]["frames_defined"].get<int>(), unloaded = r.metrics["zmp"]["frames_unloaded"].get<int>();
+    EXPECT_EQ(defined + unloaded, 1854);
+    EXPECT_GT(unloaded, 0);
 }
 
 // A standing (static) trial: the slowest take, where the feet-fixed method should track closely.
@@ -131,6 +136,7 @@ TEST(RetargetTake, PigStaticTrialOnHrp2) {
     // so the motion no longer chatters at the velocity bound (0.16 with the old stopping rule).
     EXPECT_EQ(r.metrics["zmp"]["inside_support_fraction"].get<double>(), 1.0);
     EXPECT_EQ(r.metrics["zmp"]["frames_defined"], 498);
+    EXPECT_EQ(r.metrics["zmp"]["frames_unloaded"], 0);
     EXPECT_LE(r.metrics["ik"]["iterations_mean"].get<double>(), 1.2);  // measured 1.00
     // Table 3.3 halved: arm normals <= 0.05, chest <= 0.055, head <= 0.14.
     EXPECT_LE(rms(r, "left_arm_normal"), 0.05);   // measured 0.009

@@ -5,7 +5,9 @@
 // floor z = 0 where the wrench's horizontal moment vanishes, m_b + (p_b - p) x f = 0 in x and y:
 //   p_x = p_bx - (m_by + p_bz f_x) / f_z,   p_y = p_by + (m_bx - p_bz f_y) / f_z.
 // Undefined when f_z <= 0 (the robot is not pushed onto the floor: flight or a pull): the result is
-// false and p is left unchanged.
+// false and p is left unchanged. `normal_force`, when given, receives f_z (N) in every case, so a
+// caller can also refuse a ZMP whose f_z is a sliver of the weight (the division puts it metres or
+// kilometres away, which says the feet would unload, not where the pressure centre is).
 #pragma once
 
 #include <Eigen/Core>
@@ -17,6 +19,6 @@ namespace mimic::eval {
 
 bool multibody_zmp(const robot::RobotModel& model, robot::RobotData& data, const Eigen::Ref<const Eigen::VectorXd>& q,
                    const Eigen::Ref<const Eigen::VectorXd>& v, const Eigen::Ref<const Eigen::VectorXd>& a,
-                   Eigen::Vector2d& zmp);
+                   Eigen::Vector2d& zmp, double* normal_force = nullptr);
 
 }  // namespace mimic::eval

@@ -65,7 +65,8 @@ json metrics_to_json(const RetargetMetrics& m) {
     j["zmp"] = {{"inside_support_fraction", m.zmp_inside_fraction()},
                 {"min_margin_m", m.zmp_min_margin_m},
                 {"worst_frame", m.zmp_worst_frame},
-                {"frames_defined", m.zmp_frames}};
+                {"frames_defined", m.zmp_frames},
+                {"frames_unloaded", m.zmp_unloaded_frames}};
     j["self_collisions"] = {{"checked", m.self_collisions.checked},
                             {"frames", m.self_collisions.checked ? json(m.self_collisions.frames) : json(nullptr)},
                             {"first_frame", m.self_collisions.first_frame},

@@ -39,7 +39,8 @@ struct RetargetMetrics {
     double worst_head_deg = 0, worst_chest_deg = 0, worst_waist_deg = 0;
 
     LimitViolations violations;
-    int zmp_frames = 0;           // frames where the ZMP is defined (vertical ground force > 0)
+    int zmp_frames = 0;           // frames where the ZMP is defined (vertical ground force >= 10% of the weight)
+    int zmp_unloaded_frames = 0;  // frames where it is not: the motion would lift the feet off (or pull)
     int zmp_inside_frames = 0;
     double zmp_min_margin_m = 0;  // signed distance to the support polygon edge, worst frame
     int zmp_worst_frame = -1;

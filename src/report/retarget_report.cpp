@@ -82,6 +82,9 @@ std::string retarget_report_markdown(const eval::RetargetMetrics& m, const retar
     o << "- multi-body ZMP inside the support polygon: " << num(100.0 * m.zmp_inside_fraction(), "%.1f")
       << "% of " << m.zmp_frames << " frames; smallest margin " << mm(m.zmp_min_margin_m) << " mm";
     if (m.zmp_worst_frame >= 0) o << " at frame " << m.zmp_worst_frame;
+    if (m.zmp_unloaded_frames > 0)
+        o << "; not defined on " << m.zmp_unloaded_frames
+          << " frames where the vertical ground force is under 10% of the weight (the motion would lift the feet off)";
     o << "\n- self-collisions: "
       << (m.self_collisions.checked ? std::to_string(m.self_collisions.frames) + " frames" : std::string("not checked"))
       << "\n";

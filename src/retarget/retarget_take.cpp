@@ -172,9 +172,17 @@ void dynamics_metrics(const RobotSetup& s, Solved& solved, double dt, const Reta
     m.zmp_min_margin_m = std::numeric_limits<double>::infinity();
     solved.zmp.assign(std::size_t(solved.q.cols()), Eigen::Vector2d::Zero());
     solved.zmp_margin.assign(std::size_t(solved.q.cols()), 0.0);
+    // A ZMP needs the feet loaded: below a tenth of the weight the division by f_z puts it metres
+    // away (cmu_02_05 on G1: -251 m), which measures the unloading, not the balance.
+    const double min_normal_force = 0.1 * s.model.total_mass * s.model.gravity.norm();
     for (Eigen::Index i = 0; i < solved.q.cols(); ++i) {
         Eigen::Vector2d zmp;
-        if (!eval::multibody_zmp(s.model, data, solved.q.col(i), v.col(i), a.col(i), zmp)) continue;
+        double normal_force = 0.0;
+        const bool defined = eval::multibody_zmp(s.model, data, solved.q.col(i), v.col(i), a.col(i), zmp, &normal_force);
+        if (!defined || normal_force < min_normal_force) {
+            ++m.zmp_unloaded_frames;
+            continue;
+        }
         ++m.zmp_frames;
         const double margin = eval::signed_distance_to_polygon(polygon, zmp);
         solved.zmp[std::size_t(i)] = zmp;
