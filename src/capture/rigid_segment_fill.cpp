@@ -78,25 +78,41 @@ void bridge_local_track(MarkerTake& local, const RigidSegmentFillOptions& option
     }
 }
 
-// Fills frames [first, end) of `marker` (all inside one gap of the marker, every frame with the
-// same measured `mates`) from the marker's track in the mates' frame over [w0, w1).
-std::size_t fill_run(MarkerTake& take, std::size_t marker, const std::vector<std::size_t>& mates, std::size_t first,
-                     std::size_t end, std::size_t w0, std::size_t w1, const RigidSegmentFillOptions& options) {
+// The mates' pose (reference -> frame, the reference being their positions at `first`) at every
+// frame of the window [w0, w1) where all are measured and fit rigidly within max_fit_rms_m;
+// `ok[i]` says which. `each(i, f, to_local)` is called on those frames, to_local the pose's inverse.
+template <class EachFrame>
+void mate_poses(const MarkerTake& take, const std::vector<std::size_t>& mates, std::size_t first, std::size_t w0,
+                std::size_t w1, const RigidSegmentFillOptions& options, std::vector<Eigen::Isometry3d>& pose,
+                std::vector<unsigned char>& ok, EachFrame each) {
     const Eigen::Matrix3Xd reference = gather(take, first, mates);
     const std::size_t n = w1 - w0;
-    // Pose of the mates (reference -> frame) per window frame; unusable frames keep NaN.
-    std::vector<Eigen::Isometry3d> pose(n);
-    std::vector<unsigned char> pose_ok(n, 0);
-    MarkerTake local({"local"}, take.rate_hz(), n);
+    pose.assign(n, Eigen::Isometry3d::Identity());
+    ok.assign(n, 0);
     for (std::size_t i = 0; i < n; ++i) {
         const std::size_t f = w0 + i;
         if (!std::all_of(mates.begin(), mates.end(), [&](std::size_t m) { return measured(take, f, m); })) continue;
         const RigidFit fit = fit_rigid(reference, gather(take, f, mates));
         if (!(fit.rms_m <= options.max_fit_rms_m)) continue;
         pose[i] = fit.transform;
-        pose_ok[i] = 1;
-        if (measured(take, f, marker)) local.at(i, 0) = fit.transform.inverse() * Eigen::Vector3d(take.at(f, marker));
+        ok[i] = 1;
+        each(i, f, fit.transform.inverse());
     }
+}
+
+// Fills frames [first, end) of `marker` (all inside one gap of the marker, every frame with the
+// same measured `mates`) from the marker's track in the mates' frame over [w0, w1).
+std::size_t fill_run(MarkerTake& take, std::size_t marker, const std::vector<std::size_t>& mates, std::size_t first,
+                     std::size_t end, std::size_t w0, std::size_t w1, const RigidSegmentFillOptions& options) {
+    const std::size_t n = w1 - w0;
+    // The marker in the mates' frame per window frame; unusable frames keep NaN.
+    std::vector<Eigen::Isometry3d> pose;
+    std::vector<unsigned char> pose_ok;
+    MarkerTake local({"local"}, take.rate_hz(), n);
+    mate_poses(take, mates, first, w0, w1, options, pose, pose_ok,
+               [&](std::size_t i, std::size_t f, const Eigen::Isometry3d& to_local) {
+                   if (measured(take, f, marker)) local.at(i, 0) = to_local * Eigen::Vector3d(take.at(f, marker));
+               });
     // Bridge the local track; what the bridge cannot reach (one side only) holds the nearest sample.
     bridge_local_track(local, options);
     std::size_t filled = 0;
@@ -162,28 +178,21 @@ std::vector<std::size_t> regression_neighbours(const MarkerTake& take, std::size
 std::size_t fill_run_by_regression(MarkerTake& take, std::size_t marker, const std::vector<std::size_t>& mates,
                                    std::size_t first, std::size_t end, std::size_t w0, std::size_t w1,
                                    const RigidSegmentFillOptions& options) {
-    const Eigen::Matrix3Xd reference = gather(take, first, mates);
     const std::size_t n = w1 - w0;
     const auto neighbours = regression_neighbours(take, marker, mates, first, end, w0, w1, options.max_neighbours);
     LocalTracks tracks;
     tracks.target.setConstant(3, Eigen::Index(n), std::numeric_limits<double>::quiet_NaN());
     tracks.neighbours.assign(neighbours.size(), tracks.target);
-    std::vector<Eigen::Isometry3d> pose(n);
-    std::vector<unsigned char> pose_ok(n, 0);
-    for (std::size_t i = 0; i < n; ++i) {
-        const std::size_t f = w0 + i;
-        if (!std::all_of(mates.begin(), mates.end(), [&](std::size_t m) { return measured(take, f, m); })) continue;
-        const RigidFit fit = fit_rigid(reference, gather(take, f, mates));
-        if (!(fit.rms_m <= options.max_fit_rms_m)) continue;
-        pose[i] = fit.transform;
-        pose_ok[i] = 1;
-        const Eigen::Isometry3d to_local = fit.transform.inverse();
-        const auto c = Eigen::Index(i);
-        if (measured(take, f, marker)) tracks.target.col(c) = to_local * Eigen::Vector3d(take.at(f, marker));
-        for (std::size_t k = 0; k < neighbours.size(); ++k)
-            if (measured(take, f, neighbours[k]))
-                tracks.neighbours[k].col(c) = to_local * Eigen::Vector3d(take.at(f, neighbours[k]));
-    }
+    std::vector<Eigen::Isometry3d> pose;
+    std::vector<unsigned char> pose_ok;
+    mate_poses(take, mates, first, w0, w1, options, pose, pose_ok,
+               [&](std::size_t i, std::size_t f, const Eigen::Isometry3d& to_local) {
+                   const auto c = Eigen::Index(i);
+                   if (measured(take, f, marker)) tracks.target.col(c) = to_local * Eigen::Vector3d(take.at(f, marker));
+                   for (std::size_t k = 0; k < neighbours.size(); ++k)
+                       if (measured(take, f, neighbours[k]))
+                           tracks.neighbours[k].col(c) = to_local * Eigen::Vector3d(take.at(f, neighbours[k]));
+               });
     const LocalTrackBridge bridge =
         bridge_local_track_by_regression(tracks, first - w0, end - w0, options.regression);
     std::size_t filled = 0;

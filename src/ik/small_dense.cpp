@@ -39,34 +39,31 @@ void householder_qr(Eigen::Ref<Eigen::MatrixXd> a, Eigen::Ref<Eigen::VectorXd> t
     }
 }
 
+namespace {
+
+// y <- H_j y, H_j = I - tau_j v_j v_j^T with v_j = (1, the essential part below the diagonal of
+// column j of qr): one Householder reflector of the compact QR.
+void apply_reflector(const Eigen::Ref<const Eigen::MatrixXd>& qr, double tau, Eigen::Index j,
+                     Eigen::Ref<Eigen::VectorXd> y) {
+    if (tau == 0.0) return;
+    const Eigen::Index len = qr.rows() - j;
+    auto ess = qr.col(j).tail(len - 1);
+    auto s = y.tail(len);
+    const double w = tau * (s[0] + ess.dot(s.tail(len - 1)));
+    s[0] -= w;
+    s.tail(len - 1) -= w * ess;
+}
+
+}  // namespace
+
 void apply_q(const Eigen::Ref<const Eigen::MatrixXd>& qr, const Eigen::Ref<const Eigen::VectorXd>& tau,
              int k, Eigen::Ref<Eigen::VectorXd> y) {
-    const Eigen::Index rows = qr.rows();
-    for (Eigen::Index j = k - 1; j >= 0; --j) {  // Q y = H_0 (H_1 (... H_{k-1} y))
-        const double t = tau[j];
-        if (t == 0.0) continue;
-        const Eigen::Index len = rows - j;
-        auto ess = qr.col(j).tail(len - 1);
-        auto s = y.tail(len);
-        const double w = t * (s[0] + ess.dot(s.tail(len - 1)));
-        s[0] -= w;
-        s.tail(len - 1) -= w * ess;
-    }
+    for (Eigen::Index j = k - 1; j >= 0; --j) apply_reflector(qr, tau[j], j, y);  // Q y = H_0 (H_1 (... H_{k-1} y))
 }
 
 void apply_qt(const Eigen::Ref<const Eigen::MatrixXd>& qr, const Eigen::Ref<const Eigen::VectorXd>& tau,
               int k, Eigen::Ref<Eigen::VectorXd> y) {
-    const Eigen::Index rows = qr.rows();
-    for (Eigen::Index j = 0; j < k; ++j) {  // Q^T y = H_{k-1} (... (H_0 y))
-        const double t = tau[j];
-        if (t == 0.0) continue;
-        const Eigen::Index len = rows - j;
-        auto ess = qr.col(j).tail(len - 1);
-        auto s = y.tail(len);
-        const double w = t * (s[0] + ess.dot(s.tail(len - 1)));
-        s[0] -= w;
-        s.tail(len - 1) -= w * ess;
-    }
+    for (Eigen::Index j = 0; j < k; ++j) apply_reflector(qr, tau[j], j, y);  // Q^T y = H_{k-1} (... (H_0 y))
 }
 
 void apply_householder_right(Eigen::Ref<Eigen::MatrixXd> z, int first,
