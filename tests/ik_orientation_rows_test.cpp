@@ -18,6 +18,7 @@
 #include "src/robot/frame_jacobian.hpp"
 #include "src/robot/robot_data.hpp"
 #include "src/robot/robot_model.hpp"
+#include "tests/ik_task_kinematics.hpp"
 #include "tests/test_support.hpp"
 
 namespace mimic::ik {
@@ -25,12 +26,6 @@ namespace {
 
 using robot::RobotData;
 using robot::RobotModel;
-
-void update(const RobotModel& model, RobotData& data, const Eigen::VectorXd& q) {
-    robot::forward_kinematics(model, data, q);
-    robot::compute_joint_jacobians(model, data);
-    robot::center_of_mass(model, data);
-}
 
 TEST(OrientationVectorRows, PlaneBasisIsOrthonormalAndOrthogonalToTheVector) {
     std::mt19937_64 rng(5);
@@ -64,10 +59,10 @@ struct ThesisStack {
     }
     // Targets: the features at q_target (feet where they are at q).
     void set_targets(const RobotModel& m, RobotData& d, const Eigen::VectorXd& q, const Eigen::VectorXd& q_target) {
-        update(m, d, q);
+        test::update_task_kinematics(m, d, q);
         lfoot->target = d.oMf[std::size_t(lfoot->frame)];
         rfoot->target = d.oMf[std::size_t(rfoot->frame)];
-        update(m, d, q_target);
+        test::update_task_kinematics(m, d, q_target);
         com->target = d.com.head<2>();
         head->target = d.oMf[std::size_t(head->frame)].p;
         lwrist->target = d.oMf[std::size_t(lwrist->frame)];
@@ -126,7 +121,7 @@ TEST(OrientationVectorRows, TwoRowsGiveTheSameStepsAsThreeInTheThesisStack) {
             for (int j = 0; j < nj; ++j) qt[model.joints[std::size_t(j)].iq] += 0.2 * sym(rng);
             world.set_targets(model, data, q, qt);
             plane.set_targets(model, data, q, qt);
-            update(model, data, q);
+            test::update_task_kinematics(model, data, q);
             world.fill(model, data, q, pw);
             plane.fill(model, data, q, pp);
             // Half the trials with one 120 Hz frame's joint box (clamps), half unbounded.

@@ -18,6 +18,7 @@
 #include "src/robot/robot_data.hpp"
 #include "src/robot/robot_model.hpp"
 #include "tests/malloc_counter.hpp"
+#include "tests/ik_task_kinematics.hpp"
 #include "tests/test_support.hpp"
 
 namespace mimic::ik {
@@ -25,12 +26,6 @@ namespace {
 
 using robot::RobotData;
 using robot::RobotModel;
-
-void update(const RobotModel& model, RobotData& data, const Eigen::VectorXd& q) {
-    robot::forward_kinematics(model, data, q);
-    robot::compute_joint_jacobians(model, data);
-    robot::center_of_mass(model, data);
-}
 
 Eigen::VectorXd random_configuration(const RobotModel& model, std::mt19937_64& rng) {
     std::uniform_real_distribution<double> unit(0.0, 1.0), sym(-1.0, 1.0);
@@ -57,7 +52,7 @@ double jacobian_gap(Task& task, const RobotModel& model, RobotData& data, const 
     const int m = task.dimension();
     Eigen::MatrixXd jac(m, model.nv), unused(m, model.nv);
     Eigen::VectorXd e(m), e_plus(m), e_minus(m);
-    update(model, data, q);
+    test::update_task_kinematics(model, data, q);
     task.compute(model, data, q, jac, e);
     const double h = 1e-6;
     Eigen::VectorXd qp(model.nq), qm(model.nq), dv = Eigen::VectorXd::Zero(model.nv);
@@ -67,14 +62,14 @@ double jacobian_gap(Task& task, const RobotModel& model, RobotData& data, const 
         dv[k] = h;
         robot::integrate(model, q, dv, qp);
         robot::integrate(model, q, -dv, qm);
-        update(model, data, qp);
+        test::update_task_kinematics(model, data, qp);
         task.compute(model, data, qp, unused, e_plus);
-        update(model, data, qm);
+        test::update_task_kinematics(model, data, qm);
         task.compute(model, data, qm, unused, e_minus);
         const Eigen::VectorXd fd = -(e_plus - e_minus) / (2.0 * h);
         worst = std::max(worst, (jac.col(k) - fd).cwiseAbs().maxCoeff());
     }
-    update(model, data, q);
+    test::update_task_kinematics(model, data, q);
     return worst;
 }
 
@@ -100,7 +95,7 @@ TEST_F(G1Tasks, JacobiansMatchFiniteDifferencesOfTheErrors) {
     double worst[7] = {0, 0, 0, 0, 0, 0, 0};
     for (int trial = 0; trial < 5; ++trial) {
         const Eigen::VectorXd q = random_configuration(model_, rng);
-        update(model_, data, q);
+        test::update_task_kinematics(model_, data, q);
         // Targets near but not at the current values, so errors and their derivatives are generic.
         robot::SE3 foot_target = data.oMf[lfoot];
         foot_target.R = random_rotation(rng, 2.5) * foot_target.R;
@@ -134,7 +129,7 @@ TEST_F(G1Tasks, AxisSelectionKeepsTheChosenRowsInOrder) {
     RobotData data(model_);
     std::mt19937_64 rng(3);
     const Eigen::VectorXd q = random_configuration(model_, rng);
-    update(model_, data, q);
+    test::update_task_kinematics(model_, data, q);
     const int hand = model_.frame_index("right_rubber_hand");
     robot::SE3 target = data.oMf[hand];
     target.p += Eigen::Vector3d(0.1, 0.2, 0.3);
@@ -166,7 +161,7 @@ TEST_F(G1Tasks, RepeatedSolverStepsOnTasksConvergeToTheTargets) {
         q[model_.joints[model_.joint_index(std::string(side) + "_knee_joint")].iq] = 0.6;
         q[model_.joints[model_.joint_index(std::string(side) + "_ankle_pitch_joint")].iq] = -0.3;
     }
-    update(model_, data, q);
+    test::update_task_kinematics(model_, data, q);
     const int lfoot = model_.frame_index("left_ankle_roll_link");
     const int rfoot = model_.frame_index("right_ankle_roll_link");
     const int hand = model_.frame_index("left_rubber_hand");
@@ -180,7 +175,7 @@ TEST_F(G1Tasks, RepeatedSolverStepsOnTasksConvergeToTheTargets) {
     const int hand_level = problem.add_level(3);
     double errors[3] = {0, 0, 0};
     for (int step = 0; step < 6; ++step) {
-        update(model_, data, q);
+        test::update_task_kinematics(model_, data, q);
         left.fill(model_, data, q, problem, feet, 0);
         right.fill(model_, data, q, problem, feet, 6);
         com.fill(model_, data, q, problem, com_level);
@@ -216,7 +211,7 @@ TEST_F(G1Tasks, FillingALevelAllocatesNothing) {
     PrioritizedSolver solver(model_.nv, 64, 4);
     const long before = g_allocations.load();
     for (int frame = 0; frame < 10; ++frame) {
-        update(model_, data, q);
+        test::update_task_kinematics(model_, data, q);
         problem.clear();
         pose.fill(model_, data, q, problem, problem.add_level(6));
         com.fill(model_, data, q, problem, problem.add_level(2));
