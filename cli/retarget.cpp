@@ -41,6 +41,7 @@ void print_summary(const retarget::RetargetSummary& s, const std::string& dir) {
     std::snprintf(line, sizeof line, "  speed: %.0f frames/s (IK %.1f us/frame median, %.1f p99; %.2f iterations/frame)\n",
                   m.frames_per_second, m.ik_us_median, m.ik_us_p99, m.iterations_mean);
     std::cout << line;
+    for (const std::string& reason : m.feet_fixed.reasons) std::cout << "  not a feet-fixed take: " << reason << '\n';
 }
 
 }  // namespace

@@ -255,12 +255,14 @@ TEST(CliBatch, RetargetJobWritesRetargetFoldersAndQualityColumns) {
     const auto rows = split_lines(slurp((root / "out" / "summary.csv").string()));
     ASSERT_EQ(rows.size(), 3U) << log;
     EXPECT_NE(rows[0].find("head_rms_m,com_rms_m,left_wrist_rms_m"), std::string::npos) << rows[0];
-    EXPECT_NE(rows[0].find("joint_position_violations,joint_velocity_violations,zmp_inside_fraction,self_collision_frames"),
+    EXPECT_NE(rows[0].find("joint_position_violations,joint_velocity_violations,zmp_inside_fraction,self_collision_frames,"
+                           "feet_fixed_suitable,feet_fixed_issues"),
               std::string::npos) << rows[0];
     const std::string& ok = rows[1].find("pig_static_trial") != std::string::npos ? rows[1] : rows[2];
     const std::string& failed = &ok == &rows[1] ? rows[2] : rows[1];
     EXPECT_NE(ok.find(",ok,498,"), std::string::npos) << ok;
     EXPECT_NE(ok.find(",0,0,"), std::string::npos) << "zero joint position and velocity violations: " << ok;
+    EXPECT_EQ(ok.substr(ok.size() - 3), ",1,") << "the standing trial suits feet-fixed retargeting: " << ok;
     EXPECT_NE(failed.find(",failed,"), std::string::npos) << failed;
     for (const char* file : {"motion.csv", "motion.json", "targets.csv", "metrics.json", "report.md"})
         EXPECT_TRUE(fs::exists(root / "out" / "pig_static_trial" / file)) << file;

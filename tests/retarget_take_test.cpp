@@ -10,7 +10,12 @@
 #include <nlohmann/json.hpp>
 
 #include "formats/format_error.hpp"
+#include "formats/marker_writers.hpp"
 #include "formats/motion_csv.hpp"
+#include "formats/skeleton_reader.hpp"
+#include "src/capture/marker_placement.hpp"
+#include "src/capture/synthetic_markers.hpp"
+#include "src/hn/skeleton_map.hpp"
 #include "src/retarget/retarget_take.hpp"
 #include "tests/test_support.hpp"
 
@@ -232,3 +237,100 @@ TEST(RetargetTake, NoArmMarkersIsRefusedNamingThem) {
 }
 
 }  // namespace
+
+namespace {
+
+// Markers synthesized on one of Debian's CMU BVH takes (cmu41 placement, no noise, as in the demo),
+// written as a TRC; sanitized builds keep the first `sanitized_frames` frames.
+std::string synthesized_trc(const std::string& bvh, std::size_t sanitized_frames) {
+    SkeletonTake take = read_skeleton(bvh);
+    drop_tpose_frame(take);
+#if defined(__SANITIZE_ADDRESS__)
+    if (take.frame_count() > sanitized_frames) take = skeleton_frames(take, 0, sanitized_frames);
+#else
+    (void)sanitized_frames;
+#endif
+    const std::string path = test::temp_dir("retarget_synth") + "/" + fs::path(bvh).stem().string() + ".trc";
+    write_trc(capture::synthesize_markers(take, map_skeleton(take), find_marker_placement("cmu41")), path);
+    return path;
+}
+
+const nlohmann::json& feet_fixed(const TakeRun& r) { return r.metrics["feet_fixed"]; }
+
+bool has_reason(const TakeRun& r, const std::string& words) {
+    for (const auto& reason : feet_fixed(r)["reasons"])
+        if (reason.get<std::string>().find(words) != std::string::npos) return true;
+    return false;
+}
+
+}  // namespace
+
+// Issue 5: "say which takes are too fast for feet-fixed kinematics and why", here for every take
+// by the run itself (src/eval/feet_fixed_check.hpp). The standing trial suits it on both robots.
+TEST(RetargetTake, StandingTrialSuitsFeetFixedOnBothRobots) {
+    MIMIC_REQUIRE_FILE(take, test::data_file("mocap/pig_static_trial.c3d"));
+    std::vector<double> hand_median;
+    for (const RobotSetup* setup : {&hrp2(), g1()}) {
+        if (!setup) continue;
+        const TakeRun r = run(take, *setup, "static_ff");
+        hand_median.push_back(feet_fixed(r)["hand_speed_median_mps"].get<double>());
+        EXPECT_TRUE(feet_fixed(r)["suitable"].get<bool>()) << feet_fixed(r).dump();
+        EXPECT_LT(feet_fixed(r)["left_foot_travel_m"].get<double>(), 0.005);  // measured 0.6 mm (hrp2), 0.5 (G1)
+        EXPECT_LT(feet_fixed(r)["hand_speed_peak_mps"].get<double>(), 0.1);   // measured 0.017 m/s
+        EXPECT_EQ(r.metrics["violations"]["frames_at_velocity_limit"], 0);
+    }
+    // Hand speeds are the performer's (the HN divided by the scale): the same on both robots.
+    if (hand_median.size() == 2) {
+        EXPECT_NEAR(hand_median[0], hand_median[1], 1e-9);  // 0.0089 m/s
+    }
+}
+
+// cmu_02_05 is too fast (the performer's hand at 1.3 m/s median; thesis section 4.5.5's limit is
+// 1 m/s) and HRP-2's joints sit on their velocity limits for most of it; the OpenSim walk travels.
+TEST(RetargetTake, FastAndWalkingTakesSayWhyTheyAreNotFeetFixed) {
+    MIMIC_REQUIRE_FILE(fast, test::data_file("mocap/cmu_02_05.c3d"));
+    MIMIC_REQUIRE_FILE(walk, test::data_file("mocap/opensim_subject01_walk1.trc"));
+    const TakeRun f = run(fast, hrp2(), "fast_ff");
+    EXPECT_FALSE(feet_fixed(f)["suitable"].get<bool>());
+    EXPECT_TRUE(has_reason(f, "hands move faster than 1.0 m/s")) << feet_fixed(f).dump();
+    EXPECT_TRUE(has_reason(f, "velocity limit")) << feet_fixed(f).dump();
+    EXPECT_FALSE(has_reason(f, "feet travel")) << feet_fixed(f).dump();
+    EXPECT_NEAR(feet_fixed(f)["hand_speed_median_mps"].get<double>(), 1.32, 0.02);  // measured 1.32 (peak 3.20)
+    const TakeRun w = run(walk, hrp2(), "walk_ff");
+    EXPECT_TRUE(has_reason(w, "feet travel")) << feet_fixed(w).dump();
+    const double walked = std::max(feet_fixed(w)["left_foot_travel_m"].get<double>(), feet_fixed(w)["right_foot_travel_m"].get<double>());
+    EXPECT_NEAR(walked, 0.67, 0.02);  // measured 0.67 m
+}
+
+// The demo's input: markers synthesized on Debian's CMU BVH takes, on hrp2 and G1. All three
+// performers travel (01_01 jumps about 3.7 m forward at hrp2's scale, 01_03 and Boxing_Toes step
+// about), so none is a feet-fixed take: the run still writes a whole, finite motion that keeps
+// every joint limit, and says why.
+TEST(RetargetTake, SynthesizedDebianTakesOnBothRobotsSayTheyTravel) {
+    for (const char* name : {"01_01.bvh", "01_03.bvh", "Boxing_Toes.bvh"}) {
+        MIMIC_REQUIRE_FILE(bvh, test::debian_bvh(name));
+        const std::string trc = synthesized_trc(bvh, 400);
+        double travel[2] = {0.0, 0.0};  // left foot, hrp2 and G1
+        for (const RobotSetup* setup : {&hrp2(), g1()}) {
+            if (!setup) continue;
+            const TakeRun r = run(trc, *setup, "synth");
+            SCOPED_TRACE(std::string(name) + " on " + setup->model.name);
+            expect_files_and_no_nan(r, *setup);
+            travel[setup == g1()] = feet_fixed(r)["left_foot_travel_m"].get<double>();
+#if !defined(__SANITIZE_ADDRESS__)
+            EXPECT_TRUE(has_reason(r, "feet travel")) << feet_fixed(r).dump();
+            // Measured (left foot, hrp2 / G1): 01_01 3.688 / 3.163 m, 01_03 2.261 / 1.939,
+            // Boxing_Toes 0.790 / 0.678; faster hand over 1 m/s on 32%, 34%, 47% of the frames
+            // (Boxing's punches peak at 7.0 m/s). HRP-2's joints sit on their velocity limit on
+            // 98-99% of the frames, G1's (faster joints) on 35-38%.
+            EXPECT_GT(travel[setup == g1()], 0.6);
+            EXPECT_GT(feet_fixed(r)["fast_hand_fraction"].get<double>(), 0.3);
+#endif
+        }
+        // The check reads the HN model scaled to each robot's height: the same take travels in
+        // the ratio of the two heights.
+        if (g1()) {
+            EXPECT_NEAR(travel[0] / travel[1], hrp2().map.height / g1()->map.height, 1e-9);
+        }
+    }
+}

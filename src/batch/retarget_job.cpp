@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
+#include <utility>
 
 namespace mimic::batch {
 
@@ -12,6 +13,16 @@ std::string number(double v) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "%.6g", v);
     return buf;
+}
+
+// The feet-fixed check's verdicts as short words for the summary CSV (the sentences are in each
+// take's metrics.json and report.md): travel, fast_hands, velocity_limit, joined by ';'.
+std::string feet_fixed_issues(const eval::FeetFixedCheck& c) {
+    std::string out;
+    for (const auto& [on, word] : {std::pair{c.feet_travel, "travel"}, std::pair{c.hands_fast, "fast_hands"},
+                                   std::pair{c.joints_at_velocity_limit, "velocity_limit"}})
+        if (on) out += (out.empty() ? "" : ";") + std::string(word);
+    return out;
 }
 
 }  // namespace
@@ -27,7 +38,8 @@ BatchJob make_retarget_job(std::shared_ptr<const retarget::RobotSetup> setup, co
                  alpha_beta;
     job.columns = {"head_rms_m",         "com_rms_m",         "left_wrist_rms_m", "right_wrist_rms_m",
                    "chest_rms_deg",      "waist_rms_deg",     "head_rms_deg",     "joint_position_violations",
-                   "joint_velocity_violations", "zmp_inside_fraction", "self_collision_frames"};
+                   "joint_velocity_violations", "zmp_inside_fraction", "self_collision_frames",
+                   "feet_fixed_suitable", "feet_fixed_issues"};
     job.accepts = [](const std::filesystem::path& f) {
         std::string e = f.extension().string();
         std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return char(std::tolower(c)); });
@@ -50,7 +62,9 @@ BatchJob make_retarget_job(std::shared_ptr<const retarget::RobotSetup> setup, co
                     std::to_string(m.violations.joint_position),
                     std::to_string(m.violations.joint_velocity),
                     number(m.zmp_inside_fraction()),
-                    m.self_collisions.checked ? std::to_string(m.self_collisions.frames) : std::string()};
+                    m.self_collisions.checked ? std::to_string(m.self_collisions.frames) : std::string(),
+                    m.feet_fixed.suitable() ? "1" : "0",
+                    feet_fixed_issues(m.feet_fixed)};
         return o;
     };
     return job;

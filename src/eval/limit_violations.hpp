@@ -12,6 +12,9 @@ struct LimitViolations {
     int joint_velocity = 0;        // joint-frames faster than the limit
     double worst_position_excess = 0.0;  // rad (or m)
     double worst_velocity_ratio = 0.0;   // largest |qdot| / v_max over all joint-frames
+    // Frames where some joint moves at 99.9% of its limit or more: the motion asks for more speed
+    // than the robot has there (the solver's velocity box holds it on the limit).
+    int frames_at_velocity_limit = 0;
 };
 
 // joints: joints x frames. v_max <= 0 or infinite bounds are not checked.

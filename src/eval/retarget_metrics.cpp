@@ -61,7 +61,8 @@ json metrics_to_json(const RetargetMetrics& m) {
     j["violations"] = {{"joint_position", m.violations.joint_position},
                        {"joint_velocity", m.violations.joint_velocity},
                        {"worst_position_excess", m.violations.worst_position_excess},
-                       {"worst_velocity_ratio", m.violations.worst_velocity_ratio}};
+                       {"worst_velocity_ratio", m.violations.worst_velocity_ratio},
+                       {"frames_at_velocity_limit", m.violations.frames_at_velocity_limit}};
     j["zmp"] = {{"inside_support_fraction", m.zmp_inside_fraction()},
                 {"min_margin_m", m.zmp_min_margin_m},
                 {"worst_frame", m.zmp_worst_frame},
@@ -73,6 +74,16 @@ json metrics_to_json(const RetargetMetrics& m) {
                             {"max_depth_m", m.self_collisions.max_depth_m},
                             {"deepest_pair", m.self_collisions.deepest_pair},
                             {"deepest_frame", m.self_collisions.deepest_frame}};
+    const FeetFixedCheck& f = m.feet_fixed;
+    j["feet_fixed"] = {{"suitable", f.suitable()},
+                       {"reasons", f.reasons},
+                       {"left_foot_travel_m", f.left_foot_travel_m},
+                       {"right_foot_travel_m", f.right_foot_travel_m},
+                       {"hand_speed_median_mps", f.hand_speed_median_mps},
+                       {"hand_speed_p95_mps", f.hand_speed_p95_mps},
+                       {"hand_speed_peak_mps", f.hand_speed_peak_mps},
+                       {"fast_hand_fraction", f.fast_hand_fraction},
+                       {"velocity_limit_fraction", f.velocity_limit_fraction}};
     j["ik"] = {{"iterations_mean", m.iterations_mean},
                {"iterations_max", m.iterations_max},
                {"frames_at_iteration_cap", m.frames_at_iteration_cap},

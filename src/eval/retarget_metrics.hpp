@@ -9,6 +9,7 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include "src/eval/feet_fixed_check.hpp"
 #include "src/eval/limit_violations.hpp"
 #include "src/eval/self_collisions.hpp"
 #include "src/eval/tracking_error.hpp"
@@ -45,6 +46,7 @@ struct RetargetMetrics {
     double zmp_min_margin_m = 0;  // signed distance to the support polygon edge, worst frame
     int zmp_worst_frame = -1;
     SelfCollisionCount self_collisions;
+    FeetFixedCheck feet_fixed;    // does the take suit feet-fixed retargeting, and if not why
 
     double iterations_mean = 0;
     int iterations_max = 0, frames_at_iteration_cap = 0, frames_not_converged = 0;

@@ -92,6 +92,17 @@ std::string retarget_report_markdown(const eval::RetargetMetrics& m, const retar
       << " single support (the robot's feet stay fixed; single support moves the CoM target onto the support "
          "foot)\n";
 
+    o << "\n## Does the take suit feet-fixed retargeting?\n\n";
+    const eval::FeetFixedCheck& f = m.feet_fixed;
+    o << "- performer's feet: travel up to " << num(f.left_foot_travel_m, "%.3f") << " m (left), "
+      << num(f.right_foot_travel_m, "%.3f") << " m (right), robot scale\n";
+    o << "- performer's faster hand: " << num(f.hand_speed_median_mps, "%.2f") << " m/s median, "
+      << num(f.hand_speed_p95_mps, "%.2f") << " p95, " << num(f.hand_speed_peak_mps, "%.2f") << " peak; over 1 m/s on "
+      << num(100.0 * f.fast_hand_fraction, "%.1f") << "% of the frames (thesis section 4.5.5: the limit of feet-fixed HRP-2)\n";
+    o << "- frames with a joint at its velocity limit: " << num(100.0 * f.velocity_limit_fraction, "%.1f") << "%\n";
+    if (f.suitable()) o << "- **yes**: the feet stay, the hands are slow, the joints have speed to spare\n";
+    for (const auto& r : f.reasons) o << "- **no**: " << r << "\n";
+
     o << "\n## Solver and speed\n\n";
     o << "- iterations per frame: mean " << num(m.iterations_mean, "%.2f") << ", max " << m.iterations_max << "; "
       << m.frames_at_iteration_cap << " frames at the cap, " << m.frames_not_converged

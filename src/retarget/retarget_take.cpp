@@ -384,6 +384,7 @@ RetargetSummary retarget_take(const std::string& input, const RobotSetup& setup,
     const auto t_eval = Clock::now();
     tracking_metrics(setup, solved, m);
     dynamics_metrics(setup, solved, 1.0 / rate, options, m);
+    m.feet_fixed = eval::check_feet_fixed(human.hn, human.calibration.scale, rate, m.violations.frames_at_velocity_limit);
     m.evaluation_seconds = seconds_since(t_eval);
     m.ik_us_median = percentile(solved.ik_us, 0.5);
     m.ik_us_p99 = percentile(solved.ik_us, 0.99);
