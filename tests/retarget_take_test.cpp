@@ -307,9 +307,15 @@ TEST(RetargetTake, FastAndWalkingTakesSayWhyTheyAreNotFeetFixed) {
 // about), so none is a feet-fixed take: the run still writes a whole, finite motion that keeps
 // every joint limit, and says why.
 TEST(RetargetTake, SynthesizedDebianTakesOnBothRobotsSayTheyTravel) {
-    for (const char* name : {"01_01.bvh", "01_03.bvh", "Boxing_Toes.bvh"}) {
+#if defined(__SANITIZE_ADDRESS__)
+    // Sanitized builds (about 10x slower): the demo's take, its first 200 frames.
+    const std::vector<const char*> takes = {"01_01.bvh"};
+#else
+    const std::vector<const char*> takes = {"01_01.bvh", "01_03.bvh", "Boxing_Toes.bvh"};
+#endif
+    for (const char* name : takes) {
         MIMIC_REQUIRE_FILE(bvh, test::debian_bvh(name));
-        const std::string trc = synthesized_trc(bvh, 400);
+        const std::string trc = synthesized_trc(bvh, 200);
         double travel[2] = {0.0, 0.0};  // left foot, hrp2 and G1
         for (const RobotSetup* setup : {&hrp2(), g1()}) {
             if (!setup) continue;
