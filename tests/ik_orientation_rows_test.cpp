@@ -140,8 +140,13 @@ TEST(OrientationVectorRows, TwoRowsGiveTheSameStepsAsThreeInTheThesisStack) {
             const double gap = (sw.step() - sp.step()).cwiseAbs().maxCoeff();
             if (gap > 1e-9) {
                 ++other_active_set;
-                EXPECT_GT(sw.report().released_variables + sp.report().released_variables, 0) << trial;
-                EXPECT_GT(sp.report().damped_levels, 0) << trial;
+                // The release under damping can be on either side: the 3-row form's rank-2 levels
+                // are damped too (epsilon 0.005, trial 38 since session 5's rounding: the 3-row
+                // solve damped one level and released twice, the 2-row one once, undamped).
+                const auto released_while_damped = [](const SolveReport& r) {
+                    return r.released_variables > 0 && r.damped_levels > 0;
+                };
+                EXPECT_TRUE(released_while_damped(sw.report()) || released_while_damped(sp.report())) << trial;
                 continue;
             }
             step_gap = std::max(step_gap, gap);

@@ -105,36 +105,6 @@ void form_wy(const Eigen::Ref<const Eigen::MatrixXd>& qr, const Eigen::Ref<const
     }
 }
 
-void null_columns_of_zq(const Eigen::Ref<const Eigen::MatrixXd>& qr,
-                        const Eigen::Ref<const Eigen::VectorXd>& tau, int k, Eigen::Ref<Eigen::MatrixXd> z,
-                        Eigen::Ref<Eigen::MatrixXd> y, Eigen::Ref<Eigen::MatrixXd> t,
-                        Eigen::Ref<Eigen::MatrixXd> w, Eigen::Ref<Eigen::MatrixXd> wt) {
-    const Eigen::Index rows = qr.rows();
-    form_wy(qr, tau, k, y, t);
-    // (z Q)[:, k:] = z[:, k:] - (z Y) T Y[k:, :]^T: the first k columns are never formed.
-    // Column operations on the triangular factors (Y unit lower trapezoidal, T upper triangular):
-    // at these sizes (36 x 24 at most) a general matrix product spends more on packing than on
-    // arithmetic.
-    const Eigen::Index n = z.rows();
-    for (Eigen::Index j = 0; j < k; ++j) {
-        auto wj = w.col(j).head(n);
-        wj = z.col(j);
-        for (Eigen::Index c = j + 1; c < rows; ++c)
-            if (y(c, j) != 0.0) wj += y(c, j) * z.col(c);
-    }
-    for (Eigen::Index j = k - 1; j >= 0; --j) {  // wt = w t, t upper triangular
-        auto col = wt.col(j).head(n);
-        col = t(j, j) * w.col(j).head(n);
-        for (Eigen::Index i = 0; i < j; ++i)
-            if (t(i, j) != 0.0) col += t(i, j) * w.col(i).head(n);
-    }
-    for (Eigen::Index c = k; c < rows; ++c) {
-        auto zc = z.col(c);
-        for (Eigen::Index j = 0; j < k; ++j)
-            if (y(c, j) != 0.0) zc -= y(c, j) * wt.col(j).head(n);
-    }
-}
-
 bool all_finite(const Eigen::Ref<const Eigen::MatrixXd>& a) {
     double acc = 0.0;
     for (Eigen::Index c = 0; c < a.cols(); ++c) acc += (a.col(c).array() * 0.0).sum();
