@@ -10,6 +10,7 @@
 // 12-row wrists and the posture of the retarget pipeline) take the column form.
 #include <Eigen/Core>
 
+#include "src/ik/simd_pair.hpp"
 #include "src/ik/small_dense.hpp"
 
 namespace mimic::ik {
@@ -18,17 +19,10 @@ namespace {
 
 using Eigen::Index;
 
-// Two doubles as one SIMD value (GCC / Clang vector extension: SSE2 on x86-64, NEON on ARM).
-// Written out because GCC's own vectorizer pairs the K accumulators instead of the rows and
-// spills them (seen in perf annotate).
-using Pair = double __attribute__((vector_size(16)));
-
-inline Pair load_pair(const double* p) {
-    Pair v;
-    __builtin_memcpy(&v, p, sizeof v);
-    return v;
-}
-inline void store_pair(double* p, Pair v) { __builtin_memcpy(p, &v, sizeof v); }
+using simd::broadcast;
+using simd::load_pair;
+using simd::Pair;
+using simd::store_pair;
 
 // Rows [i0, i0 + 2V) of z: w = z Y (1 x K per row), wt = w T, then z[:, c] -= wt Y[c, :]^T for
 // c >= K. Y holds explicit zeros above its unit diagonal (form_wy), so the products run over
@@ -45,7 +39,7 @@ void null_columns_rows(const Eigen::Ref<const Eigen::MatrixXd>& y, const Eigen::
         for (int v = 0; v < V; ++v) zv[v] = load_pair(zc + 2 * v);
         for (int j = 0; j < K; ++j) {
             const double ycj = y(c, j);
-            const Pair yb = {ycj, ycj};
+            const Pair yb = broadcast(ycj);
             for (int v = 0; v < V; ++v) w[j][v] += yb * zv[v];
         }
     }
@@ -53,10 +47,7 @@ void null_columns_rows(const Eigen::Ref<const Eigen::MatrixXd>& y, const Eigen::
     for (int j = 0; j < K; ++j)
         for (int v = 0; v < V; ++v) {
             Pair s = {0.0, 0.0};
-            for (int i = 0; i <= j; ++i) {
-                const Pair tb = {t(i, j), t(i, j)};
-                s += w[i][v] * tb;
-            }
+            for (int i = 0; i <= j; ++i) s += w[i][v] * broadcast(t(i, j));
             wt[j][v] = s;
         }
     for (Index c = K; c < rows; ++c) {
@@ -65,7 +56,7 @@ void null_columns_rows(const Eigen::Ref<const Eigen::MatrixXd>& y, const Eigen::
         for (int v = 0; v < V; ++v) zv[v] = load_pair(zc + 2 * v);
         for (int j = 0; j < K; ++j) {
             const double ycj = y(c, j);
-            const Pair yb = {ycj, ycj};
+            const Pair yb = broadcast(ycj);
             for (int v = 0; v < V; ++v) zv[v] -= yb * wt[j][v];
         }
         for (int v = 0; v < V; ++v) store_pair(zc + 2 * v, zv[v]);

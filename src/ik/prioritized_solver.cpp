@@ -59,6 +59,7 @@ PrioritizedSolver::PrioritizedSolver(int n_variables, int max_rows, int max_leve
     perm_.assign(static_cast<std::size_t>(n_), 0);
     zs_.setZero(n_, n_);
     js_.setZero(n_, max_rows_);
+    jt_.setZero(n_ * (max_rows_ + 1));
     q_block_.setZero(n_, n_);
 }
 
@@ -139,9 +140,11 @@ void PrioritizedSolver::fill_projected_jacobian(const PrioritizedProblem& p, int
         qr_rows_ = r;
         auto at = at_.topLeftCorner(r, m);
         const auto z = z_.middleCols(off_, r);
-        // A(c, b) = J_c . Z_b over the moved variables: dot products of contiguous columns (Z's
-        // rows of the moved variables gathered, s x r, and J's rows, s x m). At these sizes a
-        // matrix product spends more on packing than on arithmetic.
+        if (projected_jacobian_t(jac, moved_.data(), s, z, sqrtw, at, jt_)) return;
+        // More than 12 rows (the retarget posture level): A(c, b) = J_c . Z_b over the moved
+        // variables, dot products of contiguous columns (Z's rows of the moved variables
+        // gathered, s x r, and J's rows, s x m). At these sizes a matrix product spends more on
+        // packing than on arithmetic.
         if (2 * s >= n_) {  // most variables move (the CoM): Z's columns as they are, no gather
             auto js = js_.topLeftCorner(n_, m);
             js = jac.transpose();

@@ -137,6 +137,7 @@ private:
     std::vector<int> perm_;           // Z = I's columns reordered: moved variables first
     Eigen::MatrixXd zs_;              // Z's rows of the moved variables (s x r)
     Eigen::MatrixXd js_;              // J's columns of the moved variables, transposed (s x m)
+    Eigen::VectorXd jt_;              // the same, padded to an even row count (projected_jacobian_t)
     Eigen::MatrixXd q_block_;         // Q on the compact block (s x s)
     bool fast_path_ = true;
     bool level_damped_ = false;

@@ -45,6 +45,13 @@ void null_columns_of_zq(const Eigen::Ref<const Eigen::MatrixXd>& qr,
                         Eigen::Ref<Eigen::MatrixXd> y, Eigen::Ref<Eigen::MatrixXd> t,
                         Eigen::Ref<Eigen::MatrixXd> w, Eigen::Ref<Eigen::MatrixXd> wt);
 
+/// at(b, c) = sqrt(w_c) sum_a jac(c, moved[a]) z(moved[a], b) for b < z.cols(), c < jac.rows():
+/// A^T = (W^1/2 J Z)^T when jac is zero outside the s moved columns. Returns false (nothing
+/// written) for more than 12 rows or a scratch shorter than (rows + 1) * s.
+bool projected_jacobian_t(const Eigen::Ref<const Eigen::MatrixXd>& jac, const int* moved, int s,
+                          const Eigen::Ref<const Eigen::MatrixXd>& z, const Eigen::Ref<const Eigen::VectorXd>& sqrtw,
+                          Eigen::Ref<Eigen::MatrixXd> at, Eigen::Ref<Eigen::VectorXd> scratch);
+
 /// True when every entry is finite (x * 0 is 0 for finite x, NaN otherwise; never overflows).
 bool all_finite(const Eigen::Ref<const Eigen::MatrixXd>& a);
 
