@@ -186,7 +186,7 @@ void PrioritizedSolver::solve_level(const PrioritizedProblem& p, int level) {
     auto sqrtw = sqrtw_.head(m);
     sqrtw = p.weights(level).cwiseSqrt();
     auto e = e_.head(m);
-    e.noalias() = jac * x_;
+    matrix_vector(jac, x_, e);
     e = (target - e).cwiseProduct(sqrtw);
 
     fill_projected_jacobian(p, level);
@@ -267,7 +267,7 @@ void PrioritizedSolver::solve_level(const PrioritizedProblem& p, int level) {
         y.head(k).noalias() = v * work_.head(k);
     }
     apply_q(at, tau_.head(k), k, y);
-    d_.noalias() = z.leftCols(rows) * y;
+    matrix_vector(z.leftCols(rows), y, d_);
 }
 
 // Ratio test (primal active set, Nocedal & Wright §16.5): take the whole level step when it stays
@@ -491,7 +491,7 @@ const SolveReport& PrioritizedSolver::solve(const PrioritizedProblem& p) {
     }
     for (int i = 0; i < p.n_levels(); ++i) {
         auto e = e_.head(p.level(i).rows);
-        e.noalias() = p.jacobian(i) * x_;
+        matrix_vector(p.jacobian(i), x_, e);
         residual_[i] = (p.target(i) - e).norm();
     }
     if (report_.damped_levels > 0)

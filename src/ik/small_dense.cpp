@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "src/ik/simd_pair.hpp"
+
 namespace mimic::ik {
 
 double make_householder(Eigen::Ref<Eigen::VectorXd> x) {
@@ -20,21 +22,63 @@ double make_householder(Eigen::Ref<Eigen::VectorXd> x) {
     return (beta - alpha) / beta;
 }
 
+namespace {
+
+// Sum of a[i] b[i] over n entries, as two SIMD pairs of partial sums (then the odd last entry):
+// the reflectors' dot products are 2 to 36 long, where Eigen's segment dot spends most of its
+// time on set-up and alignment peeling.
+double dot_raw(const double* a, const double* b, Eigen::Index n) {
+    simd::Pair s0 = {0.0, 0.0}, s1 = {0.0, 0.0};
+    Eigen::Index i = 0;
+    for (; i + 4 <= n; i += 4) {
+        s0 += simd::load_pair(a + i) * simd::load_pair(b + i);
+        s1 += simd::load_pair(a + i + 2) * simd::load_pair(b + i + 2);
+    }
+    if (i + 2 <= n) s0 += simd::load_pair(a + i) * simd::load_pair(b + i), i += 2;
+    s0 += s1;
+    double s = s0[0] + s0[1];
+    if (i < n) s += a[i] * b[i];
+    return s;
+}
+
+// y[i] -= w v[i] over n entries.
+void axpy_raw(double w, const double* v, double* y, Eigen::Index n) {
+    const simd::Pair wp = simd::broadcast(w);
+    Eigen::Index i = 0;
+    for (; i + 2 <= n; i += 2) simd::store_pair(y + i, simd::load_pair(y + i) - wp * simd::load_pair(v + i));
+    if (i < n) y[i] -= w * v[i];
+}
+
+}  // namespace
+
 void householder_qr(Eigen::Ref<Eigen::MatrixXd> a, Eigen::Ref<Eigen::VectorXd> tau) {
     const Eigen::Index rows = a.rows();
     const Eigen::Index cols = a.cols();
     const Eigen::Index k = std::min(rows, cols);
+    const Eigen::Index lda = a.outerStride();
     for (Eigen::Index j = 0; j < k; ++j) {
         const Eigen::Index len = rows - j;
-        const double t = make_householder(a.col(j).tail(len));
+        double* x = a.data() + j * lda + j;  // column j from the diagonal down
+        // The reflector (make_householder on raw storage): x <- [beta; essential], tau.
+        const double alpha = x[0];
+        const double tail = dot_raw(x + 1, x + 1, len - 1);
+        if (tail == 0.0) {
+            tau[j] = 0.0;
+            continue;
+        }
+        const double mu = std::sqrt(alpha * alpha + tail);
+        const double beta = alpha <= 0.0 ? mu : -mu;
+        const double scale = 1.0 / (alpha - beta);
+        for (Eigen::Index i = 1; i < len; ++i) x[i] *= scale;
+        x[0] = beta;
+        const double t = (beta - alpha) / beta;
         tau[j] = t;
-        if (t == 0.0) continue;
-        auto ess = a.col(j).tail(len - 1);
+        const double* ess = x + 1;
         for (Eigen::Index c = j + 1; c < cols; ++c) {
-            auto y = a.col(c).tail(len);
-            const double w = t * (y[0] + ess.dot(y.tail(len - 1)));
+            double* y = a.data() + c * lda + j;
+            const double w = t * (y[0] + dot_raw(ess, y + 1, len - 1));
             y[0] -= w;
-            y.tail(len - 1) -= w * ess;
+            axpy_raw(w, ess, y + 1, len - 1);
         }
     }
 }
@@ -47,11 +91,11 @@ void apply_reflector(const Eigen::Ref<const Eigen::MatrixXd>& qr, double tau, Ei
                      Eigen::Ref<Eigen::VectorXd> y) {
     if (tau == 0.0) return;
     const Eigen::Index len = qr.rows() - j;
-    auto ess = qr.col(j).tail(len - 1);
-    auto s = y.tail(len);
-    const double w = tau * (s[0] + ess.dot(s.tail(len - 1)));
+    const double* ess = qr.data() + j * qr.outerStride() + j + 1;
+    double* s = y.data() + j;
+    const double w = tau * (s[0] + dot_raw(ess, s + 1, len - 1));
     s[0] -= w;
-    s.tail(len - 1) -= w * ess;
+    axpy_raw(w, ess, s + 1, len - 1);
 }
 
 }  // namespace

@@ -52,6 +52,10 @@ bool projected_jacobian_t(const Eigen::Ref<const Eigen::MatrixXd>& jac, const in
                           const Eigen::Ref<const Eigen::MatrixXd>& z, const Eigen::Ref<const Eigen::VectorXd>& sqrtw,
                           Eigen::Ref<Eigen::MatrixXd> at, Eigen::Ref<Eigen::VectorXd> scratch);
 
+/// y = a x (a column-major, y with a.rows() entries, not aliasing x). No allocation.
+void matrix_vector(const Eigen::Ref<const Eigen::MatrixXd>& a, const Eigen::Ref<const Eigen::VectorXd>& x,
+                   Eigen::Ref<Eigen::VectorXd> y);
+
 /// True when every entry is finite (x * 0 is 0 for finite x, NaN otherwise; never overflows).
 bool all_finite(const Eigen::Ref<const Eigen::MatrixXd>& a);
 
