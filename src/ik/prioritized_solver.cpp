@@ -1,10 +1,13 @@
 #include "src/ik/prioritized_solver.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <stdexcept>
 
+#include "src/ik/simd_pair.hpp"
 #include "src/ik/small_dense.hpp"
 
 namespace mimic::ik {
@@ -104,10 +107,18 @@ void PrioritizedSolver::start(const PrioritizedProblem& p) {
 // a fixed variable's row of Z is exactly zero, so A = W^1/2 J Z needs only these columns of J.
 void PrioritizedSolver::find_moved_variables(const Eigen::Ref<const Eigen::MatrixXd>& jac) {
     moved_.clear();
+    const Eigen::Index rows = jac.rows();
+    const Eigen::Index ld = jac.outerStride();
     for (int j = 0; j < n_; ++j) {
         bool moves = false;
-        if (!fixed_[static_cast<std::size_t>(j)])
-            for (Eigen::Index a = 0; a < jac.rows() && !moves; ++a) moves = jac(a, j) != 0.0;
+        if (!fixed_[static_cast<std::size_t>(j)]) {
+            // Nonzero <=> some bit besides the sign is set (-0.0 counts as zero, as with != 0.0).
+            // An OR over the bit patterns vectorizes; a compare per entry is a serial chain.
+            const double* col = jac.data() + j * ld;
+            std::uint64_t bits = 0;
+            for (Eigen::Index a = 0; a < rows; ++a) bits |= std::bit_cast<std::uint64_t>(col[a]);
+            moves = (bits & ~(std::uint64_t{1} << 63)) != 0;
+        }
         is_moved_[static_cast<std::size_t>(j)] = moves ? 1 : 0;
         if (moves) moved_.push_back(j);
     }
@@ -131,7 +142,7 @@ void PrioritizedSolver::fill_projected_jacobian(const PrioritizedProblem& p, int
         for (int j : moved_) perm_[static_cast<std::size_t>(c++)] = j;
         for (int j = 0; j < n_; ++j)
             if (!is_moved_[static_cast<std::size_t>(j)]) perm_[static_cast<std::size_t>(c++)] = j;
-        z_.setZero();
+        for (c = 0; c < n_; ++c) z_(c, c) = 0.0;  // Z = I exactly (z_is_identity_): the rest is 0
         for (c = 0; c < n_; ++c) z_(perm_[static_cast<std::size_t>(c)], c) = 1.0;
         qr_rows_ = std::max(s, std::min(m, r));
         auto at = at_.topLeftCorner(qr_rows_, m);
@@ -435,12 +446,12 @@ void PrioritizedSolver::commit_null_space() {
             const double t = tau_[j];
             if (t == 0.0) continue;
             const int len = rows - j;
-            const auto ess = qr.col(j).tail(len - 1);
+            const double* ess = qr.data() + j * qr.outerStride() + j + 1;
             for (int c = 0; c < rows - k; ++c) {
-                auto col = q.col(c).tail(len);
-                const double w = t * (col[0] + ess.dot(col.tail(len - 1)));
+                double* col = q.data() + c * q.outerStride() + j;
+                const double w = t * (col[0] + simd::dot_raw(ess, col + 1, len - 1));
                 col[0] -= w;
-                col.tail(len - 1) -= w * ess;
+                simd::axpy_raw(w, ess, col + 1, len - 1);
             }
         }
         for (int c = 0; c < rows - k; ++c)

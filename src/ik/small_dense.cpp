@@ -22,34 +22,8 @@ double make_householder(Eigen::Ref<Eigen::VectorXd> x) {
     return (beta - alpha) / beta;
 }
 
-namespace {
-
-// Sum of a[i] b[i] over n entries, as two SIMD pairs of partial sums (then the odd last entry):
-// the reflectors' dot products are 2 to 36 long, where Eigen's segment dot spends most of its
-// time on set-up and alignment peeling.
-double dot_raw(const double* a, const double* b, Eigen::Index n) {
-    simd::Pair s0 = {0.0, 0.0}, s1 = {0.0, 0.0};
-    Eigen::Index i = 0;
-    for (; i + 4 <= n; i += 4) {
-        s0 += simd::load_pair(a + i) * simd::load_pair(b + i);
-        s1 += simd::load_pair(a + i + 2) * simd::load_pair(b + i + 2);
-    }
-    if (i + 2 <= n) s0 += simd::load_pair(a + i) * simd::load_pair(b + i), i += 2;
-    s0 += s1;
-    double s = s0[0] + s0[1];
-    if (i < n) s += a[i] * b[i];
-    return s;
-}
-
-// y[i] -= w v[i] over n entries.
-void axpy_raw(double w, const double* v, double* y, Eigen::Index n) {
-    const simd::Pair wp = simd::broadcast(w);
-    Eigen::Index i = 0;
-    for (; i + 2 <= n; i += 2) simd::store_pair(y + i, simd::load_pair(y + i) - wp * simd::load_pair(v + i));
-    if (i < n) y[i] -= w * v[i];
-}
-
-}  // namespace
+using simd::axpy_raw;
+using simd::dot_raw;
 
 void householder_qr(Eigen::Ref<Eigen::MatrixXd> a, Eigen::Ref<Eigen::VectorXd> tau) {
     const Eigen::Index rows = a.rows();
@@ -140,7 +114,9 @@ void form_wy(const Eigen::Ref<const Eigen::MatrixXd>& qr, const Eigen::Ref<const
         t(j, j) = tau[j];
         if (j == 0 || tau[j] == 0.0) continue;
         auto col = t.col(j).head(j);
-        for (Eigen::Index i = 0; i < j; ++i) col[i] = -tau[j] * y.col(i).tail(rows - j).dot(y.col(j).tail(rows - j));
+        const double* yj = y.data() + j * y.outerStride() + j;
+        for (Eigen::Index i = 0; i < j; ++i)
+            col[i] = -tau[j] * dot_raw(y.data() + i * y.outerStride() + j, yj, rows - j);
         for (Eigen::Index i = 0; i < j; ++i) {  // col <- T(0:j, 0:j) col, upper triangular, top down
             double s = 0.0;
             for (Eigen::Index c = i; c < j; ++c) s += t(i, c) * col[c];
@@ -214,24 +190,29 @@ int jacobi_svd(Eigen::Ref<Eigen::MatrixXd> b, Eigen::Ref<Eigen::MatrixXd> v, Eig
 bool singular_values_exceed(const Eigen::Ref<const Eigen::MatrixXd>& r, double eps,
                             Eigen::Ref<Eigen::MatrixXd> g) {
     const Eigen::Index m = r.rows();
+    const Eigen::Index ldr = r.outerStride();
+    const Eigen::Index ldg = g.outerStride();
+    const double* pr = r.data();
+    double* pg = g.data();
     // g = r r^T - eps^2 I (lower triangle), r upper triangular: g_ab = sum_{c >= max(a,b)} r_ac r_bc.
+    // Raw column-major indexing: k <= 12 here, where Eigen's Ref indexing is most of the cost.
     for (Eigen::Index a = 0; a < m; ++a)
         for (Eigen::Index b = 0; b <= a; ++b) {
             double s = 0.0;
-            for (Eigen::Index c = a; c < m; ++c) s += r(a, c) * r(b, c);
-            g(a, b) = s - (a == b ? eps * eps : 0.0);
+            for (Eigen::Index c = a; c < m; ++c) s += pr[a + c * ldr] * pr[b + c * ldr];
+            pg[a + b * ldg] = s - (a == b ? eps * eps : 0.0);
         }
     // In-place Cholesky (lower): positive pivots <=> r r^T - eps^2 I positive definite.
     for (Eigen::Index j = 0; j < m; ++j) {
-        double d = g(j, j);
-        for (Eigen::Index c = 0; c < j; ++c) d -= g(j, c) * g(j, c);
+        double d = pg[j + j * ldg];
+        for (Eigen::Index c = 0; c < j; ++c) d -= pg[j + c * ldg] * pg[j + c * ldg];
         if (!(d > 0.0)) return false;
         d = std::sqrt(d);
-        g(j, j) = d;
+        pg[j + j * ldg] = d;
         for (Eigen::Index i = j + 1; i < m; ++i) {
-            double s = g(i, j);
-            for (Eigen::Index c = 0; c < j; ++c) s -= g(i, c) * g(j, c);
-            g(i, j) = s / d;
+            double s = pg[i + j * ldg];
+            for (Eigen::Index c = 0; c < j; ++c) s -= pg[i + c * ldg] * pg[j + c * ldg];
+            pg[i + j * ldg] = s / d;
         }
     }
     return true;
