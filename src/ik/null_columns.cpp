@@ -28,8 +28,8 @@ using simd::store_pair;
 // c >= K. Y holds explicit zeros above its unit diagonal (form_wy), so the products run over
 // every column without a triangular test.
 template <int K, int V>
-void null_columns_rows(const Eigen::Ref<const Eigen::MatrixXd>& y, const Eigen::Ref<const Eigen::MatrixXd>& t,
-                       Index rows, Eigen::Ref<Eigen::MatrixXd> z, Index i0) {
+void null_columns_rows(const Pair* yd, const Eigen::Ref<const Eigen::MatrixXd>& t, Index rows,
+                       Eigen::Ref<Eigen::MatrixXd> z, Index i0) {
     Pair w[K][V];
     for (int j = 0; j < K; ++j)
         for (int v = 0; v < V; ++v) w[j][v] = Pair{0.0, 0.0};
@@ -37,11 +37,8 @@ void null_columns_rows(const Eigen::Ref<const Eigen::MatrixXd>& y, const Eigen::
         const double* zc = &z.coeffRef(i0, c);
         Pair zv[V];
         for (int v = 0; v < V; ++v) zv[v] = load_pair(zc + 2 * v);
-        for (int j = 0; j < K; ++j) {
-            const double ycj = y(c, j);
-            const Pair yb = broadcast(ycj);
-            for (int v = 0; v < V; ++v) w[j][v] += yb * zv[v];
-        }
+        for (int j = 0; j < K; ++j)
+            for (int v = 0; v < V; ++v) w[j][v] += yd[c * K + j] * zv[v];
     }
     Pair wt[K][V];  // w T, T upper triangular
     for (int j = 0; j < K; ++j)
@@ -54,11 +51,8 @@ void null_columns_rows(const Eigen::Ref<const Eigen::MatrixXd>& y, const Eigen::
         double* zc = &z.coeffRef(i0, c);
         Pair zv[V];
         for (int v = 0; v < V; ++v) zv[v] = load_pair(zc + 2 * v);
-        for (int j = 0; j < K; ++j) {
-            const double ycj = y(c, j);
-            const Pair yb = broadcast(ycj);
-            for (int v = 0; v < V; ++v) zv[v] -= yb * wt[j][v];
-        }
+        for (int j = 0; j < K; ++j)
+            for (int v = 0; v < V; ++v) zv[v] -= yd[c * K + j] * wt[j][v];
         for (int v = 0; v < V; ++v) store_pair(zc + 2 * v, zv[v]);
     }
 }
@@ -85,15 +79,24 @@ void null_columns_row(const Eigen::Ref<const Eigen::MatrixXd>& y, const Eigen::R
 
 // Blocks of 4 rows (2 rows when 2 x K accumulator pairs would not fit the 16 SSE registers),
 // then the remaining rows.
+// Y's entries are broadcast into pairs once (row-major, yd[c K + j] = (y_cj, y_cj)), not once per
+// block of rows. Returns false beyond kMaxBasis columns (the caller takes the column form).
+constexpr Index kMaxBasis = 64;
+
 template <int K>
-void null_columns_fixed(const Eigen::Ref<const Eigen::MatrixXd>& y, const Eigen::Ref<const Eigen::MatrixXd>& t,
+bool null_columns_fixed(const Eigen::Ref<const Eigen::MatrixXd>& y, const Eigen::Ref<const Eigen::MatrixXd>& t,
                         Index rows, Eigen::Ref<Eigen::MatrixXd> z) {
+    if (rows > kMaxBasis) return false;
+    Pair yd[kMaxBasis * K];
+    for (Index c = 0; c < rows; ++c)
+        for (int j = 0; j < K; ++j) yd[c * K + j] = broadcast(y(c, j));
     constexpr int V = K <= 6 ? 2 : 1;
     const Index n = z.rows();
     Index i = 0;
-    for (; i + 2 * V <= n; i += 2 * V) null_columns_rows<K, V>(y, t, rows, z, i);
-    for (; i + 2 <= n; i += 2) null_columns_rows<K, 1>(y, t, rows, z, i);
+    for (; i + 2 * V <= n; i += 2 * V) null_columns_rows<K, V>(yd, t, rows, z, i);
+    for (; i + 2 <= n; i += 2) null_columns_rows<K, 1>(yd, t, rows, z, i);
     for (; i < n; ++i) null_columns_row<K>(y, t, rows, z, i);
+    return true;
 }
 
 // The column form for any k: w = z Y, wt = w T, z[:, k:] -= wt Y[k:, :]^T, skipping zeros of Y.
@@ -128,17 +131,19 @@ void null_columns_of_zq(const Eigen::Ref<const Eigen::MatrixXd>& qr,
                         Eigen::Ref<Eigen::MatrixXd> w, Eigen::Ref<Eigen::MatrixXd> wt) {
     const Index rows = qr.rows();
     form_wy(qr, tau, k, y, t);
+    bool done = false;
     switch (k) {
-        case 1: return null_columns_fixed<1>(y, t, rows, z);
-        case 2: return null_columns_fixed<2>(y, t, rows, z);
-        case 3: return null_columns_fixed<3>(y, t, rows, z);
-        case 4: return null_columns_fixed<4>(y, t, rows, z);
-        case 5: return null_columns_fixed<5>(y, t, rows, z);
-        case 6: return null_columns_fixed<6>(y, t, rows, z);
-        case 7: return null_columns_fixed<7>(y, t, rows, z);
-        case 8: return null_columns_fixed<8>(y, t, rows, z);
-        default: return null_columns_any(y, t, k, rows, z, w, wt);
+        case 1: done = null_columns_fixed<1>(y, t, rows, z); break;
+        case 2: done = null_columns_fixed<2>(y, t, rows, z); break;
+        case 3: done = null_columns_fixed<3>(y, t, rows, z); break;
+        case 4: done = null_columns_fixed<4>(y, t, rows, z); break;
+        case 5: done = null_columns_fixed<5>(y, t, rows, z); break;
+        case 6: done = null_columns_fixed<6>(y, t, rows, z); break;
+        case 7: done = null_columns_fixed<7>(y, t, rows, z); break;
+        case 8: done = null_columns_fixed<8>(y, t, rows, z); break;
+        default: break;
     }
+    if (!done) null_columns_any(y, t, k, rows, z, w, wt);
 }
 
 }  // namespace mimic::ik
