@@ -143,6 +143,30 @@ double dart_error(const DartStack& d, const Targets& t) {
                      err(d.lwrist, t.lwrist, true), err(d.rwrist, t.rwrist, true)});
 }
 
+// DART's kinematics for the thesis stack, the counterpart of bench_thesis_stack's
+// BM_KinematicsForTheStack: set the configuration, then the world Jacobians of the 7 task bodies
+// (feet, head, wrists, chest, waist) and the CoM Jacobian (DART computes them lazily on request).
+void BM_DartKinematicsForTheStack(benchmark::State& state) {
+    Stack* s = stack_of(state);
+    if (!s) return state.SkipWithError("robot data missing");
+    auto d = make_dart(*s, urdf_of(state));
+    if (!d) return state.SkipWithError("DART could not load the robot or find its links");
+    set_dart_positions(*s, *d, s->q0);
+    const Eigen::VectorXd q0 = d->skel->getPositions();
+    Eigen::VectorXd q1 = q0;
+    q1.tail(q1.size() - 6).array() += 1e-3;  // two configurations, so no cached result is reused
+    std::vector<dart::dynamics::BodyNode*> bodies = {d->lfoot, d->rfoot, d->head, d->lwrist, d->rwrist};
+    for (int frame : {s->chest->frame, s->waist->frame})
+        if (auto* bn = d->skel->getBodyNode(s->model.frames[std::size_t(frame)].name)) bodies.push_back(bn);
+    if (bodies.size() != 7) return state.SkipWithError("DART: chest or waist link missing");
+    bool flip = false;
+    for (auto _ : state) {
+        d->skel->setPositions((flip = !flip) ? q1 : q0);
+        for (auto* bn : bodies) benchmark::DoNotOptimize(bn->getWorldJacobian().data());
+        benchmark::DoNotOptimize(d->skel->getCOMLinearJacobian().data());
+    }
+}
+
 // DART's WholeBodyIK on the four-level stack, frames of thesis_stack.hpp's moving targets.
 void BM_DartHierarchicalIK(benchmark::State& state) {
     Stack* s = stack_of(state);
@@ -193,6 +217,7 @@ void BM_MimicFourLevels(benchmark::State& state) {
     report_frames(state, cpu, iterations, worst);
 }
 
+BENCHMARK(BM_DartKinematicsForTheStack)->Arg(0)->Arg(1)->ArgName("hrp2_0_g1_1");
 BENCHMARK(BM_DartHierarchicalIK)->Arg(0)->Arg(1)->ArgName("hrp2_0_g1_1")->Iterations(60)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MimicFourLevels)->Arg(0)->Arg(1)->ArgName("hrp2_0_g1_1")->Iterations(60);
 

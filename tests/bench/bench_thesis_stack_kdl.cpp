@@ -14,6 +14,8 @@
 #include <kdl/chainiksolverpos_nr_jl.hpp>
 #include <kdl/chainiksolvervel_pinv.hpp>
 #include <kdl/tree.hpp>
+#include <kdl/treefksolverpos_recursive.hpp>
+#include <kdl/treejnttojacsolver.hpp>
 #include <kdl_parser/kdl_parser.hpp>
 
 #include "tests/bench/thesis_stack.hpp"
@@ -41,6 +43,39 @@ bool make_chain(const Stack& s, const std::string& urdf, KdlChain& c) {
     for (const auto& seg : c.chain.segments)
         if (seg.getJoint().getType() != KDL::Joint::None) c.joints.push_back(s.model.joint_index(seg.getJoint().getName()));
     return true;
+}
+
+// KDL's kinematics for the thesis stack (the counterpart of bench_thesis_stack's
+// BM_KinematicsForTheStack): TreeFkSolverPos_recursive and TreeJntToJacSolver for the 7 task
+// frames (feet, head, wrists, chest, waist), one call per frame (its tree API). KDL has no CoM
+// Jacobian and no floating base, so it does less work than mimic's update().
+void BM_KdlKinematicsForTheStack(benchmark::State& state) {
+    Stack* s = stack_of(state);
+    if (!s) return state.SkipWithError("robot data missing");
+    KDL::Tree tree;
+    if (!kdl_parser::treeFromFile(urdf_of(state), tree)) return state.SkipWithError("KDL could not read the URDF");
+    KDL::JntArray q(tree.getNrOfJoints());
+    for (const auto& [name, element] : tree.getSegments()) {
+        const KDL::Joint& joint = GetTreeElementSegment(element).getJoint();
+        if (joint.getType() == KDL::Joint::None) continue;
+        const int j = s->model.joint_index(joint.getName());
+        if (j >= 0) q(GetTreeElementQNr(element)) = s->q0[s->model.joints[std::size_t(j)].iq];
+    }
+    std::vector<std::string> frames;
+    for (int f : {s->lfoot->frame, s->rfoot->frame, s->head->frame, s->lwrist->frame, s->rwrist->frame,
+                  s->chest->frame, s->waist->frame})
+        frames.push_back(s->model.frames[std::size_t(f)].name);
+    KDL::TreeFkSolverPos_recursive fk(tree);
+    KDL::TreeJntToJacSolver jac(tree);
+    KDL::Frame out;
+    KDL::Jacobian J(tree.getNrOfJoints());
+    for (auto _ : state) {
+        for (const std::string& name : frames) {
+            fk.JntToCart(q, out, name);
+            jac.JntToJac(q, J, name);
+        }
+        benchmark::DoNotOptimize(J.data.data());
+    }
 }
 
 void BM_KdlChainNrJl(benchmark::State& state) {
@@ -127,6 +162,7 @@ void BM_MimicOneWrist(benchmark::State& state) {
     report_frames(state, cpu, iterations, worst);
 }
 
+BENCHMARK(BM_KdlKinematicsForTheStack)->Arg(0)->Arg(1)->ArgName("hrp2_0_g1_1");
 BENCHMARK(BM_KdlChainNrJl)->Arg(0)->Arg(1)->ArgName("hrp2_0_g1_1")->Iterations(600);
 BENCHMARK(BM_MimicOneWrist)->Arg(0)->Arg(1)->ArgName("hrp2_0_g1_1")->Iterations(600);
 
