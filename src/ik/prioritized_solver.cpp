@@ -100,6 +100,7 @@ void PrioritizedSolver::start(const PrioritizedProblem& p) {
     off_ = 0;
     r_ = col;
     z_is_identity_ = (col == n_);
+    z_permuted_ = false;
 }
 
 // The free variables the level's Jacobian moves (a nonzero in their column). A humanoid task
@@ -138,12 +139,15 @@ void PrioritizedSolver::fill_projected_jacobian(const PrioritizedProblem& p, int
     const auto sqrtw = sqrtw_.head(m);
     compact_level_ = z_is_identity_;
     if (compact_level_) {
+        // Z is I (start) or the permutation perm_ of an earlier solve of this level (restored by a
+        // release): clear its n ones, not the whole n x n.
+        for (int c = 0; c < n_; ++c) z_(z_permuted_ ? perm_[static_cast<std::size_t>(c)] : c, c) = 0.0;
         int c = 0;
         for (int j : moved_) perm_[static_cast<std::size_t>(c++)] = j;
         for (int j = 0; j < n_; ++j)
             if (!is_moved_[static_cast<std::size_t>(j)]) perm_[static_cast<std::size_t>(c++)] = j;
-        for (c = 0; c < n_; ++c) z_(c, c) = 0.0;  // Z = I exactly (z_is_identity_): the rest is 0
         for (c = 0; c < n_; ++c) z_(perm_[static_cast<std::size_t>(c)], c) = 1.0;
+        z_permuted_ = true;
         qr_rows_ = std::max(s, std::min(m, r));
         auto at = at_.topLeftCorner(qr_rows_, m);
         for (c = 0; c < qr_rows_; ++c) at.row(c) = jac.col(perm_[static_cast<std::size_t>(c)]).transpose();

@@ -86,6 +86,7 @@ private:
     int r_ = 0;
     std::vector<unsigned char> fixed_;
     bool z_is_identity_ = true;  // no variable fixed and no level committed yet: Z = I
+    bool z_permuted_ = false;    // ... up to the column order perm_ (the first level's compact fill)
 
     // Bounds the current level fixed, in order: the column each one dropped from the free basis
     // stays at off_ - count + t (t-th fix), so they can be released. The free basis as the level
