@@ -1,10 +1,13 @@
 #include "src/ik/prioritized_solver.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <stdexcept>
 
+#include "src/ik/simd_pair.hpp"
 #include "src/ik/small_dense.hpp"
 
 namespace mimic::ik {
@@ -59,6 +62,7 @@ PrioritizedSolver::PrioritizedSolver(int n_variables, int max_rows, int max_leve
     perm_.assign(static_cast<std::size_t>(n_), 0);
     zs_.setZero(n_, n_);
     js_.setZero(n_, max_rows_);
+    jt_.setZero(n_ * (max_rows_ + 1));
     q_block_.setZero(n_, n_);
 }
 
@@ -96,6 +100,7 @@ void PrioritizedSolver::start(const PrioritizedProblem& p) {
     off_ = 0;
     r_ = col;
     z_is_identity_ = (col == n_);
+    z_permuted_ = false;
 }
 
 // The free variables the level's Jacobian moves (a nonzero in their column). A humanoid task
@@ -103,10 +108,18 @@ void PrioritizedSolver::start(const PrioritizedProblem& p) {
 // a fixed variable's row of Z is exactly zero, so A = W^1/2 J Z needs only these columns of J.
 void PrioritizedSolver::find_moved_variables(const Eigen::Ref<const Eigen::MatrixXd>& jac) {
     moved_.clear();
+    const Eigen::Index rows = jac.rows();
+    const Eigen::Index ld = jac.outerStride();
     for (int j = 0; j < n_; ++j) {
         bool moves = false;
-        if (!fixed_[static_cast<std::size_t>(j)])
-            for (Eigen::Index a = 0; a < jac.rows() && !moves; ++a) moves = jac(a, j) != 0.0;
+        if (!fixed_[static_cast<std::size_t>(j)]) {
+            // Nonzero <=> some bit besides the sign is set (-0.0 counts as zero, as with != 0.0).
+            // An OR over the bit patterns vectorizes; a compare per entry is a serial chain.
+            const double* col = jac.data() + j * ld;
+            std::uint64_t bits = 0;
+            for (Eigen::Index a = 0; a < rows; ++a) bits |= std::bit_cast<std::uint64_t>(col[a]);
+            moves = (bits & ~(std::uint64_t{1} << 63)) != 0;
+        }
         is_moved_[static_cast<std::size_t>(j)] = moves ? 1 : 0;
         if (moves) moved_.push_back(j);
     }
@@ -126,12 +139,15 @@ void PrioritizedSolver::fill_projected_jacobian(const PrioritizedProblem& p, int
     const auto sqrtw = sqrtw_.head(m);
     compact_level_ = z_is_identity_;
     if (compact_level_) {
+        // Z is I (start) or the permutation perm_ of an earlier solve of this level (restored by a
+        // release): clear its n ones, not the whole n x n.
+        for (int c = 0; c < n_; ++c) z_(z_permuted_ ? perm_[static_cast<std::size_t>(c)] : c, c) = 0.0;
         int c = 0;
         for (int j : moved_) perm_[static_cast<std::size_t>(c++)] = j;
         for (int j = 0; j < n_; ++j)
             if (!is_moved_[static_cast<std::size_t>(j)]) perm_[static_cast<std::size_t>(c++)] = j;
-        z_.setZero();
         for (c = 0; c < n_; ++c) z_(perm_[static_cast<std::size_t>(c)], c) = 1.0;
+        z_permuted_ = true;
         qr_rows_ = std::max(s, std::min(m, r));
         auto at = at_.topLeftCorner(qr_rows_, m);
         for (c = 0; c < qr_rows_; ++c) at.row(c) = jac.col(perm_[static_cast<std::size_t>(c)]).transpose();
@@ -139,9 +155,11 @@ void PrioritizedSolver::fill_projected_jacobian(const PrioritizedProblem& p, int
         qr_rows_ = r;
         auto at = at_.topLeftCorner(r, m);
         const auto z = z_.middleCols(off_, r);
-        // A(c, b) = J_c . Z_b over the moved variables: dot products of contiguous columns (Z's
-        // rows of the moved variables gathered, s x r, and J's rows, s x m). At these sizes a
-        // matrix product spends more on packing than on arithmetic.
+        if (projected_jacobian_t(jac, moved_.data(), s, z, sqrtw, at, jt_)) return;
+        // More than 12 rows (the retarget posture level): A(c, b) = J_c . Z_b over the moved
+        // variables, dot products of contiguous columns (Z's rows of the moved variables
+        // gathered, s x r, and J's rows, s x m). At these sizes a matrix product spends more on
+        // packing than on arithmetic.
         if (2 * s >= n_) {  // most variables move (the CoM): Z's columns as they are, no gather
             auto js = js_.topLeftCorner(n_, m);
             js = jac.transpose();
@@ -183,7 +201,7 @@ void PrioritizedSolver::solve_level(const PrioritizedProblem& p, int level) {
     auto sqrtw = sqrtw_.head(m);
     sqrtw = p.weights(level).cwiseSqrt();
     auto e = e_.head(m);
-    e.noalias() = jac * x_;
+    matrix_vector(jac, x_, e);
     e = (target - e).cwiseProduct(sqrtw);
 
     fill_projected_jacobian(p, level);
@@ -264,7 +282,7 @@ void PrioritizedSolver::solve_level(const PrioritizedProblem& p, int level) {
         y.head(k).noalias() = v * work_.head(k);
     }
     apply_q(at, tau_.head(k), k, y);
-    d_.noalias() = z.leftCols(rows) * y;
+    matrix_vector(z.leftCols(rows), y, d_);
 }
 
 // Ratio test (primal active set, Nocedal & Wright §16.5): take the whole level step when it stays
@@ -432,12 +450,12 @@ void PrioritizedSolver::commit_null_space() {
             const double t = tau_[j];
             if (t == 0.0) continue;
             const int len = rows - j;
-            const auto ess = qr.col(j).tail(len - 1);
+            const double* ess = qr.data() + j * qr.outerStride() + j + 1;
             for (int c = 0; c < rows - k; ++c) {
-                auto col = q.col(c).tail(len);
-                const double w = t * (col[0] + ess.dot(col.tail(len - 1)));
+                double* col = q.data() + c * q.outerStride() + j;
+                const double w = t * (col[0] + simd::dot_raw(ess, col + 1, len - 1));
                 col[0] -= w;
-                col.tail(len - 1) -= w * ess;
+                simd::axpy_raw(w, ess, col + 1, len - 1);
             }
         }
         for (int c = 0; c < rows - k; ++c)
@@ -488,7 +506,7 @@ const SolveReport& PrioritizedSolver::solve(const PrioritizedProblem& p) {
     }
     for (int i = 0; i < p.n_levels(); ++i) {
         auto e = e_.head(p.level(i).rows);
-        e.noalias() = p.jacobian(i) * x_;
+        matrix_vector(p.jacobian(i), x_, e);
         residual_[i] = (p.target(i) - e).norm();
     }
     if (report_.damped_levels > 0)

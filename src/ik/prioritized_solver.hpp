@@ -86,6 +86,7 @@ private:
     int r_ = 0;
     std::vector<unsigned char> fixed_;
     bool z_is_identity_ = true;  // no variable fixed and no level committed yet: Z = I
+    bool z_permuted_ = false;    // ... up to the column order perm_ (the first level's compact fill)
 
     // Bounds the current level fixed, in order: the column each one dropped from the free basis
     // stays at off_ - count + t (t-th fix), so they can be released. The free basis as the level
@@ -137,6 +138,7 @@ private:
     std::vector<int> perm_;           // Z = I's columns reordered: moved variables first
     Eigen::MatrixXd zs_;              // Z's rows of the moved variables (s x r)
     Eigen::MatrixXd js_;              // J's columns of the moved variables, transposed (s x m)
+    Eigen::VectorXd jt_;              // the same, padded to an even row count (projected_jacobian_t)
     Eigen::MatrixXd q_block_;         // Q on the compact block (s x s)
     bool fast_path_ = true;
     bool level_damped_ = false;

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "src/ik/simd_pair.hpp"
+
 namespace mimic::ik {
 
 double make_householder(Eigen::Ref<Eigen::VectorXd> x) {
@@ -20,21 +22,37 @@ double make_householder(Eigen::Ref<Eigen::VectorXd> x) {
     return (beta - alpha) / beta;
 }
 
+using simd::axpy_raw;
+using simd::dot_raw;
+
 void householder_qr(Eigen::Ref<Eigen::MatrixXd> a, Eigen::Ref<Eigen::VectorXd> tau) {
     const Eigen::Index rows = a.rows();
     const Eigen::Index cols = a.cols();
     const Eigen::Index k = std::min(rows, cols);
+    const Eigen::Index lda = a.outerStride();
     for (Eigen::Index j = 0; j < k; ++j) {
         const Eigen::Index len = rows - j;
-        const double t = make_householder(a.col(j).tail(len));
+        double* x = a.data() + j * lda + j;  // column j from the diagonal down
+        // The reflector (make_householder on raw storage): x <- [beta; essential], tau.
+        const double alpha = x[0];
+        const double tail = dot_raw(x + 1, x + 1, len - 1);
+        if (tail == 0.0) {
+            tau[j] = 0.0;
+            continue;
+        }
+        const double mu = std::sqrt(alpha * alpha + tail);
+        const double beta = alpha <= 0.0 ? mu : -mu;
+        const double scale = 1.0 / (alpha - beta);
+        for (Eigen::Index i = 1; i < len; ++i) x[i] *= scale;
+        x[0] = beta;
+        const double t = (beta - alpha) / beta;
         tau[j] = t;
-        if (t == 0.0) continue;
-        auto ess = a.col(j).tail(len - 1);
+        const double* ess = x + 1;
         for (Eigen::Index c = j + 1; c < cols; ++c) {
-            auto y = a.col(c).tail(len);
-            const double w = t * (y[0] + ess.dot(y.tail(len - 1)));
+            double* y = a.data() + c * lda + j;
+            const double w = t * (y[0] + dot_raw(ess, y + 1, len - 1));
             y[0] -= w;
-            y.tail(len - 1) -= w * ess;
+            axpy_raw(w, ess, y + 1, len - 1);
         }
     }
 }
@@ -47,11 +65,11 @@ void apply_reflector(const Eigen::Ref<const Eigen::MatrixXd>& qr, double tau, Ei
                      Eigen::Ref<Eigen::VectorXd> y) {
     if (tau == 0.0) return;
     const Eigen::Index len = qr.rows() - j;
-    auto ess = qr.col(j).tail(len - 1);
-    auto s = y.tail(len);
-    const double w = tau * (s[0] + ess.dot(s.tail(len - 1)));
+    const double* ess = qr.data() + j * qr.outerStride() + j + 1;
+    double* s = y.data() + j;
+    const double w = tau * (s[0] + dot_raw(ess, s + 1, len - 1));
     s[0] -= w;
-    s.tail(len - 1) -= w * ess;
+    axpy_raw(w, ess, s + 1, len - 1);
 }
 
 }  // namespace
@@ -96,42 +114,14 @@ void form_wy(const Eigen::Ref<const Eigen::MatrixXd>& qr, const Eigen::Ref<const
         t(j, j) = tau[j];
         if (j == 0 || tau[j] == 0.0) continue;
         auto col = t.col(j).head(j);
-        for (Eigen::Index i = 0; i < j; ++i) col[i] = -tau[j] * y.col(i).tail(rows - j).dot(y.col(j).tail(rows - j));
+        const double* yj = y.data() + j * y.outerStride() + j;
+        for (Eigen::Index i = 0; i < j; ++i)
+            col[i] = -tau[j] * dot_raw(y.data() + i * y.outerStride() + j, yj, rows - j);
         for (Eigen::Index i = 0; i < j; ++i) {  // col <- T(0:j, 0:j) col, upper triangular, top down
             double s = 0.0;
             for (Eigen::Index c = i; c < j; ++c) s += t(i, c) * col[c];
             col[i] = s;
         }
-    }
-}
-
-void null_columns_of_zq(const Eigen::Ref<const Eigen::MatrixXd>& qr,
-                        const Eigen::Ref<const Eigen::VectorXd>& tau, int k, Eigen::Ref<Eigen::MatrixXd> z,
-                        Eigen::Ref<Eigen::MatrixXd> y, Eigen::Ref<Eigen::MatrixXd> t,
-                        Eigen::Ref<Eigen::MatrixXd> w, Eigen::Ref<Eigen::MatrixXd> wt) {
-    const Eigen::Index rows = qr.rows();
-    form_wy(qr, tau, k, y, t);
-    // (z Q)[:, k:] = z[:, k:] - (z Y) T Y[k:, :]^T: the first k columns are never formed.
-    // Column operations on the triangular factors (Y unit lower trapezoidal, T upper triangular):
-    // at these sizes (36 x 24 at most) a general matrix product spends more on packing than on
-    // arithmetic.
-    const Eigen::Index n = z.rows();
-    for (Eigen::Index j = 0; j < k; ++j) {
-        auto wj = w.col(j).head(n);
-        wj = z.col(j);
-        for (Eigen::Index c = j + 1; c < rows; ++c)
-            if (y(c, j) != 0.0) wj += y(c, j) * z.col(c);
-    }
-    for (Eigen::Index j = k - 1; j >= 0; --j) {  // wt = w t, t upper triangular
-        auto col = wt.col(j).head(n);
-        col = t(j, j) * w.col(j).head(n);
-        for (Eigen::Index i = 0; i < j; ++i)
-            if (t(i, j) != 0.0) col += t(i, j) * w.col(i).head(n);
-    }
-    for (Eigen::Index c = k; c < rows; ++c) {
-        auto zc = z.col(c);
-        for (Eigen::Index j = 0; j < k; ++j)
-            if (y(c, j) != 0.0) zc -= y(c, j) * wt.col(j).head(n);
     }
 }
 
@@ -200,24 +190,29 @@ int jacobi_svd(Eigen::Ref<Eigen::MatrixXd> b, Eigen::Ref<Eigen::MatrixXd> v, Eig
 bool singular_values_exceed(const Eigen::Ref<const Eigen::MatrixXd>& r, double eps,
                             Eigen::Ref<Eigen::MatrixXd> g) {
     const Eigen::Index m = r.rows();
+    const Eigen::Index ldr = r.outerStride();
+    const Eigen::Index ldg = g.outerStride();
+    const double* pr = r.data();
+    double* pg = g.data();
     // g = r r^T - eps^2 I (lower triangle), r upper triangular: g_ab = sum_{c >= max(a,b)} r_ac r_bc.
+    // Raw column-major indexing: k <= 12 here, where Eigen's Ref indexing is most of the cost.
     for (Eigen::Index a = 0; a < m; ++a)
         for (Eigen::Index b = 0; b <= a; ++b) {
             double s = 0.0;
-            for (Eigen::Index c = a; c < m; ++c) s += r(a, c) * r(b, c);
-            g(a, b) = s - (a == b ? eps * eps : 0.0);
+            for (Eigen::Index c = a; c < m; ++c) s += pr[a + c * ldr] * pr[b + c * ldr];
+            pg[a + b * ldg] = s - (a == b ? eps * eps : 0.0);
         }
     // In-place Cholesky (lower): positive pivots <=> r r^T - eps^2 I positive definite.
     for (Eigen::Index j = 0; j < m; ++j) {
-        double d = g(j, j);
-        for (Eigen::Index c = 0; c < j; ++c) d -= g(j, c) * g(j, c);
+        double d = pg[j + j * ldg];
+        for (Eigen::Index c = 0; c < j; ++c) d -= pg[j + c * ldg] * pg[j + c * ldg];
         if (!(d > 0.0)) return false;
         d = std::sqrt(d);
-        g(j, j) = d;
+        pg[j + j * ldg] = d;
         for (Eigen::Index i = j + 1; i < m; ++i) {
-            double s = g(i, j);
-            for (Eigen::Index c = 0; c < j; ++c) s -= g(i, c) * g(j, c);
-            g(i, j) = s / d;
+            double s = pg[i + j * ldg];
+            for (Eigen::Index c = 0; c < j; ++c) s -= pg[i + c * ldg] * pg[j + c * ldg];
+            pg[i + j * ldg] = s / d;
         }
     }
     return true;
