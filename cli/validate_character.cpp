@@ -34,6 +34,9 @@ void add_validate_character_command(CLI::App& app) {
                     "joint ranges of the characters: the take's range widened by this (default 20)")
         ->check(CLI::Range(0.0, 180.0));
     cmd->add_option("--stack", a->options.stack, "task stack: built-in name or JSON file (default: character)");
+    cmd->add_flag("!--no-reach-limit", a->options.limit_wrist_reach,
+                  "aim the wrists at their targets even beyond the arm's reach (default: an out-of-reach target is "
+                  "pulled onto the reach, so it does not turn the trunk)");
     cmd->footer(
         "Writes DIR/markers.trc, DIR/original/ and DIR/proportioned/ (character.urdf, character.map.json and the\n"
         "retarget outputs), DIR/validation.json and DIR/validation.md. See docs/validate-character.md.\n"

@@ -258,6 +258,7 @@ ValidationResult validate_character(const std::string& skeleton_take, const Vali
     // Boxing_Toes (800 frames, ranges + 90 deg), chest / head 0.36 / 0.62 instead of 0.20 / 0.135
     // (merged tree, session 4); on 01_01 both forms are within the target.
     retarget_options.ik.cross_product_directions = true;
+    retarget_options.ik.limit_wrist_reach = options.limit_wrist_reach;
     HumanOptions& human = retarget_options.human;
     const bool joint_points = options.marker_set == kJointPointsMarkerSet;
     if (joint_points) {

@@ -30,6 +30,9 @@ struct ValidationOptions {
     double leg_scale = 1.2;
     double limit_margin_deg = 20.0;    // CharacterOptions::limit_margin_deg
     std::string stack = "character";   // built-in stack name or file (samples/stacks/character.json)
+    // Reach-limited wrist targets (FrameSolverOptions::limit_wrist_reach): an arm that cannot
+    // reach its target does not turn the trunk (docs/validate-character.md).
+    bool limit_wrist_reach = true;
     // human.calibration.target_height_m 0 (the default): the performer's height, scale 1;
     // align_head off: the head target is the HN head, where the character's own head is.
     retarget::RetargetOptions retarget = [] {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <limits>
 
+#include "src/retarget/reach_limit.hpp"
 #include "src/robot/center_of_mass.hpp"
 #include "src/robot/configuration.hpp"
 #include "src/robot/forward_kinematics.hpp"
@@ -117,6 +118,8 @@ void FrameSolver::update(const Eigen::VectorXd& q) {
 void FrameSolver::set_targets(const FrameTargets& t) {
     if (com_) com_->target = t.com;
     if (head_position_) head_position_->target = t.head_position;
+    left_wrist_goal_ = t.left_wrist;
+    right_wrist_goal_ = t.right_wrist;
     if (left_wrist_) left_wrist_->target = t.left_wrist;
     if (right_wrist_) right_wrist_->target = t.right_wrist;
     if (chest_target_) *chest_target_ = t.chest;
@@ -124,9 +127,25 @@ void FrameSolver::set_targets(const FrameTargets& t) {
     if (head_target_) *head_target_ = t.head;
 }
 
+// FrameSolverOptions::limit_wrist_reach: each wrist task aims at its goal pulled into the arm's
+// reach about the shoulder joint where the current posture (data_) has it.
+void FrameSolver::aim_wrists() {
+    const double blend = options_.reach_blend_m;
+    auto aim = [&](PointPoseTask* task, const robot::SE3& goal, const ArmReach& arm, bool& limited) {
+        if (!task) return;
+        const Eigen::Vector3d& shoulder = data_.oMi[std::size_t(arm.shoulder_body)].p;
+        task->target.R = goal.R;
+        task->target.p = reach_limited_target(goal.p, shoulder, arm.length_m, blend);
+        limited = task->target.p != goal.p;
+    };
+    aim(left_wrist_, left_wrist_goal_, setup_->left_arm, left_limited_);
+    aim(right_wrist_, right_wrist_goal_, setup_->right_arm, right_limited_);
+}
+
 // Kinematics at q, every level filled; returns the largest task error (max norm, before gains).
 double FrameSolver::fill(const Eigen::VectorXd& q) {
     update(q);
+    if (options_.limit_wrist_reach) aim_wrists();
     problem_.clear();
     for (const int rows : level_rows_) problem_.add_level(rows);
     double worst = 0.0;
@@ -206,6 +225,8 @@ FrameSolveStats FrameSolver::solve(const FrameTargets& targets, double dt, Eigen
         }
     }
     joint_velocity_ = (q.tail(nj) - q_before_.tail(nj)) / dt;
+    stats.left_reach_limited = options_.limit_wrist_reach && left_limited_;
+    stats.right_reach_limited = options_.limit_wrist_reach && right_limited_;
     return stats;
 }
 

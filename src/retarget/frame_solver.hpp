@@ -67,12 +67,23 @@ struct FrameSolverOptions {
     // take) was frozen for the wrists by a CoM correction of micrometres: the wrists lagged
     // 6 cm on targets the arm alone reaches (hrp2 cmu_02_05; docs/retarget.md).
     bool com_yields_arm_bounds = true;
+    // Reach-limited wrist targets (src/retarget/reach_limit.hpp, docs/retarget.md): at every
+    // iteration a wrist position target further from the shoulder than the arm's reach
+    // (RobotSetup::left_arm / right_arm: length_m about the shoulder body's joint, where that
+    // iteration's posture has it) is aimed at the reach sphere instead, the rotation target kept,
+    // with a smooth blend `reach_blend_m` wide inside the reach. The FrameTargets given to solve()
+    // (what the metrics score) are not changed. Off by default for robots (measured in
+    // docs/retarget.md); the character validation turns it on.
+    bool limit_wrist_reach = false;
+    double reach_blend_m = 0.02;
 };
 
 struct FrameSolveStats {
     int iterations = 0;
     bool converged = false;  // stopped by the rule (every level below the tolerance or stalled), not by the cap
     double max_error = 0.0;  // largest task error after the last iteration's kinematics
+    // limit_wrist_reach: the wrist's target was moved at the last iteration (beyond reach - blend).
+    bool left_reach_limited = false, right_reach_limited = false;
 };
 
 class FrameSolver {
@@ -103,6 +114,7 @@ private:
     std::unique_ptr<ik::Task> direction_task(const robot::RobotModel& m, int frame, const Eigen::Vector3d& axis,
                                              Eigen::Vector3d*& target) const;
     void set_targets(const FrameTargets& targets);
+    void aim_wrists();
     double fill(const Eigen::VectorXd& q);
 
     const RobotSetup* setup_;
@@ -124,6 +136,8 @@ private:
     PointPositionTask* head_position_ = nullptr;
     PointPoseTask* left_wrist_ = nullptr;
     PointPoseTask* right_wrist_ = nullptr;
+    robot::SE3 left_wrist_goal_, right_wrist_goal_;  // the frame's wrist targets, before the reach limit
+    bool left_limited_ = false, right_limited_ = false;
     Eigen::Vector3d* chest_target_ = nullptr;
     Eigen::Vector3d* waist_target_ = nullptr;
     Eigen::Vector3d* head_target_ = nullptr;
