@@ -31,7 +31,7 @@ void add_validate_character_command(CLI::App& app) {
     cmd->add_option("--leg-scale", a->options.leg_scale, "leg length factor of the proportioned copy (default 1.2)")
         ->check(CLI::Range(0.3, 3.0));
     cmd->add_option("--limit-margin-deg", a->options.limit_margin_deg,
-                    "joint ranges of the characters: the take's range widened by this (default 20)")
+                    "joint ranges of the characters: the take's range widened by this (default 90)")
         ->check(CLI::Range(0.0, 180.0));
     cmd->add_option("--stack", a->options.stack, "task stack: built-in name or JSON file (default: character)");
     cmd->add_flag("!--no-reach-limit", a->options.limit_wrist_reach,

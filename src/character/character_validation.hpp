@@ -28,7 +28,10 @@ struct ValidationOptions {
     std::size_t max_frames = 0;        // only the take's first frames (after its T-pose); 0: all
     double arm_scale = 0.8;            // the proportioned copy (thesis 3.3.2, figure 3.16)
     double leg_scale = 1.2;
-    double limit_margin_deg = 20.0;    // CharacterOptions::limit_margin_deg
+    // CharacterOptions::limit_margin_deg. 90, not the builder's 20: the proportioned copy needs
+    // angles the take never shows (its collars and neck sat on the + 20 deg limits and its chest
+    // and head missed table 3.3; docs/validate-character.md, "The default joint ranges").
+    double limit_margin_deg = 90.0;
     std::string stack = "character";   // built-in stack name or file (samples/stacks/character.json)
     // Reach-limited wrist targets (FrameSolverOptions::limit_wrist_reach): an arm that cannot
     // reach its target does not turn the trunk (docs/validate-character.md).

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <limits>
 
-#include "src/retarget/reach_limit.hpp"
 #include "src/robot/center_of_mass.hpp"
 #include "src/robot/configuration.hpp"
 #include "src/robot/forward_kinematics.hpp"
@@ -61,11 +60,11 @@ FrameSolver::FrameSolver(const RobotSetup& setup, const FrameSolverOptions& opti
                     head_position_ = static_cast<PointPositionTask*>(task.get());
                     break;
                 case TargetKind::left_wrist:
-                    task = std::make_unique<PointPoseTask>(m, setup.left_wrist_frame, map.left_wrist.offset);
+                    task = wrist_task(m, setup.left_wrist_frame, map.left_wrist.offset, setup.left_arm, left_reach_);
                     left_wrist_ = static_cast<PointPoseTask*>(task.get());
                     break;
                 case TargetKind::right_wrist:
-                    task = std::make_unique<PointPoseTask>(m, setup.right_wrist_frame, map.right_wrist.offset);
+                    task = wrist_task(m, setup.right_wrist_frame, map.right_wrist.offset, setup.right_arm, right_reach_);
                     right_wrist_ = static_cast<PointPoseTask*>(task.get());
                     break;
                 case TargetKind::chest:
@@ -109,6 +108,17 @@ std::unique_ptr<ik::Task> FrameSolver::direction_task(const robot::RobotModel& m
     return task;
 }
 
+// A wrist's 6D task: the point pose, or with limit_wrist_reach the reach-limited one (`limited`
+// pointed at it).
+std::unique_ptr<ik::Task> FrameSolver::wrist_task(const robot::RobotModel& m, int frame, const Eigen::Vector3d& offset,
+                                                  const ArmReach& arm, ReachLimitedPoseTask*& limited) const {
+    if (!options_.limit_wrist_reach) return std::make_unique<PointPoseTask>(m, frame, offset);
+    auto task = std::make_unique<ReachLimitedPoseTask>(m, frame, offset, arm.reach_body, arm.reach_m,
+                                                       options_.reach_blend_m);
+    limited = task.get();
+    return task;
+}
+
 void FrameSolver::update(const Eigen::VectorXd& q) {
     robot::forward_kinematics(setup_->model, data_, q);
     robot::compute_joint_jacobians(setup_->model, data_);
@@ -118,34 +128,18 @@ void FrameSolver::update(const Eigen::VectorXd& q) {
 void FrameSolver::set_targets(const FrameTargets& t) {
     if (com_) com_->target = t.com;
     if (head_position_) head_position_->target = t.head_position;
-    left_wrist_goal_ = t.left_wrist;
-    right_wrist_goal_ = t.right_wrist;
     if (left_wrist_) left_wrist_->target = t.left_wrist;
     if (right_wrist_) right_wrist_->target = t.right_wrist;
+    if (left_reach_) left_reach_->goal = t.left_wrist;
+    if (right_reach_) right_reach_->goal = t.right_wrist;
     if (chest_target_) *chest_target_ = t.chest;
     if (waist_target_) *waist_target_ = t.waist;
     if (head_target_) *head_target_ = t.head;
 }
 
-// FrameSolverOptions::limit_wrist_reach: each wrist task aims at its goal pulled into the arm's
-// reach about the shoulder joint where the current posture (data_) has it.
-void FrameSolver::aim_wrists() {
-    const double blend = options_.reach_blend_m;
-    auto aim = [&](PointPoseTask* task, const robot::SE3& goal, const ArmReach& arm, bool& limited) {
-        if (!task) return;
-        const Eigen::Vector3d& shoulder = data_.oMi[std::size_t(arm.shoulder_body)].p;
-        task->target.R = goal.R;
-        task->target.p = reach_limited_target(goal.p, shoulder, arm.length_m, blend);
-        limited = task->target.p != goal.p;
-    };
-    aim(left_wrist_, left_wrist_goal_, setup_->left_arm, left_limited_);
-    aim(right_wrist_, right_wrist_goal_, setup_->right_arm, right_limited_);
-}
-
 // Kinematics at q, every level filled; returns the largest task error (max norm, before gains).
 double FrameSolver::fill(const Eigen::VectorXd& q) {
     update(q);
-    if (options_.limit_wrist_reach) aim_wrists();
     problem_.clear();
     for (const int rows : level_rows_) problem_.add_level(rows);
     double worst = 0.0;
@@ -225,8 +219,8 @@ FrameSolveStats FrameSolver::solve(const FrameTargets& targets, double dt, Eigen
         }
     }
     joint_velocity_ = (q.tail(nj) - q_before_.tail(nj)) / dt;
-    stats.left_reach_limited = options_.limit_wrist_reach && left_limited_;
-    stats.right_reach_limited = options_.limit_wrist_reach && right_limited_;
+    stats.left_reach_limited = left_reach_ && left_reach_->limited;
+    stats.right_reach_limited = right_reach_ && right_reach_->limited;
     return stats;
 }
 

@@ -35,6 +35,7 @@
 #include "src/retarget/direction_task.hpp"
 #include "src/retarget/frame_targets.hpp"
 #include "src/retarget/point_tasks.hpp"
+#include "src/retarget/reach_limit.hpp"
 #include "src/retarget/robot_setup.hpp"
 #include "src/robot/robot_data.hpp"
 
@@ -68,10 +69,10 @@ struct FrameSolverOptions {
     // 6 cm on targets the arm alone reaches (hrp2 cmu_02_05; docs/retarget.md).
     bool com_yields_arm_bounds = true;
     // Reach-limited wrist targets (src/retarget/reach_limit.hpp, docs/retarget.md): at every
-    // iteration a wrist position target further from the shoulder than the arm's reach
-    // (RobotSetup::left_arm / right_arm: length_m about the shoulder body's joint, where that
+    // iteration a wrist position target further from the shoulder than the limb's reach
+    // (RobotSetup::left_arm / right_arm: reach_m about reach_body's joint, where that
     // iteration's posture has it) is aimed at the reach sphere instead, the rotation target kept,
-    // with a smooth blend `reach_blend_m` wide inside the reach. The FrameTargets given to solve()
+    // with a smooth blend `reach_blend_m` wide inside the reach (ReachLimitedPoseTask). The FrameTargets given to solve()
     // (what the metrics score) are not changed. Off by default for robots (measured in
     // docs/retarget.md); the character validation turns it on.
     bool limit_wrist_reach = false;
@@ -113,8 +114,9 @@ public:
 private:
     std::unique_ptr<ik::Task> direction_task(const robot::RobotModel& m, int frame, const Eigen::Vector3d& axis,
                                              Eigen::Vector3d*& target) const;
+    std::unique_ptr<ik::Task> wrist_task(const robot::RobotModel& m, int frame, const Eigen::Vector3d& offset,
+                                         const ArmReach& arm, ReachLimitedPoseTask*& limited) const;
     void set_targets(const FrameTargets& targets);
-    void aim_wrists();
     double fill(const Eigen::VectorXd& q);
 
     const RobotSetup* setup_;
@@ -136,8 +138,8 @@ private:
     PointPositionTask* head_position_ = nullptr;
     PointPoseTask* left_wrist_ = nullptr;
     PointPoseTask* right_wrist_ = nullptr;
-    robot::SE3 left_wrist_goal_, right_wrist_goal_;  // the frame's wrist targets, before the reach limit
-    bool left_limited_ = false, right_limited_ = false;
+    ReachLimitedPoseTask* left_reach_ = nullptr;   // limit_wrist_reach: the wrist tasks, as these
+    ReachLimitedPoseTask* right_reach_ = nullptr;
     Eigen::Vector3d* chest_target_ = nullptr;
     Eigen::Vector3d* waist_target_ = nullptr;
     Eigen::Vector3d* head_target_ = nullptr;

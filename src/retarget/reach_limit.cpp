@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+
+
 namespace mimic::retarget {
 
 double reach_limited_distance(double distance, double reach, double blend) {
@@ -20,6 +22,23 @@ Eigen::Vector3d reach_limited_target(const Eigen::Vector3d& target, const Eigen:
     const double aimed = reach_limited_distance(distance, reach, blend);
     if (aimed == distance) return target;
     return shoulder + (aimed / distance) * d;
+}
+
+ReachLimitedPoseTask::ReachLimitedPoseTask(const robot::RobotModel& model, int frame_index,
+                                           const Eigen::Vector3d& point_offset, int shoulder, double arm_reach,
+                                           double blend_width)
+    : PointPoseTask(model, frame_index, point_offset),
+      shoulder_body(shoulder),
+      reach(arm_reach),
+      blend(blend_width) {}
+
+void ReachLimitedPoseTask::compute_full(const robot::RobotModel& model, const robot::RobotData& data,
+                                        const Eigen::Ref<const Eigen::VectorXd>& q) {
+    const Eigen::Vector3d s = data.oMi[std::size_t(shoulder_body)].p;
+    target = goal;
+    target.p = reach_limited_target(goal.p, s, reach, blend);
+    limited = target.p != goal.p;
+    PointPoseTask::compute_full(model, data, q);
 }
 
 }  // namespace mimic::retarget

@@ -63,16 +63,47 @@ ArmReach arm_reach(const robot::RobotModel& model, const robot::RobotData& data,
 }
 
 // The arm's joint origins at the current placements, from the wrist link's body up to the first
-// body below the chest (reach.shoulder_body), coincident origins (a multi-axis joint) merged.
-std::vector<Eigen::Vector3d> arm_chain_points(const robot::RobotModel& model, const robot::RobotData& data,
-                                              const ArmReach& reach, int wrist_frame) {
-    std::vector<Eigen::Vector3d> points;
+// body below the chest (reach.shoulder_body), coincident origins (a multi-axis joint) merged; with
+// each, the body whose joint sits there (the topmost of a multi-axis joint).
+struct ChainPoint {
+    Eigen::Vector3d p;
+    int body;
+};
+std::vector<ChainPoint> arm_chain_points(const robot::RobotModel& model, const robot::RobotData& data,
+                                         const ArmReach& reach, int wrist_frame) {
+    std::vector<ChainPoint> points;
     for (int b = model.frames[std::size_t(wrist_frame)].body;; b = model.bodies[std::size_t(b)].parent) {
         const Eigen::Vector3d p = data.oMi[std::size_t(b)].p;
-        if (points.empty() || (p - points.back()).norm() > 1e-6) points.push_back(p);
+        if (points.empty() || (p - points.back().p).norm() > 1e-6) points.push_back({p, b});
+        else points.back().body = b;
         if (b <= reach.shoulder_body) break;
     }
     return points;
+}
+
+// The elbow e and shoulder s of an arm as indices into arm_chain_points (align_arm_normal below
+// says how they are found); bent false: a straight arm, or an "upper arm" that is not one.
+struct ArmJoints {
+    std::size_t e = 0, s = 0;
+    bool bent = false;
+};
+ArmJoints find_arm_joints(const std::vector<ChainPoint>& points, const Eigen::Vector3d& w, const Eigen::Vector3d& forearm) {
+    auto on_forearm_line = [&](const Eigen::Vector3d& p) {
+        const Eigen::Vector3d d = p - w;
+        return (d - d.dot(forearm) * forearm).norm() <= std::max(0.01, std::sin(5.0 * std::numbers::pi / 180.0) * d.norm());
+    };
+    ArmJoints j;
+    while (j.e + 1 < points.size() && on_forearm_line(points[j.e + 1].p)) ++j.e;
+    j.s = j.e;
+    double path = 0.0;
+    for (std::size_t k = j.e + 1; k < points.size(); ++k) {
+        path += (points[k].p - points[k - 1].p).norm();
+        if (path > 1.01 * (points[k].p - points[j.e].p).norm()) break;
+        j.s = k;
+    }
+    const double upper = (points[j.s].p - points[j.e].p).norm(), lower = (points[j.e].p - w).norm();
+    j.bent = j.s > j.e && upper >= 0.6 * lower && upper <= 2.5 * lower;
+    return j;
 }
 
 // The sign of a map's arm_normal against the HN convention (eq. 3.1, docs/hn-model.md):
@@ -99,32 +130,34 @@ bool align_arm_normal(const robot::RobotModel& model, const robot::RobotData& da
     const robot::SE3& w_pose = data.oMf[std::size_t(wrist_frame)];
     const Eigen::Vector3d w = w_pose.act(wrist.offset);
     const Eigen::Vector3d forearm = w_pose.R * wrist.forearm;
-    const std::vector<Eigen::Vector3d> points = arm_chain_points(model, data, reach, wrist_frame);
-    auto on_forearm_line = [&](const Eigen::Vector3d& p) {
-        const Eigen::Vector3d d = p - w;
-        return (d - d.dot(forearm) * forearm).norm() <= std::max(0.01, std::sin(5.0 * std::numbers::pi / 180.0) * d.norm());
-    };
-    std::size_t e = 0;
-    while (e + 1 < points.size() && on_forearm_line(points[e + 1])) ++e;
-    std::size_t s = e;
-    double path = 0.0;
-    for (std::size_t k = e + 1; k < points.size(); ++k) {
-        path += (points[k] - points[k - 1]).norm();
-        if (path > 1.01 * (points[k] - points[e]).norm()) break;
-        s = k;
-    }
-    const double upper = (points[s] - points[e]).norm(), lower = (points[e] - w).norm();
-    const bool bent = s > e && upper >= 0.6 * lower && upper <= 2.5 * lower;
+    const std::vector<ChainPoint> points = arm_chain_points(model, data, reach, wrist_frame);
+    const ArmJoints j = find_arm_joints(points, w, forearm);
     // A straight arm's direction: from the wrist to the last origin on the forearm line.
-    const Eigen::Vector3d arm_top = (points[e] - w).norm() > 1e-3 ? points[e] : points.back();
+    const Eigen::Vector3d arm_top = (points[j.e].p - w).norm() > 1e-3 ? points[j.e].p : points.back().p;
     // With e on the forearm line, (s - e) x (s - w) = |w - e| forearm x (s - w).
-    Eigen::Vector3d n = bent ? Eigen::Vector3d(forearm.cross(points[s] - w))
-                             : Eigen::Vector3d(Eigen::Vector3d::UnitX().cross(arm_top - w));
+    Eigen::Vector3d n = j.bent ? Eigen::Vector3d(forearm.cross(points[j.s].p - w))
+                               : Eigen::Vector3d(Eigen::Vector3d::UnitX().cross(arm_top - w));
     if (n.norm() < 1e-9) return false;
     const Eigen::Vector3d map_normal = w_pose.R * wrist.arm_normal;
     if (map_normal.dot(n) >= 0) return false;
     wrist.arm_normal = -wrist.arm_normal;
     return true;
+}
+
+// ArmReach::reach_body and reach_m: the shoulder (glenohumeral) joint of find_arm_joints and the
+// upper arm + forearm from it (|s - e| + |e - w|, what the limb below it reaches stretched); for a
+// straight arm, the first body below the chest and the arm's length.
+void set_limb_reach(const robot::RobotModel& model, const robot::RobotData& data, int wrist_frame,
+                    const WristElement& wrist, ArmReach& reach) {
+    const robot::SE3& w_pose = data.oMf[std::size_t(wrist_frame)];
+    const Eigen::Vector3d w = w_pose.act(wrist.offset);
+    const std::vector<ChainPoint> points = arm_chain_points(model, data, reach, wrist_frame);
+    const ArmJoints j = find_arm_joints(points, w, w_pose.R * wrist.forearm);
+    reach.reach_body = reach.shoulder_body;
+    reach.reach_m = reach.length_m;
+    if (!j.bent) return;
+    reach.reach_body = points[j.s].body;
+    reach.reach_m = (points[j.s].p - points[j.e].p).norm() + (points[j.e].p - w).norm();
 }
 
 void load_model_and_map(RobotSetup& s, const std::string& robot, const std::string& map_file) {
@@ -207,6 +240,7 @@ void place_start_posture(RobotSetup& s) {
             s.notes.push_back(std::string(side) + "_wrist.arm_normal of the map points against the arm-plane normal "
                               "(eq. 3.1) of the robot's arm at its starting posture: used reversed");
         }
+        set_limb_reach(m, data, frame, *wrist, *reach);
     }
 }
 

@@ -24,6 +24,14 @@ namespace mimic::retarget {
 struct ArmReach {
     int shoulder_body = 0;
     double length_m = 0.0;
+    // The limb's reach for reach-limited targets (FrameSolverOptions::limit_wrist_reach): from the
+    // shoulder (glenohumeral) joint, the upper arm + forearm, what the limb below it reaches
+    // stretched wherever the joints above put the shoulder. A clavicle (the character's collar) is
+    // above it: the chain's whole length counts the clavicle as if it could line up with the arm,
+    // which its range need not allow. A straight arm at the starting posture: shoulder_body and
+    // length_m.
+    int reach_body = 0;
+    double reach_m = 0.0;
 };
 
 struct RobotSetup {
