@@ -1,8 +1,8 @@
 // The character validation of the thesis's chapter 3 end to end (docs/validate-character.md):
 // markers synthesized on a take, retargeted onto the take's own skeleton made a URDF character
 // and onto a copy with arms x0.8 and legs x1.2, scored against the thesis's table 3.3. The
-// project's target is half of the thesis's figures: arm normals 0.051 / 0.068, chest 0.055,
-// head 0.142.
+// project's target is half of the thesis's figures (issue 5): arm normals 0.05, chest 0.055,
+// head 0.14.
 #include <cstdio>
 #include <filesystem>
 
@@ -14,7 +14,7 @@
 // Under AddressSanitizer (gcc's __SANITIZE_ADDRESS__, clang's __has_feature) the solve runs about
 // 8x slower: the two tests took 122 s and 144 s there, most of CI's 10 minutes. Sanitized builds
 // run fewer frames that still hold what each test is about (01_01's standing and first jump;
-// Boxing_Toes' stretch where the copy's wrists are out of reach and its head turned half a turn),
+// Boxing_Toes' stretch where the copy's wrists are out of reach),
 // with the values measured on those frames; the normal build runs the long pieces.
 #if defined(__SANITIZE_ADDRESS__)
 #define MIMIC_TEST_SANITIZED 1
@@ -60,12 +60,15 @@ void print(const ValidationResult& r) {
                 j.all_joints_rms_deg, j.waist_position_rms_m[0], j.waist_position_rms_m[1], j.waist_position_rms_m[2]);
 }
 
+// The defaults (docs/validate-character.md): joint ranges the take's + 90 deg, reach-limited wrist
+// targets. Half of table 3.3, the target: arms 0.05, chest 0.055, head 0.14.
+
 // 01_01's first 5 s (600 frames at 120 Hz: standing, then the first forward jumps), cmu41
-// markers. Measured (arm normals left / right, chest, head): original 0.0021 / 0.0025 / 0.0020 /
-// 0.0044, proportioned 0.0075 / 0.0071 / 0.0068 / 0.0308; joints 9.8 deg RMS, waist 0.030 /
-// 0.048 / 0.020 m. Sanitized, the first 2 s (240 frames): original 0.0014 / 0.0009 / 0.0000 /
-// 0.0000, proportioned 0.0067 / 0.0039 / 0.0183 / 0.0813; joints 8.5 deg, waist 0.033 / 0.069 /
-// 0.017 m. Half of table 3.3: arms 0.05, chest 0.055, head 0.14.
+// markers. Measured (arm normals left / right, chest, head): original 0.0016 / 0.0022 / 0.0000 /
+// 0.0000, proportioned 0.0000 / 0.0000 / 0.0000 / 0.0000; joints 12.5 deg RMS, waist 0.028 /
+// 0.052 / 0.020 m. (Ranges + 20 deg, the old default: proportioned chest / head 0.0059 / 0.0353
+// here, 0.117 / 0.353 on the whole take.) Sanitized, the first 2 s (240 frames): all eight
+// 0.0000 in Release; joints 9.0 deg.
 TEST(CharacterValidation, Cmu41MarkersOf01_01MeetHalfOfTable33OnBothCharacters) {
     MIMIC_REQUIRE_FILE(path, mimic::test::debian_bvh("01_01.bvh"));
     ValidationOptions options;
@@ -77,8 +80,8 @@ TEST(CharacterValidation, Cmu41MarkersOf01_01MeetHalfOfTable33OnBothCharacters) 
     const Hn original = hn_rms(r.runs[0]);
     const Hn proportioned = hn_rms(r.runs[1]);
     // The measured values with a margin (x1.5 + 0.002); all are under the target.
-    const Hn o_max = kSanitized ? Hn{0.004, 0.003, 0.002, 0.002} : Hn{0.005, 0.006, 0.005, 0.009};
-    const Hn p_max = kSanitized ? Hn{0.012, 0.008, 0.03, 0.125} : Hn{0.013, 0.013, 0.012, 0.048};
+    const Hn o_max = kSanitized ? Hn{0.002, 0.002, 0.002, 0.002} : Hn{0.0045, 0.0055, 0.002, 0.002};
+    const Hn p_max = Hn{0.002, 0.002, 0.002, 0.002};
     EXPECT_LT(original.left_arm, o_max.left_arm);
     EXPECT_LT(original.right_arm, o_max.right_arm);
     EXPECT_LT(original.chest, o_max.chest);
@@ -89,49 +92,44 @@ TEST(CharacterValidation, Cmu41MarkersOf01_01MeetHalfOfTable33OnBothCharacters) 
     EXPECT_LT(proportioned.head, p_max.head);
     // Table 3.2 beside it: the base follows the take within centimetres (free base, no feet
     // task) and the joint angles within degrees, since the HN fixes what matters of the arms.
+    // The wide ranges let the redundant chains leave the take's angles more (11.2 -> 16.7 deg on
+    // the whole take), which table 3.3 does not see.
     const auto& j = r.runs[0].joints;
     EXPECT_EQ(j.frames, int(options.max_frames));
     for (double v : j.waist_position_rms_m) EXPECT_LT(v, 0.1);
-    EXPECT_LT(j.all_joints_rms_deg, 13.0);
+    EXPECT_LT(j.all_joints_rms_deg, 16.0);
     EXPECT_GT(j.all_joints_rms_deg, 3.0);  // joint angles are not what the method keeps (table 3.2)
 }
 
-// Boxing_Toes' first 8 s (800 frames at 100 Hz) with the joint ranges widened by 90 deg instead
-// of 20: with the take's range + 20 deg, the collars, elbows, neck and head of the solved
-// character sit at their limits over frames 300-750 (the redundant arms wander into another
-// branch than the take's), and the chest and head leave their targets by 22 and 32 deg RMS.
-// Measured: original 0.0091 / 0.0150 / 0.0052 / 0.0201. The proportioned copy (arms x0.8):
-// 0.0307 / 0.0263 / 0.225 / 0.237. Its head turned half a turn (1.81) before the
-// orientation-vector task's error was made to grow past 90 deg (src/ik/tasks.cpp); the chest and
-// head still miss the target because over 0.7-1.6 s the boxer spreads the arms wider than the
-// 0.8 arms reach (both wrists 7-9 cm short), and the wrist level, above them in the stack, turns
-// the trunk. Sanitized, the first 3 s (300 frames, the same stretch): original 0.0089 / 0.0201 /
-// 0.0019 / 0.0199, proportioned 0.0382 / 0.0393 / 0.257 / 0.185.
-TEST(CharacterValidation, Cmu41MarkersOfBoxingMeetHalfOfTable33OnTheOriginalWithWideRanges) {
+// Boxing_Toes' first 8 s (800 frames at 100 Hz). With the take's range + 20 deg the collars,
+// elbows, neck and head of the solved character sat at their limits over frames 300-750 (the
+// redundant arms wandered into another branch than the take's): chest and head missed on both
+// characters. Over 0.7-1.6 s the boxer spreads the arms wider than the copy's 0.8 arms reach (both
+// wrists 7-9 cm short): without the reach limit the wrist level, above chest, waist and head,
+// turned the copy's trunk for them (chest / head 0.2016 / 0.1353 here). Measured at the defaults:
+// original 0.0089 / 0.0170 / 0.0015 / 0.0082, proportioned 0.0183 / 0.0184 / 0.0135 / 0.0645.
+// Sanitized, the first 3 s (300 frames, the same stretch), in Release: original 0.0089 / 0.0233
+// / 0.0013 / 0.0097, proportioned 0.0228 / 0.0238 / 0.0225 / 0.0949.
+TEST(CharacterValidation, Cmu41MarkersOfBoxingMeetHalfOfTable33OnBothCharacters) {
     MIMIC_REQUIRE_FILE(path, mimic::test::debian_bvh("Boxing_Toes.bvh"));
     ValidationOptions options;
     options.max_frames = kSanitized ? 300 : 800;
-    options.limit_margin_deg = 90.0;
     const ValidationResult r = validate(path, options, "character_validation_boxing");
     ASSERT_EQ(r.runs.size(), 2U);
     print(r);
     const Hn original = hn_rms(r.runs[0]);
     const Hn proportioned = hn_rms(r.runs[1]);
-    // The original: under the target, measured values with a margin.
+    // The original: measured values with a margin.
     EXPECT_LT(original.left_arm, 0.015);
-    EXPECT_LT(original.right_arm, 0.03);
-    EXPECT_LT(original.chest, 0.008);
-    EXPECT_LT(original.head, 0.03);
-    // The copy: its arm normals under the target; no half turn of the head (RMS near 2 over the
-    // frames it lasts: 1.81 before). The out-of-reach stretch is path dependent: the sanitized
-    // build (-O1, other rounding) on the merged tree of session 4 gave arms 0.047 / 0.050, chest
-    // 0.646 and head 0.653 over its 300 frames, against 0.038 / 0.039 / 0.257 / 0.185 on the
-    // branch before the solver's QR change; the Release build's 800 frames give 0.026 / 0.027 /
-    // 0.20 / 0.135. So the sanitized build checks only that no half turn lasts the stretch.
-    EXPECT_LT(proportioned.left_arm, kSanitized ? 0.06 : 0.05);
-    EXPECT_LT(proportioned.right_arm, kSanitized ? 0.06 : 0.05);
-    EXPECT_LT(proportioned.head, kSanitized ? 1.0 : 0.3);
-    EXPECT_LT(proportioned.chest, kSanitized ? 1.0 : 0.35);
+    EXPECT_LT(original.right_arm, 0.037);
+    EXPECT_LT(original.chest, 0.004);
+    EXPECT_LT(original.head, 0.017);
+    // The copy: the out-of-reach stretch is path dependent (1e-15 perturbations move it), so the
+    // bounds are the target itself: measured 2-4x under it on the chest and head.
+    EXPECT_LT(proportioned.left_arm, 0.05);
+    EXPECT_LT(proportioned.right_arm, 0.05);
+    EXPECT_LT(proportioned.chest, 0.055);
+    EXPECT_LT(proportioned.head, 0.14);
 }
 
 }  // namespace
