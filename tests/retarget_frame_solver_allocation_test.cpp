@@ -58,5 +58,39 @@ TEST(FrameSolverAllocation, SolvingFramesAllocatesNothing) {
     EXPECT_LT(worst_wrist, 1e-3);
 }
 
+// The same with reach-limited wrist targets (FrameSolverOptions::limit_wrist_reach), the left
+// wrist's circle 0.5 m in front of the hand, out of the arm's reach: the limit is on at every frame
+// and allocates nothing either.
+TEST(FrameSolverAllocation, ReachLimitedWristsAllocateNothing) {
+#if !defined(MIMIC_COUNT_MALLOC)
+    GTEST_SKIP() << "malloc is owned by the sanitizer in this build; run the normal build";
+#endif
+    const RobotSetup setup = load_robot_setup("hrp2", "", "");
+    FrameSolverOptions options;
+    options.limit_wrist_reach = true;
+    FrameSolver solver(setup, options);
+    Eigen::VectorXd q = setup.q_start;
+    solver.update(q);
+    const FrameTargets start = robot_features(setup, solver.data());
+    FrameTargets targets = start;
+    const double dt = 1.0 / 120.0;
+    auto move = [&](int k) {
+        const double t = k * dt;
+        const Eigen::Vector3d circle(0.02 * std::sin(2.0 * t), 0.0, 0.02 * (1.0 - std::cos(2.0 * t)));
+        targets.left_wrist.p = start.left_wrist.p + circle + Eigen::Vector3d(0.5, 0.0, 0.0);
+        targets.right_wrist.p = start.right_wrist.p + circle;
+    };
+    for (int k = 0; k < 10; ++k) move(k), solver.solve(targets, dt, q);  // warm-up
+    const long before = g_allocations.load();
+    int limited = 0;
+    for (int k = 10; k < 250; ++k) {
+        move(k);
+        limited += solver.solve(targets, dt, q).left_reach_limited;
+    }
+    EXPECT_EQ(g_allocations.load() - before, 0);
+    EXPECT_EQ(limited, 240);
+    EXPECT_TRUE(q.allFinite());
+}
+
 }  // namespace
 }  // namespace mimic::retarget
