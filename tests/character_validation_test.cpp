@@ -68,7 +68,7 @@ void print(const ValidationResult& r) {
 // 0.0000, proportioned 0.0000 / 0.0000 / 0.0000 / 0.0000; joints 12.5 deg RMS, waist 0.028 /
 // 0.052 / 0.020 m. (Ranges + 20 deg, the old default: proportioned chest / head 0.0059 / 0.0353
 // here, 0.117 / 0.353 on the whole take.) Sanitized, the first 2 s (240 frames): all eight
-// 0.0000 in Release; joints 9.0 deg.
+// 0.0000 (Release and ASan/UBSan alike); joints 9.0 deg.
 TEST(CharacterValidation, Cmu41MarkersOf01_01MeetHalfOfTable33OnBothCharacters) {
     MIMIC_REQUIRE_FILE(path, mimic::test::debian_bvh("01_01.bvh"));
     ValidationOptions options;
@@ -108,8 +108,8 @@ TEST(CharacterValidation, Cmu41MarkersOf01_01MeetHalfOfTable33OnBothCharacters) 
 // wrists 7-9 cm short): without the reach limit the wrist level, above chest, waist and head,
 // turned the copy's trunk for them (chest / head 0.2016 / 0.1353 here). Measured at the defaults:
 // original 0.0089 / 0.0170 / 0.0015 / 0.0082, proportioned 0.0183 / 0.0184 / 0.0135 / 0.0645.
-// Sanitized, the first 3 s (300 frames, the same stretch), in Release: original 0.0089 / 0.0233
-// / 0.0013 / 0.0097, proportioned 0.0228 / 0.0238 / 0.0225 / 0.0949.
+// Sanitized, the first 3 s (300 frames, the same stretch), Release and ASan/UBSan alike: original
+// 0.0089 / 0.0233 / 0.0013 / 0.0097, proportioned 0.0228 / 0.0238 / 0.0225 / 0.0949.
 TEST(CharacterValidation, Cmu41MarkersOfBoxingMeetHalfOfTable33OnBothCharacters) {
     MIMIC_REQUIRE_FILE(path, mimic::test::debian_bvh("Boxing_Toes.bvh"));
     ValidationOptions options;

@@ -12,18 +12,19 @@
 //   d = |p_target - p_shoulder|, r = reach, b = blend width
 //   aimed distance f(d) = d                            for d <= r - b
 //                  f(d) = r - b exp(-(d - r + b) / b)  beyond
-// f is continuous with slope 1 at r - b, increasing, and below r for every d (it never asks for a
-// fully stretched, singular arm). Targets nearer than r - b are untouched.
+// f is continuous with slope 1 at r - b, increasing, and below r for every d (the arm is asked to
+// be fully stretched only in the limit). Targets nearer than r - b are untouched.
 //
 // The aimed point a = s + f(d) u (u the unit vector shoulder -> target) moves with the shoulder s,
 // and the task's Jacobian does not say so (J = J_p: a is taken as fixed at each iteration). So
 // where the limb cannot stretch to a (a joint range in the way), the trunk closes the gap, a moves
-// on with the shoulder, and the trunk keeps leaning: HRP-2's arm out in front on the character
-// stack (tests/retarget_reach_limit_test.cpp). s is therefore the shoulder (glenohumeral) joint
+// on with the shoulder, and the trunk keeps leaning: HRP-2's arm towards a target 0.5 m in front
+// of the hand ends 6.1 cm short, not the arm alone's 16 cm (tests/retarget_reach_limit_test.cpp). s is therefore the shoulder (glenohumeral) joint
 // and r the upper arm + forearm (ArmReach::reach_m), which the limb below s reaches stretched; the
 // whole chain's length from the clavicle, which the clavicle's range need not let line up, left
 // the proportioned Boxing_Toes' chest 0.064 on the whole take (0.020 from the glenohumeral joint).
-// Tried and measured, on that copy's first 800 frames (ranges + 90 deg): J = J_p - A J_s with
+// Tried and measured, on that copy's first 800 frames (ranges + 90 deg, the sphere then about the
+// clavicle): J = J_p - A J_s with
 // A = da/ds = (1 - f') u u^T + (1 - f/d) (I - u u^T), the exact Jacobian of a (the trunk then
 // gains nothing by moving the shoulder towards the target): head 0.286 instead of 0.051, since
 // deep beyond the reach the wrist's radial row vanishes for every joint and the damped step on
