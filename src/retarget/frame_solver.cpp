@@ -60,11 +60,11 @@ FrameSolver::FrameSolver(const RobotSetup& setup, const FrameSolverOptions& opti
                     head_position_ = static_cast<PointPositionTask*>(task.get());
                     break;
                 case TargetKind::left_wrist:
-                    task = std::make_unique<PointPoseTask>(m, setup.left_wrist_frame, map.left_wrist.offset);
+                    task = wrist_task(m, setup.left_wrist_frame, map.left_wrist.offset, setup.left_arm, left_reach_);
                     left_wrist_ = static_cast<PointPoseTask*>(task.get());
                     break;
                 case TargetKind::right_wrist:
-                    task = std::make_unique<PointPoseTask>(m, setup.right_wrist_frame, map.right_wrist.offset);
+                    task = wrist_task(m, setup.right_wrist_frame, map.right_wrist.offset, setup.right_arm, right_reach_);
                     right_wrist_ = static_cast<PointPoseTask*>(task.get());
                     break;
                 case TargetKind::chest:
@@ -108,6 +108,17 @@ std::unique_ptr<ik::Task> FrameSolver::direction_task(const robot::RobotModel& m
     return task;
 }
 
+// A wrist's 6D task: the point pose, or with limit_wrist_reach the reach-limited one (`limited`
+// pointed at it).
+std::unique_ptr<ik::Task> FrameSolver::wrist_task(const robot::RobotModel& m, int frame, const Eigen::Vector3d& offset,
+                                                  const ArmReach& arm, ReachLimitedPoseTask*& limited) const {
+    if (!options_.limit_wrist_reach) return std::make_unique<PointPoseTask>(m, frame, offset);
+    auto task = std::make_unique<ReachLimitedPoseTask>(m, frame, offset, arm.reach_body, arm.reach_m,
+                                                       options_.reach_blend_m);
+    limited = task.get();
+    return task;
+}
+
 void FrameSolver::update(const Eigen::VectorXd& q) {
     robot::forward_kinematics(setup_->model, data_, q);
     robot::compute_joint_jacobians(setup_->model, data_);
@@ -119,6 +130,8 @@ void FrameSolver::set_targets(const FrameTargets& t) {
     if (head_position_) head_position_->target = t.head_position;
     if (left_wrist_) left_wrist_->target = t.left_wrist;
     if (right_wrist_) right_wrist_->target = t.right_wrist;
+    if (left_reach_) left_reach_->goal = t.left_wrist;
+    if (right_reach_) right_reach_->goal = t.right_wrist;
     if (chest_target_) *chest_target_ = t.chest;
     if (waist_target_) *waist_target_ = t.waist;
     if (head_target_) *head_target_ = t.head;
@@ -206,6 +219,8 @@ FrameSolveStats FrameSolver::solve(const FrameTargets& targets, double dt, Eigen
         }
     }
     joint_velocity_ = (q.tail(nj) - q_before_.tail(nj)) / dt;
+    stats.left_reach_limited = left_reach_ && left_reach_->limited;
+    stats.right_reach_limited = right_reach_ && right_reach_->limited;
     return stats;
 }
 
