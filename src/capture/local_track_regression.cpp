@@ -79,6 +79,38 @@ Eigen::MatrixXd solve(const Eigen::MatrixXd& gram, const Eigen::MatrixXd& cross,
     return a.ldlt().solve(cross.topRows(dims));
 }
 
+// Ridge solutions for every leading feature count from one factorisation: the features are nested
+// (the first k neighbours), and the Cholesky factor of a leading principal block is the leading
+// block of the full factor, so one LLT serves every neighbour count (Golub & Van Loan, Matrix
+// Computations, 4th ed., section 4.2). Falls back to a pivoted LDLT per count if the matrix is not
+// positive definite (a zero ridge on collinear neighbours).
+class NestedRidge {
+public:
+    NestedRidge(const Eigen::MatrixXd& gram, const Eigen::MatrixXd& cross, std::size_t rows, double ridge)
+        : gram_(gram), cross_(cross), rows_(rows), ridge_(ridge) {
+        Eigen::MatrixXd a = gram;
+        a.diagonal().tail(a.rows() - 1).array() += ridge * double(rows);
+        llt_.compute(a);
+        ok_ = llt_.info() == Eigen::Success;
+    }
+    Eigen::MatrixXd solve(std::size_t neighbours) const {
+        if (!ok_) return capture::solve(gram_, cross_, rows_, neighbours, ridge_);
+        const auto dims = Eigen::Index(1 + 3 * neighbours);
+        const auto l = llt_.matrixLLT().topLeftCorner(dims, dims).triangularView<Eigen::Lower>();
+        Eigen::MatrixXd w = l.solve(cross_.topRows(dims));
+        l.transpose().solveInPlace(w);
+        return w;
+    }
+
+private:
+    const Eigen::MatrixXd& gram_;
+    const Eigen::MatrixXd& cross_;
+    std::size_t rows_;
+    double ridge_;
+    Eigen::LLT<Eigen::MatrixXd> llt_;
+    bool ok_ = false;
+};
+
 // The map's prediction over frames [lo, lo + y.cols()): one product for the whole span, which
 // every edge setting then reuses.
 struct Prediction {
@@ -189,45 +221,56 @@ LocalTrackBridge bridge_local_track_by_regression(const LocalTracks& tracks, std
     };
     std::vector<Fold> folds;
     for (std::size_t s : starts) {
+        // The block's contribution in one product each (not a rank-1 update per frame).
         Fold fold{s, p.gram, p.cross};
-        for (std::size_t f = s; f < s + length; ++f) {
-            const auto z = p.z.col(Eigen::Index(f));
-            fold.gram.noalias() -= z * z.transpose();
-            fold.cross.noalias() -= z * tracks.target.col(Eigen::Index(f)).transpose();
-        }
+        const auto z = p.z.middleCols(Eigen::Index(s), Eigen::Index(length));
+        fold.gram.noalias() -= z * z.transpose();
+        fold.cross.noalias() -= z * tracks.target.middleCols(Eigen::Index(s), Eigen::Index(length)).transpose();
         folds.push_back(std::move(fold));
     }
 
-    double best = std::numeric_limits<double>::infinity();
-    std::size_t scored = 0;
-    for (std::size_t k : counts) {
-        for (double ridge : ridges) {
-            std::vector<double> sums(edges.size(), 0.0);
-            std::size_t samples = 0;
-            for (const Fold& fold : folds) {
-                const Eigen::MatrixXd w = solve(fold.gram, fold.cross, p.rows - length, k, ridge);
-                const Prediction y = predict_span(p, w, fold.start, fold.start + length, max_edge);
-                const auto truth = tracks.target.middleCols(Eigen::Index(fold.start), Eigen::Index(length));
-                for (std::size_t e = 0; e < edges.size(); ++e)
-                    sums[e] += (bridge(tracks, p, y, fold.start, fold.start + length, edges[e]) - truth)
-                                   .colwise()
-                                   .squaredNorm()
-                                   .sum();
-                samples += length;
+    // Squared error per (neighbour count, ridge, edge count) over the folds; one factorisation
+    // per fold and ridge serves every count (NestedRidge).
+    const std::size_t nk = counts.size(), nr = ridges.size(), ne = edges.size();
+    std::vector<double> sums(nk * nr * ne, 0.0);
+    for (std::size_t r = 0; r < nr; ++r) {
+        for (const Fold& fold : folds) {
+            const NestedRidge fit(fold.gram, fold.cross, p.rows - length, ridges[r]);
+            const auto truth = tracks.target.middleCols(Eigen::Index(fold.start), Eigen::Index(length));
+            for (std::size_t ki = 0; ki < nk; ++ki) {
+                if (counts[ki] == 0 && r > 0) continue;  // the mean alone: the ridge does not act
+                const Prediction y = predict_span(p, fit.solve(counts[ki]), fold.start, fold.start + length, max_edge);
+                for (std::size_t e = 0; e < ne; ++e)
+                    sums[(ki * nr + r) * ne + e] +=
+                        (bridge(tracks, p, y, fold.start, fold.start + length, edges[e]) - truth)
+                            .colwise()
+                            .squaredNorm()
+                            .sum();
             }
-            for (std::size_t e = 0; e < edges.size(); ++e) {
-                const double score = samples > 0 ? sums[e] / double(samples) : 0.0;
+        }
+    }
+    double best = std::numeric_limits<double>::infinity();
+    const std::size_t samples = folds.size() * length;
+    std::size_t scored = 0;
+    if (folds.empty()) {  // nothing to choose by: the first setting (the straight bridge by default)
+        result.neighbours = counts.front();
+        result.ridge = ridges.front();
+        result.edge_frames = edges.front();
+    }
+    for (std::size_t ki = 0; ki < nk && !folds.empty(); ++ki) {
+        for (std::size_t r = 0; r < nr; ++r) {
+            if (counts[ki] == 0 && r > 0) break;
+            for (std::size_t e = 0; e < ne; ++e) {
+                const double score = sums[(ki * nr + r) * ne + e] / double(samples);
                 if (std::isfinite(score) && score < best) {
                     best = score;
-                    result.neighbours = k;
-                    result.ridge = ridge;
+                    result.neighbours = counts[ki];
+                    result.ridge = ridges[r];
                     result.edge_frames = edges[e];
                     scored = samples;
                 }
             }
-            if (k == 0) break;  // the mean alone: the ridge does not act
         }
-        if (folds.empty()) break;  // nothing to choose by: the straight bridge
     }
     result.validation_rms_m = scored > 0 ? std::sqrt(best) : 0.0;
     result.validation_gaps = folds.size();

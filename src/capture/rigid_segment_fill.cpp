@@ -173,11 +173,17 @@ std::vector<std::size_t> regression_neighbours(const MarkerTake& take, std::size
     return out;
 }
 
-// Fills frames [first, end) like fill_run, the marker's local track bridged by regression on its
-// neighbours' local tracks over [w0, w1) (local_track_regression.hpp).
-std::size_t fill_run_by_regression(MarkerTake& take, std::size_t marker, const std::vector<std::size_t>& mates,
-                                   std::size_t first, std::size_t end, std::size_t w0, std::size_t w1,
-                                   const RigidSegmentFillOptions& options) {
+// The marker over frames [first, end) in the lab, its local track (in the mates' frame) bridged by
+// regression on its neighbours' local tracks over [w0, w1) (local_track_regression.hpp); NaN
+// where not bridged. validation_rms_m: the bridge's error on its pseudo-gaps.
+struct LabBridge {
+    Eigen::Matrix3Xd lab;
+    double validation_rms_m = 0.0;
+};
+
+LabBridge regression_bridge(const MarkerTake& take, std::size_t marker, const std::vector<std::size_t>& mates,
+                            std::size_t first, std::size_t end, std::size_t w0, std::size_t w1,
+                            const RigidSegmentFillOptions& options) {
     const std::size_t n = w1 - w0;
     const auto neighbours = regression_neighbours(take, marker, mates, first, end, w0, w1, options.max_neighbours);
     LocalTracks tracks;
@@ -195,15 +201,61 @@ std::size_t fill_run_by_regression(MarkerTake& take, std::size_t marker, const s
                });
     const LocalTrackBridge bridge =
         bridge_local_track_by_regression(tracks, first - w0, end - w0, options.regression);
-    std::size_t filled = 0;
+    LabBridge out;
+    out.validation_rms_m = bridge.validation_rms_m;
+    out.lab.setConstant(3, Eigen::Index(end - first), std::numeric_limits<double>::quiet_NaN());
     for (std::size_t f = first; f < end; ++f) {
         const Eigen::Vector3d c = bridge.fill.col(Eigen::Index(f - first));
-        if (!pose_ok[f - w0] || !c.allFinite()) continue;
-        take.at(f, marker) = pose[f - w0] * c;
-        take.mark_filled(f, marker);
+        if (pose_ok[f - w0] && c.allFinite()) out.lab.col(Eigen::Index(f - first)) = pose[f - w0] * c;
+    }
+    return out;
+}
+
+// Writes the finite columns of `lab` (frames [first, ...)) into the take as filled samples.
+std::size_t write_fill(MarkerTake& take, std::size_t marker, std::size_t first, const Eigen::Matrix3Xd& lab) {
+    std::size_t filled = 0;
+    for (Eigen::Index i = 0; i < lab.cols(); ++i) {
+        if (!lab.col(i).allFinite()) continue;
+        take.at(first + std::size_t(i), marker) = lab.col(i);
+        take.mark_filled(first + std::size_t(i), marker);
         ++filled;
     }
     return filled;
+}
+
+std::size_t fill_run_by_regression(MarkerTake& take, std::size_t marker, const std::vector<std::size_t>& mates,
+                                   std::size_t first, std::size_t end, std::size_t w0, std::size_t w1,
+                                   const RigidSegmentFillOptions& options) {
+    return write_fill(take, marker, first, regression_bridge(take, marker, mates, first, end, w0, w1, options).lab);
+}
+
+// The bridges of the `mate_sets` best-rehearsed mate sets, averaged per frame with weights
+// 1 / (validation error)^2. Sets carried by different mates slide differently on the skin, so
+// their errors are partly independent and the average beats each one, the best-rehearsed included;
+// picking the one set with the least validation error instead is worse (the pseudo-gaps are few,
+// their errors noisy). Measured in docs/capture-cleaning.md (rigid fill: 3.77 -> 3.52 mm on CMU,
+// 2.42 -> 2.20 mm on Plug-in Gait at 1 s with 8 sets).
+std::size_t fill_by_mate_ensemble(MarkerTake& take, std::size_t marker, const std::vector<MateSetChoice>& sets,
+                                  std::size_t first, std::size_t end, std::size_t w0, std::size_t w1,
+                                  const RigidSegmentFillOptions& options) {
+    const std::size_t count = std::min(sets.size(), std::max<std::size_t>(options.mate_sets, 1));
+    const auto len = Eigen::Index(end - first);
+    Eigen::Matrix3Xd sum = Eigen::Matrix3Xd::Zero(3, len);
+    Eigen::RowVectorXd weight = Eigen::RowVectorXd::Zero(len);
+    for (std::size_t s = 0; s < count; ++s) {
+        const LabBridge b = regression_bridge(take, marker, sets[s].mates, first, end, w0, w1, options);
+        const double e = std::max(b.validation_rms_m, 1e-5);  // 10 um floor: no infinite weight
+        const double w = 1.0 / (e * e);
+        for (Eigen::Index i = 0; i < len; ++i) {
+            if (!b.lab.col(i).allFinite()) continue;
+            sum.col(i) += w * b.lab.col(i);
+            weight[i] += w;
+        }
+    }
+    Eigen::Matrix3Xd lab = Eigen::Matrix3Xd::Constant(3, len, std::numeric_limits<double>::quiet_NaN());
+    for (Eigen::Index i = 0; i < len; ++i)
+        if (weight[i] > 0.0) lab.col(i) = sum.col(i) / weight[i];
+    return write_fill(take, marker, first, lab);
 }
 
 }  // namespace
@@ -263,10 +315,12 @@ std::size_t rigid_segment_fill_marker(MarkerTake& take, std::size_t marker, cons
             if (throughout) pool.push_back(r.marker);
         }
         if (options.choose_by_prediction && pool.size() >= min_mates) {
-            const auto choice = choose_mates_by_prediction(take, marker, pool, g.first, g.end(),
+            const auto sets = rank_mate_sets_by_prediction(take, marker, pool, g.first, g.end(),
                                                            std::min(g.count, rank_window), min_mates, max_mates);
-            if (!choice.mates.empty()) {
-                filled += fill(take, marker, choice.mates, g.first, g.end(), w0, w1, options);
+            if (!sets.empty()) {
+                filled += regression && options.mate_sets > 1
+                              ? fill_by_mate_ensemble(take, marker, sets, g.first, g.end(), w0, w1, options)
+                              : fill(take, marker, sets.front().mates, g.first, g.end(), w0, w1, options);
                 continue;
             }
         }

@@ -59,6 +59,10 @@ struct RigidSegmentFillOptions {
     double train_window_s = 5.0;
     std::size_t max_neighbours = 16;
     LocalTrackRegressionOptions regression;
+    // regression: the bridges of this many best-rehearsed mate sets are averaged, weighted by
+    // 1 / (cross-validated error)^2 (1: the best-rehearsed set alone). Each set costs one bridge;
+    // 4 sets gain about two thirds of what 8 do, 16 no more than 8 (docs/capture-cleaning.md).
+    std::size_t mate_sets = 4;
     double local_cutoff_hz = 6.0;  // smoothed_spline: low-pass of the local track
     // A frame whose mates do not fit the reference pose within this residual means the "segment"
     // is not rigid there (a mislabel or a soft-tissue swing): it is not used.

@@ -84,14 +84,13 @@ void rehearse(const MarkerTake& take, std::size_t marker, const std::vector<std:
 
 }  // namespace
 
-MateSetChoice choose_mates_by_prediction(const MarkerTake& take, std::size_t marker,
-                                         const std::vector<std::size_t>& pool, std::size_t gap_first,
-                                         std::size_t gap_end, std::size_t horizon, std::size_t min_mates,
-                                         std::size_t max_mates, std::size_t max_pool) {
-    MateSetChoice best;
+std::vector<MateSetChoice> rank_mate_sets_by_prediction(const MarkerTake& take, std::size_t marker,
+                                                        const std::vector<std::size_t>& pool, std::size_t gap_first,
+                                                        std::size_t gap_end, std::size_t horizon, std::size_t min_mates,
+                                                        std::size_t max_mates, std::size_t max_pool) {
+    std::vector<MateSetChoice> out;
     const std::size_t n = std::min(pool.size(), max_pool);
-    if (n < min_mates || horizon == 0) return best;
-    double best_score = std::numeric_limits<double>::infinity();
+    if (n < min_mates || horizon == 0) return out;
     std::vector<std::size_t> set;
     // Every subset of the first n pool entries by bit mask (n <= 7 by default: under 128 masks).
     for (std::uint32_t mask = 1; mask < (1u << n); ++mask) {
@@ -105,14 +104,22 @@ MateSetChoice choose_mates_by_prediction(const MarkerTake& take, std::size_t mar
         rehearse(take, marker, set, long(gap_first) - 1, -1, horizon, sum, count);
         rehearse(take, marker, set, long(gap_end), +1, horizon, sum, count);
         if (count == 0) continue;
-        const double score = sum / double(count);
-        if (score < best_score) {
-            best_score = score;
-            best.mates = set;
-            best.prediction_rms_m = std::sqrt(score);
-        }
+        out.push_back({set, std::sqrt(sum / double(count))});
     }
-    return best;
+    // Stable: equal scores keep the mask order, so the choice is deterministic.
+    std::stable_sort(out.begin(), out.end(), [](const MateSetChoice& a, const MateSetChoice& b) {
+        return a.prediction_rms_m < b.prediction_rms_m;
+    });
+    return out;
+}
+
+MateSetChoice choose_mates_by_prediction(const MarkerTake& take, std::size_t marker,
+                                         const std::vector<std::size_t>& pool, std::size_t gap_first,
+                                         std::size_t gap_end, std::size_t horizon, std::size_t min_mates,
+                                         std::size_t max_mates, std::size_t max_pool) {
+    auto sets = rank_mate_sets_by_prediction(take, marker, pool, gap_first, gap_end, horizon, min_mates, max_mates,
+                                             max_pool);
+    return sets.empty() ? MateSetChoice{} : std::move(sets.front());
 }
 
 }  // namespace mimic::capture

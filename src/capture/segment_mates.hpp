@@ -43,6 +43,12 @@ struct MateSetChoice {
 // to frames up to `horizon` further out, and compared with where it was measured. This is the
 // gap's own problem rehearsed on data the marker has, so it rewards sets that are both rigid with
 // the marker and well spread around it (a short lever arm magnifies the rotation error).
+// Every scored subset (as above), best first.
+std::vector<MateSetChoice> rank_mate_sets_by_prediction(const MarkerTake& take, std::size_t marker,
+                                                        const std::vector<std::size_t>& pool, std::size_t gap_first,
+                                                        std::size_t gap_end, std::size_t horizon, std::size_t min_mates,
+                                                        std::size_t max_mates, std::size_t max_pool = 7);
+
 MateSetChoice choose_mates_by_prediction(const MarkerTake& take, std::size_t marker,
                                          const std::vector<std::size_t>& pool, std::size_t gap_first,
                                          std::size_t gap_end, std::size_t horizon, std::size_t min_mates,
