@@ -30,7 +30,8 @@ inline constexpr std::size_t kStudyMarginFrames = 12;  // 0.1 s of data on both 
 inline constexpr std::uint64_t kStudySeed = 20261214;
 
 // Rows per gap length: "kalman", "rts", "linear", "spline" on all trials; "rigid" and, for
-// comparison on the same gaps, "rigid-linear" (the local track bridged straight, the rigid fill
+// comparison on the same gaps, "rigid-one-set" (the regression bridge of the best-rehearsed mate
+// set alone, not the average over several sets), "rigid-linear" (the local track bridged straight, the rigid fill
 // before the regression bridge) and "rts@rigid" on the trials where three segment mates stay visible;
 // "pipeline" (build_human_take's cleaning: rigid on long gaps, then RTS) on all trials.
 inline std::vector<GapFillStudyRow> run_gap_fill_study(const MarkerTake& take, const capture::SegmentGroups& groups) {
@@ -55,6 +56,9 @@ inline std::vector<GapFillStudyRow> run_gap_fill_study(const MarkerTake& take, c
         add("linear", trials, [](MarkerTake& t, std::size_t m) { linear_fill_marker(t, m); });
         add("spline", trials, [](MarkerTake& t, std::size_t m) { cubic_spline_fill_marker(t, m); });
         add("rigid", with_mates, [&](MarkerTake& t, std::size_t m) { rigid_segment_fill_marker(t, m, resolved); });
+        RigidSegmentFillOptions one_set;  // the best-rehearsed mate set alone (session 4's fill)
+        one_set.mate_sets = 1;
+        add("rigid-one-set", with_mates, [&](MarkerTake& t, std::size_t m) { rigid_segment_fill_marker(t, m, resolved, one_set); });
         RigidSegmentFillOptions straight;
         straight.local_fill = LocalFill::linear;
         add("rigid-linear", with_mates, [&](MarkerTake& t, std::size_t m) { rigid_segment_fill_marker(t, m, resolved, straight); });

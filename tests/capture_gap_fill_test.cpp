@@ -22,6 +22,7 @@
 #include "src/capture/rigid_fit.hpp"
 #include "src/capture/rigid_segment_fill.hpp"
 #include "src/capture/rts_gap_fill.hpp"
+#include "src/capture/segment_mates.hpp"
 
 using namespace mimic;
 using namespace mimic::capture;
@@ -340,6 +341,44 @@ TEST(RigidSegmentFill, SkipsNonRigidReferences) {
     EXPECT_EQ(rigid_segment_fill(take, {{"A", "B", "D", "C"}}, o).filled, 20u);
 }
 
+TEST(SegmentMates, RanksEveryMateSetByItsRehearsal) {
+    // D's rigid mates are A, B, C; E moves on its own. Sets of 3..4 from {A, B, C, E}: five.
+    const MarkerTake take = rigid_body_take(300, 100.0);
+    const auto sets = rank_mate_sets_by_prediction(take, 3, {0, 1, 2, 4}, 100, 150, 50, 3, 4);
+    ASSERT_EQ(sets.size(), 5u);
+    EXPECT_EQ(sets.front().mates, (std::vector<std::size_t>{0, 1, 2}));
+    EXPECT_LT(sets.front().prediction_rms_m, 1e-9);  // rigid: the rehearsal is exact
+    for (std::size_t i = 1; i < sets.size(); ++i) {
+        EXPECT_LE(sets[i - 1].prediction_rms_m, sets[i].prediction_rms_m);
+        EXPECT_GT(sets[i].prediction_rms_m, 1e-3);  // every other set holds E
+    }
+    EXPECT_EQ(choose_mates_by_prediction(take, 3, {0, 1, 2, 4}, 100, 150, 50, 3, 4).mates, sets.front().mates);
+}
+
+TEST(RigidSegmentFill, AveragedMateSetsStayExactOnARigidBody) {
+    // Six markers on one tumbling body: the lost one has five mates, so the 4 best-rehearsed sets
+    // of 3-4 all carry it exactly, and so does their weighted average.
+    const std::size_t frames = 400;
+    MarkerTake truth({"A", "B", "C", "D", "E", "F"}, 100.0, frames);
+    const Eigen::Vector3d local[6] = {{0.0, 0.0, 0.0},  {0.1, 0.0, 0.0},    {0.0, 0.12, 0.0},
+                                      {0.03, 0.04, 0.09}, {-0.05, 0.02, 0.04}, {0.06, -0.03, -0.05}};
+    for (std::size_t f = 0; f < frames; ++f) {
+        const double t = double(f) / 100.0;
+        Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+        T.linear() = (Eigen::AngleAxisd(1.5 * t, Eigen::Vector3d::UnitZ()) *
+                      Eigen::AngleAxisd(0.4 * std::sin(3.0 * t), Eigen::Vector3d::UnitX()))
+                         .toRotationMatrix();
+        T.translation() = Eigen::Vector3d(0.5 * t, 0.2 * std::sin(2.0 * t), 1.0);
+        for (std::size_t m = 0; m < 6; ++m) truth.at(f, m) = T * local[m];
+    }
+    MarkerTake take = truth;
+    cut(take, 3, 100, 150);
+    RigidSegmentFillOptions o;
+    o.mate_sets = 4;
+    EXPECT_EQ(rigid_segment_fill(take, {{"A", "B", "C", "D", "E", "F"}}, o).filled, 150u);
+    EXPECT_LT(max_error(take, truth, 3, 100, 150), 1e-9);
+}
+
 // ---- Real takes: the study of issue 3 (the table in docs/capture-cleaning.md) ----
 
 namespace {
@@ -396,15 +435,18 @@ TEST(GapFillStudy, CmuWalk) {
     EXPECT_EQ(mimic::test::find_row(rows, 0.1, "rigid")->score.trials, 145u);  // 3 mates visible
     expect_temporal_targets(rows);
     // Rigid fill (mates chosen per gap from the data, the local track bridged by regression on the
-    // neighbours): 1.45 / 2.51 / 2.74 / 3.77 mm at 0.1 / 0.25 / 0.5 / 1 s. The 2 mm target holds
-    // at 0.1 s; beyond, a few trials whose truth holds a centimetre glitch of the capture (LFRM
-    // near frames 43 and 904, RBHD at 289) carry a fifth of the squared error. The straight local
+    // neighbours, averaged over the 4 best-rehearsed mate sets): 1.37 / 2.47 / 2.61 / 3.63 mm at
+    // 0.1 / 0.25 / 0.5 / 1 s (the best set alone: 1.45 / 2.51 / 2.74 / 3.77). The 2 mm target
+    // holds at 0.1 s; beyond, a few trials whose truth holds a centimetre excursion of the capture
+    // (LFRM near frames 845-905, RBHD at 289) carry a fifth of the squared error. The straight local
     // bridge (the fill before) is beaten from 0.25 s on (3.02 / 3.90 / 6.30 mm), the smoother on
-    // the same gaps at every length, by 24x at 1 s (89.8 mm).
-    EXPECT_LT(rms(rows, 0.1, "rigid"), 2e-3);
-    EXPECT_LT(rms(rows, 0.25, "rigid"), 2.8e-3);
-    EXPECT_LT(rms(rows, 0.5, "rigid"), 3.1e-3);
-    EXPECT_LT(rms(rows, 1.0, "rigid"), 4.1e-3);
+    // the same gaps at every length, by 25x at 1 s (89.8 mm).
+    EXPECT_LT(rms(rows, 0.1, "rigid"), 1.5e-3);
+    EXPECT_LT(rms(rows, 0.25, "rigid"), 2.7e-3);
+    EXPECT_LT(rms(rows, 0.5, "rigid"), 2.9e-3);
+    EXPECT_LT(rms(rows, 1.0, "rigid"), 3.9e-3);
+    for (double gap_s : mimic::test::kStudyGapsS)
+        EXPECT_LT(rms(rows, gap_s, "rigid"), rms(rows, gap_s, "rigid-one-set")) << gap_s << " s";
     for (double gap_s : {0.25, 0.5, 1.0}) EXPECT_LT(rms(rows, gap_s, "rigid"), 0.9 * rms(rows, gap_s, "rigid-linear"));
     EXPECT_LT(rms(rows, 1.0, "rigid"), 0.7 * rms(rows, 1.0, "rigid-linear"));
     for (double gap_s : mimic::test::kStudyGapsS) EXPECT_LT(rms(rows, gap_s, "rigid"), rms(rows, gap_s, "rts@rigid"));
@@ -425,14 +467,16 @@ TEST(GapFillStudy, PlugInGaitMovement) {
     EXPECT_EQ(mimic::test::find_row(rows, 0.1, "rts")->score.trials, 195u);
     EXPECT_EQ(mimic::test::find_row(rows, 0.1, "rigid")->score.trials, 105u);
     expect_temporal_targets(rows);
-    // Rigid fill: 0.23 / 1.16 / 1.99 / 2.42 mm at 0.1 / 0.25 / 0.5 / 1 s (the straight local
-    // bridge: 0.45 / 2.25 / 3.44 / 3.80 mm), where RTS is off by 5 cm on the same gaps at 1 s. The
-    // 2 mm target holds up to 0.5 s (1.99 mm); at 1 s the left wrist and the iliac spines, learnt from a
-    // 2.7 s take, miss by 4-6 mm.
-    EXPECT_LT(rms(rows, 0.1, "rigid"), 0.4e-3);
-    EXPECT_LT(rms(rows, 0.25, "rigid"), 1.4e-3);
-    EXPECT_LT(rms(rows, 0.5, "rigid"), 2.1e-3);
-    EXPECT_LT(rms(rows, 1.0, "rigid"), 2.7e-3);
+    // Rigid fill: 0.22 / 1.10 / 1.84 / 2.25 mm at 0.1 / 0.25 / 0.5 / 1 s (the best-rehearsed mate
+    // set alone: 0.23 / 1.16 / 1.99 / 2.42; the straight local bridge: 0.45 / 2.25 / 3.44 / 3.80
+    // mm), where RTS is off by 5 cm on the same gaps at 1 s. The 2 mm target holds up to 0.5 s;
+    // at 1 s the left wrist and the iliac spines, learnt from a 2.7 s take, miss by 4-6 mm.
+    EXPECT_LT(rms(rows, 0.1, "rigid"), 0.3e-3);
+    EXPECT_LT(rms(rows, 0.25, "rigid"), 1.25e-3);
+    EXPECT_LT(rms(rows, 0.5, "rigid"), 2.0e-3);
+    EXPECT_LT(rms(rows, 1.0, "rigid"), 2.45e-3);
+    for (double gap_s : {0.25, 0.5, 1.0})
+        EXPECT_LT(rms(rows, gap_s, "rigid"), rms(rows, gap_s, "rigid-one-set")) << gap_s << " s";
     for (double gap_s : mimic::test::kStudyGapsS)
         EXPECT_LT(rms(rows, gap_s, "rigid"), 0.7 * rms(rows, gap_s, "rigid-linear")) << gap_s << " s";
     for (double gap_s : {0.25, 0.5, 1.0}) EXPECT_LT(rms(rows, gap_s, "rigid"), rms(rows, gap_s, "rts@rigid"));
@@ -454,7 +498,7 @@ TEST(GapFillStudy, OneLongGapPerMarker) {
                 score.rms_m * 1e3, score.max_m * 1e3);
     EXPECT_EQ(score.trials, 29u);  // of 40 fully visible markers, 29 keep three profile mates
     EXPECT_EQ(score.unfilled, 0u);
-    EXPECT_LT(score.rms_m, 4.5e-3);  // 3.93 mm (the study: 3.77 mm on its 145 gaps of 1 s)
+    EXPECT_LT(score.rms_m, 4.3e-3);  // 3.82 mm (the study: 3.63 mm on its 145 gaps of 1 s)
 }
 
 TEST(GapFillRobustness, RandomMissingPatternsNeverCorruptMeasuredSamples) {

@@ -5,7 +5,8 @@
 //   - offline, per take: RTS fill + zero-phase Butterworth, against copying the take and against
 //     linear interpolation; reported as frames per second (items_per_second).
 //   - offline, per take: the rigid-segment fill of that gap in every marker, the local track
-//     bridged by regression on the neighbours (the default) against the straight bridge.
+//     bridged by regression on the neighbours (the default: averaged over 4 mate sets; and the one
+//     best-rehearsed set alone) against the straight bridge.
 // Input: cmu_02_05.c3d (1854 frames, 41 markers) with a 0.25 s gap cut in every marker, or a
 // synthetic take of the same size when the data is absent.
 #include <algorithm>
@@ -102,10 +103,11 @@ void BM_OfflineRtsZeroPhase(benchmark::State& state) {
 BENCHMARK(BM_OfflineRtsZeroPhase)->Unit(benchmark::kMicrosecond);
 
 // Every marker a candidate mate (the default), so the groups only need to name the markers.
-void rigid_fill_every_gap(benchmark::State& state, mimic::capture::LocalFill bridge) {
+void rigid_fill_every_gap(benchmark::State& state, mimic::capture::LocalFill bridge, std::size_t mate_sets = 0) {
     const MarkerTake& take = take_with_gaps();
     mimic::capture::RigidSegmentFillOptions options;
     options.local_fill = bridge;
+    if (mate_sets > 0) options.mate_sets = mate_sets;
     std::size_t filled = 0;
     for (auto _ : state) {
         MarkerTake work = take;
@@ -120,6 +122,12 @@ void BM_OfflineRigidStraightBridge(benchmark::State& state) {
     rigid_fill_every_gap(state, mimic::capture::LocalFill::linear);
 }
 BENCHMARK(BM_OfflineRigidStraightBridge)->Unit(benchmark::kMillisecond);
+
+// The regression bridge of the best-rehearsed mate set alone (no average over sets).
+void BM_OfflineRigidRegressionOneSet(benchmark::State& state) {
+    rigid_fill_every_gap(state, mimic::capture::LocalFill::regression, 1);
+}
+BENCHMARK(BM_OfflineRigidRegressionOneSet)->Unit(benchmark::kMillisecond);
 
 void BM_OfflineRigidRegressionBridge(benchmark::State& state) {
     rigid_fill_every_gap(state, mimic::capture::LocalFill::regression);
