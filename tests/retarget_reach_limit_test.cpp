@@ -8,6 +8,7 @@
 #include "src/retarget/frame_solver.hpp"
 #include "src/retarget/frame_targets.hpp"
 #include "src/retarget/reach_limit.hpp"
+#include "tests/hrp2_wrist_circles.hpp"
 
 namespace mimic::retarget {
 namespace {
@@ -58,28 +59,17 @@ struct Hrp2Run {
 // forward and up from where they hang (reachable: retarget_arm_reach_test.cpp), the offsets added to the
 // wrists' targets.
 Hrp2Run circles(bool limit, const Eigen::Vector3d& left_out, const Eigen::Vector3d& right_out) {
-    const RobotSetup setup = load_robot_setup("hrp2", "", "");
     FrameSolverOptions options;
     options.limit_wrist_reach = limit;
-    FrameSolver solver(setup, options);
-    Eigen::VectorXd q = setup.q_start;
-    solver.update(q);
-    const FrameTargets start = robot_features(setup, solver.data());
-    FrameTargets targets = start;
+    test::Hrp2WristCircles scene(options);
     Hrp2Run run;
-    run.q.resize(setup.model.nq, 240);
-    const double dt = 1.0 / 120.0;
+    run.q.resize(scene.setup.model.nq, 240);
     for (int k = 0; k < 240; ++k) {
-        const double t = k * dt;
-        const Eigen::Vector3d circle(0.02 * std::sin(2.0 * t), 0.0, 0.02 * (1.0 - std::cos(2.0 * t)));
-        targets.left_wrist.p = start.left_wrist.p + circle + left_out;
-        targets.right_wrist.p = start.right_wrist.p + circle + right_out;
-        const FrameSolveStats stats = solver.solve(targets, dt, q);
+        scene.place_wrists(k, left_out, right_out);
+        const FrameSolveStats stats = scene.solver.solve(scene.targets, scene.dt, scene.q);
         run.limited_frames += stats.left_reach_limited || stats.right_reach_limited;
-        run.q.col(k) = q;
-        const FrameTargets reached = robot_features(setup, solver.data());
-        if (k >= 120) run.worst_wrist_m = std::max({run.worst_wrist_m, (reached.left_wrist.p - targets.left_wrist.p).norm(),
-                                      (reached.right_wrist.p - targets.right_wrist.p).norm()});
+        run.q.col(k) = scene.q;
+        if (k >= 120) run.worst_wrist_m = std::max(run.worst_wrist_m, scene.worst_wrist_error());
     }
     return run;
 }
