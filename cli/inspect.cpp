@@ -1,6 +1,8 @@
 // mimic inspect FILE [--json]: what a capture file holds: format, processor, rate, frames,
-// duration, units; every marker with its missing fraction and longest gap; computed points
-// apart; for a skeleton take, its joint tree.
+// duration, units; every marker with its missing fraction, longest gap and the samples the file
+// itself says were filled (C3D residual 0); computed points apart; for a skeleton take, its joint
+// tree.
+#include <algorithm>
 #include <cstdio>
 #include <iomanip>
 #include <iostream>
@@ -32,6 +34,14 @@ nlohmann::json provenance_json(const Provenance& p) {
     return j;
 }
 
+// Samples of a marker that are there but not measured (a C3D residual of 0: the writing software
+// interpolated or filtered them).
+std::size_t filled_frames(const MarkerTake& take, std::size_t m) {
+    std::size_t n = 0;
+    for (std::size_t f = 0; f < take.frame_count(); ++f) n += take.visible(f, m) && take.filled(f, m);
+    return n;
+}
+
 nlohmann::json marker_take_json(const MarkerTake& take) {
     nlohmann::json j = provenance_json(take.provenance);
     j["rate_hz"] = take.rate_hz();
@@ -45,6 +55,7 @@ nlohmann::json marker_take_json(const MarkerTake& take) {
         markers.push_back({{"name", take.names()[m]},
                            {"missing_fraction", s.missing_fraction},
                            {"missing_frames", s.missing_frames},
+                           {"filled_frames", filled_frames(take, m)},
                            {"longest_gap_frames", s.longest_gap_frames},
                            {"longest_gap_s", take.rate_hz() > 0 ? double(s.longest_gap_frames) / take.rate_hz() : 0.0}});
     }
@@ -80,11 +91,14 @@ void print_marker_take(const MarkerTake& take, std::ostream& out) {
     out << "units      " << p.source_units << " (x" << p.to_metres << " to metres)\n";
     if (!take.subject.empty()) out << "subject    " << take.subject << "\n";
     out << "markers    " << take.marker_count() << "\n";
-    out << "  " << std::left << std::setw(24) << "name" << std::setw(10) << "missing" << "longest gap\n";
+    out << "  " << std::left << std::setw(24) << "name" << std::setw(10) << "missing" << std::setw(14) << "longest gap"
+        << "filled in file\n";
     for (std::size_t m = 0; m < take.marker_count(); ++m) {
         const MarkerGapStats s = gap_stats(take, m);
+        const double frames = double(std::max<std::size_t>(take.frame_count(), 1));
         out << "  " << std::setw(24) << take.names()[m] << std::setw(10) << percent(s.missing_fraction)
-            << s.longest_gap_frames << " frames\n";
+            << std::setw(14) << (std::to_string(s.longest_gap_frames) + " frames")
+            << percent(double(filled_frames(take, m)) / frames) << "\n";
     }
     out << std::right;
     if (!take.computed.names.empty()) {

@@ -177,6 +177,34 @@ bool residual_valid(double residual) {
     return std::trunc(residual) >= 0.0;
 }
 
+// A residual word of exactly 0 (no residual, no camera bit) says the coordinate "is the result of
+// modeling calculations, interpolation, or filtering" and not a measurement (C3D User Guide, "3D
+// point residuals"; the camera mask is cleared for the same reason, "Camera contribution mask").
+// It tells which samples a lab's software filled only in a track whose other samples carry their
+// measured residuals: a file written after filtering (or by a writer that stores 0 everywhere)
+// has no residual left to tell measurements from fills, and its samples are kept as measured.
+void mark_producer_fills(const std::vector<std::uint8_t>& zero_residual, const std::vector<std::uint8_t>& has_residuals,
+                         MarkerTake& take, std::vector<std::string>& warnings) {
+    const std::size_t markers = take.marker_count();
+    std::size_t samples = 0, tracks = 0;
+    for (std::size_t m = 0; m < markers; ++m) {
+        if (!has_residuals[m]) continue;
+        std::size_t here = 0;
+        for (std::size_t f = 0; f < take.frame_count(); ++f)
+            if (zero_residual[f * markers + m] && take.visible(f, m)) {
+                take.mark_filled(f, m);
+                ++here;
+            }
+        samples += here;
+        tracks += here > 0;
+    }
+    if (samples > 0)
+        warnings.push_back("residual 0 on " + std::to_string(samples) + " samples of " + std::to_string(tracks) +
+                           (tracks == 1 ? " marker" : " markers") +
+                           ": interpolated or filtered by the software that wrote the file; kept, marked filled, "
+                           "not used as measurements");
+}
+
 void read_analog(const Parameters& params, std::span<const std::uint8_t> bytes, std::size_t data_at,
                  std::size_t frame_bytes, std::size_t analog_at, std::size_t per_frame, std::size_t frames,
                  bool real_storage, double point_rate, MarkerTake& take) {
@@ -342,6 +370,8 @@ MarkerTake read_c3d_bytes(std::span<const std::uint8_t> bytes, const std::string
     std::size_t non_finite = 0, cortex = 0;
     double* positions = take.positions().data();
     const std::size_t marker_count = marker_names.size();
+    // Per marker sample: residual word 0; per marker: some sample carries a positive residual.
+    std::vector<std::uint8_t> zero_residual(frames * marker_count, 0), has_residuals(marker_count, 0);
     const std::size_t computed_count = computed.names.size();
     for (std::size_t f = 0; f < frames; ++f) {
         const std::uint8_t* p = bytes.data() + data_at + f * frame_bytes;
@@ -357,6 +387,10 @@ MarkerTake read_c3d_bytes(std::span<const std::uint8_t> bytes, const std::string
             double* out = marker_of[i] != SIZE_MAX ? positions + (f * marker_count + marker_of[i]) * 3
                                                    : computed.values.data() + (f * computed_count + computed_of[i]) * 3;
             if (!residual_valid(residual)) continue;  // stays NaN
+            if (marker_of[i] != SIZE_MAX) {
+                if (residual == 0.0) zero_residual[f * marker_count + marker_of[i]] = 1;
+                else has_residuals[marker_of[i]] = 1;
+            }
             if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z)) { ++non_finite; continue; }
             if (x == cortex_missing || y == cortex_missing || z == cortex_missing) { ++cortex; continue; }
             out[0] = x * factor[i], out[1] = y * factor[i], out[2] = z * factor[i];
@@ -368,6 +402,7 @@ MarkerTake read_c3d_bytes(std::span<const std::uint8_t> bytes, const std::string
     }
     if (non_finite > 0) warnings.push_back(std::to_string(non_finite) + " samples with non-finite coordinates marked missing");
     if (cortex > 0) warnings.push_back(std::to_string(cortex) + " samples with Cortex's 9999999 marked missing");
+    mark_producer_fills(zero_residual, has_residuals, take, warnings);
     take.computed = std::move(computed);
 
     read_analog(params, bytes, data_at, frame_bytes, 4 * points * word_bytes, analog_per_frame, frames, real_storage, rate, take);

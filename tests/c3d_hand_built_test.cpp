@@ -173,5 +173,38 @@ TEST(C3dHandBuilt, ParametersBeforeTheirGroupAndUnknownTypes) {
     EXPECT_TRUE(warned);
 }
 
+TEST(C3dHandBuilt, ZeroResidualsInAMeasuredTrackAreTheWritersFills) {
+    // Float storage, 2 points, 4 frames. A carries camera residuals (3994.0, 31700.0 as in CMU's
+    // files) except in frames 1 and 2, where the word is 0.0: interpolated by the software that
+    // wrote the file (C3D User Guide, "3D point residuals"). B is 0.0 throughout, as in a filtered
+    // or fully processed file: nothing tells its measurements from fills, so it stays measured.
+    Records r;
+    r.group(1, "POINT", "");
+    r.parameter(1, "SCALE", 4, {}, f32(-0.05f));
+    r.parameter(1, "FRAMES", 2, {}, i16(4));
+    r.parameter(1, "LABELS", -1, {1, 2}, {'A', 'B'});
+    const float a_residual[] = {3994.0f, 0.0f, 0.0f, 31700.0f};
+    Bytes data;
+    for (int f = 0; f < 4; ++f)
+        for (int m = 0; m < 2; ++m)
+            for (float v : {float(10 * f + m), -7.0f, 300.0f, m == 0 ? a_residual[f] : 0.0f}) {
+                const Bytes w = f32(v);
+                data.insert(data.end(), w.begin(), w.end());
+            }
+    const MarkerTake t = read_c3d_bytes(assemble(r, 1, 4, 100.0f, data), "fills.c3d");
+    ASSERT_EQ(t.frame_count(), 4u);
+    EXPECT_FALSE(t.filled(0, 0));
+    EXPECT_TRUE(t.filled(1, 0));
+    EXPECT_TRUE(t.filled(2, 0));
+    EXPECT_FALSE(t.filled(3, 0));
+    EXPECT_TRUE(t.visible(1, 0));
+    EXPECT_DOUBLE_EQ(t.at(1, 0).x(), 0.010);
+    for (std::size_t f = 0; f < 4; ++f) EXPECT_FALSE(t.filled(f, 1));
+    ASSERT_EQ(t.provenance.warnings.size(), 1u);
+    EXPECT_EQ(t.provenance.warnings[0],
+              "residual 0 on 2 samples of 1 marker: interpolated or filtered by the software that wrote the file; "
+              "kept, marked filled, not used as measurements");
+}
+
 }  // namespace
 }  // namespace mimic

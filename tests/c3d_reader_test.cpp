@@ -61,7 +61,10 @@ TEST(C3dReader, CmuTakeWithSubjectPrefix) {
     EXPECT_EQ(t.provenance.to_metres, 0.001);
     EXPECT_EQ(t.provenance.metadata.at("subject"), "TakeoMonday");
     EXPECT_EQ(t.provenance.metadata.at("subject_prefix"), "TakeoMonday:");
-    EXPECT_TRUE(t.provenance.warnings.empty());
+    ASSERT_EQ(t.provenance.warnings.size(), 1u);
+    EXPECT_EQ(t.provenance.warnings[0],
+              "residual 0 on 550 samples of 8 markers: interpolated or filtered by the software that wrote the file; "
+              "kept, marked filled, not used as measurements");
 
     // Offset 6144 (frame 0, RBWT): d5bd1ec3 963a0544 9adb7944 00a07945
     //   = -158.7415313720703, 532.9154052734375, 999.4312744140625, residual 3994.0.
@@ -86,6 +89,25 @@ TEST(C3dReader, CmuTakeWithSubjectPrefix) {
     std::size_t missing = 0;
     for (std::size_t m = 0; m < t.marker_count(); ++m) missing += gap_stats(t, m).missing_frames;
     EXPECT_EQ(missing, 3u);  // every other sample of the take has a non-negative residual
+
+    // The CMU lab's own fills: residual word 0 (no residual, no camera) inside tracks whose other
+    // samples carry residuals. LFRM (marker 6) from frame 846 to 895: offset 6144 + 846 * 656 +
+    // 6 * 16 + 12 holds 0.0, frame 845's word 7880.0 (camera mask 30, residual 10.0 mm).
+    const int lfrm = t.find("LFRM");
+    ASSERT_EQ(lfrm, 6);
+    EXPECT_FALSE(t.filled(845, 6));
+    EXPECT_TRUE(t.filled(846, 6));
+    EXPECT_TRUE(t.filled(895, 6));
+    EXPECT_FALSE(t.filled(896, 6));
+    EXPECT_TRUE(t.visible(870, 6));  // kept: the lab's estimate, not a missing sample
+    std::size_t filled = 0, lfwt = 0, rbhd = 0;
+    for (std::size_t f = 0; f < t.frame_count(); ++f)
+        for (std::size_t m = 0; m < t.marker_count(); ++m) filled += t.filled(f, m);
+    for (std::size_t f = 0; f < t.frame_count(); ++f) lfwt += t.filled(f, std::size_t(t.find("LFWT")));
+    for (std::size_t f = 255; f < 289; ++f) rbhd += t.filled(f, std::size_t(t.find("RBHD")));
+    EXPECT_EQ(filled, 550u);
+    EXPECT_EQ(lfwt, 310u);  // the longest: frames 1281-1500
+    EXPECT_EQ(rbhd, 34u);
 }
 
 TEST(C3dReader, PlugInGaitMovementKeepsComputedPointsApart) {

@@ -379,6 +379,32 @@ TEST(RigidSegmentFill, AveragedMateSetsStayExactOnARigidBody) {
     EXPECT_LT(max_error(take, truth, 3, 100, 150), 1e-9);
 }
 
+TEST(GapFillEvaluation, StudyGapsAreCutOnlyFromMeasuredSamples) {
+    // Marker 0 carries the writer's own fill over frames 100-199 (a C3D residual of 0, read as
+    // `filled`) and marker 1 is filled over all but 20 frames: the truth there is an interpolation,
+    // so no study gap may remove it. Gaps of 30 frames, 12 frames of margin.
+    MarkerTake take = mimic::test::smooth_take(3, 120.0, 300);
+    for (std::size_t f = 100; f < 200; ++f) take.mark_filled(f, 0);
+    for (std::size_t f = 20; f < 300; ++f) take.mark_filled(f, 1);
+    const auto trials = plan_gap_trials(take, {0, 1, 2}, 30, 50, 12, 7);
+    std::size_t per_marker[3] = {0, 0, 0}, before = 0, after = 0;
+    for (const auto& t : trials) {
+        ++per_marker[t.marker];
+        for (std::size_t f = t.first; f < t.first + t.count; ++f) ASSERT_FALSE(take.filled(f, t.marker)) << f;
+        if (t.marker == 0) (t.first + t.count <= 100 ? before : after) += 1;
+    }
+    EXPECT_EQ(per_marker[0], 50u);
+    EXPECT_GT(before, 5u);  // both measured stretches are drawn from
+    EXPECT_GT(after, 5u);
+    EXPECT_EQ(per_marker[1], 0u);  // frames 12-19 leave no 30-frame stretch: given up, not looped on
+    EXPECT_EQ(per_marker[2], 50u);
+    // A take without fills draws exactly as before: the same stream, no redraw.
+    const MarkerTake clean = mimic::test::smooth_take(3, 120.0, 300);
+    const auto plain = plan_gap_trials(clean, {2}, 30, 50, 12, 7);
+    std::mt19937_64 rng(7);
+    for (std::size_t k = 0; k < plain.size(); ++k) EXPECT_EQ(plain[k].first, 12 + std::size_t(rng() % (300 - 30 - 24 + 1)));
+}
+
 // ---- Real takes: the study of issue 3 (the table in docs/capture-cleaning.md) ----
 
 namespace {
@@ -435,16 +461,16 @@ TEST(GapFillStudy, CmuWalk) {
     EXPECT_EQ(mimic::test::find_row(rows, 0.1, "rigid")->score.trials, 145u);  // 3 mates visible
     expect_temporal_targets(rows);
     // Rigid fill (mates chosen per gap from the data, the local track bridged by regression on the
-    // neighbours, averaged over the 4 best-rehearsed mate sets): 1.37 / 2.47 / 2.61 / 3.63 mm at
-    // 0.1 / 0.25 / 0.5 / 1 s (the best set alone: 1.45 / 2.51 / 2.74 / 3.77). The 2 mm target
-    // holds at 0.1 s; beyond, a few trials whose truth holds a centimetre excursion of the capture
-    // (LFRM near frames 845-905, RBHD at 289) carry a fifth of the squared error. The straight local
-    // bridge (the fill before) is beaten from 0.25 s on (3.02 / 3.90 / 6.30 mm), the smoother on
-    // the same gaps at every length, by 25x at 1 s (89.8 mm).
+    // neighbours, averaged over the 4 best-rehearsed mate sets): 1.35 / 2.15 / 2.43 / 2.90 mm at
+    // 0.1 / 0.25 / 0.5 / 1 s (the best set alone: 1.40 / 2.22 / 2.60 / 3.31). The gaps are cut
+    // from measured samples only: the 550 samples the CMU lab filled itself (C3D residual 0) are
+    // no truth (with them in the truth: 1.37 / 2.47 / 2.61 / 3.63). The straight local bridge (the
+    // fill before) is beaten from 0.25 s on (2.82 / 3.98 / 6.37 mm), the smoother on the same gaps
+    // at every length, by 30x at 1 s (91.2 mm).
     EXPECT_LT(rms(rows, 0.1, "rigid"), 1.5e-3);
-    EXPECT_LT(rms(rows, 0.25, "rigid"), 2.7e-3);
-    EXPECT_LT(rms(rows, 0.5, "rigid"), 2.9e-3);
-    EXPECT_LT(rms(rows, 1.0, "rigid"), 3.9e-3);
+    EXPECT_LT(rms(rows, 0.25, "rigid"), 2.4e-3);
+    EXPECT_LT(rms(rows, 0.5, "rigid"), 2.7e-3);
+    EXPECT_LT(rms(rows, 1.0, "rigid"), 3.2e-3);
     for (double gap_s : mimic::test::kStudyGapsS)
         EXPECT_LT(rms(rows, gap_s, "rigid"), rms(rows, gap_s, "rigid-one-set")) << gap_s << " s";
     for (double gap_s : {0.25, 0.5, 1.0}) EXPECT_LT(rms(rows, gap_s, "rigid"), 0.9 * rms(rows, gap_s, "rigid-linear"));
@@ -498,7 +524,7 @@ TEST(GapFillStudy, OneLongGapPerMarker) {
                 score.rms_m * 1e3, score.max_m * 1e3);
     EXPECT_EQ(score.trials, 29u);  // of 40 fully visible markers, 29 keep three profile mates
     EXPECT_EQ(score.unfilled, 0u);
-    EXPECT_LT(score.rms_m, 4.3e-3);  // 3.82 mm (the study: 3.63 mm on its 145 gaps of 1 s)
+    EXPECT_LT(score.rms_m, 2.9e-3);  // 2.56 mm (the study: 2.90 mm on its 145 gaps of 1 s)
 }
 
 TEST(GapFillRobustness, RandomMissingPatternsNeverCorruptMeasuredSamples) {

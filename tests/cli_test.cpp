@@ -31,6 +31,21 @@ TEST(CliInspect, C3dJsonListsMarkersAndComputedPointsApart) {
     EXPECT_EQ(j["units"], "mm");
 }
 
+TEST(CliInspect, SaysWhichSamplesTheFileItselfFilled) {
+    // CMU 02_05: the lab's own fills carry a C3D residual of 0 (LFRM: 141 of 1854 frames, 7.6%);
+    // the Plug-in Gait trial is processed throughout (residual 0 everywhere: no fill is told apart).
+    MIMIC_REQUIRE_FILE(path, mimic::test::data_file("mocap/cmu_02_05.c3d"));
+    std::string out;
+    ASSERT_EQ(run_command(quoted(cli_path()) + " inspect " + quoted(path), &out), 0) << out;
+    EXPECT_NE(out.find("  LFRM                    0.0%      0 frames      7.6%\n"), std::string::npos) << out;
+    EXPECT_NE(out.find("warning    residual 0 on 550 samples of 8 markers"), std::string::npos) << out;
+    ASSERT_EQ(run_command(quoted(cli_path()) + " inspect --json " + quoted(path) + " 2>/dev/null", &out), 0) << out;
+    const auto j = nlohmann::json::parse(out);
+    EXPECT_EQ(j["markers"][6]["name"], "LFRM");
+    EXPECT_EQ(j["markers"][6]["filled_frames"], 141);
+    EXPECT_EQ(j["markers"][0]["filled_frames"], 0);
+}
+
 TEST(CliInspect, TextForABvhTakeShowsTheJointTree) {
     MIMIC_REQUIRE_FILE(path, mimic::test::debian_bvh("01_01.bvh"));
     std::string out;

@@ -6,6 +6,11 @@
 
 namespace mimic::capture {
 
+namespace {
+// Draws per trial before a marker with no measured stretch of the gap's length is given up.
+constexpr int kMaxDraws = 1000;
+}  // namespace
+
 std::vector<std::size_t> fully_visible_markers(const MarkerTake& take) {
     std::vector<std::size_t> out;
     for (std::size_t m = 0; m < take.marker_count(); ++m) {
@@ -23,9 +28,19 @@ std::vector<GapTrial> plan_gap_trials(const MarkerTake& take, const std::vector<
     if (gap_frames == 0 || take.frame_count() < gap_frames + 2 * margin) return trials;
     const std::uint64_t positions = take.frame_count() - gap_frames - 2 * margin + 1;
     std::mt19937_64 rng(seed);
+    auto measured_throughout = [&](std::size_t m, std::size_t first) {
+        for (std::size_t f = first; f < first + gap_frames; ++f)
+            if (!take.visible(f, m) || take.filled(f, m)) return false;
+        return true;
+    };
     for (std::size_t m : markers)
         for (std::size_t k = 0; k < per_marker; ++k)
-            trials.push_back({m, margin + std::size_t(rng() % positions), gap_frames});
+            for (int draw = 0; draw < kMaxDraws; ++draw) {
+                const std::size_t first = margin + std::size_t(rng() % positions);
+                if (!measured_throughout(m, first)) continue;
+                trials.push_back({m, first, gap_frames});
+                break;
+            }
     return trials;
 }
 

@@ -37,8 +37,12 @@ using MarkerFiller = std::function<void(MarkerTake& take, std::size_t marker)>;
 std::vector<std::size_t> fully_visible_markers(const MarkerTake& take);
 
 // `per_marker` gaps of `gap_frames` for each marker, each with at least `margin` frames on both
-// sides, placed uniformly at random. Reproducible: std::mt19937_64 (its output is fixed by the
-// C++ standard) mapped to a start frame by modulo, no implementation-defined distribution.
+// sides, placed uniformly at random over the stretches where the marker is measured: a draw whose
+// gap would remove a sample the file itself filled (MarkerTake::filled, e.g. a C3D residual of 0)
+// or a missing one is drawn again, since the truth there is somebody's interpolation, not a
+// measurement (up to 1000 draws per trial; a marker with no such stretch gets fewer trials).
+// Reproducible: std::mt19937_64 (its output is fixed by the C++ standard) mapped to a start frame
+// by modulo, no implementation-defined distribution.
 std::vector<GapTrial> plan_gap_trials(const MarkerTake& take, const std::vector<std::size_t>& markers,
                                       std::size_t gap_frames, std::size_t per_marker, std::size_t margin,
                                       std::uint64_t seed);
