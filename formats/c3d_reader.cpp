@@ -199,10 +199,9 @@ void mark_producer_fills(const std::vector<std::uint8_t>& zero_residual, const s
         tracks += here > 0;
     }
     if (samples > 0)
-        warnings.push_back("residual 0 on " + std::to_string(samples) + " samples of " + std::to_string(tracks) +
+        warnings.push_back(std::to_string(samples) + " samples of " + std::to_string(tracks) +
                            (tracks == 1 ? " marker" : " markers") +
-                           ": interpolated or filtered by the software that wrote the file; kept, marked filled, "
-                           "not used as measurements");
+                           " filled by the file's writer (residual 0): kept but not used as measurements");
 }
 
 void read_analog(const Parameters& params, std::span<const std::uint8_t> bytes, std::size_t data_at,

@@ -232,7 +232,10 @@ TEST(CliBatch, RefusedCommandLinesExitWithStatusTwo) {
     const auto rows = split_lines(slurp((root / "out" / "summary.csv").string()));
     ASSERT_EQ(rows.size(), 2u);
     // Performer 1.741 m scaled by 1.539 / 1.741 = 0.8840.
-    EXPECT_EQ(rows[1], "0," + cmu + ",cmu_02_05,ok,1854,15.442,,cmu41,1.0000,1.7410,0.8840");
+    // The reader's one warning: the CMU lab's own fills (C3D residual 0), kept but not measurements.
+    EXPECT_EQ(rows[1], "0," + cmu +
+                           ",cmu_02_05,ok,1854,15.442,550 samples of 8 markers filled by the file's writer (residual 0): "
+                           "kept but not used as measurements,cmu41,1.0000,1.7410,0.8840");
     fs::remove_all(root);
 }
 

@@ -202,8 +202,7 @@ TEST(C3dHandBuilt, ZeroResidualsInAMeasuredTrackAreTheWritersFills) {
     for (std::size_t f = 0; f < 4; ++f) EXPECT_FALSE(t.filled(f, 1));
     ASSERT_EQ(t.provenance.warnings.size(), 1u);
     EXPECT_EQ(t.provenance.warnings[0],
-              "residual 0 on 2 samples of 1 marker: interpolated or filtered by the software that wrote the file; "
-              "kept, marked filled, not used as measurements");
+              "2 samples of 1 marker filled by the file's writer (residual 0): kept but not used as measurements");
 }
 
 }  // namespace

@@ -63,8 +63,7 @@ TEST(C3dReader, CmuTakeWithSubjectPrefix) {
     EXPECT_EQ(t.provenance.metadata.at("subject_prefix"), "TakeoMonday:");
     ASSERT_EQ(t.provenance.warnings.size(), 1u);
     EXPECT_EQ(t.provenance.warnings[0],
-              "residual 0 on 550 samples of 8 markers: interpolated or filtered by the software that wrote the file; "
-              "kept, marked filled, not used as measurements");
+              "550 samples of 8 markers filled by the file's writer (residual 0): kept but not used as measurements");
 
     // Offset 6144 (frame 0, RBWT): d5bd1ec3 963a0544 9adb7944 00a07945
     //   = -158.7415313720703, 532.9154052734375, 999.4312744140625, residual 3994.0.

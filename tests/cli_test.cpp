@@ -38,7 +38,7 @@ TEST(CliInspect, SaysWhichSamplesTheFileItselfFilled) {
     std::string out;
     ASSERT_EQ(run_command(quoted(cli_path()) + " inspect " + quoted(path), &out), 0) << out;
     EXPECT_NE(out.find("  LFRM                    0.0%      0 frames      7.6%\n"), std::string::npos) << out;
-    EXPECT_NE(out.find("warning    residual 0 on 550 samples of 8 markers"), std::string::npos) << out;
+    EXPECT_NE(out.find("warning    550 samples of 8 markers filled by the file's writer (residual 0)"), std::string::npos) << out;
     ASSERT_EQ(run_command(quoted(cli_path()) + " inspect --json " + quoted(path) + " 2>/dev/null", &out), 0) << out;
     const auto j = nlohmann::json::parse(out);
     EXPECT_EQ(j["markers"][6]["name"], "LFRM");
