@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "butterworth.hpp"
+#include "centroid_frame_bridge.hpp"
 #include "gap_runs.hpp"
 #include "interpolation_gap_fill.hpp"
 #include "rigid_fit.hpp"
@@ -242,15 +243,26 @@ std::size_t fill_by_mate_ensemble(MarkerTake& take, std::size_t marker, const st
     const auto len = Eigen::Index(end - first);
     Eigen::Matrix3Xd sum = Eigen::Matrix3Xd::Zero(3, len);
     Eigen::RowVectorXd weight = Eigen::RowVectorXd::Zero(len);
-    for (std::size_t s = 0; s < count; ++s) {
-        const LabBridge b = regression_bridge(take, marker, sets[s].mates, first, end, w0, w1, options);
-        const double e = std::max(b.validation_rms_m, 1e-5);  // 10 um floor: no infinite weight
+    auto add = [&](const Eigen::Matrix3Xd& lab, double validation_rms_m) {
+        const double e = std::max(validation_rms_m, 1e-5);  // 10 um floor: no infinite weight
         const double w = 1.0 / (e * e);
         for (Eigen::Index i = 0; i < len; ++i) {
-            if (!b.lab.col(i).allFinite()) continue;
-            sum.col(i) += w * b.lab.col(i);
+            if (!lab.col(i).allFinite()) continue;
+            sum.col(i) += w * lab.col(i);
             weight[i] += w;
         }
+    };
+    for (std::size_t s = 0; s < count; ++s) {
+        const LabBridge b = regression_bridge(take, marker, sets[s].mates, first, end, w0, w1, options);
+        add(b.lab, b.validation_rms_m);
+    }
+    if (options.centroid_frame_member && !sets.empty()) {
+        const auto& mates = sets.front().mates;
+        auto neighbours = regression_neighbours(take, marker, mates, first, end, w0, w1, options.max_neighbours);
+        neighbours.insert(neighbours.begin(), mates.begin(), mates.end());
+        const CentroidFrameBridge b =
+            bridge_in_centroid_frame(take, marker, mates, neighbours, first, end, w0, w1, options.regression);
+        add(b.lab, b.validation_rms_m);
     }
     Eigen::Matrix3Xd lab = Eigen::Matrix3Xd::Constant(3, len, std::numeric_limits<double>::quiet_NaN());
     for (Eigen::Index i = 0; i < len; ++i)

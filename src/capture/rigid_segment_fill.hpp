@@ -69,6 +69,10 @@ struct RigidSegmentFillOptions {
     double max_fit_rms_m = 0.05;
     // Gaps shorter than this are left to the temporal fills. 0: every gap.
     double min_gap_s = 0.0;
+    // regression with mate_sets > 1: one more member of the average, the marker bridged relative
+    // to the best-rehearsed set's centroid, regressed on those mates and the neighbours
+    // (centroid_frame_bridge.hpp): its errors are not the mates' frame rotation's.
+    bool centroid_frame_member = true;
 };
 
 // Segment groups as marker indices into one take.
