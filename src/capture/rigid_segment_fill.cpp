@@ -243,26 +243,32 @@ std::size_t fill_by_mate_ensemble(MarkerTake& take, std::size_t marker, const st
     const auto len = Eigen::Index(end - first);
     Eigen::Matrix3Xd sum = Eigen::Matrix3Xd::Zero(3, len);
     Eigen::RowVectorXd weight = Eigen::RowVectorXd::Zero(len);
-    auto add = [&](const Eigen::Matrix3Xd& lab, double validation_rms_m) {
-        const double e = std::max(validation_rms_m, 1e-5);  // 10 um floor: no infinite weight
+    constexpr double kFloor = 1e-5;  // 10 um: no infinite weight
+    double best = std::numeric_limits<double>::infinity();
+    auto add = [&](const Eigen::Matrix3Xd& lab, double validation_rms_m, bool where_bridged) {
+        const double e = std::max(validation_rms_m, kFloor);
         const double w = 1.0 / (e * e);
         for (Eigen::Index i = 0; i < len; ++i) {
-            if (!lab.col(i).allFinite()) continue;
+            if (!lab.col(i).allFinite() || (where_bridged && !(weight[i] > 0.0))) continue;
             sum.col(i) += w * lab.col(i);
             weight[i] += w;
         }
     };
     for (std::size_t s = 0; s < count; ++s) {
         const LabBridge b = regression_bridge(take, marker, sets[s].mates, first, end, w0, w1, options);
-        add(b.lab, b.validation_rms_m);
+        add(b.lab, b.validation_rms_m, false);
+        best = std::min(best, b.validation_rms_m);
     }
-    if (options.centroid_frame_member && !sets.empty()) {
+    // The centroid member covers the mates' frame turning wrong (skin sliding under the mates):
+    // where a set rehearses at the floor the mates are rigid with the marker and need no second
+    // opinion; it fills only frames a set bridged (whose mates fit a rigid pose, max_fit_rms_m).
+    if (options.centroid_frame_member && !sets.empty() && best > kFloor) {
         const auto& mates = sets.front().mates;
         auto neighbours = regression_neighbours(take, marker, mates, first, end, w0, w1, options.max_neighbours);
         neighbours.insert(neighbours.begin(), mates.begin(), mates.end());
         const CentroidFrameBridge b =
             bridge_in_centroid_frame(take, marker, mates, neighbours, first, end, w0, w1, options.regression);
-        add(b.lab, b.validation_rms_m);
+        add(b.lab, b.validation_rms_m, true);
     }
     Eigen::Matrix3Xd lab = Eigen::Matrix3Xd::Constant(3, len, std::numeric_limits<double>::quiet_NaN());
     for (Eigen::Index i = 0; i < len; ++i)
