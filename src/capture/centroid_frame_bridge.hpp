@@ -12,7 +12,7 @@
 // themselves as seen from the centroid (linear in them over the training window). Its errors
 // therefore come from another source than the mates' frame bridges' and the 1 / (validation
 // error)^2 average gains from it: on the issue-3 study it cuts the rigid fill's slow drift by
-// 0.03-0.08 mm at every gap length on both takes (docs/capture-cleaning.md).
+// 0.01-0.08 mm at every gap length on both takes (docs/capture-cleaning.md).
 // Gløersen & Federolf (PLoS ONE 11(3) e0152616, 2016) regress in the lab frame; the lab frame is
 // this one without the centroid, and it gains less (CMU about the same, Plug-in Gait none).
 #pragma once
