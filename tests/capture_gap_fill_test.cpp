@@ -298,7 +298,9 @@ TEST(RigidSegmentFill, RebuildsAMarkerFromThreeMates) {
     MarkerTake take = truth;
     cut(take, 3, 100, 150);  // 1.5 s: far beyond what a temporal fill can bridge
     cut(take, 0, 0, 20);     // at the start: rigid fill does not care
-    const auto report = rigid_segment_fill(take, {{"A", "B", "C", "D"}, {"D", "E", "Nope"}});
+    RigidSegmentFillOptions per_frame;  // exact on a rigid body (the smoothed pose is not: see below)
+    per_frame.pose_cutoff_hz = 0.0;
+    const auto report = rigid_segment_fill(take, {{"A", "B", "C", "D"}, {"D", "E", "Nope"}}, per_frame);
     EXPECT_EQ(report.filled, 170u);
     ASSERT_EQ(report.unknown_markers.size(), 1u);
     EXPECT_EQ(report.unknown_markers[0], "Nope");
@@ -312,7 +314,9 @@ TEST(RigidSegmentFill, NeedsThreeMeasuredMates) {
     MarkerTake take = truth;
     cut(take, 3, 50, 50);
     cut(take, 2, 60, 10);  // frames 60-69: D and C lost, only A, B measured: rotation about AB unknown
-    const auto report = rigid_segment_fill(take, {{"A", "B", "C", "D"}});
+    RigidSegmentFillOptions per_frame;
+    per_frame.pose_cutoff_hz = 0.0;
+    const auto report = rigid_segment_fill(take, {{"A", "B", "C", "D"}}, per_frame);
     EXPECT_EQ(report.filled, 40u);  // D in 50-59 and 70-99; C (mates A, B only) not at all
     EXPECT_FALSE(take.visible(65, 3));
     EXPECT_FALSE(take.visible(65, 2));
@@ -375,8 +379,71 @@ TEST(RigidSegmentFill, AveragedMateSetsStayExactOnARigidBody) {
     cut(take, 3, 100, 150);
     RigidSegmentFillOptions o;
     o.mate_sets = 4;
+    o.pose_cutoff_hz = 0.0;
     EXPECT_EQ(rigid_segment_fill(take, {{"A", "B", "C", "D", "E", "F"}}, o).filled, 150u);
     EXPECT_LT(max_error(take, truth, 3, 100, 150), 1e-9);
+}
+
+namespace {
+
+// Six markers on one tumbling body (as above) over 1200 frames at 120 Hz; the lost marker D sits
+// 0.3 m from the others (a long lever arm); the others carry white noise of `sigma_m` per axis.
+MarkerTake noisy_rigid_body_take(double sigma_m, MarkerTake* truth) {
+    const std::size_t frames = 1200;
+    MarkerTake take({"A", "B", "C", "D", "E", "F"}, 120.0, frames);
+    const Eigen::Vector3d local[6] = {{0.0, 0.0, 0.0},  {0.1, 0.0, 0.0},   {0.0, 0.12, 0.0},
+                                      {0.05, 0.05, 0.3}, {-0.05, 0.02, 0.04}, {0.06, -0.03, -0.05}};
+    std::mt19937_64 rng(11);
+    std::normal_distribution<double> noise(0.0, sigma_m);
+    for (std::size_t f = 0; f < frames; ++f) {
+        const double t = double(f) / 120.0;
+        Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+        T.linear() = (Eigen::AngleAxisd(1.5 * t, Eigen::Vector3d::UnitZ()) *
+                      Eigen::AngleAxisd(0.4 * std::sin(3.0 * t), Eigen::Vector3d::UnitX()))
+                         .toRotationMatrix();
+        T.translation() = Eigen::Vector3d(0.5 * t, 0.2 * std::sin(2.0 * t), 1.0);
+        for (std::size_t m = 0; m < 6; ++m) {
+            truth->at(f, m) = T * local[m];
+            take.at(f, m) = truth->at(f, m);
+            if (m != 3) take.at(f, m) += Eigen::Vector3d(noise(rng), noise(rng), noise(rng));
+        }
+    }
+    return take;
+}
+
+double rms_error(const MarkerTake& a, const MarkerTake& truth, std::size_t marker, std::size_t first, std::size_t count) {
+    double se = 0.0;
+    for (std::size_t f = first; f < first + count; ++f) se += (a.at(f, marker) - truth.at(f, marker)).squaredNorm();
+    return std::sqrt(se / double(count));
+}
+
+}  // namespace
+
+TEST(RigidSegmentFill, SmoothedPoseKeepsTheMatesJitterOutOfTheFill) {
+    // The per-frame fit of noisy mates tilts the frame by noise / (mate spread) every frame, and
+    // the 0.3 m lever arm carries that into the fill; the pose fitted to the mates' low-passed
+    // tracks (pose_cutoff_hz, 10 Hz by default) does not.
+    MarkerTake truth({"A", "B", "C", "D", "E", "F"}, 120.0, 1200);
+    const MarkerTake noisy = noisy_rigid_body_take(0.5e-3, &truth);
+    const SegmentGroups groups = {{"A", "B", "C", "D", "E", "F"}};
+    RigidSegmentFillOptions per_frame;
+    per_frame.pose_cutoff_hz = 0.0;
+    MarkerTake raw_fill = noisy, smooth_fill = noisy;
+    cut(raw_fill, 3, 500, 120);
+    cut(smooth_fill, 3, 500, 120);
+    EXPECT_EQ(rigid_segment_fill(raw_fill, groups, per_frame).filled, 120u);
+    EXPECT_EQ(rigid_segment_fill(smooth_fill, groups).filled, 120u);
+    const double raw = rms_error(raw_fill, truth, 3, 500, 120), smooth = rms_error(smooth_fill, truth, 3, 500, 120);
+    std::printf("1 s gap, 0.5 mm mate noise: per-frame pose %.3f mm, smoothed pose %.3f mm\n", raw * 1e3, smooth * 1e3);
+    EXPECT_GT(raw, 1.0e-3);
+    EXPECT_LT(smooth, 0.6 * raw);
+    // Without noise the smoothed pose costs next to nothing (the fill of a rigid body is exact
+    // with the per-frame fit, RebuildsAMarkerFromThreeMates).
+    MarkerTake clean = truth;
+    cut(clean, 3, 500, 120);
+    EXPECT_EQ(rigid_segment_fill(clean, groups).filled, 120u);
+    std::printf("noise-free: smoothed pose max error %.2e m\n", max_error(clean, truth, 3, 500, 120));
+    EXPECT_LT(max_error(clean, truth, 3, 500, 120), 0.01e-3);
 }
 
 // ---- Real takes: the study of issue 3 (the table in docs/capture-cleaning.md) ----

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <limits>
 #include <numbers>
+#include <random>
 
 #include <gtest/gtest.h>
 
@@ -52,6 +53,7 @@ TEST(LocalTrackRegression, FollowsASlideTheNeighbourEncodes) {
     // The straight bridge (no neighbour) misses the slide by millimetres over the cycle...
     LocalTrackRegressionOptions straight;
     straight.neighbour_counts = {0};
+    straight.edge_slope_decay_frames = {0.0};  // the straight line: no edge slopes either
     const double straight_rms = rms_error(bridge_local_track_by_regression(cut, first, end, straight).fill, expected);
     EXPECT_GT(straight_rms, 1.5e-3);
     // ...(3.18 mm) the regression on the shank marker follows it within 0.2 mm (0.14 mm: the map
@@ -110,4 +112,65 @@ TEST(LocalTrackRegression, OneSidedAndEmptyAndMissingNeighbour) {
     // Out-of-range gap bounds are clamped to the window.
     const auto clamped = bridge_local_track_by_regression(lost, 100, 10000);
     EXPECT_EQ(clamped.fill.cols(), 200);
+}
+
+TEST(LocalTrackRegression, EdgeSlopesFollowACurvingTrackAcrossAShortGap) {
+    // No neighbour knows anything: the target's local track curves (a 1.5 Hz, 6 mm slide), so
+    // across a 0.1 s gap the straight blend between the edges misses the bulge; the residual's
+    // slope at each edge, carried in and decaying, follows it. The cross-validation picks it.
+    LocalTracks t;
+    const Eigen::Index frames = 600;
+    t.target.resize(3, frames);
+    t.neighbours.assign(1, Eigen::Matrix3Xd(3, frames));
+    for (Eigen::Index f = 0; f < frames; ++f) {
+        const double s = double(f) / 120.0;
+        t.target.col(f) = Eigen::Vector3d(0.05 + 0.006 * std::sin(2.0 * std::numbers::pi * 1.5 * s), 0.07, -0.2);
+        t.neighbours[0].col(f) = Eigen::Vector3d(0.1, -0.05 + 0.001 * std::sin(7.0 * s), 0.3);
+    }
+    const LocalTracks truth = t;
+    const std::size_t first = 310, end = 322;  // 12 frames across the slide's steepest part
+    t.target.middleCols(first, end - first).setConstant(kNaN);
+    const Eigen::Matrix3Xd expected = truth.target.middleCols(first, end - first);
+    LocalTrackRegressionOptions no_slope;
+    no_slope.edge_slope_decay_frames = {0.0};
+    const double blend_rms = rms_error(bridge_local_track_by_regression(t, first, end, no_slope).fill, expected);
+    const LocalTrackBridge sloped = bridge_local_track_by_regression(t, first, end);
+    const double sloped_rms = rms_error(sloped.fill, expected);
+    std::printf("linear blend %.4f mm, edge slopes %.4f mm (tau %g frames, %zu edge frames)\n", blend_rms * 1e3,
+                sloped_rms * 1e3, sloped.edge_slope_decay_frames, sloped.edge_frames);
+    EXPECT_GT(blend_rms, 0.15e-3);  // 0.204 mm
+    EXPECT_LT(sloped_rms, 0.1e-3);  // 0.081 mm (tau 3 frames chosen)
+    EXPECT_LT(sloped_rms, 0.5 * blend_rms);
+    EXPECT_GT(sloped.edge_slope_decay_frames, 0.0);
+}
+
+TEST(LocalTrackRegression, EdgeSlopesAreDroppedWhereTheyDoNotRehearse) {
+    // A jittering local track (0.5 mm white noise on a still marker, as the CMU take's mates'
+    // fit gives): a slope fitted over six noisy frames is noise, carried into the gap it only adds
+    // error, the pseudo-gaps show it and the cross-validation keeps the plain blend (or at most a
+    // fast-decaying slope, whose error stays below the blend's plus 10%).
+    LocalTracks t;
+    const Eigen::Index frames = 1200;
+    t.target.resize(3, frames);
+    std::mt19937_64 rng(7);
+    std::normal_distribution<double> noise(0.0, 0.5e-3);
+    for (Eigen::Index f = 0; f < frames; ++f)
+        t.target.col(f) = Eigen::Vector3d(0.05 + noise(rng), 0.07 + noise(rng), -0.2 + noise(rng));
+    const LocalTracks truth = t;
+    const std::size_t first = 600, end = 720;
+    t.target.middleCols(first, end - first).setConstant(kNaN);
+    const Eigen::Matrix3Xd expected = truth.target.middleCols(first, end - first);
+    LocalTrackRegressionOptions no_slope;
+    no_slope.edge_slope_decay_frames = {0.0};
+    const double blend_rms = rms_error(bridge_local_track_by_regression(t, first, end, no_slope).fill, expected);
+    const LocalTrackBridge chosen = bridge_local_track_by_regression(t, first, end);
+    const double chosen_rms = rms_error(chosen.fill, expected);
+    LocalTrackRegressionOptions forced;
+    forced.edge_frames = {1};
+    forced.edge_slope_decay_frames = {20.0};
+    const double forced_rms = rms_error(bridge_local_track_by_regression(t, first, end, forced).fill, expected);
+    std::printf("blend %.3f mm, chosen %.3f mm (tau %g), slope forced (1 edge frame, tau 20) %.3f mm\n",
+                blend_rms * 1e3, chosen_rms * 1e3, chosen.edge_slope_decay_frames, forced_rms * 1e3);
+    EXPECT_GT(forced_rms, 1.2 * blend_rms);
+    EXPECT_LT(chosen_rms, 1.1 * blend_rms);
 }

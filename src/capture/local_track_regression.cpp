@@ -119,7 +119,7 @@ struct Prediction {
     Eigen::Vector3d at(std::size_t f) const { return y.col(Eigen::Index(f - lo)); }
 };
 
-// The span a bridge over [first, end) with edge medians over up to `edge_frames` reads.
+// The span a bridge over [first, end) with edge fits over up to `edge_frames` rows reads.
 Prediction predict_span(const Problem& p, const Eigen::MatrixXd& w, std::size_t first, std::size_t end,
                         std::size_t edge_frames) {
     Prediction out;
@@ -152,25 +152,155 @@ std::optional<Eigen::Vector3d> edge_residual(const LocalTracks& t, const Problem
     return median;
 }
 
+// The slope (per frame, forward in time) of the residual on one side of [first, end): a least-squares
+// line through the `count` nearest rows on that side, looked for within 3 count frames of the edge;
+// zero with fewer than three rows (two points fit any line: noise, not a slope).
+Eigen::Vector3d edge_slope(const LocalTracks& t, const Problem& p, const Prediction& y, std::size_t first,
+                           std::size_t end, bool before, std::size_t count) {
+    const std::size_t n = p.row.size();
+    Eigen::Vector3d sum_r = Eigen::Vector3d::Zero(), sum_xr = Eigen::Vector3d::Zero();
+    double sum_x = 0.0, sum_xx = 0.0;
+    std::size_t found = 0;
+    for (std::size_t step = 0; step < 3 * count && found < count; ++step) {
+        if (before ? step >= first : end + step >= n) break;
+        const std::size_t f = before ? first - 1 - step : end + step;
+        if (!p.row[f]) continue;
+        const double x = before ? -double(step) : double(step);
+        const Eigen::Vector3d r = t.target.col(Eigen::Index(f)) - y.at(f);
+        sum_r += r;
+        sum_xr += x * r;
+        sum_x += x;
+        sum_xx += x * x;
+        ++found;
+    }
+    const double m = double(found);
+    const double sxx = sum_xx - sum_x * sum_x / std::max(m, 1.0);
+    if (found < 3 || !(sxx > 0.0)) return Eigen::Vector3d::Zero();
+    return (sum_xr - sum_x * sum_r / m) / sxx;
+}
+
+// g(t) = t (exp(-t/tau) - exp(-S/tau)) / (1 - exp(-S/tau)): zero at both edges (t = 0 and S),
+// slope one at t = 0, decaying over tau frames, so an edge slope fades out instead of being
+// extrapolated across a long gap (a cubic Hermite bridge, tau -> infinity, overshoots there).
+double decayed_slope_shape(double t, double span, double tau) {
+    const double far = std::exp(-span / tau);
+    return t * (std::exp(-t / tau) - far) / (1.0 - far);
+}
+
+struct EdgeSetting {
+    std::size_t frames = 1;  // edge residual: median over this many rows
+    double slope_decay = 0.0;  // frames; 0: no slope term
+};
+
 // The bridge over [first, end): prediction plus the edge residuals blended linearly in time
-// between the last frame before and the first after. Frames whose features are missing stay NaN.
+// between the last frame before and the first after, plus (slope_decay > 0, both edges measured)
+// the difference between each edge's residual slope and the blend's, decaying into the gap
+// (decayed_slope_shape): the residual's value and slope are continuous at both edges. Frames
+// whose features are missing stay NaN.
 Eigen::Matrix3Xd bridge(const LocalTracks& t, const Problem& p, const Prediction& prediction, std::size_t first,
-                        std::size_t end, std::size_t edge_frames) {
+                        std::size_t end, const EdgeSetting& edge, std::size_t slope_frames) {
     Eigen::Matrix3Xd out;
     out.setConstant(3, Eigen::Index(end - first), kNaN);
-    const auto r0 = edge_residual(t, p, prediction, first, end, true, edge_frames);
-    const auto r1 = edge_residual(t, p, prediction, first, end, false, edge_frames);
+    const auto r0 = edge_residual(t, p, prediction, first, end, true, edge.frames);
+    const auto r1 = edge_residual(t, p, prediction, first, end, false, edge.frames);
     if (!r0 && !r1) return out;
+    const double span = double(end - first + 1);  // frames from the last before to the first after
+    Eigen::Vector3d a0 = Eigen::Vector3d::Zero(), a1 = Eigen::Vector3d::Zero();
+    const bool slopes = edge.slope_decay > 0.0 && r0 && r1;
+    if (slopes) {
+        const Eigen::Vector3d blend = (*r1 - *r0) / span;
+        a0 = edge_slope(t, p, prediction, first, end, true, slope_frames) - blend;
+        a1 = edge_slope(t, p, prediction, first, end, false, slope_frames) - blend;
+    }
     for (std::size_t f = first; f < end; ++f) {
         const Eigen::Vector3d y = prediction.at(f);
         if (!y.allFinite()) continue;
         double s = r0 ? 0.0 : 1.0;  // weight of the far edge
-        if (r0 && r1) s = double(f + 1 - first) / double(end - first + 1);
-        out.col(Eigen::Index(f - first)) = y + (1.0 - s) * r0.value_or(Eigen::Vector3d::Zero()) +
-                                           s * r1.value_or(Eigen::Vector3d::Zero());
+        if (r0 && r1) s = double(f + 1 - first) / span;
+        Eigen::Vector3d r = (1.0 - s) * r0.value_or(Eigen::Vector3d::Zero()) + s * r1.value_or(Eigen::Vector3d::Zero());
+        if (slopes) {
+            const double t0 = double(f + 1 - first);
+            r += decayed_slope_shape(t0, span, edge.slope_decay) * a0 -
+                 decayed_slope_shape(span - t0, span, edge.slope_decay) * a1;
+        }
+        out.col(Eigen::Index(f - first)) = y + r;
     }
     return out;
 }
+
+// The squared error of bridge() on one pseudo-gap for every edge setting at once. The bridge's
+// residual is a sum of fixed shapes over the gap frames (1 - s, s, and per decay the two slope
+// shapes) times edge vectors, so with e = y - truth the error sum_f |e_f + sum_j B_j(f) c_j|^2
+// expands into |e|^2 + 2 sum_j c_j . (sum_f B_j e_f) + sum_jl G_jl c_j . c_l: the shapes' sums
+// and Gram matrix G depend on the gap length only (computed once), the rest is O(length) per
+// pseudo-gap and neighbour count instead of per setting.
+class EdgeSettingScorer {
+public:
+    EdgeSettingScorer(std::size_t length, const std::vector<EdgeSetting>& settings, std::size_t slope_frames)
+        : length_(length), settings_(settings), slope_frames_(slope_frames), span_(double(length + 1)) {
+        for (const EdgeSetting& e : settings) {
+            if (std::find(frames_.begin(), frames_.end(), e.frames) == frames_.end()) frames_.push_back(e.frames);
+            if (std::find(decays_.begin(), decays_.end(), e.slope_decay) == decays_.end()) decays_.push_back(e.slope_decay);
+        }
+        for (double tau : decays_) {
+            Eigen::Matrix<double, 4, Eigen::Dynamic> b(4, Eigen::Index(length));
+            for (std::size_t i = 0; i < length; ++i) {
+                const double t0 = double(i + 1), s = t0 / span_;
+                const auto c = Eigen::Index(i);
+                b(0, c) = 1.0 - s;
+                b(1, c) = s;
+                b(2, c) = tau > 0.0 ? decayed_slope_shape(t0, span_, tau) : 0.0;
+                b(3, c) = tau > 0.0 ? -decayed_slope_shape(span_ - t0, span_, tau) : 0.0;
+            }
+            gram_.push_back(b * b.transpose());
+            shapes_.push_back(std::move(b));
+        }
+    }
+
+    // Adds each setting's squared error on the pseudo-gap [first, first + length) to sums[i].
+    void add(const LocalTracks& t, const Problem& p, const Prediction& y, std::size_t first, double* sums) const {
+        const std::size_t end = first + length_;
+        Eigen::Matrix3Xd e(3, Eigen::Index(length_));
+        for (std::size_t f = first; f < end; ++f) e.col(Eigen::Index(f - first)) = y.at(f) - t.target.col(Eigen::Index(f));
+        const double e2 = e.squaredNorm();
+        std::vector<std::optional<Eigen::Vector3d>> r0, r1;
+        for (std::size_t k : frames_) {
+            r0.push_back(edge_residual(t, p, y, first, end, true, k));
+            r1.push_back(edge_residual(t, p, y, first, end, false, k));
+        }
+        const Eigen::Vector3d v0 = edge_slope(t, p, y, first, end, true, slope_frames_);
+        const Eigen::Vector3d v1 = edge_slope(t, p, y, first, end, false, slope_frames_);
+        std::vector<Eigen::Matrix<double, 3, 4>> moments;
+        for (const auto& b : shapes_) moments.push_back(e * b.transpose());
+        for (std::size_t i = 0; i < settings_.size(); ++i) {
+            const EdgeSetting& setting = settings_[i];
+            const auto fi = std::size_t(std::find(frames_.begin(), frames_.end(), setting.frames) - frames_.begin());
+            const auto di = std::size_t(std::find(decays_.begin(), decays_.end(), setting.slope_decay) - decays_.begin());
+            if (!r0[fi] || !r1[fi]) {  // a one-sided pseudo-gap cannot happen (both edges are rows)
+                sums[i] = std::numeric_limits<double>::quiet_NaN();
+                continue;
+            }
+            Eigen::Matrix<double, 3, 4> c;
+            c.col(0) = *r0[fi];
+            c.col(1) = *r1[fi];
+            const Eigen::Vector3d blend = (*r1[fi] - *r0[fi]) / span_;
+            c.col(2) = setting.slope_decay > 0.0 ? Eigen::Vector3d(v0 - blend) : Eigen::Vector3d::Zero();
+            c.col(3) = setting.slope_decay > 0.0 ? Eigen::Vector3d(v1 - blend) : Eigen::Vector3d::Zero();
+            sums[i] += e2 + 2.0 * (c.array() * moments[di].array()).sum() +
+                       (gram_[di].array() * (c.transpose() * c).array()).sum();
+        }
+    }
+
+private:
+    std::size_t length_;
+    const std::vector<EdgeSetting>& settings_;
+    std::size_t slope_frames_;
+    double span_;
+    std::vector<std::size_t> frames_;
+    std::vector<double> decays_;
+    std::vector<Eigen::Matrix<double, 4, Eigen::Dynamic>> shapes_;
+    std::vector<Eigen::Matrix4d> gram_;
+};
 
 // Starts s of pseudo-gaps [s, s + length) whose frames and both edges are rows, spread evenly.
 std::vector<std::size_t> validation_starts(const Problem& p, std::size_t length, std::size_t wanted) {
@@ -200,10 +330,18 @@ LocalTrackBridge bridge_local_track_by_regression(const LocalTracks& tracks, std
     if (counts.empty()) counts.push_back(0);
     std::sort(counts.begin(), counts.end());
     counts.erase(std::unique(counts.begin(), counts.end()), counts.end());
-    std::vector<std::size_t> edges;
-    for (std::size_t e : options.edge_frames) edges.push_back(std::max<std::size_t>(e, 1));
-    if (edges.empty()) edges.push_back(1);
-    const std::size_t max_edge = *std::max_element(edges.begin(), edges.end());
+    std::vector<double> decays;
+    for (double tau : options.edge_slope_decay_frames)
+        if (tau >= 0.0 && std::isfinite(tau)) decays.push_back(tau);
+    if (decays.empty()) decays.push_back(0.0);
+    std::vector<EdgeSetting> edges;
+    for (std::size_t e : options.edge_frames)
+        for (double tau : decays) edges.push_back({std::max<std::size_t>(e, 1), tau});
+    if (edges.empty())
+        for (double tau : decays) edges.push_back({1, tau});
+    const std::size_t slope_frames = options.edge_slope_frames;
+    std::size_t max_edge = slope_frames;
+    for (const EdgeSetting& e : edges) max_edge = std::max(max_edge, e.frames);
     std::vector<double> ridges = options.ridge;
     if (ridges.empty()) ridges.push_back(0.0);
 
@@ -229,23 +367,19 @@ LocalTrackBridge bridge_local_track_by_regression(const LocalTracks& tracks, std
         folds.push_back(std::move(fold));
     }
 
-    // Squared error per (neighbour count, ridge, edge count) over the folds; one factorisation
-    // per fold and ridge serves every count (NestedRidge).
+    // Squared error per (neighbour count, ridge, edge setting) over the folds; one factorisation
+    // per fold and ridge serves every count (NestedRidge), one pass over each pseudo-gap every
+    // edge setting (EdgeSettingScorer).
     const std::size_t nk = counts.size(), nr = ridges.size(), ne = edges.size();
     std::vector<double> sums(nk * nr * ne, 0.0);
+    const EdgeSettingScorer scorer(length, edges, slope_frames);
     for (std::size_t r = 0; r < nr; ++r) {
         for (const Fold& fold : folds) {
             const NestedRidge fit(fold.gram, fold.cross, p.rows - length, ridges[r]);
-            const auto truth = tracks.target.middleCols(Eigen::Index(fold.start), Eigen::Index(length));
             for (std::size_t ki = 0; ki < nk; ++ki) {
                 if (counts[ki] == 0 && r > 0) continue;  // the mean alone: the ridge does not act
                 const Prediction y = predict_span(p, fit.solve(counts[ki]), fold.start, fold.start + length, max_edge);
-                for (std::size_t e = 0; e < ne; ++e)
-                    sums[(ki * nr + r) * ne + e] +=
-                        (bridge(tracks, p, y, fold.start, fold.start + length, edges[e]) - truth)
-                            .colwise()
-                            .squaredNorm()
-                            .sum();
+                scorer.add(tracks, p, y, fold.start, &sums[(ki * nr + r) * ne]);
             }
         }
     }
@@ -255,7 +389,8 @@ LocalTrackBridge bridge_local_track_by_regression(const LocalTracks& tracks, std
     if (folds.empty()) {  // nothing to choose by: the first setting (the straight bridge by default)
         result.neighbours = counts.front();
         result.ridge = ridges.front();
-        result.edge_frames = edges.front();
+        result.edge_frames = edges.front().frames;
+        result.edge_slope_decay_frames = edges.front().slope_decay;
     }
     for (std::size_t ki = 0; ki < nk && !folds.empty(); ++ki) {
         for (std::size_t r = 0; r < nr; ++r) {
@@ -266,7 +401,8 @@ LocalTrackBridge bridge_local_track_by_regression(const LocalTracks& tracks, std
                     best = score;
                     result.neighbours = counts[ki];
                     result.ridge = ridges[r];
-                    result.edge_frames = edges[e];
+                    result.edge_frames = edges[e].frames;
+                    result.edge_slope_decay_frames = edges[e].slope_decay;
                     scored = samples;
                 }
             }
@@ -275,7 +411,8 @@ LocalTrackBridge bridge_local_track_by_regression(const LocalTracks& tracks, std
     result.validation_rms_m = scored > 0 ? std::sqrt(best) : 0.0;
     result.validation_gaps = folds.size();
     const Eigen::MatrixXd w = solve(p.gram, p.cross, p.rows, result.neighbours, result.ridge);
-    result.fill = bridge(tracks, p, predict_span(p, w, first, end, result.edge_frames), first, end, result.edge_frames);
+    const EdgeSetting chosen{result.edge_frames, result.edge_slope_decay_frames};
+    result.fill = bridge(tracks, p, predict_span(p, w, first, end, max_edge), first, end, chosen, slope_frames);
     return result;
 }
 

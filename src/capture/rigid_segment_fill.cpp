@@ -78,21 +78,41 @@ void bridge_local_track(MarkerTake& local, const RigidSegmentFillOptions& option
     }
 }
 
+// The mates' measured samples over the window [w0, w1) (NaN elsewhere), low-passed at
+// pose_cutoff_hz (each measured run on its own; 0: as measured).
+MarkerTake mate_tracks(const MarkerTake& take, const std::vector<std::size_t>& mates, std::size_t w0,
+                       std::size_t w1, const RigidSegmentFillOptions& options) {
+    MarkerTake tracks(std::vector<std::string>(mates.size()), take.rate_hz(), w1 - w0);
+    for (std::size_t f = w0; f < w1; ++f)
+        for (std::size_t k = 0; k < mates.size(); ++k)
+            if (measured(take, f, mates[k])) tracks.at(f - w0, k) = take.at(f, mates[k]);
+    if (options.pose_cutoff_hz > 0.0 && take.rate_hz() > 0.0) {
+        ButterworthOptions lp;
+        lp.cutoff_hz = std::min(options.pose_cutoff_hz, 0.45 * take.rate_hz());
+        zero_phase_lowpass(tracks, lp);
+    }
+    return tracks;
+}
+
 // The mates' pose (reference -> frame, the reference being their positions at `first`) at every
 // frame of the window [w0, w1) where all are measured and fit rigidly within max_fit_rms_m;
-// `ok[i]` says which. `each(i, f, to_local)` is called on those frames, to_local the pose's inverse.
+// `ok[i]` says which. The pose is fitted to the mates' low-passed tracks (mate_tracks).
+// `each(i, f, to_local)` is called on those frames, to_local the pose's inverse.
 template <class EachFrame>
 void mate_poses(const MarkerTake& take, const std::vector<std::size_t>& mates, std::size_t first, std::size_t w0,
                 std::size_t w1, const RigidSegmentFillOptions& options, std::vector<Eigen::Isometry3d>& pose,
                 std::vector<unsigned char>& ok, EachFrame each) {
-    const Eigen::Matrix3Xd reference = gather(take, first, mates);
+    const MarkerTake tracks = mate_tracks(take, mates, w0, w1, options);
+    std::vector<std::size_t> all(mates.size());
+    for (std::size_t k = 0; k < all.size(); ++k) all[k] = k;
+    const Eigen::Matrix3Xd reference = gather(tracks, first - w0, all);
     const std::size_t n = w1 - w0;
     pose.assign(n, Eigen::Isometry3d::Identity());
     ok.assign(n, 0);
     for (std::size_t i = 0; i < n; ++i) {
         const std::size_t f = w0 + i;
         if (!std::all_of(mates.begin(), mates.end(), [&](std::size_t m) { return measured(take, f, m); })) continue;
-        const RigidFit fit = fit_rigid(reference, gather(take, f, mates));
+        const RigidFit fit = fit_rigid(reference, gather(tracks, i, all));
         if (!(fit.rms_m <= options.max_fit_rms_m)) continue;
         pose[i] = fit.transform;
         ok[i] = 1;

@@ -69,6 +69,14 @@ struct RigidSegmentFillOptions {
     double max_fit_rms_m = 0.05;
     // Gaps shorter than this are left to the temporal fills. 0: every gap.
     double min_gap_s = 0.0;
+    // The mates' pose is fitted to their tracks low-passed over the window (zero-phase
+    // Butterworth, this cutoff; 0: each frame's raw samples). The per-frame fit carries the mates'
+    // jitter, amplified by the lever arm to the marker, into the whole fill; the smoothed pose is
+    // only a reference frame (the marker and its neighbours are expressed in it as measured, so
+    // the bridge still meets the measured samples at both gap ends). 10 Hz: a sweep of 2.5-20 Hz
+    // on both study takes (docs/capture-cleaning.md; CMU 02_05 gains 0.1 mm at every length,
+    // below 8 Hz the real motion of the segment starts to be lost).
+    double pose_cutoff_hz = 10.0;
 };
 
 // Segment groups as marker indices into one take.
