@@ -435,8 +435,8 @@ TEST(RigidSegmentFill, SmoothedPoseKeepsTheMatesJitterOutOfTheFill) {
     EXPECT_EQ(rigid_segment_fill(smooth_fill, groups).filled, 120u);
     const double raw = rms_error(raw_fill, truth, 3, 500, 120), smooth = rms_error(smooth_fill, truth, 3, 500, 120);
     std::printf("1 s gap, 0.5 mm mate noise: per-frame pose %.3f mm, smoothed pose %.3f mm\n", raw * 1e3, smooth * 1e3);
-    EXPECT_GT(raw, 1.0e-3);
-    EXPECT_LT(smooth, 0.6 * raw);
+    EXPECT_GT(raw, 1.0e-3);          // 1.86 mm
+    EXPECT_LT(smooth, 0.6 * raw);    // 0.74 mm
     // Without noise the smoothed pose costs next to nothing (the fill of a rigid body is exact
     // with the per-frame fit, RebuildsAMarkerFromThreeMates).
     MarkerTake clean = truth;

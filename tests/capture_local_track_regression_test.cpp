@@ -139,14 +139,14 @@ TEST(LocalTrackRegression, EdgeSlopesFollowACurvingTrackAcrossAShortGap) {
     std::printf("linear blend %.4f mm, edge slopes %.4f mm (tau %g frames, %zu edge frames)\n", blend_rms * 1e3,
                 sloped_rms * 1e3, sloped.edge_slope_decay_frames, sloped.edge_frames);
     EXPECT_GT(blend_rms, 0.15e-3);  // 0.204 mm
-    EXPECT_LT(sloped_rms, 0.1e-3);  // 0.081 mm (tau 3 frames chosen)
+    EXPECT_LT(sloped_rms, 0.08e-3);  // 0.052 mm (tau 8 frames chosen)
     EXPECT_LT(sloped_rms, 0.5 * blend_rms);
     EXPECT_GT(sloped.edge_slope_decay_frames, 0.0);
 }
 
 TEST(LocalTrackRegression, EdgeSlopesAreDroppedWhereTheyDoNotRehearse) {
     // A jittering local track (0.5 mm white noise on a still marker, as the CMU take's mates'
-    // fit gives): a slope fitted over six noisy frames is noise, carried into the gap it only adds
+    // fit gives): a slope fitted over five noisy frames is noise, carried into the gap it only adds
     // error, the pseudo-gaps show it and the cross-validation keeps the plain blend (or at most a
     // fast-decaying slope, whose error stays below the blend's plus 10%).
     LocalTracks t;

@@ -152,31 +152,32 @@ std::optional<Eigen::Vector3d> edge_residual(const LocalTracks& t, const Problem
     return median;
 }
 
-// The slope (per frame, forward in time) of the residual on one side of [first, end): a least-squares
-// line through the `count` nearest rows on that side, looked for within 3 count frames of the edge;
-// zero with fewer than three rows (two points fit any line: noise, not a slope).
+// The slope (per frame, forward in time) of the residual at the edge frame on one side of
+// [first, end): a least-squares quadratic through the `count` nearest rows on that side (looked for
+// within 3 count frames of the edge), differentiated at the edge frame; a line's slope would be
+// the slope half the fit's length away from the edge, biased wherever the residual curves. Zero
+// with fewer than four rows (three fit any quadratic: noise, not a slope).
 Eigen::Vector3d edge_slope(const LocalTracks& t, const Problem& p, const Prediction& y, std::size_t first,
                            std::size_t end, bool before, std::size_t count) {
     const std::size_t n = p.row.size();
-    Eigen::Vector3d sum_r = Eigen::Vector3d::Zero(), sum_xr = Eigen::Vector3d::Zero();
-    double sum_x = 0.0, sum_xx = 0.0;
+    Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();  // sum phi phi^T, phi = (1, x, x^2)
+    Eigen::Matrix3d moment = Eigen::Matrix3d::Zero();  // sum phi r^T
     std::size_t found = 0;
     for (std::size_t step = 0; step < 3 * count && found < count; ++step) {
         if (before ? step >= first : end + step >= n) break;
         const std::size_t f = before ? first - 1 - step : end + step;
         if (!p.row[f]) continue;
-        const double x = before ? -double(step) : double(step);
-        const Eigen::Vector3d r = t.target.col(Eigen::Index(f)) - y.at(f);
-        sum_r += r;
-        sum_xr += x * r;
-        sum_x += x;
-        sum_xx += x * x;
+        const double x = before ? -double(step) : double(step);  // frames from the edge frame
+        const Eigen::Vector3d phi(1.0, x, x * x);
+        normal += phi * phi.transpose();
+        moment += phi * (t.target.col(Eigen::Index(f)) - y.at(f)).transpose();
         ++found;
     }
-    const double m = double(found);
-    const double sxx = sum_xx - sum_x * sum_x / std::max(m, 1.0);
-    if (found < 3 || !(sxx > 0.0)) return Eigen::Vector3d::Zero();
-    return (sum_xr - sum_x * sum_r / m) / sxx;
+    if (found < 4) return Eigen::Vector3d::Zero();
+    const Eigen::LDLT<Eigen::Matrix3d> ldlt(normal);
+    if (ldlt.info() != Eigen::Success) return Eigen::Vector3d::Zero();
+    const Eigen::Vector3d slope = ldlt.solve(moment).row(1).transpose();
+    return slope.allFinite() ? slope : Eigen::Vector3d::Zero();
 }
 
 // g(t) = t (exp(-t/tau) - exp(-S/tau)) / (1 - exp(-S/tau)): zero at both edges (t = 0 and S),

@@ -34,13 +34,13 @@ struct LocalTrackRegressionOptions {
     std::vector<std::size_t> edge_frames = {1, 3, 5, 9};
     // Pseudo-gaps cut from the training frames to score each setting.
     std::size_t validation_gaps = 16;
-    // Edge slopes: besides the offset, the residual's slope at each edge (a line fit over the
+    // Edge slopes: besides the offset, the residual's slope at each edge (a quadratic fit over the
     // edge_slope_frames nearest measured frames on that side) can be carried into the gap, decaying
     // as t exp(-t / tau) with tau in frames from this list (0: no slope, the linear blend alone).
     // Every (edge_frames, tau) pair is a setting for the cross-validation, so a slope that does not
     // rehearse well on the pseudo-gaps (a long gap, a jittery track) is not used.
     std::vector<double> edge_slope_decay_frames = {0.0, 3.0, 8.0, 20.0};
-    std::size_t edge_slope_frames = 6;
+    std::size_t edge_slope_frames = 5;
 };
 
 // One window of frames: the marker's local track and each neighbour's, 3 x frames, NaN where not
