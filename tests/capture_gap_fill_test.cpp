@@ -422,7 +422,7 @@ double rms_error(const MarkerTake& a, const MarkerTake& truth, std::size_t marke
 TEST(RigidSegmentFill, SmoothedPoseKeepsTheMatesJitterOutOfTheFill) {
     // The per-frame fit of noisy mates tilts the frame by noise / (mate spread) every frame, and
     // the 0.3 m lever arm carries that into the fill; the pose fitted to the mates' low-passed
-    // tracks (pose_cutoff_hz, 10 Hz by default) does not.
+    // tracks (pose_cutoff_hz, 8 Hz by default) does not.
     MarkerTake truth({"A", "B", "C", "D", "E", "F"}, 120.0, 1200);
     const MarkerTake noisy = noisy_rigid_body_take(0.5e-3, &truth);
     const SegmentGroups groups = {{"A", "B", "C", "D", "E", "F"}};
@@ -436,7 +436,7 @@ TEST(RigidSegmentFill, SmoothedPoseKeepsTheMatesJitterOutOfTheFill) {
     const double raw = rms_error(raw_fill, truth, 3, 500, 120), smooth = rms_error(smooth_fill, truth, 3, 500, 120);
     std::printf("1 s gap, 0.5 mm mate noise: per-frame pose %.3f mm, smoothed pose %.3f mm\n", raw * 1e3, smooth * 1e3);
     EXPECT_GT(raw, 1.0e-3);          // 1.86 mm
-    EXPECT_LT(smooth, 0.6 * raw);    // 0.74 mm
+    EXPECT_LT(smooth, 0.6 * raw);    // 0.62 mm
     // Without noise the smoothed pose costs next to nothing (the fill of a rigid body is exact
     // with the per-frame fit, RebuildsAMarkerFromThreeMates).
     MarkerTake clean = truth;

@@ -73,10 +73,11 @@ struct RigidSegmentFillOptions {
     // Butterworth, this cutoff; 0: each frame's raw samples). The per-frame fit carries the mates'
     // jitter, amplified by the lever arm to the marker, into the whole fill; the smoothed pose is
     // only a reference frame (the marker and its neighbours are expressed in it as measured, so
-    // the bridge still meets the measured samples at both gap ends). 10 Hz: a sweep of 2.5-20 Hz
-    // on both study takes (docs/capture-cleaning.md; CMU 02_05 gains 0.1 mm at every length,
-    // below 8 Hz the real motion of the segment starts to be lost).
-    double pose_cutoff_hz = 10.0;
+    // the bridge still meets the measured samples at both gap ends). 8 Hz: a sweep of 2.5-20 Hz
+    // on both study takes (CMU 02_05 gains about 0.1 mm at every length from 6 to 12 Hz, Plug-in
+    // Gait is indifferent there; at 4 Hz and below the segment's real motion is lost from the
+    // pose and both takes get worse, by up to 0.6 mm at 1 s).
+    double pose_cutoff_hz = 8.0;
 };
 
 // Segment groups as marker indices into one take.
