@@ -73,6 +73,15 @@ struct RigidSegmentFillOptions {
     // to the best-rehearsed set's centroid, regressed on those mates and the neighbours
     // (centroid_frame_bridge.hpp): its errors are not the mates' frame rotation's.
     bool centroid_frame_member = true;
+    // The mates' pose is fitted to their tracks low-passed over the window (zero-phase
+    // Butterworth, this cutoff; 0: each frame's raw samples). The per-frame fit carries the mates'
+    // jitter, amplified by the lever arm to the marker, into the whole fill; the smoothed pose is
+    // only a reference frame (the marker and its neighbours are expressed in it as measured, so
+    // the bridge still meets the measured samples at both gap ends). 8 Hz: a sweep of 2.5-20 Hz
+    // on both study takes (CMU 02_05 gains about 0.1 mm at every length from 6 to 12 Hz, Plug-in
+    // Gait is indifferent there; at 4 Hz and below the segment's real motion is lost from the
+    // pose and both takes get worse, by up to 0.6 mm at 1 s).
+    double pose_cutoff_hz = 8.0;
 };
 
 // Segment groups as marker indices into one take.
