@@ -527,17 +527,18 @@ TEST(GapFillStudy, CmuWalk) {
     EXPECT_EQ(mimic::test::find_row(rows, 0.1, "rts")->score.trials, 200u);
     EXPECT_EQ(mimic::test::find_row(rows, 0.1, "rigid")->score.trials, 145u);  // 3 mates visible
     expect_temporal_targets(rows);
-    // Rigid fill (mates chosen per gap from the data, the local track bridged by regression on the
-    // neighbours, averaged over the 4 best-rehearsed mate sets): 1.35 / 2.15 / 2.43 / 2.90 mm at
-    // 0.1 / 0.25 / 0.5 / 1 s (the best set alone: 1.40 / 2.22 / 2.60 / 3.31). The gaps are cut
-    // from measured samples only: the 550 samples the CMU lab filled itself (C3D residual 0) are
-    // no truth (with them in the truth: 1.37 / 2.47 / 2.61 / 3.63). The straight local bridge (the
-    // fill before) is beaten from 0.25 s on (2.82 / 3.98 / 6.37 mm), the smoother on the same gaps
-    // at every length, by 30x at 1 s (91.2 mm).
-    EXPECT_LT(rms(rows, 0.1, "rigid"), 1.5e-3);
-    EXPECT_LT(rms(rows, 0.25, "rigid"), 2.4e-3);
-    EXPECT_LT(rms(rows, 0.5, "rigid"), 2.7e-3);
-    EXPECT_LT(rms(rows, 1.0, "rigid"), 3.2e-3);
+    // Rigid fill (mates chosen per gap from the data, the pose fitted to their 8 Hz low-passed
+    // tracks, the local track bridged by regression on the neighbours with cross-validated edge
+    // slopes and relaxing edge offsets, averaged over the 4 best-rehearsed mate sets and the
+    // centroid-frame member): 1.21 / 1.98 / 2.24 / 2.52 mm at 0.1 / 0.25 / 0.5 / 1 s (the best set
+    // alone: 1.24 / 2.13 / 2.48 / 3.00). The 2 mm target holds up to 0.25 s. The gaps are cut from
+    // measured samples only: the 550 samples the CMU lab filled itself (C3D residual 0) are no
+    // truth. The straight local bridge is beaten from 0.25 s on (2.60 / 3.82 / 6.21 mm), the
+    // smoother on the same gaps at every length, by 36x at 1 s (91.2 mm).
+    EXPECT_LT(rms(rows, 0.1, "rigid"), 1.35e-3);
+    EXPECT_LT(rms(rows, 0.25, "rigid"), 2.0e-3);  // the target
+    EXPECT_LT(rms(rows, 0.5, "rigid"), 2.45e-3);
+    EXPECT_LT(rms(rows, 1.0, "rigid"), 2.75e-3);
     for (double gap_s : mimic::test::kStudyGapsS)
         EXPECT_LT(rms(rows, gap_s, "rigid"), rms(rows, gap_s, "rigid-one-set")) << gap_s << " s";
     for (double gap_s : {0.25, 0.5, 1.0}) EXPECT_LT(rms(rows, gap_s, "rigid"), 0.9 * rms(rows, gap_s, "rigid-linear"));
@@ -560,19 +561,19 @@ TEST(GapFillStudy, PlugInGaitMovement) {
     EXPECT_EQ(mimic::test::find_row(rows, 0.1, "rts")->score.trials, 195u);
     EXPECT_EQ(mimic::test::find_row(rows, 0.1, "rigid")->score.trials, 105u);
     expect_temporal_targets(rows);
-    // Rigid fill: 0.22 / 1.10 / 1.84 / 2.25 mm at 0.1 / 0.25 / 0.5 / 1 s (the best-rehearsed mate
-    // set alone: 0.23 / 1.16 / 1.99 / 2.42; the straight local bridge: 0.45 / 2.25 / 3.44 / 3.80
+    // Rigid fill: 0.03 / 0.62 / 1.54 / 2.11 mm at 0.1 / 0.25 / 0.5 / 1 s (the best-rehearsed mate
+    // set alone: 0.05 / 0.70 / 1.73 / 2.32; the straight local bridge: 0.44 / 2.24 / 3.42 / 3.79
     // mm), where RTS is off by 5 cm on the same gaps at 1 s. The 2 mm target holds up to 0.5 s;
     // at 1 s the left wrist and the iliac spines, learnt from a 2.7 s take, miss by 4-6 mm.
-    EXPECT_LT(rms(rows, 0.1, "rigid"), 0.3e-3);
-    EXPECT_LT(rms(rows, 0.25, "rigid"), 1.25e-3);
-    EXPECT_LT(rms(rows, 0.5, "rigid"), 2.0e-3);
-    EXPECT_LT(rms(rows, 1.0, "rigid"), 2.45e-3);
+    EXPECT_LT(rms(rows, 0.1, "rigid"), 0.1e-3);
+    EXPECT_LT(rms(rows, 0.25, "rigid"), 0.8e-3);
+    EXPECT_LT(rms(rows, 0.5, "rigid"), 1.7e-3);  // the target: 2 mm
+    EXPECT_LT(rms(rows, 1.0, "rigid"), 2.3e-3);
     for (double gap_s : {0.25, 0.5, 1.0})
         EXPECT_LT(rms(rows, gap_s, "rigid"), rms(rows, gap_s, "rigid-one-set")) << gap_s << " s";
     for (double gap_s : mimic::test::kStudyGapsS)
         EXPECT_LT(rms(rows, gap_s, "rigid"), 0.7 * rms(rows, gap_s, "rigid-linear")) << gap_s << " s";
-    for (double gap_s : {0.25, 0.5, 1.0}) EXPECT_LT(rms(rows, gap_s, "rigid"), rms(rows, gap_s, "rts@rigid"));
+    for (double gap_s : mimic::test::kStudyGapsS) EXPECT_LT(rms(rows, gap_s, "rigid"), rms(rows, gap_s, "rts@rigid"));
     EXPECT_EQ(mimic::test::find_row(rows, 1.0, "rigid")->score.unfilled, 0u);
 }
 
@@ -591,7 +592,7 @@ TEST(GapFillStudy, OneLongGapPerMarker) {
                 score.rms_m * 1e3, score.max_m * 1e3);
     EXPECT_EQ(score.trials, 29u);  // of 40 fully visible markers, 29 keep three profile mates
     EXPECT_EQ(score.unfilled, 0u);
-    EXPECT_LT(score.rms_m, 2.9e-3);  // 2.56 mm (the study: 2.90 mm on its 145 gaps of 1 s)
+    EXPECT_LT(score.rms_m, 2.6e-3);  // 2.29 mm (the study: 2.52 mm on its 145 gaps of 1 s)
 }
 
 TEST(GapFillRobustness, RandomMissingPatternsNeverCorruptMeasuredSamples) {

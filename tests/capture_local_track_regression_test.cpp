@@ -39,6 +39,42 @@ double rms_error(const Eigen::Matrix3Xd& fill, const Eigen::Matrix3Xd& truth) {
     return std::sqrt((fill - truth).colwise().squaredNorm().mean());
 }
 
+TEST(LocalTrackRegression, EdgeOffsetsRelaxWhereTheResidualForgets) {
+    // No neighbour knows anything, and the local track carries short swings (two-sided
+    // exponentials of 8 frames, 2 mm, every 40-80 frames, as a skin marker shaken by impacts):
+    // an offset seen at a gap edge is gone 20 frames later. The straight blend carries the edge
+    // offsets across the whole 1 s gap; the Ornstein-Uhlenbeck bridge relaxes to the mean, and the
+    // pseudo-gaps (same swings elsewhere in the window) choose it.
+    LocalTracks t;
+    const Eigen::Index frames = 2400;
+    t.target.setZero(3, frames);
+    std::mt19937_64 rng(5);
+    std::normal_distribution<double> amplitude(0.0, 2e-3);
+    std::vector<std::pair<double, Eigen::Vector3d>> swings;
+    for (double c = 30.0; c < double(frames); c += 40.0 + double(rng() % 41))
+        swings.push_back({c, Eigen::Vector3d(amplitude(rng), amplitude(rng), amplitude(rng))});
+    swings.push_back({1196.0, Eigen::Vector3d(3e-3, -2e-3, 1e-3)});  // one just before the gap
+    for (Eigen::Index f = 0; f < frames; ++f) {
+        t.target.col(f) = Eigen::Vector3d(0.05, 0.07, -0.2);
+        for (const auto& [c, a] : swings) t.target.col(f) += a * std::exp(-std::abs(double(f) - c) / 8.0);
+    }
+    const LocalTracks truth = t;
+    const std::size_t first = 1200, end = 1320;
+    t.target.middleCols(first, end - first).setConstant(kNaN);
+    const Eigen::Matrix3Xd expected = truth.target.middleCols(first, end - first);
+    LocalTrackRegressionOptions straight;
+    straight.edge_offset_decay_frames = {};
+    const double straight_rms = rms_error(bridge_local_track_by_regression(t, first, end, straight).fill, expected);
+    const LocalTrackBridge relaxed = bridge_local_track_by_regression(t, first, end);
+    const double relaxed_rms = rms_error(relaxed.fill, expected);
+    std::printf("straight blend %.3f mm, relaxing offsets %.3f mm (tau %g frames, %zu edge frames)\n",
+                straight_rms * 1e3, relaxed_rms * 1e3, relaxed.edge_offset_decay_frames, relaxed.edge_frames);
+    EXPECT_GT(relaxed.edge_offset_decay_frames, 0.0);
+    EXPECT_LT(relaxed_rms, 0.8 * straight_rms);  // 0.86 vs 1.17 mm: what is left are the swings inside the gap
+    // Both edges are still met: the first and last gap frames sit next to the measured samples.
+    EXPECT_LT((relaxed.fill.col(0) - truth.target.col(first - 1)).norm(), 1e-3);
+}
+
 }  // namespace
 
 TEST(LocalTrackRegression, FollowsASlideTheNeighbourEncodes) {
@@ -53,7 +89,8 @@ TEST(LocalTrackRegression, FollowsASlideTheNeighbourEncodes) {
     // The straight bridge (no neighbour) misses the slide by millimetres over the cycle...
     LocalTrackRegressionOptions straight;
     straight.neighbour_counts = {0};
-    straight.edge_slope_decay_frames = {0.0};  // the straight line: no edge slopes either
+    straight.edge_slope_decay_frames = {0.0};  // the straight line: no edge slopes either,
+    straight.edge_offset_decay_frames = {};    // nor relaxing edge offsets
     const double straight_rms = rms_error(bridge_local_track_by_regression(cut, first, end, straight).fill, expected);
     EXPECT_GT(straight_rms, 1.5e-3);
     // ...(3.18 mm) the regression on the shank marker follows it within 0.2 mm (0.14 mm: the map
@@ -78,6 +115,8 @@ TEST(LocalTrackRegression, StraightBridgeMeetsBothEdges) {
     t.target.middleCols(20, 10).setConstant(kNaN);
     LocalTrackRegressionOptions o;
     o.edge_frames = {1};
+    o.edge_slope_decay_frames = {0.0};
+    o.edge_offset_decay_frames = {};
     const LocalTrackBridge bridge = bridge_local_track_by_regression(t, 20, 30, o);
     EXPECT_EQ(bridge.neighbours, 0u);
     for (Eigen::Index i = 0; i < 10; ++i) {
@@ -133,6 +172,7 @@ TEST(LocalTrackRegression, EdgeSlopesFollowACurvingTrackAcrossAShortGap) {
     const Eigen::Matrix3Xd expected = truth.target.middleCols(first, end - first);
     LocalTrackRegressionOptions no_slope;
     no_slope.edge_slope_decay_frames = {0.0};
+    no_slope.edge_offset_decay_frames = {};
     const double blend_rms = rms_error(bridge_local_track_by_regression(t, first, end, no_slope).fill, expected);
     const LocalTrackBridge sloped = bridge_local_track_by_regression(t, first, end);
     const double sloped_rms = rms_error(sloped.fill, expected);
@@ -162,12 +202,14 @@ TEST(LocalTrackRegression, EdgeSlopesAreDroppedWhereTheyDoNotRehearse) {
     const Eigen::Matrix3Xd expected = truth.target.middleCols(first, end - first);
     LocalTrackRegressionOptions no_slope;
     no_slope.edge_slope_decay_frames = {0.0};
+    no_slope.edge_offset_decay_frames = {};
     const double blend_rms = rms_error(bridge_local_track_by_regression(t, first, end, no_slope).fill, expected);
     const LocalTrackBridge chosen = bridge_local_track_by_regression(t, first, end);
     const double chosen_rms = rms_error(chosen.fill, expected);
     LocalTrackRegressionOptions forced;
     forced.edge_frames = {1};
     forced.edge_slope_decay_frames = {20.0};
+    forced.edge_offset_decay_frames = {};
     const double forced_rms = rms_error(bridge_local_track_by_regression(t, first, end, forced).fill, expected);
     std::printf("blend %.3f mm, chosen %.3f mm (tau %g), slope forced (1 edge frame, tau 20) %.3f mm\n",
                 blend_rms * 1e3, chosen_rms * 1e3, chosen.edge_slope_decay_frames, forced_rms * 1e3);

@@ -188,13 +188,31 @@ double decayed_slope_shape(double t, double span, double tau) {
     return t * (std::exp(-t / tau) - far) / (1.0 - far);
 }
 
+// Weights of the two edge residuals at t frames from the last frame before the gap (span: to the
+// first frame after it). offset_decay 0: the straight blend, (1 - t/S, t/S). offset_decay tau > 0:
+// the residual as an Ornstein-Uhlenbeck process of correlation exp(-|dt| / tau), bridged by its
+// conditional mean given both edges (the kriging weights; Rasmussen & Williams, Gaussian Processes
+// for Machine Learning, 2006, eq. 2.19 with the exponential kernel of section 4.2.1):
+// w0 = (a - r b) / (1 - r^2), w1 = (b - r a) / (1 - r^2), a = exp(-t/tau), b = exp(-(S-t)/tau),
+// r = exp(-S/tau). Both edges are met exactly; in a gap longer than tau the bridge relaxes towards
+// the regression's own prediction instead of carrying an edge's offset across the whole gap. As
+// tau grows it tends to the straight blend.
+Eigen::Vector2d edge_offset_weights(double t, double span, double offset_decay) {
+    if (!(offset_decay > 0.0)) return {1.0 - t / span, t / span};
+    const double a = std::exp(-t / offset_decay), b = std::exp(-(span - t) / offset_decay);
+    const double r = std::exp(-span / offset_decay);
+    return Eigen::Vector2d(a - r * b, b - r * a) / (1.0 - r * r);
+}
+
 struct EdgeSetting {
     std::size_t frames = 1;  // edge residual: median over this many rows
-    double slope_decay = 0.0;  // frames; 0: no slope term
+    double slope_decay = 0.0;  // frames; 0: no slope term (slopes only with the straight blend)
+    double offset_decay = 0.0;  // frames; 0: the edge offsets blended straight (edge_offset_weights)
 };
 
-// The bridge over [first, end): prediction plus the edge residuals blended linearly in time
-// between the last frame before and the first after, plus (slope_decay > 0, both edges measured)
+// The bridge over [first, end): prediction plus the edge residuals blended in time between the
+// last frame before and the first after (straight, or relaxing over offset_decay frames:
+// edge_offset_weights), plus (slope_decay > 0, straight blend, both edges measured)
 // the difference between each edge's residual slope and the blend's, decaying into the gap
 // (decayed_slope_shape): the residual's value and slope are continuous at both edges. Frames
 // whose features are missing stay NaN.
@@ -207,7 +225,7 @@ Eigen::Matrix3Xd bridge(const LocalTracks& t, const Problem& p, const Prediction
     if (!r0 && !r1) return out;
     const double span = double(end - first + 1);  // frames from the last before to the first after
     Eigen::Vector3d a0 = Eigen::Vector3d::Zero(), a1 = Eigen::Vector3d::Zero();
-    const bool slopes = edge.slope_decay > 0.0 && r0 && r1;
+    const bool slopes = edge.slope_decay > 0.0 && edge.offset_decay == 0.0 && r0 && r1;
     if (slopes) {
         const Eigen::Vector3d blend = (*r1 - *r0) / span;
         a0 = edge_slope(t, p, prediction, first, end, true, slope_frames) - blend;
@@ -216,9 +234,9 @@ Eigen::Matrix3Xd bridge(const LocalTracks& t, const Problem& p, const Prediction
     for (std::size_t f = first; f < end; ++f) {
         const Eigen::Vector3d y = prediction.at(f);
         if (!y.allFinite()) continue;
-        double s = r0 ? 0.0 : 1.0;  // weight of the far edge
-        if (r0 && r1) s = double(f + 1 - first) / span;
-        Eigen::Vector3d r = (1.0 - s) * r0.value_or(Eigen::Vector3d::Zero()) + s * r1.value_or(Eigen::Vector3d::Zero());
+        Eigen::Vector2d w(r0 ? 1.0 : 0.0, r0 ? 0.0 : 1.0);  // one side only: hold that side's offset
+        if (r0 && r1) w = edge_offset_weights(double(f + 1 - first), span, edge.offset_decay);
+        Eigen::Vector3d r = w[0] * r0.value_or(Eigen::Vector3d::Zero()) + w[1] * r1.value_or(Eigen::Vector3d::Zero());
         if (slopes) {
             const double t0 = double(f + 1 - first);
             r += decayed_slope_shape(t0, span, edge.slope_decay) * a0 -
@@ -230,8 +248,8 @@ Eigen::Matrix3Xd bridge(const LocalTracks& t, const Problem& p, const Prediction
 }
 
 // The squared error of bridge() on one pseudo-gap for every edge setting at once. The bridge's
-// residual is a sum of fixed shapes over the gap frames (1 - s, s, and per decay the two slope
-// shapes) times edge vectors, so with e = y - truth the error sum_f |e_f + sum_j B_j(f) c_j|^2
+// residual is a sum of fixed shapes over the gap frames (the two edge weights, and per slope decay
+// the two slope shapes) times edge vectors, so with e = y - truth the error sum_f |e_f + sum_j B_j(f) c_j|^2
 // expands into |e|^2 + 2 sum_j c_j . (sum_f B_j e_f) + sum_jl G_jl c_j . c_l: the shapes' sums
 // and Gram matrix G depend on the gap length only (computed once), the rest is O(length) per
 // pseudo-gap and neighbour count instead of per setting.
@@ -241,17 +259,18 @@ public:
         : length_(length), settings_(settings), slope_frames_(slope_frames), span_(double(length + 1)) {
         for (const EdgeSetting& e : settings) {
             if (std::find(frames_.begin(), frames_.end(), e.frames) == frames_.end()) frames_.push_back(e.frames);
-            if (std::find(decays_.begin(), decays_.end(), e.slope_decay) == decays_.end()) decays_.push_back(e.slope_decay);
+            const Shape key{e.slope_decay, e.offset_decay};
+            if (std::find(shapes_of_.begin(), shapes_of_.end(), key) == shapes_of_.end()) shapes_of_.push_back(key);
         }
-        for (double tau : decays_) {
+        for (const auto& [tau, offset_decay] : shapes_of_) {
             Eigen::Matrix<double, 4, Eigen::Dynamic> b(4, Eigen::Index(length));
             for (std::size_t i = 0; i < length; ++i) {
-                const double t0 = double(i + 1), s = t0 / span_;
+                const double t0 = double(i + 1);
                 const auto c = Eigen::Index(i);
-                b(0, c) = 1.0 - s;
-                b(1, c) = s;
-                b(2, c) = tau > 0.0 ? decayed_slope_shape(t0, span_, tau) : 0.0;
-                b(3, c) = tau > 0.0 ? -decayed_slope_shape(span_ - t0, span_, tau) : 0.0;
+                b.block<2, 1>(0, c) = edge_offset_weights(t0, span_, offset_decay);
+                const bool slope = tau > 0.0 && offset_decay == 0.0;
+                b(2, c) = slope ? decayed_slope_shape(t0, span_, tau) : 0.0;
+                b(3, c) = slope ? -decayed_slope_shape(span_ - t0, span_, tau) : 0.0;
             }
             gram_.push_back(b * b.transpose());
             shapes_.push_back(std::move(b));
@@ -276,7 +295,9 @@ public:
         for (std::size_t i = 0; i < settings_.size(); ++i) {
             const EdgeSetting& setting = settings_[i];
             const auto fi = std::size_t(std::find(frames_.begin(), frames_.end(), setting.frames) - frames_.begin());
-            const auto di = std::size_t(std::find(decays_.begin(), decays_.end(), setting.slope_decay) - decays_.begin());
+            const auto di = std::size_t(std::find(shapes_of_.begin(), shapes_of_.end(),
+                                                  Shape{setting.slope_decay, setting.offset_decay}) -
+                                        shapes_of_.begin());
             if (!r0[fi] || !r1[fi]) {  // a one-sided pseudo-gap cannot happen (both edges are rows)
                 sums[i] = std::numeric_limits<double>::quiet_NaN();
                 continue;
@@ -285,8 +306,9 @@ public:
             c.col(0) = *r0[fi];
             c.col(1) = *r1[fi];
             const Eigen::Vector3d blend = (*r1[fi] - *r0[fi]) / span_;
-            c.col(2) = setting.slope_decay > 0.0 ? Eigen::Vector3d(v0 - blend) : Eigen::Vector3d::Zero();
-            c.col(3) = setting.slope_decay > 0.0 ? Eigen::Vector3d(v1 - blend) : Eigen::Vector3d::Zero();
+            const bool slope = setting.slope_decay > 0.0 && setting.offset_decay == 0.0;
+            c.col(2) = slope ? Eigen::Vector3d(v0 - blend) : Eigen::Vector3d::Zero();
+            c.col(3) = slope ? Eigen::Vector3d(v1 - blend) : Eigen::Vector3d::Zero();
             sums[i] += e2 + 2.0 * (c.array() * moments[di].array()).sum() +
                        (gram_[di].array() * (c.transpose() * c).array()).sum();
         }
@@ -298,7 +320,8 @@ private:
     std::size_t slope_frames_;
     double span_;
     std::vector<std::size_t> frames_;
-    std::vector<double> decays_;
+    using Shape = std::pair<double, double>;  // (slope decay, offset decay)
+    std::vector<Shape> shapes_of_;
     std::vector<Eigen::Matrix<double, 4, Eigen::Dynamic>> shapes_;
     std::vector<Eigen::Matrix4d> gram_;
 };
@@ -335,11 +358,15 @@ LocalTrackBridge bridge_local_track_by_regression(const LocalTracks& tracks, std
     for (double tau : options.edge_slope_decay_frames)
         if (tau >= 0.0 && std::isfinite(tau)) decays.push_back(tau);
     if (decays.empty()) decays.push_back(0.0);
+    std::vector<std::size_t> edge_counts;
+    for (std::size_t e : options.edge_frames) edge_counts.push_back(std::max<std::size_t>(e, 1));
+    if (edge_counts.empty()) edge_counts.push_back(1);
     std::vector<EdgeSetting> edges;
-    for (std::size_t e : options.edge_frames)
-        for (double tau : decays) edges.push_back({std::max<std::size_t>(e, 1), tau});
-    if (edges.empty())
-        for (double tau : decays) edges.push_back({1, tau});
+    for (std::size_t e : edge_counts) {
+        for (double tau : decays) edges.push_back({e, tau, 0.0});
+        for (double tau : options.edge_offset_decay_frames)
+            if (tau > 0.0 && std::isfinite(tau)) edges.push_back({e, 0.0, tau});
+    }
     const std::size_t slope_frames = options.edge_slope_frames;
     std::size_t max_edge = slope_frames;
     for (const EdgeSetting& e : edges) max_edge = std::max(max_edge, e.frames);
@@ -392,6 +419,7 @@ LocalTrackBridge bridge_local_track_by_regression(const LocalTracks& tracks, std
         result.ridge = ridges.front();
         result.edge_frames = edges.front().frames;
         result.edge_slope_decay_frames = edges.front().slope_decay;
+        result.edge_offset_decay_frames = edges.front().offset_decay;
     }
     for (std::size_t ki = 0; ki < nk && !folds.empty(); ++ki) {
         for (std::size_t r = 0; r < nr; ++r) {
@@ -404,6 +432,7 @@ LocalTrackBridge bridge_local_track_by_regression(const LocalTracks& tracks, std
                     result.ridge = ridges[r];
                     result.edge_frames = edges[e].frames;
                     result.edge_slope_decay_frames = edges[e].slope_decay;
+                    result.edge_offset_decay_frames = edges[e].offset_decay;
                     scored = samples;
                 }
             }
@@ -412,7 +441,7 @@ LocalTrackBridge bridge_local_track_by_regression(const LocalTracks& tracks, std
     result.validation_rms_m = scored > 0 ? std::sqrt(best) : 0.0;
     result.validation_gaps = folds.size();
     const Eigen::MatrixXd w = solve(p.gram, p.cross, p.rows, result.neighbours, result.ridge);
-    const EdgeSetting chosen{result.edge_frames, result.edge_slope_decay_frames};
+    const EdgeSetting chosen{result.edge_frames, result.edge_slope_decay_frames, result.edge_offset_decay_frames};
     result.fill = bridge(tracks, p, predict_span(p, w, first, end, max_edge), first, end, chosen, slope_frames);
     return result;
 }

@@ -41,6 +41,14 @@ struct LocalTrackRegressionOptions {
     // rehearse well on the pseudo-gaps (a long gap, a jittery track) is not used.
     std::vector<double> edge_slope_decay_frames = {0.0, 3.0, 8.0, 20.0};
     std::size_t edge_slope_frames = 5;
+    // Edge offsets that relax: besides the straight blend, the edge residuals bridged as an
+    // Ornstein-Uhlenbeck process of these correlation times (frames; the kriging weights of
+    // local_track_regression.cpp), so in a gap longer than the residual's memory the fill returns
+    // to the regression's prediction instead of carrying an edge's offset across. Each (edge_frames,
+    // tau) pair is one more setting for the cross-validation. 15-480 frames (0.125-4 s at 120 Hz):
+    // the study's 1 s gaps gain 0.2 mm on CMU 02_05, 0.5 s ones 0.03 mm; Plug-in Gait is
+    // unchanged (docs/capture-cleaning.md).
+    std::vector<double> edge_offset_decay_frames = {15.0, 30.0, 60.0, 120.0, 240.0, 480.0};
 };
 
 // One window of frames: the marker's local track and each neighbour's, 3 x frames, NaN where not
@@ -56,6 +64,7 @@ struct LocalTrackBridge {
     double ridge = 0.0;
     std::size_t edge_frames = 1;
     double edge_slope_decay_frames = 0.0;  // 0: no edge slope
+    double edge_offset_decay_frames = 0.0; // 0: the edge offsets blended straight
     double validation_rms_m = 0.0;         // its error on the pseudo-gaps (0: none could be cut)
     std::size_t validation_gaps = 0;
 };
