@@ -39,42 +39,6 @@ double rms_error(const Eigen::Matrix3Xd& fill, const Eigen::Matrix3Xd& truth) {
     return std::sqrt((fill - truth).colwise().squaredNorm().mean());
 }
 
-TEST(LocalTrackRegression, EdgeOffsetsRelaxWhereTheResidualForgets) {
-    // No neighbour knows anything, and the local track carries short swings (two-sided
-    // exponentials of 8 frames, 2 mm, every 40-80 frames, as a skin marker shaken by impacts):
-    // an offset seen at a gap edge is gone 20 frames later. The straight blend carries the edge
-    // offsets across the whole 1 s gap; the Ornstein-Uhlenbeck bridge relaxes to the mean, and the
-    // pseudo-gaps (same swings elsewhere in the window) choose it.
-    LocalTracks t;
-    const Eigen::Index frames = 2400;
-    t.target.setZero(3, frames);
-    std::mt19937_64 rng(5);
-    std::normal_distribution<double> amplitude(0.0, 2e-3);
-    std::vector<std::pair<double, Eigen::Vector3d>> swings;
-    for (double c = 30.0; c < double(frames); c += 40.0 + double(rng() % 41))
-        swings.push_back({c, Eigen::Vector3d(amplitude(rng), amplitude(rng), amplitude(rng))});
-    swings.push_back({1196.0, Eigen::Vector3d(3e-3, -2e-3, 1e-3)});  // one just before the gap
-    for (Eigen::Index f = 0; f < frames; ++f) {
-        t.target.col(f) = Eigen::Vector3d(0.05, 0.07, -0.2);
-        for (const auto& [c, a] : swings) t.target.col(f) += a * std::exp(-std::abs(double(f) - c) / 8.0);
-    }
-    const LocalTracks truth = t;
-    const std::size_t first = 1200, end = 1320;
-    t.target.middleCols(first, end - first).setConstant(kNaN);
-    const Eigen::Matrix3Xd expected = truth.target.middleCols(first, end - first);
-    LocalTrackRegressionOptions straight;
-    straight.edge_offset_decay_frames = {};
-    const double straight_rms = rms_error(bridge_local_track_by_regression(t, first, end, straight).fill, expected);
-    const LocalTrackBridge relaxed = bridge_local_track_by_regression(t, first, end);
-    const double relaxed_rms = rms_error(relaxed.fill, expected);
-    std::printf("straight blend %.3f mm, relaxing offsets %.3f mm (tau %g frames, %zu edge frames)\n",
-                straight_rms * 1e3, relaxed_rms * 1e3, relaxed.edge_offset_decay_frames, relaxed.edge_frames);
-    EXPECT_GT(relaxed.edge_offset_decay_frames, 0.0);
-    EXPECT_LT(relaxed_rms, 0.8 * straight_rms);  // 0.86 vs 1.17 mm: what is left are the swings inside the gap
-    // Both edges are still met: the first and last gap frames sit next to the measured samples.
-    EXPECT_LT((relaxed.fill.col(0) - truth.target.col(first - 1)).norm(), 1e-3);
-}
-
 }  // namespace
 
 TEST(LocalTrackRegression, FollowsASlideTheNeighbourEncodes) {
@@ -215,4 +179,40 @@ TEST(LocalTrackRegression, EdgeSlopesAreDroppedWhereTheyDoNotRehearse) {
                 blend_rms * 1e3, chosen_rms * 1e3, chosen.edge_slope_decay_frames, forced_rms * 1e3);
     EXPECT_GT(forced_rms, 1.2 * blend_rms);
     EXPECT_LT(chosen_rms, 1.1 * blend_rms);
+}
+
+TEST(LocalTrackRegression, EdgeOffsetsRelaxWhereTheResidualForgets) {
+    // No neighbour knows anything, and the local track carries short swings (two-sided
+    // exponentials of 8 frames, 2 mm, every 40-80 frames, as a skin marker shaken by impacts):
+    // an offset seen at a gap edge is gone 20 frames later. The straight blend carries the edge
+    // offsets across the whole 1 s gap; the Ornstein-Uhlenbeck bridge relaxes to the mean, and the
+    // pseudo-gaps (same swings elsewhere in the window) choose it.
+    LocalTracks t;
+    const Eigen::Index frames = 2400;
+    t.target.setZero(3, frames);
+    std::mt19937_64 rng(5);
+    std::normal_distribution<double> amplitude(0.0, 2e-3);
+    std::vector<std::pair<double, Eigen::Vector3d>> swings;
+    for (double c = 30.0; c < double(frames); c += 40.0 + double(rng() % 41))
+        swings.push_back({c, Eigen::Vector3d(amplitude(rng), amplitude(rng), amplitude(rng))});
+    swings.push_back({1196.0, Eigen::Vector3d(3e-3, -2e-3, 1e-3)});  // one just before the gap
+    for (Eigen::Index f = 0; f < frames; ++f) {
+        t.target.col(f) = Eigen::Vector3d(0.05, 0.07, -0.2);
+        for (const auto& [c, a] : swings) t.target.col(f) += a * std::exp(-std::abs(double(f) - c) / 8.0);
+    }
+    const LocalTracks truth = t;
+    const std::size_t first = 1200, end = 1320;
+    t.target.middleCols(first, end - first).setConstant(kNaN);
+    const Eigen::Matrix3Xd expected = truth.target.middleCols(first, end - first);
+    LocalTrackRegressionOptions straight;
+    straight.edge_offset_decay_frames = {};
+    const double straight_rms = rms_error(bridge_local_track_by_regression(t, first, end, straight).fill, expected);
+    const LocalTrackBridge relaxed = bridge_local_track_by_regression(t, first, end);
+    const double relaxed_rms = rms_error(relaxed.fill, expected);
+    std::printf("straight blend %.3f mm, relaxing offsets %.3f mm (tau %g frames, %zu edge frames)\n",
+                straight_rms * 1e3, relaxed_rms * 1e3, relaxed.edge_offset_decay_frames, relaxed.edge_frames);
+    EXPECT_GT(relaxed.edge_offset_decay_frames, 0.0);
+    EXPECT_LT(relaxed_rms, 0.8 * straight_rms);  // 0.86 vs 1.17 mm: what is left are the swings inside the gap
+    // The fill still starts from the measured edge: its first frame within 1 mm of the last sample.
+    EXPECT_LT((relaxed.fill.col(0) - truth.target.col(first - 1)).norm(), 1e-3);
 }
