@@ -33,7 +33,8 @@ inline constexpr std::uint64_t kStudySeed = 20261214;
 // comparison on the same gaps, "rigid-one-set" (the regression bridge of the best-rehearsed mate
 // set alone, not the average over several sets), "rigid-linear" (the local track bridged straight, the rigid fill
 // before the regression bridge) and "rts@rigid" on the trials where three segment mates stay visible;
-// "pipeline" (build_human_take's cleaning: rigid on long gaps, then RTS) on all trials.
+// "pipeline" (build_human_take's cleaning: rigid where three mates are measured, then RTS) on all
+// trials.
 inline std::vector<GapFillStudyRow> run_gap_fill_study(const MarkerTake& take, const capture::SegmentGroups& groups) {
     using namespace capture;
     std::vector<GapFillStudyRow> rows;
@@ -63,8 +64,8 @@ inline std::vector<GapFillStudyRow> run_gap_fill_study(const MarkerTake& take, c
         straight.local_fill = LocalFill::linear;
         add("rigid-linear", with_mates, [&](MarkerTake& t, std::size_t m) { rigid_segment_fill_marker(t, m, resolved, straight); });
         add("rts@rigid", with_mates, [](MarkerTake& t, std::size_t m) { rts_fill_marker(t, m); });
-        // What build_human_take does (CleaningOptions defaults): rigid on gaps of 0.2 s and more
-        // where three mates are measured, RTS for the rest.
+        // What build_human_take does (CleaningOptions defaults): rigid where three mates are
+        // measured, RTS for the rest.
         add("pipeline", trials, [&](MarkerTake& t, std::size_t m) {
             rigid_segment_fill_marker(t, m, resolved, CleaningOptions{}.rigid);
             rts_fill_marker(t, m, CleaningOptions{}.gap_fill);

@@ -500,11 +500,11 @@ void expect_temporal_targets(const std::vector<mimic::test::GapFillStudyRow>& ro
         EXPECT_GT(rms(rows, gap_s, "kalman"), rts) << gap_s << " s";
         EXPECT_EQ(mimic::test::find_row(rows, gap_s, "kalman")->score.unfilled, 0u);
         EXPECT_EQ(mimic::test::find_row(rows, gap_s, "rts")->score.unfilled, 0u);
-        // The pipeline's cleaning is the smoother on short gaps and the segment from 0.2 s on: never
-        // worse than the smoother alone, under 0.6 x its error from 0.25 s (0.05-0.5 x measured).
+        // The pipeline's cleaning is the segment wherever three mates are measured, the smoother on
+        // the rest: under 0.8 x the smoother's error at 0.1 s (0.33-0.76 x measured), under 0.6 x
+        // from 0.25 s (0.03-0.41 x).
         const double pipeline = rms(rows, gap_s, "pipeline");
-        if (gap_s < 0.2) EXPECT_EQ(pipeline, rts) << gap_s << " s";
-        else EXPECT_LT(pipeline, 0.6 * rts) << gap_s << " s";
+        EXPECT_LT(pipeline, (gap_s < 0.2 ? 0.8 : 0.6) * rts) << gap_s << " s";
         EXPECT_EQ(mimic::test::find_row(rows, gap_s, "pipeline")->score.unfilled, 0u);
     }
 }

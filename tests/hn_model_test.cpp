@@ -152,7 +152,9 @@ TEST(HnCleaning, RebuildsALongGapFromTheSegmentMatesAndMarksIt) {
     HumanOptions smoother_only = rigid;
     smoother_only.cleaning.rigid_fill = false;
     const HumanTake h = build_human_take(cut, rigid), s = build_human_take(cut, smoother_only);
-    EXPECT_NE(h.notes[1].find("cleaning: 123 missing samples filled (120 from rigid segments, 3 by the RTS smoother"),
+    // The 120 LFHD samples and RSHN's own 3 missing frames at the start of the take: every gap with
+    // three measured mates goes to the segment, the short ones too.
+    EXPECT_NE(h.notes[1].find("cleaning: 123 missing samples filled (123 from rigid segments, 0 by the RTS smoother"),
               std::string::npos) << h.notes[1];
     EXPECT_NE(s.notes[1].find("cleaning: 123 missing samples filled (0 from rigid segments, 123 by the RTS smoother"),
               std::string::npos) << s.notes[1];

@@ -24,14 +24,12 @@ namespace mimic {
 // zero-phase Butterworth low-pass.
 struct CleaningOptions {
     bool rigid_fill = true;          // needs the profile's segments; with fill_gaps only
-    // Gaps of 0.2 s and more (docs/capture-cleaning.md: at 0.25 s the segment beats the smoother
-    // on both real takes by 2x or more; at 0.1 s the smoother is better on the Plug-in Gait take,
-    // 0.14 vs 0.23 mm, the segment on CMU, 1.45 vs 1.94 mm).
-    capture::RigidSegmentFillOptions rigid = [] {
-        capture::RigidSegmentFillOptions o;
-        o.min_gap_s = 0.2;
-        return o;
-    }();
+    // Every gap where three mates are measured, the short ones too: on the study's 0.1 s gaps the
+    // pipeline is 1.19 mm with it against 1.57 mm when the smoother takes gaps under 0.2 s (CMU
+    // 02_05), 0.16 against 0.49 mm (Plug-in Gait) (docs/capture-cleaning.md; in session 4, before
+    // the smoothed pose and the edge blends, the smoother won on Plug-in Gait and the segment
+    // started at 0.2 s).
+    capture::RigidSegmentFillOptions rigid;
     bool fill_gaps = true;
     capture::RtsGapFillOptions gap_fill;
     bool low_pass = true;
