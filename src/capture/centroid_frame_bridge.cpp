@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <limits>
 
+#include "gap_runs.hpp"
+
 namespace mimic::capture {
 
 CentroidFrameBridge bridge_in_centroid_frame(const MarkerTake& take, std::size_t marker,
@@ -11,7 +13,7 @@ CentroidFrameBridge bridge_in_centroid_frame(const MarkerTake& take, std::size_t
                                              std::size_t end, std::size_t w0, std::size_t w1,
                                              const LocalTrackRegressionOptions& options) {
     constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-    auto measured = [&](std::size_t f, std::size_t m) { return take.visible(f, m) && !take.filled(f, m); };
+    auto measured = [&](std::size_t f, std::size_t m) { return capture::measured(take, f, m); };
     w1 = std::min(w1, take.frame_count());
     w0 = std::min(w0, w1);
     first = std::clamp(first, w0, w1);

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <random>
 
+#include "gap_runs.hpp"
+
 namespace mimic::capture {
 
 namespace {
@@ -30,7 +32,7 @@ std::vector<GapTrial> plan_gap_trials(const MarkerTake& take, const std::vector<
     std::mt19937_64 rng(seed);
     auto measured_throughout = [&](std::size_t m, std::size_t first) {
         for (std::size_t f = first; f < first + gap_frames; ++f)
-            if (!take.visible(f, m) || take.filled(f, m)) return false;
+            if (!measured(take, f, m)) return false;
         return true;
     };
     for (std::size_t m : markers)

@@ -21,6 +21,12 @@ struct GapRun {
 
 std::vector<GapRun> find_gaps(const MarkerTake& take, std::size_t marker);
 
+// A sample a filler may build on: seen, and not reconstructed (by a filler, or by the software
+// that wrote the file: MarkerTake::filled).
+inline bool measured(const MarkerTake& take, std::size_t frame, std::size_t marker) {
+    return take.visible(frame, marker) && !take.filled(frame, marker);
+}
+
 // Gap lengths in frames from seconds, at least 0 (shared by every filler's max-gap option).
 std::size_t frames_for(double seconds, double rate_hz);
 

@@ -15,10 +15,6 @@ namespace mimic::capture {
 
 namespace {
 
-bool measured(const MarkerTake& take, std::size_t f, std::size_t m) {
-    return take.visible(f, m) && !take.filled(f, m);
-}
-
 Eigen::Matrix3Xd gather(const MarkerTake& take, std::size_t f, const std::vector<std::size_t>& markers) {
     Eigen::Matrix3Xd p(3, Eigen::Index(markers.size()));
     for (std::size_t i = 0; i < markers.size(); ++i) p.col(Eigen::Index(i)) = take.at(f, markers[i]);

@@ -5,13 +5,15 @@
 #include <cmath>
 #include <cstdint>
 
+#include "gap_runs.hpp"
+
 namespace mimic::capture {
 
 std::vector<RankedMate> rank_mates_by_rigidity(const MarkerTake& take, std::size_t marker,
                                                const std::vector<std::size_t>& candidates, std::size_t begin,
                                                std::size_t end, std::size_t min_common_frames,
                                                double max_distance_sd_m) {
-    auto measured = [&](std::size_t f, std::size_t m) { return take.visible(f, m) && !take.filled(f, m); };
+    auto measured = [&](std::size_t f, std::size_t m) { return capture::measured(take, f, m); };
     end = std::min(end, take.frame_count());
     std::vector<RankedMate> out;
     for (std::size_t c : candidates) {
