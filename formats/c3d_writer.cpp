@@ -139,7 +139,20 @@ struct PointOut {
     const double* first = nullptr;  // frame 0 sample
     std::size_t stride = 0;         // doubles between frames
     double to_file = 1.0;           // factor from take value to file value
+    std::size_t marker = SIZE_MAX;  // the take's marker (its filled flags), SIZE_MAX for a computed point
 };
+
+// The residual word (C3D User Guide, "3D point residuals"): -1 for a missing sample; 0, "the
+// result of modeling calculations, interpolation, or filtering", for a sample the cleaning stage
+// filled (MarkerTake::filled); 1 for a measured marker sample. The true residual is not kept in a
+// MarkerTake, so 1 (one |POINT:SCALE| step, no camera bits) only says "measured": our reader, and
+// any reader that treats residual 0 as computed, tells the fills from the measurements again.
+// Computed points (angles, forces) are model outputs: 0.
+std::int16_t residual_word(const MarkerTake& take, const PointOut& p, std::size_t f, bool valid) {
+    if (!valid) return -1;
+    if (p.marker == SIZE_MAX || take.filled(f, p.marker)) return 0;
+    return 1;
+}
 
 }  // namespace
 
@@ -156,7 +169,7 @@ std::vector<std::uint8_t> encode_c3d(const MarkerTake& take, const C3dWriteOptio
 
     std::vector<PointOut> points;
     for (std::size_t m = 0; m < markers; ++m)
-        points.push_back({prefix + take.names()[m], take.positions().data() + m * 3, markers * 3, 1.0 / unit});
+        points.push_back({prefix + take.names()[m], take.positions().data() + m * 3, markers * 3, 1.0 / unit, m});
     std::map<std::string, std::vector<std::string>> lists;  // group parameter -> labels
     std::vector<std::string> list_order;
     for (std::size_t c = 0; c < cp.names.size(); ++c) {
@@ -323,9 +336,9 @@ std::vector<std::uint8_t> encode_c3d(const MarkerTake& take, const C3dWriteOptio
             const double* s = p.first + f * p.stride;
             const bool valid = std::isfinite(s[0]) && std::isfinite(s[1]) && std::isfinite(s[2]);
             for (int a = 0; a < 3; ++a) put(valid ? s[a] * p.to_file : 0.0, d, "point");
-            // Residual word: 0 for a valid sample, -1 for a missing one.
-            if (real) c3d::write_real(d, valid ? 0.0f : -1.0f, opt.processor), d += 4;
-            else c3d::write_i16(d, std::int16_t(valid ? 0 : -1), opt.processor), d += 2;
+            const std::int16_t residual = residual_word(take, p, f, valid);
+            if (real) c3d::write_real(d, float(residual), opt.processor), d += 4;
+            else c3d::write_i16(d, residual, opt.processor), d += 2;
         }
         for (std::size_t k = 0; k < analog_per_frame; ++k) {
             const double v = an.samples[f * analog_per_frame + k];

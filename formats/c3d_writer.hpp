@@ -2,8 +2,10 @@
 // then the data blocks. Markers and computed points (with their POINT:ANGLES ... lists, so a reader
 // tells them apart), analog channels, events, subject prefix, frame counts beyond 65535 through
 // TRIAL:ACTUAL_START_FIELD/ACTUAL_END_FIELD. Any processor type (Intel, DEC, MIPS) and either
-// storage (4-byte reals, or int16 multiples of POINT:SCALE). Used by tests to make DEC and MIPS
-// files from a known Intel one, and to export cleaned takes.
+// storage (4-byte reals, or int16 multiples of POINT:SCALE). Residual words: -1 missing, 0 for a
+// sample the cleaning stage filled (MarkerTake::filled; C3D's "result of interpolation"), 1 for a
+// measured one, so the fills read back as fills. Used by tests to make DEC and MIPS files from a
+// known Intel one, by `mimic synth-markers`, and by `mimic clean` to export cleaned takes.
 #pragma once
 
 #include <cstdint>

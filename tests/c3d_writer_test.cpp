@@ -65,8 +65,56 @@ TEST(C3dWriter, DecAndMipsReadBitwiseEqualToIntel) {
         EXPECT_EQ(t.descriptions, intel.descriptions);
         EXPECT_TRUE(bitwise_equal(t.positions(), intel.positions()));
         EXPECT_EQ(gap_stats(t, 40).missing_frames, 3u);  // RSHN's three missing frames survive
-        EXPECT_TRUE(t.provenance.warnings.empty());
+        // The CMU lab's 550 fills (residual 0 in the original) are written with residual 0 again,
+        // the measured samples with a positive one, so they read back as the same fills.
+        std::size_t filled = 0, same = 0;
+        for (std::size_t f = 0; f < t.frame_count(); ++f)
+            for (std::size_t m = 0; m < t.marker_count(); ++m) {
+                filled += t.filled(f, m);
+                same += t.filled(f, m) == intel.filled(f, m);
+            }
+        EXPECT_EQ(filled, 550u);
+        EXPECT_EQ(same, t.frame_count() * t.marker_count());
+        EXPECT_EQ(t.provenance.warnings, intel.provenance.warnings);
     }
+}
+
+// The residual word of each sample, by hand from the bytes (Intel, float and int16): 1 measured,
+// 0 filled (MarkerTake::filled: the cleaning stage's, C3D's "result of interpolation"), -1
+// missing; and the flags read back.
+TEST(C3dWriter, FilledSamplesGetResidualZeroAndReadBackFilled) {
+    MarkerTake take = synthetic(2, 4);  // MK1 missing in frame 1
+    take.mark_filled(2, 0);
+    take.mark_filled(3, 1);
+    for (C3dStorage s : {C3dStorage::float32, C3dStorage::int16}) {
+        SCOPED_TRACE(s == C3dStorage::float32 ? "float" : "int16");
+        C3dWriteOptions o;
+        o.storage = s;
+        const auto bytes = encode_c3d(take, o);
+        const std::size_t block = bytes[16] | std::size_t(bytes[17]) << 8;
+        const std::size_t word = s == C3dStorage::float32 ? 4 : 2;
+        auto residual = [&](std::size_t f, std::size_t m) {
+            const std::uint8_t* at = bytes.data() + (block - 1) * 512 + (f * 2 + m) * 4 * word + 3 * word;
+            if (word == 2) return double(std::int16_t(at[0] | at[1] << 8));
+            float v;
+            std::memcpy(&v, at, 4);
+            return double(v);
+        };
+        const double expected[4][2] = {{1, 1}, {1, -1}, {0, 1}, {1, 0}};
+        for (std::size_t f = 0; f < 4; ++f)
+            for (std::size_t m = 0; m < 2; ++m) EXPECT_EQ(residual(f, m), expected[f][m]) << "frame " << f << " MK" << m;
+        const MarkerTake back = read_c3d_bytes(bytes, "filled.c3d");
+        for (std::size_t f = 0; f < 4; ++f)
+            for (std::size_t m = 0; m < 2; ++m) EXPECT_EQ(back.filled(f, m), take.filled(f, m)) << "frame " << f << " MK" << m;
+        EXPECT_FALSE(back.visible(1, 1));
+        ASSERT_EQ(back.provenance.warnings.size(), 1u);
+        EXPECT_EQ(back.provenance.warnings[0],
+                  "2 samples of 2 markers filled by the file's writer (residual 0): kept but not used as measurements");
+    }
+    // Without fills every sample reads back measured, and nothing is said.
+    const MarkerTake plain = read_c3d_bytes(encode_c3d(synthetic(2, 4), {}), "plain.c3d");
+    for (std::size_t f = 0; f < 4; ++f) EXPECT_FALSE(plain.filled(f, 0) || plain.filled(f, 1));
+    EXPECT_TRUE(plain.provenance.warnings.empty());
 }
 
 // Byte-level check of the encodings, computed by hand, independent of the reader. The first
