@@ -14,6 +14,7 @@
 
 #include <unistd.h>
 
+#include "cli/cleaning_args.hpp"
 #include "cli/commands.hpp"
 #include "src/batch/batch_engine.hpp"
 #include "src/batch/hn_job.hpp"
@@ -28,6 +29,7 @@ struct BatchArgs {
     std::string output, job = "retarget", robot, map, stack, marker_set, shard;
     unsigned jobs = 0;
     bool resume = false, quiet = false;
+    CleaningArgs cleaning;
 };
 
 // The jobs `--do` can name. A new job is one more entry: its name, and how to build it from the
@@ -43,12 +45,14 @@ const std::vector<JobEntry>& job_entries() {
              if (a.robot.empty()) throw std::invalid_argument("--do retarget needs --robot (hrp2, g1, h1 or a URDF)");
              retarget::RetargetOptions options;
              options.human.marker_set = a.marker_set;
+             apply_cleaning_args(a.cleaning, options.human.cleaning);
              auto setup = std::make_shared<const retarget::RobotSetup>(retarget::load_robot_setup(a.robot, a.map, a.stack));
              return batch::make_retarget_job(std::move(setup), options);
          }},
         {"hn", [](const BatchArgs& a) {
              HumanOptions options;
              options.marker_set = a.marker_set;
+             apply_cleaning_args(a.cleaning, options.cleaning);
              if (!a.robot.empty()) options.calibration.target_height_m = batch::robot_height_for_hn(a.robot);
              return batch::make_hn_job(options);
          }},
@@ -125,6 +129,7 @@ void add_batch_command(CLI::App& app) {
     cmd->add_option("--shard", a->shard, "I/N: do only takes k with k mod N == I (0-based; for job arrays)");
     cmd->add_flag("--resume", a->resume, "keep the take folders a previous run finished");
     cmd->add_flag("-q,--quiet", a->quiet, "no progress or summary on stderr");
+    add_cleaning_options(*cmd, a->cleaning);
     cmd->footer("Exit status: 0 all takes ok, 3 some failed (see summary.csv), 2 the command was refused.\n"
                 "Example: mimic batch captures/ -o out --robot hrp2 --jobs 2 --shard $SLURM_ARRAY_TASK_ID/8 --resume");
     cmd->callback([a] {

@@ -8,6 +8,7 @@ namespace mimic::cli {
 
 void add_inspect_command(CLI::App& app);
 void add_hn_command(CLI::App& app);
+void add_clean_command(CLI::App& app);
 void add_robot_command(CLI::App& app);
 void add_synth_markers_command(CLI::App& app);
 void add_retarget_command(CLI::App& app);

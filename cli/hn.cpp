@@ -1,10 +1,12 @@
 // mimic hn FILE [--markerset NAME|FILE] [--height H] -o hn.csv|hn.json: the Humanoid Normalized
 // model per frame, in the floor frame, scaled to a target height. FILE is a marker take (C3D, TRC)
-// or a skeleton take (BVH, FBX: the model from its joints, src/hn/skeleton_hn.hpp).
+// or a skeleton take (BVH, FBX: the model from its joints, src/hn/skeleton_hn.hpp). A marker take
+// is cleaned first (cli/cleaning_args.hpp: --fill, --max-gap, --cutoff, --filter-order).
 #include <iostream>
 #include <memory>
 #include <string>
 
+#include "cli/cleaning_args.hpp"
 #include "cli/commands.hpp"
 #include "formats/capture_file.hpp"
 #include "formats/format_error.hpp"
@@ -20,6 +22,7 @@ void add_hn_command(CLI::App& app) {
     struct Args {
         std::string file, output, marker_set;
         double height = 0.0;
+        CleaningArgs cleaning;
     };
     auto a = std::make_shared<Args>();
     cmd->add_option("FILE", a->file, "marker take (C3D, TRC) or skeleton take (BVH, FBX)")->required();
@@ -30,14 +33,18 @@ void add_hn_command(CLI::App& app) {
     cmd->add_option("--height", a->height, "scale positions to this height in metres (e.g. 1.539 for HRP-2); "
                                            "default: the performer's own size")
         ->check(CLI::Range(0.0, 5.0));
+    add_cleaning_options(*cmd, a->cleaning);
     cmd->footer("Example: mimic hn take.c3d --height 1.539 -o hn.csv");
-    cmd->callback([a] {
+    cmd->callback([a, cmd] {
         const bool json = a->output.size() >= 5 && a->output.substr(a->output.size() - 5) == ".json";
         const bool csv = a->output.size() >= 4 && a->output.substr(a->output.size() - 4) == ".csv";
         if (!json && !csv) throw FormatError(a->output, "output must end in .csv or .json");
         HumanTake human;
         if (detect_capture_kind(a->file) == CaptureKind::skeleton) {
             if (!a->marker_set.empty()) throw FormatError(a->file, "--markerset is for marker takes; this is a skeleton take");
+            if (a->cleaning.given(*cmd))
+                throw FormatError(a->file, "the cleaning options are for marker takes; a skeleton take's joint centres "
+                                           "have no gaps and no marker noise to clean");
             SkeletonHnOptions options;
             options.calibration.target_height_m = a->height;
             human = skeleton_human_take(read_skeleton(a->file), options);
@@ -45,6 +52,7 @@ void add_hn_command(CLI::App& app) {
             HumanOptions options;
             options.marker_set = a->marker_set;
             options.calibration.target_height_m = a->height;
+            apply_cleaning_args(a->cleaning, options.cleaning);
             human = build_human_take(read_marker_file(a->file), options);
         }
         if (json) write_hn_json(human.hn, human.markers.rate_hz(), a->output, human.notes);

@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
     app.set_version_flag("--version", std::string("mimic ") + MIMIC_VERSION);
     app.require_subcommand(1);
     mimic::cli::add_inspect_command(app);
+    mimic::cli::add_clean_command(app);
     mimic::cli::add_hn_command(app);
     mimic::cli::add_robot_command(app);
     mimic::cli::add_synth_markers_command(app);
@@ -21,7 +22,9 @@ int main(int argc, char** argv) {
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
-        return app.exit(e);
+        // CLI11's own codes (105 for a value out of range, 106 for a missing argument...) are
+        // not ours to promise: any usage error is 1; --help and --version are 0.
+        return app.exit(e) == 0 ? 0 : 1;
     } catch (const mimic::cli::ExitStatus& e) {
         return e.status;
     } catch (const std::exception& e) {

@@ -5,6 +5,7 @@
 #include <memory>
 #include <string>
 
+#include "cli/cleaning_args.hpp"
 #include "cli/commands.hpp"
 #include "formats/staged_directory.hpp"
 #include "src/retarget/retarget_take.hpp"
@@ -52,6 +53,7 @@ void add_retarget_command(CLI::App& app) {
         std::string take, robot, map, stack, output;
         retarget::RetargetOptions options;
         bool raw_head = false;
+        CleaningArgs cleaning;
     };
     auto a = std::make_shared<Args>();
     cmd->add_option("TAKE", a->take, "marker take: C3D or TRC")->required();
@@ -70,10 +72,12 @@ void add_retarget_command(CLI::App& app) {
                     "joint acceleration bound in rad/s^2 (default 0: none; see docs/retarget.md)")
         ->check(CLI::Range(0.0, 1e6));
     cmd->add_flag("--raw-head", a->raw_head, "track the HN head as it is (no alignment at the standing posture)");
+    add_cleaning_options(*cmd, a->cleaning);
     cmd->footer("Example: mimic retarget take.c3d --robot hrp2 -o out/take\n"
                 "Writes motion.csv, motion.json, targets.csv, metrics.json and report.md into the folder.");
     cmd->callback([a] {
         a->options.align_head = !a->raw_head;
+        apply_cleaning_args(a->cleaning, a->options.human.cleaning);
         const retarget::RobotSetup setup = retarget::load_robot_setup(a->robot, a->map, a->stack);
         StagedDirectory dir(a->output);
         const retarget::RetargetSummary summary = retarget::retarget_take(a->take, setup, a->options, dir.staging());

@@ -272,6 +272,26 @@ TEST(RigidFit, RecoversARotationAndTranslation) {
     EXPECT_GT(mirror_fit.rms_m, 0.01);
 }
 
+TEST(RigidFit, WeightedFitFollowsTheHeavyPoints) {
+    // Three points rigid, the fourth slid by 1 cm: unweighted, the slide tilts the whole fit; at
+    // weight 1e-6 it only sets what the three leave free (nothing: they are not collinear).
+    Eigen::Matrix3Xd from(3, 4);
+    from << 0, 0.1, 0, 0.05, 0, 0, 0.12, 0.04, 0, 0, 0, 0.09;
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.linear() = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+    T.translation() = Eigen::Vector3d(0.5, -0.3, 1.2);
+    Eigen::Matrix3Xd to = T * from;
+    to.col(3) += Eigen::Vector3d(0.01, 0.0, 0.0);
+    const Eigen::Vector4d weights(1.0, 1.0, 1.0, 1e-6);
+    const RigidFit plain = fit_rigid(from, to), weighted = fit_rigid(from, to, weights);
+    EXPECT_GT((plain.transform.matrix() - T.matrix()).norm(), 1e-3);
+    EXPECT_LT((weighted.transform.matrix() - T.matrix()).norm(), 1e-6);
+    // Equal weights are the plain fit; the residual stays the unweighted one.
+    const RigidFit equal = fit_rigid(from, to, Eigen::Vector4d::Constant(3.0));
+    EXPECT_LT((equal.transform.matrix() - plain.transform.matrix()).norm(), 1e-12);
+    EXPECT_NEAR(weighted.rms_m, 0.005, 1e-4);  // the slid point's 1 cm over four points, RMS
+}
+
 namespace {
 
 // Four markers on one rigid body tumbling through space, plus a marker on another body.

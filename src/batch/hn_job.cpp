@@ -34,7 +34,8 @@ BatchJob make_hn_job(const HumanOptions& options) {
     char height[64];
     std::snprintf(height, sizeof height, "%.6g m", options.calibration.target_height_m);
     job.config = std::string("height ") + (options.calibration.target_height_m > 0 ? height : "of the performer") +
-                 ", marker set " + (options.marker_set.empty() ? "chosen per take" : options.marker_set);
+                 ", marker set " + (options.marker_set.empty() ? "chosen per take" : options.marker_set) + ", " +
+                 capture::describe_cleaning(options.cleaning);
     job.columns = {"marker_set", "marker_set_match", "performer_height_m", "scale"};
     job.accepts = [](const std::filesystem::path& f) {
         const std::string e = lower_extension(f);

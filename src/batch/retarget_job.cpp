@@ -35,7 +35,7 @@ BatchJob make_retarget_job(std::shared_ptr<const retarget::RobotSetup> setup, co
                   options.com.beta, options.ik.max_iterations);
     job.config = "robot " + setup->robot + " (" + setup->map_origin + "), stack " + setup->stack.name +
                  ", marker set " + (options.human.marker_set.empty() ? "chosen per take" : options.human.marker_set) +
-                 alpha_beta;
+                 alpha_beta + ", " + capture::describe_cleaning(options.human.cleaning);
     job.columns = {"head_rms_m",         "com_rms_m",         "left_wrist_rms_m", "right_wrist_rms_m",
                    "chest_rms_deg",      "waist_rms_deg",     "head_rms_deg",     "joint_position_violations",
                    "joint_velocity_violations", "zmp_inside_fraction", "self_collision_frames",

@@ -91,15 +91,40 @@ MarkerTake mate_tracks(const MarkerTake& take, const std::vector<std::size_t>& m
     return tracks;
 }
 
+// Each mate's weight in the pose fit: 1 / (s^2 + mate_weight_floor_m^2), s the spread of its
+// distance to `marker` over the window [w0, w1) where both are measured (all 1 with no floor).
+Eigen::VectorXd mate_weights(const MarkerTake& take, std::size_t marker, const std::vector<std::size_t>& mates,
+                             std::size_t w0, std::size_t w1, const RigidSegmentFillOptions& options) {
+    Eigen::VectorXd w = Eigen::VectorXd::Ones(Eigen::Index(mates.size()));
+    const double floor = options.mate_weight_floor_m;
+    if (!(floor > 0.0)) return w;
+    for (std::size_t k = 0; k < mates.size(); ++k) {
+        double mean = 0.0, m2 = 0.0;
+        std::size_t count = 0;
+        for (std::size_t f = w0; f < w1; ++f) {
+            if (!measured(take, f, mates[k]) || !measured(take, f, marker)) continue;
+            const double d = (take.at(f, mates[k]) - take.at(f, marker)).norm();
+            const double delta = d - mean;
+            mean += delta / double(++count);
+            m2 += delta * (d - mean);
+        }
+        const double variance = count > 1 ? m2 / double(count - 1) : 0.0;
+        w[Eigen::Index(k)] = 1.0 / (variance + floor * floor);
+    }
+    return w;
+}
+
 // The mates' pose (reference -> frame, the reference being their positions at `first`) at every
 // frame of the window [w0, w1) where all are measured and fit rigidly within max_fit_rms_m;
-// `ok[i]` says which. The pose is fitted to the mates' low-passed tracks (mate_tracks).
-// `each(i, f, to_local)` is called on those frames, to_local the pose's inverse.
+// `ok[i]` says which. The pose is fitted to the mates' low-passed tracks (mate_tracks), each mate
+// weighted by mate_weights. `each(i, f, to_local)` is called on those frames, to_local the pose's
+// inverse.
 template <class EachFrame>
-void mate_poses(const MarkerTake& take, const std::vector<std::size_t>& mates, std::size_t first, std::size_t w0,
-                std::size_t w1, const RigidSegmentFillOptions& options, std::vector<Eigen::Isometry3d>& pose,
-                std::vector<unsigned char>& ok, EachFrame each) {
+void mate_poses(const MarkerTake& take, std::size_t marker, const std::vector<std::size_t>& mates, std::size_t first,
+                std::size_t w0, std::size_t w1, const RigidSegmentFillOptions& options,
+                std::vector<Eigen::Isometry3d>& pose, std::vector<unsigned char>& ok, EachFrame each) {
     const MarkerTake tracks = mate_tracks(take, mates, w0, w1, options);
+    const Eigen::VectorXd weights = mate_weights(take, marker, mates, w0, w1, options);
     std::vector<std::size_t> all(mates.size());
     for (std::size_t k = 0; k < all.size(); ++k) all[k] = k;
     const Eigen::Matrix3Xd reference = gather(tracks, first - w0, all);
@@ -109,7 +134,7 @@ void mate_poses(const MarkerTake& take, const std::vector<std::size_t>& mates, s
     for (std::size_t i = 0; i < n; ++i) {
         const std::size_t f = w0 + i;
         if (!std::all_of(mates.begin(), mates.end(), [&](std::size_t m) { return measured(take, f, m); })) continue;
-        const RigidFit fit = fit_rigid(reference, gather(tracks, i, all));
+        const RigidFit fit = fit_rigid(reference, gather(tracks, i, all), weights);
         if (!(fit.rms_m <= options.max_fit_rms_m)) continue;
         pose[i] = fit.transform;
         ok[i] = 1;
@@ -126,7 +151,7 @@ std::size_t fill_run(MarkerTake& take, std::size_t marker, const std::vector<std
     std::vector<Eigen::Isometry3d> pose;
     std::vector<unsigned char> pose_ok;
     MarkerTake local({"local"}, take.rate_hz(), n);
-    mate_poses(take, mates, first, w0, w1, options, pose, pose_ok,
+    mate_poses(take, marker, mates, first, w0, w1, options, pose, pose_ok,
                [&](std::size_t i, std::size_t f, const Eigen::Isometry3d& to_local) {
                    if (measured(take, f, marker)) local.at(i, 0) = to_local * Eigen::Vector3d(take.at(f, marker));
                });
@@ -208,7 +233,7 @@ LabBridge regression_bridge(const MarkerTake& take, std::size_t marker, const st
     tracks.neighbours.assign(neighbours.size(), tracks.target);
     std::vector<Eigen::Isometry3d> pose;
     std::vector<unsigned char> pose_ok;
-    mate_poses(take, mates, first, w0, w1, options, pose, pose_ok,
+    mate_poses(take, marker, mates, first, w0, w1, options, pose, pose_ok,
                [&](std::size_t i, std::size_t f, const Eigen::Isometry3d& to_local) {
                    const auto c = Eigen::Index(i);
                    if (measured(take, f, marker)) tracks.target.col(c) = to_local * Eigen::Vector3d(take.at(f, marker));
@@ -272,6 +297,13 @@ std::size_t fill_by_mate_ensemble(MarkerTake& take, std::size_t marker, const st
     };
     for (std::size_t s = 0; s < count; ++s) {
         const LabBridge b = regression_bridge(take, marker, sets[s].mates, first, end, w0, w1, options);
+        add(b.lab, b.validation_rms_m, false);
+        best = std::min(best, b.validation_rms_m);
+    }
+    if (options.raw_pose_member && options.pose_cutoff_hz > 0.0 && !sets.empty()) {
+        RigidSegmentFillOptions raw = options;
+        raw.pose_cutoff_hz = 0.0;
+        const LabBridge b = regression_bridge(take, marker, sets.front().mates, first, end, w0, w1, raw);
         add(b.lab, b.validation_rms_m, false);
         best = std::min(best, b.validation_rms_m);
     }

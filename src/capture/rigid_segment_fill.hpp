@@ -82,6 +82,21 @@ struct RigidSegmentFillOptions {
     // Gait is indifferent there; at 4 Hz and below the segment's real motion is lost from the
     // pose and both takes get worse, by up to 0.6 mm at 1 s).
     double pose_cutoff_hz = 8.0;
+    // Each mate weighs 1 / (s^2 + floor^2) in the pose fit, s the standard deviation of its
+    // distance to the marker over the window's frames where both are measured: a mate that slides
+    // against the marker (across a joint, on loose skin) turns the frame less. With two mates
+    // rigid with the marker and a third across a joint (the CMU foot: HEE, TOE, MT5 and the ankle)
+    // the frame then follows the two, and the third only sets the turn about their axis.
+    // 0: all mates alike. 0.5 mm: on CMU 02_05 0.01-0.04 mm better at every length, Plug-in Gait
+    // within 0.02 mm either way (docs/capture-cleaning.md).
+    double mate_weight_floor_m = 0.5e-3;
+    // regression with mate_sets > 1: the best-rehearsed set once more with the pose fitted to the
+    // mates as measured (pose_cutoff_hz off), one more member of the average. Where the mates are
+    // rigid with the marker (a rigid cluster, synthesized markers) the smoothed pose is the only
+    // error left and this member rehearses at the floor, so it carries the fill: 0.5 s gaps in
+    // markers synthesized on CMU 01_01 go from 1.14 to 0.33 mm (head, pelvis, thorax below
+    // 0.01 mm). On skin markers the smoothed-pose members keep the weight.
+    bool raw_pose_member = true;
 };
 
 // Segment groups as marker indices into one take.

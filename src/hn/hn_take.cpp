@@ -57,30 +57,9 @@ HumanTake build_human_take(MarkerTake take, const HumanOptions& options) {
     h.marker_set = resolve_marker_set(profile, take.names(), file);
     for (const auto& n : h.marker_set.notes) h.notes.push_back(n);
 
-    if (options.cleaning.fill_gaps) {
-        // Rigid first, on the long gaps: where three segment mates are measured it rebuilds the
-        // marker from the segment's own motion (docs/capture-cleaning.md: 3.8-6.3 mm RMS over 1 s
-        // gaps on the real takes, where the smoother is off by 5-9 cm); the smoother then
-        // bridges what is left from both sides.
-        std::size_t rigid = 0;
-        if (options.cleaning.rigid_fill && !profile.segments.empty()) {
-            capture::SegmentGroups groups;
-            for (const auto& seg : profile.segments) groups.push_back(seg.markers);
-            rigid = capture::rigid_segment_fill(take, groups, options.cleaning.rigid).filled;
-        }
-        const std::size_t smoothed = capture::rts_fill(take, options.cleaning.gap_fill);
-        std::ostringstream s;
-        s << "cleaning: " << rigid + smoothed << " missing samples filled (" << rigid << " from rigid segments, "
-          << smoothed << " by the RTS smoother, gaps up to " << options.cleaning.gap_fill.max_gap_s << " s)";
-        h.notes.push_back(s.str());
-    }
-    if (options.cleaning.low_pass) {
-        capture::zero_phase_lowpass(take, options.cleaning.low_pass_filter);
-        std::ostringstream s;
-        s << "cleaning: zero-phase Butterworth low-pass, " << options.cleaning.low_pass_filter.cutoff_hz << " Hz, order "
-          << options.cleaning.low_pass_filter.order << " per pass";
-        h.notes.push_back(s.str());
-    }
+    capture::SegmentGroups groups;
+    for (const auto& seg : profile.segments) groups.push_back(seg.markers);
+    for (auto& n : capture::clean_take(take, groups, options.cleaning).notes) h.notes.push_back(std::move(n));
 
     h.calibration = calibrate_floor(take, h.marker_set, options.calibration);
     {

@@ -1,6 +1,6 @@
 // The human side of one take, from a read MarkerTake to its HN model: choose and bind the marker
 // set, calibrate to the floor frame (scaled to the robot), and compute the HN model per frame.
-// Cleaning (gap filling, low-pass) runs first, on the markers the marker set uses.
+// Cleaning (gap filling, low-pass; src/capture/take_cleaning.hpp) runs first, on every marker.
 #pragma once
 
 #include <optional>
@@ -8,33 +8,17 @@
 #include <vector>
 
 #include "formats/marker_take.hpp"
-#include "src/capture/butterworth.hpp"
 #include "src/capture/floor_calibration.hpp"
-#include "src/capture/rigid_segment_fill.hpp"
-#include "src/capture/rts_gap_fill.hpp"
+#include "src/capture/take_cleaning.hpp"
 #include "src/hn/hn_frame.hpp"
 #include "src/hn/hn_model.hpp"
 #include "src/hn/marker_set.hpp"
 
 namespace mimic {
 
-// Offline cleaning before calibration (thesis 4.2; docs/capture-cleaning.md): a marker lost while
-// three of its segment mates are measured is rebuilt from them (the profile's "segments"), the
-// remaining gaps are filled by the RTS smoother over the constant-acceleration model, then a
-// zero-phase Butterworth low-pass.
-struct CleaningOptions {
-    bool rigid_fill = true;          // needs the profile's segments; with fill_gaps only
-    // Every gap where three mates are measured, the short ones too: on the study's 0.1 s gaps the
-    // pipeline is 1.19 mm with it against 1.57 mm when the smoother takes gaps under 0.2 s (CMU
-    // 02_05), 0.16 against 0.49 mm (Plug-in Gait) (docs/capture-cleaning.md; in session 4, before
-    // the smoothed pose and the edge blends, the smoother won on Plug-in Gait and the segment
-    // started at 0.2 s).
-    capture::RigidSegmentFillOptions rigid;
-    bool fill_gaps = true;
-    capture::RtsGapFillOptions gap_fill;
-    bool low_pass = true;
-    capture::ButterworthOptions low_pass_filter;
-};
+// Offline cleaning before calibration: segments, the RTS smoother, the low-pass
+// (src/capture/take_cleaning.hpp).
+using CleaningOptions = capture::CleaningOptions;
 
 struct HumanOptions {
     std::string marker_set;          // built-in name or profile file; empty: chosen from the labels

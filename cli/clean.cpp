@@ -1,0 +1,153 @@
+// mimic clean TAKE -o cleaned.c3d|.trc|.csv [--markerset NAME|FILE] [cleaning flags] [--json R]:
+// the cleaning stage alone (src/capture/take_cleaning.hpp), in the lab's own frame and units, so a
+// lab can look at the filled take in its own tools before anything is retargeted. A C3D output
+// keeps the filled samples marked (residual 0, formats/c3d_writer.hpp), with the take's analog
+// channels, events and computed points; TRC and CSV have no place for the marks.
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/cleaning_args.hpp"
+#include "cli/commands.hpp"
+#include "formats/atomic_file.hpp"
+#include "formats/c3d_writer.hpp"
+#include "formats/capture_file.hpp"
+#include "formats/format_error.hpp"
+#include "formats/marker_writers.hpp"
+#include "src/hn/marker_set.hpp"
+
+namespace mimic::cli {
+
+namespace {
+
+std::string lower_extension(const std::string& path) {
+    const auto dot = path.find_last_of('.');
+    std::string e = dot == std::string::npos ? "" : path.substr(dot);
+    std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    return e;
+}
+
+// The segments of the marker set the user named, or of the built-in profile the labels match
+// (at least half its markers, as build_human_take asks); none when nothing matches: the smoother
+// alone fills then, and `note` says so.
+capture::SegmentGroups segments_for(const MarkerTake& take, const std::string& marker_set, std::string& note) {
+    MarkerSetProfile profile;
+    if (!marker_set.empty()) {
+        profile = find_marker_set(marker_set);
+        note = "marker set " + profile.name + " (as asked)";
+    } else {
+        const auto ranked = rank_marker_sets(take.names(), builtin_marker_sets());
+        if (ranked.empty() || ranked.front().score() < 0.5) {
+            note = "no built-in marker set matches the labels: no segment fill, the smoother fills the gaps "
+                   "(--markerset FILE gives a lab's own set)";
+            return {};
+        }
+        profile = *ranked.front().profile;
+        note = "marker set " + profile.name + " chosen from the labels: " + std::to_string(ranked.front().found) + " of " +
+               std::to_string(ranked.front().total) + " markers";
+    }
+    capture::SegmentGroups groups;
+    for (const auto& s : profile.segments) groups.push_back(s.markers);
+    if (groups.empty()) note += "; it defines no segments: the smoother fills the gaps";
+    return groups;
+}
+
+void print_table(std::ostream& out, const MarkerTake& take, const capture::CleaningReport& r) {
+    bool header = false;
+    for (std::size_t m = 0; m < r.markers.size(); ++m) {
+        const capture::MarkerCleaning& c = r.markers[m];
+        if (c.missing_before == 0) continue;
+        if (!header) {
+            out << "marker     missing  by segment  by smoother  still missing\n";
+            header = true;
+        }
+        char line[160];
+        std::snprintf(line, sizeof line, "%-9s %8zu %11zu %12zu %14zu\n", take.names()[m].c_str(), c.missing_before,
+                      c.by_segment, c.by_smoother, c.missing_after);
+        out << line;
+    }
+    if (!header) out << "no sample is missing\n";
+}
+
+nlohmann::ordered_json report_json(const std::string& input, const std::string& output, const MarkerTake& take,
+                           const capture::CleaningReport& r, const capture::CleaningOptions& options,
+                           const std::vector<std::string>& notes) {
+    auto counts = [](const capture::MarkerCleaning& c) {
+        return nlohmann::ordered_json{{"missing_before", c.missing_before},
+                              {"by_segment", c.by_segment},
+                              {"by_smoother", c.by_smoother},
+                              {"missing_after", c.missing_after}};
+    };
+    nlohmann::ordered_json j;
+    j["input"] = input;
+    j["output"] = output;
+    j["frames"] = take.frame_count();
+    j["rate_hz"] = take.rate_hz();
+    j["options"] = capture::describe_cleaning(options);
+    j["total"] = counts(r.total);
+    j["markers"] = nlohmann::ordered_json::object();
+    for (std::size_t m = 0; m < r.markers.size(); ++m) j["markers"][take.names()[m]] = counts(r.markers[m]);
+    j["low_passed"] = r.low_passed;
+    j["notes"] = notes;
+    j["reader_warnings"] = take.provenance.warnings;
+    return j;
+}
+
+}  // namespace
+
+void add_clean_command(CLI::App& app) {
+    auto* cmd = app.add_subcommand("clean", "Fill the gaps of a marker take and low-pass it; write the cleaned take");
+    struct Args {
+        std::string file, output, marker_set, json;
+        CleaningArgs cleaning;
+    };
+    auto a = std::make_shared<Args>();
+    cmd->add_option("TAKE", a->file, "marker take: C3D or TRC")->required();
+    cmd->add_option("-o,--output", a->output,
+                    "output file: .c3d (filled samples marked by residual 0, analog and events kept), .trc or .csv")
+        ->required();
+    cmd->add_option("--markerset", a->marker_set,
+                    "marker-set profile whose segments carry the segment fill: built-in name or JSON file; "
+                    "default: chosen from the labels");
+    cmd->add_option("--json", a->json, "also write what was filled, marker by marker, to this JSON file");
+    add_cleaning_options(*cmd, a->cleaning);
+    cmd->footer("Positions stay in the take's own frame and units (no floor frame, no scaling).\n"
+                "Example: mimic clean take.c3d --cutoff 12 -o take.clean.c3d");
+    cmd->callback([a] {
+        const std::string ext = lower_extension(a->output);
+        if (ext != ".c3d" && ext != ".trc" && ext != ".csv")
+            throw FormatError(a->output, "output must end in .c3d, .trc or .csv");
+        MarkerTake take = read_marker_file(a->file);
+        capture::CleaningOptions options;
+        apply_cleaning_args(a->cleaning, options);
+        std::vector<std::string> notes;
+        std::string set_note;
+        const capture::SegmentGroups segments = segments_for(take, a->marker_set, set_note);
+        notes.push_back(set_note);
+        const capture::CleaningReport report = capture::clean_take(take, segments, options);
+        notes.insert(notes.end(), report.notes.begin(), report.notes.end());
+        if (ext == ".c3d") write_c3d(take, a->output);
+        else if (ext == ".trc") write_trc(take, a->output);
+        else write_marker_csv(take, a->output);
+        if (!a->json.empty()) {
+            const auto j = report_json(a->file, a->output, take, report, options, notes);
+            write_file_atomically(a->json, [&](std::ostream& out) { out << j.dump(2) << "\n"; });
+        }
+        for (const auto& w : take.provenance.warnings) std::cerr << "mimic clean: " << a->file << ": " << w << "\n";
+        for (const auto& n : notes) std::cerr << "mimic clean: " << n << "\n";
+        print_table(std::cerr, take, report);
+        std::cerr << "mimic clean: " << take.frame_count() << " frames of " << take.marker_count() << " markers written to "
+                  << a->output;
+        if (ext == ".c3d") std::cerr << " (filled samples marked: residual 0)";
+        else if (report.total.by_segment + report.total.by_smoother > 0)
+            std::cerr << " (" << ext.substr(1) << " cannot mark the filled samples; write .c3d to keep the marks)";
+        std::cerr << "\n";
+    });
+}
+
+}  // namespace mimic::cli

@@ -1,0 +1,60 @@
+// Offline cleaning of a whole marker take, the first stage of the pipeline (thesis 4.2;
+// docs/capture-cleaning.md): a marker lost while three of its segment mates are measured is
+// rebuilt from them (rigid_segment_fill.hpp), the remaining gaps are bridged by the RTS smoother
+// over the constant-acceleration model (rts_gap_fill.hpp), then a zero-phase Butterworth low-pass
+// (butterworth.hpp). Every filled sample is marked in the take (MarkerTake::filled).
+//
+// Used by build_human_take (before calibration and the HN model) and by `mimic clean`, which
+// writes the cleaned take itself; the report says, marker by marker, what each step filled.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "formats/marker_take.hpp"
+#include "src/capture/butterworth.hpp"
+#include "src/capture/rigid_segment_fill.hpp"
+#include "src/capture/rts_gap_fill.hpp"
+
+namespace mimic::capture {
+
+struct CleaningOptions {
+    bool rigid_fill = true;          // needs segments; with fill_gaps only
+    // Every gap where three mates are measured, the short ones too: on the study's 0.1 s gaps the
+    // pipeline is 1.19 mm with it against 1.57 mm when the smoother takes gaps under 0.2 s (CMU
+    // 02_05), 0.16 against 0.49 mm (Plug-in Gait) (docs/capture-cleaning.md; in session 4, before
+    // the smoothed pose and the edge blends, the smoother won on Plug-in Gait and the segment
+    // started at 0.2 s).
+    RigidSegmentFillOptions rigid;
+    bool fill_gaps = true;
+    RtsGapFillOptions gap_fill;
+    bool low_pass = true;
+    ButterworthOptions low_pass_filter;
+};
+
+// What cleaning did to one marker, in samples.
+struct MarkerCleaning {
+    std::size_t missing_before = 0;
+    std::size_t by_segment = 0;      // rebuilt from the segment mates
+    std::size_t by_smoother = 0;     // bridged by the RTS smoother
+    std::size_t missing_after = 0;   // gaps longer than gap_fill.max_gap_s, or at the take's ends
+};
+
+struct CleaningReport {
+    std::vector<MarkerCleaning> markers;  // one per marker of the take, in its order
+    MarkerCleaning total;
+    bool low_passed = false;
+    std::vector<std::string> notes;       // one line per step, for summaries and reports
+};
+
+// Cleans `take` in place. `segments`: the marker set's rigid groups (empty: no segment fill).
+// Throws FormatError naming the take's file for options the take cannot honour: a low-pass cutoff
+// at or above its Nyquist frequency, an odd or out-of-range filter order, a negative max gap.
+CleaningReport clean_take(MarkerTake& take, const SegmentGroups& segments, const CleaningOptions& options = {});
+
+// One line for the options that change the output ("gaps: segments then RTS up to 1 s; low-pass:
+// zero-phase 6 Hz, order 2 per pass"), for notes and for a batch's --resume record.
+std::string describe_cleaning(const CleaningOptions& options);
+
+}  // namespace mimic::capture
