@@ -125,6 +125,7 @@ void mate_poses(const MarkerTake& take, std::size_t marker, const std::vector<st
                 std::vector<Eigen::Isometry3d>& pose, std::vector<unsigned char>& ok, EachFrame each) {
     const MarkerTake tracks = mate_tracks(take, mates, w0, w1, options);
     const Eigen::VectorXd weights = mate_weights(take, marker, mates, w0, w1, options);
+    const bool weighted = options.mate_weight_floor_m > 0.0;
     std::vector<std::size_t> all(mates.size());
     for (std::size_t k = 0; k < all.size(); ++k) all[k] = k;
     const Eigen::Matrix3Xd reference = gather(tracks, first - w0, all);
@@ -134,8 +135,13 @@ void mate_poses(const MarkerTake& take, std::size_t marker, const std::vector<st
     for (std::size_t i = 0; i < n; ++i) {
         const std::size_t f = w0 + i;
         if (!std::all_of(mates.begin(), mates.end(), [&](std::size_t m) { return measured(take, f, m); })) continue;
-        const RigidFit fit = fit_rigid(reference, gather(tracks, i, all), weights);
-        if (!(fit.rms_m <= options.max_fit_rms_m)) continue;
+        // Whether the mates are rigid here is judged by the plain fit, all mates alike: the weighted
+        // one leaves a mate it weighs down far off, and a set whose loose mate alone sets the turn
+        // about the others' axis must still be refused.
+        const Eigen::Matrix3Xd points = gather(tracks, i, all);
+        const RigidFit plain = fit_rigid(reference, points);
+        if (!(plain.rms_m <= options.max_fit_rms_m)) continue;
+        const RigidFit fit = weighted ? fit_rigid(reference, points, weights) : plain;
         pose[i] = fit.transform;
         ok[i] = 1;
         each(i, f, fit.transform.inverse());
