@@ -549,16 +549,17 @@ TEST(GapFillStudy, CmuWalk) {
     expect_temporal_targets(rows);
     // Rigid fill (mates chosen per gap from the data, the pose fitted to their 8 Hz low-passed
     // tracks, the local track bridged by regression on the neighbours with cross-validated edge
-    // slopes and relaxing edge offsets, averaged over the 4 best-rehearsed mate sets and the
-    // centroid-frame member): 1.21 / 1.98 / 2.24 / 2.52 mm at 0.1 / 0.25 / 0.5 / 1 s (the best set
-    // alone: 1.24 / 2.13 / 2.48 / 3.00). The 2 mm target holds up to 0.25 s. The gaps are cut from
-    // measured samples only: the 550 samples the CMU lab filled itself (C3D residual 0) are no
-    // truth. The straight local bridge is beaten from 0.25 s on (2.60 / 3.82 / 6.21 mm), the
-    // smoother on the same gaps at every length, by 36x at 1 s (91.2 mm).
-    EXPECT_LT(rms(rows, 0.1, "rigid"), 1.35e-3);
+    // slopes and relaxing edge offsets, the mates weighted by their distance spread, averaged over
+    // the 4 best-rehearsed mate sets, the raw-pose member and the centroid-frame member): 1.20 /
+    // 1.96 / 2.19 / 2.47 mm at 0.1 / 0.25 / 0.5 / 1 s (the best set alone: 1.23 / 2.06 / 2.36 /
+    // 2.84). The 2 mm target holds up to 0.25 s. The gaps are cut from measured samples only: the
+    // 550 samples the CMU lab filled itself (C3D residual 0) are no truth. The straight local
+    // bridge is beaten from 0.25 s on (2.58 / 3.76 / 6.25 mm), the smoother on the same gaps at
+    // every length, by 37x at 1 s (91.2 mm).
+    EXPECT_LT(rms(rows, 0.1, "rigid"), 1.3e-3);
     EXPECT_LT(rms(rows, 0.25, "rigid"), 2.0e-3);  // the target
-    EXPECT_LT(rms(rows, 0.5, "rigid"), 2.45e-3);
-    EXPECT_LT(rms(rows, 1.0, "rigid"), 2.75e-3);
+    EXPECT_LT(rms(rows, 0.5, "rigid"), 2.3e-3);
+    EXPECT_LT(rms(rows, 1.0, "rigid"), 2.6e-3);
     for (double gap_s : mimic::test::kStudyGapsS)
         EXPECT_LT(rms(rows, gap_s, "rigid"), rms(rows, gap_s, "rigid-one-set")) << gap_s << " s";
     for (double gap_s : {0.25, 0.5, 1.0}) EXPECT_LT(rms(rows, gap_s, "rigid"), 0.9 * rms(rows, gap_s, "rigid-linear"));
@@ -581,14 +582,14 @@ TEST(GapFillStudy, PlugInGaitMovement) {
     EXPECT_EQ(mimic::test::find_row(rows, 0.1, "rts")->score.trials, 195u);
     EXPECT_EQ(mimic::test::find_row(rows, 0.1, "rigid")->score.trials, 105u);
     expect_temporal_targets(rows);
-    // Rigid fill: 0.03 / 0.62 / 1.54 / 2.11 mm at 0.1 / 0.25 / 0.5 / 1 s (the best-rehearsed mate
-    // set alone: 0.05 / 0.70 / 1.73 / 2.32; the straight local bridge: 0.44 / 2.24 / 3.42 / 3.79
+    // Rigid fill: 0.03 / 0.62 / 1.52 / 2.13 mm at 0.1 / 0.25 / 0.5 / 1 s (the best-rehearsed mate
+    // set alone: 0.05 / 0.67 / 1.74 / 2.35; the straight local bridge: 0.44 / 2.25 / 3.41 / 3.96
     // mm), where RTS is off by 5 cm on the same gaps at 1 s. The 2 mm target holds up to 0.5 s;
     // at 1 s the left wrist and the iliac spines, learnt from a 2.7 s take, miss by 4-6 mm.
     EXPECT_LT(rms(rows, 0.1, "rigid"), 0.1e-3);
-    EXPECT_LT(rms(rows, 0.25, "rigid"), 0.8e-3);
-    EXPECT_LT(rms(rows, 0.5, "rigid"), 1.7e-3);  // the target: 2 mm
-    EXPECT_LT(rms(rows, 1.0, "rigid"), 2.3e-3);
+    EXPECT_LT(rms(rows, 0.25, "rigid"), 0.75e-3);
+    EXPECT_LT(rms(rows, 0.5, "rigid"), 1.65e-3);  // the target: 2 mm
+    EXPECT_LT(rms(rows, 1.0, "rigid"), 2.25e-3);
     for (double gap_s : {0.25, 0.5, 1.0})
         EXPECT_LT(rms(rows, gap_s, "rigid"), rms(rows, gap_s, "rigid-one-set")) << gap_s << " s";
     for (double gap_s : mimic::test::kStudyGapsS)
@@ -612,7 +613,7 @@ TEST(GapFillStudy, OneLongGapPerMarker) {
                 score.rms_m * 1e3, score.max_m * 1e3);
     EXPECT_EQ(score.trials, 29u);  // of 40 fully visible markers, 29 keep three profile mates
     EXPECT_EQ(score.unfilled, 0u);
-    EXPECT_LT(score.rms_m, 2.6e-3);  // 2.29 mm (the study: 2.52 mm on its 145 gaps of 1 s)
+    EXPECT_LT(score.rms_m, 2.6e-3);  // 2.29 mm (the study: 2.47 mm on its 145 gaps of 1 s)
 }
 
 TEST(GapFillRobustness, RandomMissingPatternsNeverCorruptMeasuredSamples) {
