@@ -1,8 +1,9 @@
-// mimic clean TAKE -o cleaned.c3d|.trc|.csv [--markerset NAME|FILE] [cleaning flags] [--json R]:
+// mimic clean TAKE -o cleaned.c3d|.trc|.csv [cleaning flags] [--json R]:
 // the cleaning stage alone (src/capture/take_cleaning.hpp), in the lab's own frame and units, so a
 // lab can look at the filled take in its own tools before anything is retargeted. A C3D output
 // keeps the filled samples marked (residual 0, formats/c3d_writer.hpp), with the take's analog
-// channels, events and computed points; TRC and CSV have no place for the marks.
+// channels, events and computed points; TRC and CSV have no place for the marks. No marker set is
+// needed: the segment fill finds each lost marker's mates in the data (rigid_segment_fill.hpp).
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
@@ -19,7 +20,6 @@
 #include "formats/capture_file.hpp"
 #include "formats/format_error.hpp"
 #include "formats/marker_writers.hpp"
-#include "src/hn/marker_set.hpp"
 
 namespace mimic::cli {
 
@@ -30,31 +30,6 @@ std::string lower_extension(const std::string& path) {
     std::string e = dot == std::string::npos ? "" : path.substr(dot);
     std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return char(std::tolower(c)); });
     return e;
-}
-
-// The segments of the marker set the user named, or of the built-in profile the labels match
-// (at least half its markers, as build_human_take asks); none when nothing matches: the smoother
-// alone fills then, and `note` says so.
-capture::SegmentGroups segments_for(const MarkerTake& take, const std::string& marker_set, std::string& note) {
-    MarkerSetProfile profile;
-    if (!marker_set.empty()) {
-        profile = find_marker_set(marker_set);
-        note = "marker set " + profile.name + " (as asked)";
-    } else {
-        const auto ranked = rank_marker_sets(take.names(), builtin_marker_sets());
-        if (ranked.empty() || ranked.front().score() < 0.5) {
-            note = "no built-in marker set matches the labels: no segment fill, the smoother fills the gaps "
-                   "(--markerset FILE gives a lab's own set)";
-            return {};
-        }
-        profile = *ranked.front().profile;
-        note = "marker set " + profile.name + " chosen from the labels: " + std::to_string(ranked.front().found) + " of " +
-               std::to_string(ranked.front().total) + " markers";
-    }
-    capture::SegmentGroups groups;
-    for (const auto& s : profile.segments) groups.push_back(s.markers);
-    if (groups.empty()) note += "; it defines no segments: the smoother fills the gaps";
-    return groups;
 }
 
 void print_table(std::ostream& out, const MarkerTake& take, const capture::CleaningReport& r) {
@@ -103,7 +78,7 @@ nlohmann::ordered_json report_json(const std::string& input, const std::string& 
 void add_clean_command(CLI::App& app) {
     auto* cmd = app.add_subcommand("clean", "Fill the gaps of a marker take and low-pass it; write the cleaned take");
     struct Args {
-        std::string file, output, marker_set, json;
+        std::string file, output, json;
         CleaningArgs cleaning;
     };
     auto a = std::make_shared<Args>();
@@ -111,9 +86,6 @@ void add_clean_command(CLI::App& app) {
     cmd->add_option("-o,--output", a->output,
                     "output file: .c3d (filled samples marked by residual 0, analog and events kept), .trc or .csv")
         ->required();
-    cmd->add_option("--markerset", a->marker_set,
-                    "marker-set profile whose segments carry the segment fill: built-in name or JSON file; "
-                    "default: chosen from the labels");
     cmd->add_option("--json", a->json, "also write what was filled, marker by marker, to this JSON file");
     add_cleaning_options(*cmd, a->cleaning);
     cmd->footer("Positions stay in the take's own frame and units (no floor frame, no scaling).\n"
@@ -125,12 +97,8 @@ void add_clean_command(CLI::App& app) {
         MarkerTake take = read_marker_file(a->file);
         capture::CleaningOptions options;
         apply_cleaning_args(a->cleaning, options);
-        std::vector<std::string> notes;
-        std::string set_note;
-        const capture::SegmentGroups segments = segments_for(take, a->marker_set, set_note);
-        notes.push_back(set_note);
-        const capture::CleaningReport report = capture::clean_take(take, segments, options);
-        notes.insert(notes.end(), report.notes.begin(), report.notes.end());
+        const capture::CleaningReport report = capture::clean_take(take, {}, options);
+        const std::vector<std::string>& notes = report.notes;
         if (ext == ".c3d") write_c3d(take, a->output);
         else if (ext == ".trc") write_trc(take, a->output);
         else write_marker_csv(take, a->output);

@@ -19,8 +19,8 @@ bool CleaningArgs::given(const CLI::App& cmd) const {
 
 void add_cleaning_options(CLI::App& cmd, CleaningArgs& a) {
     cmd.add_option("--fill", a.fill,
-                   "gap filling: segments (a marker rebuilt from three measured segment mates, the RTS smoother for "
-                   "the rest), smoother (RTS only), none (gaps stay missing)")
+                   "gap filling: segments (a marker rebuilt from three measured mates on its segment, found in the "
+                   "data; the RTS smoother for the rest), smoother (RTS only), none (gaps stay missing)")
         ->check(CLI::IsMember({"segments", "smoother", "none"}))
         ->capture_default_str()
         ->group(kGroup);

@@ -52,7 +52,6 @@ TEST(CliClean, RefillsGapsCutFromSynthesizedMarkersAndMarksThem) {
                           &out),
               0)
         << out;
-    EXPECT_NE(out.find("marker set cmu41 chosen from the labels"), std::string::npos) << out;
     ASSERT_EQ(run_command(mimic_cmd("clean " + quoted(gaps_c3d) + " --fill smoother --no-low-pass -o " + quoted(smoother_c3d)), &out), 0)
         << out;
 

@@ -63,7 +63,9 @@ CleaningReport clean_take(MarkerTake& take, const SegmentGroups& segments, const
         // Rigid first: where three segment mates are measured it rebuilds the marker from the
         // segment's own motion (docs/capture-cleaning.md: 2.5 mm RMS over 1 s gaps on CMU 02_05,
         // where the smoother is off by 9 cm); the smoother then bridges what is left from both sides.
-        if (options.rigid_fill && !segments.empty()) {
+        // The mates are found in the data (any marker, by distance spread and rehearsal) unless
+        // the options ask for the profile's groups: then a profile without segments has none.
+        if (options.rigid_fill && (options.rigid.mates_from_any_marker || !segments.empty())) {
             rigid_segment_fill(take, segments, options.rigid);
             count_new(take, seen, &MarkerCleaning::by_segment, report.markers);
         }

@@ -20,7 +20,7 @@
 namespace mimic::capture {
 
 struct CleaningOptions {
-    bool rigid_fill = true;          // needs segments; with fill_gaps only
+    bool rigid_fill = true;          // with fill_gaps only
     // Every gap where three mates are measured, the short ones too: on the study's 0.1 s gaps the
     // pipeline is 1.19 mm with it against 1.57 mm when the smoother takes gaps under 0.2 s (CMU
     // 02_05), 0.16 against 0.49 mm (Plug-in Gait) (docs/capture-cleaning.md; in session 4, before
@@ -48,7 +48,9 @@ struct CleaningReport {
     std::vector<std::string> notes;       // one line per step, for summaries and reports
 };
 
-// Cleans `take` in place. `segments`: the marker set's rigid groups (empty: no segment fill).
+// Cleans `take` in place. `segments`: the marker set's rigid groups; the segment fill takes its
+// mates from any marker by default (RigidSegmentFillOptions::mates_from_any_marker), and from these
+// groups only when that is off (then empty groups mean no segment fill).
 // Throws FormatError naming the take's file for options the take cannot honour: a low-pass cutoff
 // at or above its Nyquist frequency, an odd or out-of-range filter order, a negative max gap.
 CleaningReport clean_take(MarkerTake& take, const SegmentGroups& segments, const CleaningOptions& options = {});
