@@ -1,4 +1,4 @@
-// mimic batch INPUT... -o DIR [--do JOB] [--robot R] [--jobs N] [--shard I/N] [--resume] [--quiet]:
+// mimic batch INPUT... -o DIR [--do retarget|hn|clean] [--robot R] [--jobs N] [--shard I/N] [--resume] [--quiet]:
 // one job over many takes (docs/batch.md). Exit status 0 when every take succeeded, 3 when some
 // failed (each is a "failed" row of the summary with its reason), 2 when the command itself is
 // wrong (an input missing, a bad --shard, an unknown robot).
@@ -17,6 +17,7 @@
 #include "cli/cleaning_args.hpp"
 #include "cli/commands.hpp"
 #include "src/batch/batch_engine.hpp"
+#include "src/batch/clean_job.hpp"
 #include "src/batch/hn_job.hpp"
 #include "src/batch/retarget_job.hpp"
 
@@ -55,6 +56,13 @@ const std::vector<JobEntry>& job_entries() {
              apply_cleaning_args(a.cleaning, options.cleaning);
              if (!a.robot.empty()) options.calibration.target_height_m = batch::robot_height_for_hn(a.robot);
              return batch::make_hn_job(options);
+         }},
+        {"clean", [](const BatchArgs& a) {
+             if (!a.robot.empty() || !a.marker_set.empty())
+                 throw std::invalid_argument("--do clean writes the cleaned takes in their own frame: no --robot or --markerset");
+             capture::CleaningOptions options;
+             apply_cleaning_args(a.cleaning, options);
+             return batch::make_clean_job(options);
          }},
     };
     return entries;
@@ -118,7 +126,8 @@ void add_batch_command(CLI::App& app) {
     auto a = std::make_shared<BatchArgs>();
     cmd->add_option("INPUT", a->inputs, "take files, or folders searched recursively")->required();
     cmd->add_option("-o,--output", a->output, "output folder: one folder per take and summary.csv")->required();
-    cmd->add_option("--do", a->job, "the job per take: retarget (mimic retarget's outputs) or hn (the Humanoid Normalized model)")
+    cmd->add_option("--do", a->job, "the job per take: retarget (mimic retarget's outputs), hn (the Humanoid Normalized model) or clean "
+                    "(cleaned.c3d and cleaning.json, as mimic clean)")
         ->capture_default_str();
     cmd->add_option("--robot", a->robot, "robot: built-in name (hrp2, g1, h1) or a URDF (retarget); hn: a name or map file, to scale to its height");
     cmd->add_option("--map", a->map, "retarget: robot map JSON (default: built-in, or guessed from the URDF)");

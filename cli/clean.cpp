@@ -11,8 +11,6 @@
 #include <memory>
 #include <string>
 
-#include <nlohmann/json.hpp>
-
 #include "cli/cleaning_args.hpp"
 #include "cli/commands.hpp"
 #include "formats/atomic_file.hpp"
@@ -49,30 +47,6 @@ void print_table(std::ostream& out, const MarkerTake& take, const capture::Clean
     if (!header) out << "no sample is missing\n";
 }
 
-nlohmann::ordered_json report_json(const std::string& input, const std::string& output, const MarkerTake& take,
-                           const capture::CleaningReport& r, const capture::CleaningOptions& options,
-                           const std::vector<std::string>& notes) {
-    auto counts = [](const capture::MarkerCleaning& c) {
-        return nlohmann::ordered_json{{"missing_before", c.missing_before},
-                              {"by_segment", c.by_segment},
-                              {"by_smoother", c.by_smoother},
-                              {"missing_after", c.missing_after}};
-    };
-    nlohmann::ordered_json j;
-    j["input"] = input;
-    j["output"] = output;
-    j["frames"] = take.frame_count();
-    j["rate_hz"] = take.rate_hz();
-    j["options"] = capture::describe_cleaning(options);
-    j["total"] = counts(r.total);
-    j["markers"] = nlohmann::ordered_json::object();
-    for (std::size_t m = 0; m < r.markers.size(); ++m) j["markers"][take.names()[m]] = counts(r.markers[m]);
-    j["low_passed"] = r.low_passed;
-    j["notes"] = notes;
-    j["reader_warnings"] = take.provenance.warnings;
-    return j;
-}
-
 }  // namespace
 
 void add_clean_command(CLI::App& app) {
@@ -103,8 +77,8 @@ void add_clean_command(CLI::App& app) {
         else if (ext == ".trc") write_trc(take, a->output);
         else write_marker_csv(take, a->output);
         if (!a->json.empty()) {
-            const auto j = report_json(a->file, a->output, take, report, options, notes);
-            write_file_atomically(a->json, [&](std::ostream& out) { out << j.dump(2) << "\n"; });
+            const std::string j = capture::cleaning_report_json(take, report, options, a->file, a->output);
+            write_file_atomically(a->json, [&](std::ostream& out) { out << j; });
         }
         for (const auto& w : take.provenance.warnings) std::cerr << "mimic clean: " << a->file << ": " << w << "\n";
         for (const auto& n : notes) std::cerr << "mimic clean: " << n << "\n";

@@ -211,7 +211,7 @@ TEST(CliBatch, RefusedCommandLinesExitWithStatusTwo) {
         {" --shard 2/2", "mimic: error: --shard 2/2: index 2 must be below the count 2 (shards are 0-based: 0 to 1)\n"},
         {" --shard 1/0", "mimic: error: --shard 1/0: the shard count N must be at least 1\n"},
         {" --shard two", "mimic: error: --shard two: expected I/N with whole numbers, e.g. 0/4 (shards are 0-based)\n"},
-        {" --do nothing", "mimic: error: --do nothing: unknown job (known: retarget, hn)\n"},
+        {" --do nothing", "mimic: error: --do nothing: unknown job (known: retarget, hn, clean)\n"},
         {" " + quoted((root / "missing.c3d").string()), "mimic: error: " + (root / "missing.c3d").string() + ": no such file or folder\n"},
     };
     for (const auto& [extra, message] : cases) {
@@ -236,6 +236,42 @@ TEST(CliBatch, RefusedCommandLinesExitWithStatusTwo) {
     EXPECT_EQ(rows[1], "0," + cmu +
                            ",cmu_02_05,ok,1854,15.442,550 samples of 8 markers filled by the file's writer (residual 0): "
                            "kept but not used as measurements,cmu41,1.0000,1.7410,0.8840");
+    fs::remove_all(root);
+}
+
+// --do clean: each take's folder holds cleaned.c3d (the fills marked, residual 0) and
+// cleaning.json; the summary counts what was filled; other cleaning flags redo a resumed take.
+TEST(CliBatch, CleanJobWritesCleanedTakesAndCountsTheFills) {
+    MIMIC_REQUIRE_FILE(cmu, mimic::test::data_file("mocap/cmu_02_05.c3d"));
+    MIMIC_REQUIRE_FILE(walk, mimic::test::data_file("mocap/opensim_subject01_walk1.trc"));
+    const fs::path root = mimic::test::temp_dir("cli_batch_clean");
+    const std::string base = quoted(cli_path()) + " batch --do clean " + quoted(cmu) + " " + quoted(walk) + " --quiet -o " +
+                             quoted((root / "out").string());
+    std::string out;
+    ASSERT_EQ(run_command(base, &out), 0) << out;
+    auto rows = split_lines(slurp((root / "out" / "summary.csv").string()));
+    ASSERT_EQ(rows.size(), 3u);
+    EXPECT_NE(rows[0].find(",message,missing_samples,filled_by_segment,filled_by_smoother,still_missing"), std::string::npos)
+        << rows[0];
+    // RSHN's three missing frames at the start of CMU 02_05 come from its segment.
+    EXPECT_EQ(rows[1].substr(rows[1].size() - 8), ",3,3,0,0") << rows[1];
+    EXPECT_EQ(rows[2].substr(rows[2].size() - 8), ",0,0,0,0") << rows[2];
+    const fs::path cleaned = root / "out" / "cmu_02_05" / "cleaned.c3d";
+    ASSERT_TRUE(fs::exists(cleaned));
+    ASSERT_EQ(run_command(quoted(cli_path()) + " inspect " + quoted(cleaned.string()), &out), 0) << out;
+    EXPECT_NE(out.find("warning    553 samples of 9 markers filled by the file's writer (residual 0)"), std::string::npos) << out;
+    const std::string json = slurp((root / "out" / "cmu_02_05" / "cleaning.json").string());
+    EXPECT_NE(json.find("\"options\": \"gaps: segments then RTS up to 1 s; low-pass: zero-phase 6 Hz, order 2 per pass\""),
+              std::string::npos) << json;
+    // --resume keeps takes made with the same flags and redoes them under others.
+    const auto before = fs::last_write_time(cleaned);
+    ASSERT_EQ(run_command(base + " --resume", &out), 0) << out;
+    EXPECT_EQ(fs::last_write_time(cleaned), before);
+    ASSERT_EQ(run_command(base + " --resume --cutoff 12", &out), 0) << out;
+    EXPECT_NE(slurp((root / "out" / "cmu_02_05" / "cleaning.json").string()).find("zero-phase 12 Hz"), std::string::npos);
+    // Cleaning keeps the lab frame: a robot or a marker set has no meaning here.
+    EXPECT_EQ(run_command(base + " --robot hrp2", &out), 2) << out;
+    EXPECT_NE(out.find("--do clean writes the cleaned takes in their own frame"), std::string::npos) << out;
     fs::remove_all(root);
 }
 

@@ -5,6 +5,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <nlohmann/json.hpp>
+
 #include "formats/format_error.hpp"
 
 namespace mimic::capture {
@@ -97,6 +99,30 @@ CleaningReport clean_take(MarkerTake& take, const SegmentGroups& segments, const
         report.notes.push_back(s.str());
     }
     return report;
+}
+
+std::string cleaning_report_json(const MarkerTake& take, const CleaningReport& r, const CleaningOptions& options,
+                                 const std::string& input, const std::string& output) {
+    auto counts = [](const MarkerCleaning& c) {
+        return nlohmann::ordered_json{{"missing_before", c.missing_before},
+                                      {"by_segment", c.by_segment},
+                                      {"by_smoother", c.by_smoother},
+                                      {"missing_after", c.missing_after}};
+    };
+    nlohmann::ordered_json j;
+    j["input"] = input;
+    j["output"] = output;
+    j["frames"] = take.frame_count();
+    j["rate_hz"] = take.rate_hz();
+    j["options"] = describe_cleaning(options);
+    j["total"] = counts(r.total);
+    j["markers"] = nlohmann::ordered_json::object();
+    for (std::size_t m = 0; m < r.markers.size() && m < take.marker_count(); ++m)
+        j["markers"][take.names()[m]] = counts(r.markers[m]);
+    j["low_passed"] = r.low_passed;
+    j["notes"] = r.notes;
+    j["reader_warnings"] = take.provenance.warnings;
+    return j.dump(2) + "\n";
 }
 
 std::string describe_cleaning(const CleaningOptions& options) {

@@ -55,6 +55,12 @@ struct CleaningReport {
 // at or above its Nyquist frequency, an odd or out-of-range filter order, a negative max gap.
 CleaningReport clean_take(MarkerTake& take, const SegmentGroups& segments, const CleaningOptions& options = {});
 
+// The report as JSON text (what `mimic clean --json` and `mimic batch --do clean` write): input,
+// output, frames, rate, the options (describe_cleaning), the totals and per-marker counts in the
+// take's order, whether it was low-passed, the notes and the reader's warnings.
+std::string cleaning_report_json(const MarkerTake& take, const CleaningReport& report, const CleaningOptions& options,
+                                 const std::string& input, const std::string& output);
+
 // One line for the options that change the output ("gaps: segments then RTS up to 1 s; low-pass:
 // zero-phase 6 Hz, order 2 per pass"), for notes and for a batch's --resume record.
 std::string describe_cleaning(const CleaningOptions& options);

@@ -1,0 +1,44 @@
+#include "clean_job.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+
+#include "formats/atomic_file.hpp"
+#include "formats/c3d_writer.hpp"
+#include "formats/capture_file.hpp"
+
+namespace mimic::batch {
+
+BatchJob make_clean_job(const capture::CleaningOptions& options) {
+    BatchJob job;
+    job.name = "clean";
+    job.config = capture::describe_cleaning(options);
+    job.columns = {"missing_samples", "filled_by_segment", "filled_by_smoother", "still_missing"};
+    job.accepts = [](const std::filesystem::path& f) {
+        std::string e = f.extension().string();
+        std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+        return e == ".c3d" || e == ".trc";
+    };
+    job.run = [options](const std::string& input, const std::filesystem::path& folder) {
+        MarkerTake take = read_marker_file(input);
+        std::string warnings;
+        for (const auto& w : take.provenance.warnings) warnings += (warnings.empty() ? "" : "; ") + w;
+        const capture::CleaningReport report = capture::clean_take(take, {}, options);
+        const std::string output = (folder / "cleaned.c3d").string();
+        write_c3d(take, output);
+        const std::string json = capture::cleaning_report_json(take, report, options, input, "cleaned.c3d");
+        write_file_atomically((folder / "cleaning.json").string(), [&](std::ostream& out) { out << json; });
+        TakeOutcome o;
+        o.frames = take.frame_count();
+        o.seconds = take.duration_s();
+        o.message = warnings;
+        const capture::MarkerCleaning& t = report.total;
+        o.values = {std::to_string(t.missing_before), std::to_string(t.by_segment), std::to_string(t.by_smoother),
+                    std::to_string(t.missing_after)};
+        return o;
+    };
+    return job;
+}
+
+}  // namespace mimic::batch
