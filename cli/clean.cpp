@@ -83,8 +83,8 @@ void add_clean_command(CLI::App& app) {
         for (const auto& w : take.provenance.warnings) std::cerr << "mimic clean: " << a->file << ": " << w << "\n";
         for (const auto& n : notes) std::cerr << "mimic clean: " << n << "\n";
         print_table(std::cerr, take, report);
-        std::cerr << "mimic clean: " << take.frame_count() << " frames of " << take.marker_count() << " markers written to "
-                  << a->output;
+        std::cerr << "mimic clean: " << take.frame_count() << (take.frame_count() == 1 ? " frame" : " frames") << " of "
+                  << take.marker_count() << (take.marker_count() == 1 ? " marker" : " markers") << " written to " << a->output;
         if (ext == ".c3d") std::cerr << " (filled samples marked: residual 0)";
         else if (report.total.by_segment + report.total.by_smoother > 0)
             std::cerr << " (" << ext.substr(1) << " cannot mark the filled samples; write .c3d to keep the marks)";
