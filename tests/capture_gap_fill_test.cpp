@@ -255,12 +255,27 @@ TEST(InterpolationGapFill, SplineFollowsASmoothCurve) {
     EXPECT_GT(max_error(linear, truth, 0, 300, 12), 3.0 * spline_error);
 }
 
-TEST(RigidFit, RecoversARotationAndTranslation) {
+namespace {
+
+// Four points of a body (not coplanar) and a rigid motion of it.
+Eigen::Matrix3Xd four_points() {
     Eigen::Matrix3Xd from(3, 4);
     from << 0, 0.1, 0, 0.05, 0, 0, 0.12, 0.04, 0, 0, 0, 0.09;
+    return from;
+}
+
+Eigen::Isometry3d some_motion() {
     Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
     T.linear() = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
     T.translation() = Eigen::Vector3d(0.5, -0.3, 1.2);
+    return T;
+}
+
+}  // namespace
+
+TEST(RigidFit, RecoversARotationAndTranslation) {
+    const Eigen::Matrix3Xd from = four_points();
+    const Eigen::Isometry3d T = some_motion();
     const RigidFit fit = fit_rigid(from, T * from);
     EXPECT_LT((fit.transform.matrix() - T.matrix()).norm(), 1e-12);
     EXPECT_LT(fit.rms_m, 1e-12);
@@ -275,11 +290,8 @@ TEST(RigidFit, RecoversARotationAndTranslation) {
 TEST(RigidFit, WeightedFitFollowsTheHeavyPoints) {
     // Three points rigid, the fourth slid by 1 cm: unweighted, the slide tilts the whole fit; at
     // weight 1e-6 it only sets what the three leave free (nothing: they are not collinear).
-    Eigen::Matrix3Xd from(3, 4);
-    from << 0, 0.1, 0, 0.05, 0, 0, 0.12, 0.04, 0, 0, 0, 0.09;
-    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-    T.linear() = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
-    T.translation() = Eigen::Vector3d(0.5, -0.3, 1.2);
+    const Eigen::Matrix3Xd from = four_points();
+    const Eigen::Isometry3d T = some_motion();
     Eigen::Matrix3Xd to = T * from;
     to.col(3) += Eigen::Vector3d(0.01, 0.0, 0.0);
     const Eigen::Vector4d weights(1.0, 1.0, 1.0, 1e-6);
