@@ -6,7 +6,7 @@
 // needed: the segment fill finds each lost marker's mates in the data (rigid_segment_fill.hpp).
 #include <algorithm>
 #include <cctype>
-#include <cstdio>
+#include <iomanip>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -30,21 +30,25 @@ std::string lower_extension(const std::string& path) {
     return e;
 }
 
+// One row per marker that had missing samples; the name column as wide as the longest name
+// listed (at least 9, the CMU and Plug-in Gait names fit).
 void print_table(std::ostream& out, const MarkerTake& take, const capture::CleaningReport& r) {
-    bool header = false;
+    std::size_t width = 9;
+    bool any = false;
+    for (std::size_t m = 0; m < r.markers.size(); ++m)
+        if (r.markers[m].missing_before > 0) width = std::max(width, take.names()[m].size()), any = true;
+    if (!any) {
+        out << "no sample is missing\n";
+        return;
+    }
+    out << std::left << std::setw(int(width)) << "marker" << std::right << "  missing  by segment  by smoother  still missing\n";
     for (std::size_t m = 0; m < r.markers.size(); ++m) {
         const capture::MarkerCleaning& c = r.markers[m];
         if (c.missing_before == 0) continue;
-        if (!header) {
-            out << "marker     missing  by segment  by smoother  still missing\n";
-            header = true;
-        }
-        char line[160];
-        std::snprintf(line, sizeof line, "%-9s %8zu %11zu %12zu %14zu\n", take.names()[m].c_str(), c.missing_before,
-                      c.by_segment, c.by_smoother, c.missing_after);
-        out << line;
+        out << std::left << std::setw(int(width)) << take.names()[m] << std::right << ' ' << std::setw(8) << c.missing_before
+            << ' ' << std::setw(11) << c.by_segment << ' ' << std::setw(12) << c.by_smoother << ' ' << std::setw(14)
+            << c.missing_after << '\n';
     }
-    if (!header) out << "no sample is missing\n";
 }
 
 }  // namespace
