@@ -5,7 +5,6 @@
 // channels, events and computed points; TRC and CSV have no place for the marks. No marker set is
 // needed: the segment fill finds each lost marker's mates in the data (rigid_segment_fill.hpp).
 #include <algorithm>
-#include <cctype>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -22,13 +21,6 @@
 namespace mimic::cli {
 
 namespace {
-
-std::string lower_extension(const std::string& path) {
-    const auto dot = path.find_last_of('.');
-    std::string e = dot == std::string::npos ? "" : path.substr(dot);
-    std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-    return e;
-}
 
 // One row per marker that had missing samples; the name column as wide as the longest name
 // listed (at least 9, the CMU and Plug-in Gait names fit).

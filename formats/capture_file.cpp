@@ -12,15 +12,16 @@
 
 namespace mimic {
 
-namespace {
-
 std::string lower_extension(const std::string& path) {
     std::string ext = std::filesystem::path(path).extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
     return ext;
 }
 
-}  // namespace
+bool has_marker_extension(const std::string& path) {
+    const std::string e = lower_extension(path);
+    return e == ".c3d" || e == ".trc";
+}
 
 CaptureKind detect_capture_kind(const std::string& path) {
     std::error_code ec;

@@ -1,7 +1,5 @@
 #include "clean_job.hpp"
 
-#include <algorithm>
-#include <cctype>
 #include <filesystem>
 
 #include "formats/atomic_file.hpp"
@@ -15,11 +13,7 @@ BatchJob make_clean_job(const capture::CleaningOptions& options) {
     job.name = "clean";
     job.config = capture::describe_cleaning(options);
     job.columns = {"missing_samples", "filled_by_segment", "filled_by_smoother", "still_missing"};
-    job.accepts = [](const std::filesystem::path& f) {
-        std::string e = f.extension().string();
-        std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-        return e == ".c3d" || e == ".trc";
-    };
+    job.accepts = [](const std::filesystem::path& f) { return has_marker_extension(f.string()); };
     job.run = [options](const std::string& input, const std::filesystem::path& folder) {
         MarkerTake take = read_marker_file(input);
         std::string warnings;

@@ -14,12 +14,6 @@ namespace mimic::batch {
 
 namespace {
 
-std::string lower_extension(const std::filesystem::path& p) {
-    std::string e = p.extension().string();
-    std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-    return e;
-}
-
 std::string number(double v) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "%.4f", v);
@@ -37,10 +31,7 @@ BatchJob make_hn_job(const HumanOptions& options) {
                  ", marker set " + (options.marker_set.empty() ? "chosen per take" : options.marker_set) + ", " +
                  capture::describe_cleaning(options.cleaning);
     job.columns = {"marker_set", "marker_set_match", "performer_height_m", "scale"};
-    job.accepts = [](const std::filesystem::path& f) {
-        const std::string e = lower_extension(f);
-        return e == ".c3d" || e == ".trc";
-    };
+    job.accepts = [](const std::filesystem::path& f) { return has_marker_extension(f.string()); };
     job.run = [options](const std::string& input, const std::filesystem::path& folder) {
         MarkerTake take = read_marker_file(input);
         std::string warnings;

@@ -1,9 +1,9 @@
 #include "src/batch/retarget_job.hpp"
 
-#include <algorithm>
-#include <cctype>
 #include <cstdio>
 #include <utility>
+
+#include "formats/capture_file.hpp"
 
 namespace mimic::batch {
 
@@ -40,11 +40,7 @@ BatchJob make_retarget_job(std::shared_ptr<const retarget::RobotSetup> setup, co
                    "chest_rms_deg",      "waist_rms_deg",     "head_rms_deg",     "joint_position_violations",
                    "joint_velocity_violations", "zmp_inside_fraction", "self_collision_frames",
                    "feet_fixed_suitable", "feet_fixed_issues"};
-    job.accepts = [](const std::filesystem::path& f) {
-        std::string e = f.extension().string();
-        std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-        return e == ".c3d" || e == ".trc";
-    };
+    job.accepts = [](const std::filesystem::path& f) { return has_marker_extension(f.string()); };
     job.run = [setup, options](const std::string& input, const std::filesystem::path& folder) {
         const retarget::RetargetSummary s = retarget::retarget_take(input, *setup, options, folder);
         const eval::RetargetMetrics& m = s.metrics;
