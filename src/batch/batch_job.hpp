@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "formats/marker_take.hpp"
+
 namespace mimic::batch {
 
 // What a job reports about one finished take (one summary row).
@@ -35,5 +37,12 @@ struct BatchJob {
     // (FormatError or anything else); the engine turns that into a "failed" row.
     std::function<TakeOutcome(const std::string& input, const std::filesystem::path& folder)> run;
 };
+
+// The reader's warnings about a take on one line ("; " between them), for TakeOutcome::message.
+inline std::string joined_warnings(const MarkerTake& take) {
+    std::string out;
+    for (const auto& w : take.provenance.warnings) out += (out.empty() ? "" : "; ") + w;
+    return out;
+}
 
 }  // namespace mimic::batch

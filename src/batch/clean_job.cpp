@@ -16,8 +16,7 @@ BatchJob make_clean_job(const capture::CleaningOptions& options) {
     job.accepts = [](const std::filesystem::path& f) { return has_marker_extension(f.string()); };
     job.run = [options](const std::string& input, const std::filesystem::path& folder) {
         MarkerTake take = read_marker_file(input);
-        std::string warnings;
-        for (const auto& w : take.provenance.warnings) warnings += (warnings.empty() ? "" : "; ") + w;
+        const std::string warnings = joined_warnings(take);
         const capture::CleaningReport report = capture::clean_take(take, {}, options);
         const std::string output = (folder / "cleaned.c3d").string();
         write_c3d(take, output);

@@ -34,8 +34,7 @@ BatchJob make_hn_job(const HumanOptions& options) {
     job.accepts = [](const std::filesystem::path& f) { return has_marker_extension(f.string()); };
     job.run = [options](const std::string& input, const std::filesystem::path& folder) {
         MarkerTake take = read_marker_file(input);
-        std::string warnings;
-        for (const auto& w : take.provenance.warnings) warnings += (warnings.empty() ? "" : "; ") + w;
+        const std::string warnings = joined_warnings(take);
         const HumanTake human = build_human_take(std::move(take), options);
         write_hn_csv(human.hn, human.markers.rate_hz(), (folder / "hn.csv").string());
         write_hn_json(human.hn, human.markers.rate_hz(), (folder / "hn.json").string(), human.notes);

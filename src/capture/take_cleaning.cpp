@@ -36,7 +36,7 @@ void check_options(const MarkerTake& take, const CleaningOptions& options) {
         throw FormatError(file, "low-pass order must be even, 2 to 16 (per pass), got " + std::to_string(lp.order));
 }
 
-// Per marker, the samples that were missing in `before` and are seen in `take` now.
+// Per marker, counts into `field` the samples not yet `seen` that `take` now has, and marks them seen.
 void count_new(const MarkerTake& take, std::vector<std::uint8_t>& seen, std::size_t MarkerCleaning::*field,
                std::vector<MarkerCleaning>& markers) {
     for (std::size_t f = 0; f < take.frame_count(); ++f)
