@@ -88,4 +88,43 @@ inline void print_gap_fill_study(const std::string& title, const std::vector<Gap
                     r.score.rms_m * 1e3, r.score.max_m * 1e3, r.score.unfilled);
 }
 
+// How rigid each segment group of four or more markers is (capture::segment_rigidity), next to
+// the rigid fill's error on that marker's `gap_s` study gaps: the context of the 2 mm target in
+// docs/capture-cleaning.md ("Where the 2 mm target stands").
+inline void print_segment_rigidity(const MarkerTake& take, const capture::SegmentGroups& groups,
+                                   const std::vector<std::string>& group_names, double gap_s) {
+    using namespace capture;
+    const auto resolved = resolve_segment_groups(take, groups);
+    const std::size_t frames = frames_for(gap_s, take.rate_hz());
+    const auto trials = plan_gap_trials(take, fully_visible_markers(take), frames, kStudyGapsPerMarker,
+                                        kStudyMarginFrames, kStudySeed + frames);
+    std::printf("\n| segment | frames | marker | off rigid (mm) | frame to frame (mm) | rigid body, perfect shape (mm) "
+                "| rigid fill, %.2f s gaps (mm) |\n",
+                gap_s);
+    std::printf("|---|---|---|---|---|---|---|\n");
+    double body_sq = 0.0, fill_sq = 0.0;
+    std::size_t body_n = 0, fill_n = 0;
+    for (const auto& segment : segment_rigidity(take, resolved)) {
+        for (const auto& m : segment.markers) {
+            std::vector<GapTrial> own;
+            for (const auto& t : trials)
+                if (t.marker == m.marker && mates_visible_throughout(take, t, resolved, 3)) own.push_back(t);
+            const auto score = score_gap_fill(
+                take, own, [&](MarkerTake& t, std::size_t marker) { rigid_segment_fill_marker(t, marker, resolved); });
+            std::printf("| %s | %zu | %s | %.2f | %.2f | %.2f | ", group_names[segment.group].c_str(), segment.frames,
+                        take.names()[m.marker].c_str(), m.rms_m * 1e3, m.frame_to_frame_m * 1e3,
+                        m.leave_one_out_m * 1e3);
+            if (own.empty()) std::printf("- |\n");
+            else std::printf("%.2f |\n", score.rms_m * 1e3);
+            body_sq += m.leave_one_out_m * m.leave_one_out_m * double(segment.frames);
+            body_n += segment.frames;
+            fill_sq += score.rms_m * score.rms_m * double(score.samples);
+            fill_n += score.samples;
+        }
+    }
+    if (body_n > 0 && fill_n > 0)
+        std::printf("\nAll these markers: rigid body with a perfect shape %.2f mm RMS, rigid fill %.2f mm RMS\n",
+                    1e3 * std::sqrt(body_sq / double(body_n)), 1e3 * std::sqrt(fill_sq / double(fill_n)));
+}
+
 }  // namespace mimic::test

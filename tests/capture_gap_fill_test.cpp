@@ -377,6 +377,57 @@ TEST(RigidSegmentFill, SkipsNonRigidReferences) {
     EXPECT_EQ(rigid_segment_fill(take, {{"A", "B", "D", "C"}}, o).filled, 20u);
 }
 
+TEST(SegmentRigidity, ExactOnARigidBodyAndFindsTheSlidingMarker) {
+    MarkerTake take = rigid_body_take(400, 100.0);
+    const auto groups = resolve_segment_groups(take, {{"A", "B", "C", "D"}, {"D", "E"}});
+    auto rigid = segment_rigidity(take, groups);
+    ASSERT_EQ(rigid.size(), 1u);  // the two-marker group is left out
+    EXPECT_EQ(rigid[0].frames, 400u);
+    for (const auto& m : rigid[0].markers) {
+        EXPECT_LT(m.rms_m, 1e-9);
+        EXPECT_LT(m.frame_to_frame_m, 1e-9);
+        EXPECT_LT(m.leave_one_out_m, 1e-9);
+    }
+    // D slides 4 mm along the body's x axis, slowly (0.5 Hz): placed by the other three, it misses
+    // by the slide itself, 4 mm / sqrt(2) RMS over whole periods; its frame-to-frame part is tiny.
+    for (std::size_t f = 0; f < take.frame_count(); ++f) {
+        const double t = double(f) / take.rate_hz();
+        const Eigen::Vector3d body_x = (take.at(f, 1) - take.at(f, 0)).normalized();
+        take.at(f, 3) += 0.004 * std::sin(std::numbers::pi * t) * body_x;
+    }
+    take.set_missing(10, 1);  // a frame without B is left out of the group's frames
+    rigid = segment_rigidity(take, groups);
+    ASSERT_EQ(rigid.size(), 1u);
+    EXPECT_EQ(rigid[0].frames, 399u);
+    const auto& d = rigid[0].markers[3];
+    EXPECT_EQ(d.marker, 3u);
+    EXPECT_NEAR(d.leave_one_out_m, 0.004 / std::sqrt(2.0), 0.05e-3);
+    EXPECT_LT(d.frame_to_frame_m, 0.1e-3);
+    for (std::size_t j = 0; j < 3; ++j) EXPECT_LT(rigid[0].markers[j].rms_m, d.rms_m);
+}
+
+// How rigid the CMU segments are, and what the capture suites' rigid-body fill would give even
+// with the segment's shape learnt on every frame: the context of the 2 mm target
+// (docs/capture-cleaning.md, "Where the 2 mm target stands").
+TEST(SegmentRigidity, CmuSegmentsAreNotRigidBodies) {
+    MIMIC_REQUIRE_FILE(path, mimic::test::data_file("mocap/cmu_02_05.c3d"));
+    const MarkerTake take = read_c3d(path);
+    const auto groups = resolve_segment_groups(take, mimic::test::cmu41_segment_groups());
+    const auto rigid = segment_rigidity(take, groups);
+    ASSERT_EQ(rigid.size(), 7u);  // head, thorax, pelvis, both forearms, both feet
+    double sum_sq = 0.0;
+    std::size_t count = 0;
+    for (const auto& segment : rigid)
+        for (const auto& m : segment.markers) {
+            sum_sq += m.leave_one_out_m * m.leave_one_out_m * double(segment.frames);
+            count += segment.frames;
+            EXPECT_GT(m.rms_m, 0.9e-3) << take.names()[m.marker];  // 0.91 (RFHD) to 7.89 mm (RBAC)
+            EXPECT_GT(m.leave_one_out_m, 3e-3) << take.names()[m.marker];  // 3.33 (LBHD) to 52 mm (LWRA)
+            EXPECT_LT(m.frame_to_frame_m, 1e-3) << take.names()[m.marker];  // 0.18-0.85 mm
+        }
+    EXPECT_GT(std::sqrt(sum_sq / double(count)), 12e-3);  // 14.16 mm, against the fill's 2.47 mm at 1 s
+}
+
 TEST(SegmentMates, RanksEveryMateSetByItsRehearsal) {
     // D's rigid mates are A, B, C; E moves on its own. Sets of 3..4 from {A, B, C, E}: five.
     const MarkerTake take = rigid_body_take(300, 100.0);

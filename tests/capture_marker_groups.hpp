@@ -17,6 +17,12 @@ inline capture::SegmentGroups profile_segment_groups(const std::string& marker_s
     return out;
 }
 
+inline std::vector<std::string> profile_segment_names(const std::string& marker_set) {
+    std::vector<std::string> out;
+    for (const auto& s : find_marker_set(marker_set).segments) out.push_back(s.name);
+    return out;
+}
+
 // CMU (41): pelvis on the waist markers, RBAC on the back, SHN on the shank, MT5 on the foot.
 inline capture::SegmentGroups cmu41_segment_groups() { return profile_segment_groups("cmu41"); }
 

@@ -13,10 +13,9 @@
 int main() {
     struct Take {
         const char* file;
-        mimic::capture::SegmentGroups groups;
+        const char* marker_set;
     };
-    const Take takes[] = {{"mocap/cmu_02_05.c3d", mimic::test::cmu41_segment_groups()},
-                          {"mocap/pig_movement_trial.c3d", mimic::test::plug_in_gait_segment_groups()}};
+    const Take takes[] = {{"mocap/cmu_02_05.c3d", "cmu41"}, {"mocap/pig_movement_trial.c3d", "plug_in_gait"}};
     int status = 0;
     for (const auto& t : takes) {
         const std::string path = mimic::test::data_file(t.file);
@@ -30,7 +29,9 @@ int main() {
             char title[256];
             std::snprintf(title, sizeof title, "%s: %zu frames at %.0f Hz, %zu of %zu markers seen in every frame",
                           t.file, take.frame_count(), take.rate_hz(), visible.size(), take.marker_count());
-            mimic::test::print_gap_fill_study(title, mimic::test::run_gap_fill_study(take, t.groups));
+            const auto groups = mimic::test::profile_segment_groups(t.marker_set);
+            mimic::test::print_gap_fill_study(title, mimic::test::run_gap_fill_study(take, groups));
+            mimic::test::print_segment_rigidity(take, groups, mimic::test::profile_segment_names(t.marker_set), 1.0);
         } catch (const std::exception& e) {
             std::printf("%s: %s\n", t.file, e.what());
             status = 1;
