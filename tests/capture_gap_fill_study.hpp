@@ -98,7 +98,7 @@ inline void print_segment_rigidity(const MarkerTake& take, const capture::Segmen
     const std::size_t frames = frames_for(gap_s, take.rate_hz());
     const auto trials = plan_gap_trials(take, fully_visible_markers(take), frames, kStudyGapsPerMarker,
                                         kStudyMarginFrames, kStudySeed + frames);
-    std::printf("\n| segment | frames | marker | off rigid (mm) | frame to frame (mm) | rigid body, perfect shape (mm) "
+    std::printf("\n| segment | frames | marker | off rigid (mm) | frame to frame (mm) | one fixed shape (mm) "
                 "| rigid fill, %.2f s gaps (mm) |\n",
                 gap_s);
     std::printf("|---|---|---|---|---|---|---|\n");
@@ -123,7 +123,7 @@ inline void print_segment_rigidity(const MarkerTake& take, const capture::Segmen
         }
     }
     if (body_n > 0 && fill_n > 0)
-        std::printf("\nAll these markers: rigid body with a perfect shape %.2f mm RMS, rigid fill %.2f mm RMS\n",
+        std::printf("\nAll these markers: one fixed shape %.2f mm RMS, rigid fill %.2f mm RMS\n",
                     1e3 * std::sqrt(body_sq / double(body_n)), 1e3 * std::sqrt(fill_sq / double(fill_n)));
 }
 

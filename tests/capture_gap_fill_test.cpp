@@ -406,9 +406,9 @@ TEST(SegmentRigidity, ExactOnARigidBodyAndFindsTheSlidingMarker) {
     for (std::size_t j = 0; j < 3; ++j) EXPECT_LT(rigid[0].markers[j].rms_m, d.rms_m);
 }
 
-// How rigid the CMU segments are, and what the capture suites' rigid-body fill would give even
-// with the segment's shape learnt on every frame: the context of the 2 mm target
-// (docs/capture-cleaning.md, "Where the 2 mm target stands").
+// How rigid the CMU segments are, and how far a rigid body of one fixed shape (the best over the
+// take) misses each marker: the context of the 2 mm target (docs/capture-cleaning.md, "Where the
+// 2 mm target stands").
 TEST(SegmentRigidity, CmuSegmentsAreNotRigidBodies) {
     MIMIC_REQUIRE_FILE(path, mimic::test::data_file("mocap/cmu_02_05.c3d"));
     const MarkerTake take = read_c3d(path);

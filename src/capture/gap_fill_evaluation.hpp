@@ -59,10 +59,10 @@ bool mates_visible_throughout(const MarkerTake& take, const GapTrial& trial, con
 // error a rigid-body model of the group starts from: soft tissue, a loose cap, a marker across a
 // joint, and the cameras' noise. `frame_to_frame_m` is the RMS of that deviation's change from one
 // frame to the next over sqrt(2): the part that changes every frame (white measurement noise),
-// which no fill can predict. `leave_one_out_m` is the textbook rigid-body fill with a perfect
-// shape: the marker placed by the rigid fit of the mean shape's other markers onto theirs, in
-// every frame, against where it was measured (the shape is learnt on every frame, so this is a
-// floor for that fill, not a fill). Groups with fewer than `min_markers` markers are left out.
+// which no fill can predict. `leave_one_out_m` is a rigid body of one fixed shape: the marker
+// placed by the rigid fit of the mean shape's other markers onto theirs, in every frame, against
+// where it was measured (how much the shape changes as seen from the others; not a fill, the
+// shape is learnt on every frame). Groups with fewer than `min_markers` markers are left out.
 struct MarkerRigidity {
     std::size_t marker = 0;
     double rms_m = 0.0;
