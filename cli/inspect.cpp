@@ -1,7 +1,9 @@
-// mimic inspect FILE [--json]: what a capture file holds: format, processor, rate, frames,
-// duration, units; every marker with its missing fraction, longest gap and the samples the file
-// itself says were filled (C3D residual 0); computed points apart; for a skeleton take, its joint
-// tree.
+// mimic inspect FILE [--json] [--markerset NAME|FILE]: what a capture file holds: format,
+// processor, rate, frames, duration, units; every marker with its missing fraction, longest gap
+// and the samples the file itself says were filled (C3D residual 0); computed points apart; how
+// far each marker strays from its segment's rigid body (the segments of the marker set matched
+// from the labels, or of --markerset: a loose or sliding marker, a poor mate for the rigid fill);
+// for a skeleton take, its joint tree.
 #include <algorithm>
 #include <cstdio>
 #include <iomanip>
@@ -16,6 +18,8 @@
 #include "formats/capture_file.hpp"
 #include "formats/format_error.hpp"
 #include "formats/skeleton_reader.hpp"
+#include "src/capture/segment_rigidity.hpp"
+#include "src/hn/marker_set.hpp"
 
 namespace mimic::cli {
 
@@ -42,7 +46,87 @@ std::size_t filled_frames(const MarkerTake& take, std::size_t m) {
     return n;
 }
 
-nlohmann::json marker_take_json(const MarkerTake& take) {
+// The take's segments, from --markerset or the built-in marker set its labels match best (at least
+// half of its markers, as `mimic hn` asks), and how rigid each is (capture/segment_rigidity.hpp).
+struct SegmentReport {
+    std::string marker_set;  // empty: none
+    std::string note;        // why there is no report, or how the marker set was chosen
+    std::vector<std::string> names;  // per profile segment
+    std::vector<capture::SegmentRigidity> rigidity;
+};
+
+SegmentReport segment_report(const MarkerTake& take, const std::string& marker_set) {
+    SegmentReport r;
+    MarkerSetProfile profile;
+    if (!marker_set.empty()) {
+        profile = find_marker_set(marker_set);
+        r.note = "as asked";
+    } else {
+        const auto ranked = rank_marker_sets(take.names(), builtin_marker_sets());
+        if (ranked.empty() || ranked.front().score() < 0.5) {
+            r.note = "no built-in marker set matches the labels; give one with --markerset FILE";
+            return r;
+        }
+        profile = *ranked.front().profile;
+        r.note = "chosen from the labels";
+    }
+    r.marker_set = profile.name;
+    if (profile.segments.empty()) {
+        r.note = "marker set " + profile.name + " defines no segments";
+        return r;
+    }
+    capture::SegmentGroups groups;
+    for (const auto& s : profile.segments) {
+        groups.push_back(s.markers);
+        r.names.push_back(s.name);
+    }
+    r.rigidity = capture::segment_rigidity(take, capture::resolve_segment_groups(take, groups), 3);
+    return r;
+}
+
+nlohmann::json segments_json(const MarkerTake& take, const SegmentReport& r) {
+    nlohmann::json j;
+    j["marker_set"] = r.marker_set.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.marker_set);
+    j["note"] = r.note;
+    nlohmann::json groups = nlohmann::json::array();
+    for (const auto& segment : r.rigidity) {
+        nlohmann::json markers = nlohmann::json::array();
+        for (const auto& m : segment.markers)
+            markers.push_back({{"name", take.names()[m.marker]},
+                               {"off_rigid_m", m.rms_m},
+                               {"frame_to_frame_m", m.frame_to_frame_m}});
+        groups.push_back({{"name", r.names[segment.group]}, {"frames", segment.frames}, {"markers", markers}});
+    }
+    j["groups"] = groups;
+    return j;
+}
+
+void print_segments(const MarkerTake& take, const SegmentReport& r, std::ostream& out) {
+    if (r.marker_set.empty() || r.rigidity.empty()) {
+        out << "segments   " << (r.rigidity.empty() && !r.marker_set.empty() && r.names.size()
+                                     ? "no segment of " + r.marker_set + " has three markers measured together"
+                                     : r.note)
+            << "\n";
+        return;
+    }
+    out << "segments   marker set " << r.marker_set << " (" << r.note
+        << "): each marker's distance from its segment's rigid body, RMS in mm (in brackets: the part that changes every frame)\n";
+    std::size_t width = 0;
+    for (const auto& segment : r.rigidity) width = std::max(width, r.names[segment.group].size());
+    for (const auto& segment : r.rigidity) {
+        out << "  " << std::left << std::setw(int(width) + 2) << r.names[segment.group] << std::right
+            << std::setw(7) << segment.frames << " frames ";
+        for (const auto& m : segment.markers) {
+            char cell[96];
+            std::snprintf(cell, sizeof cell, "  %s %.2f (%.2f)", take.names()[m.marker].c_str(), m.rms_m * 1e3,
+                          m.frame_to_frame_m * 1e3);
+            out << cell;
+        }
+        out << "\n";
+    }
+}
+
+nlohmann::json marker_take_json(const MarkerTake& take, const SegmentReport& segments) {
     nlohmann::json j = provenance_json(take.provenance);
     j["rate_hz"] = take.rate_hz();
     j["frames"] = take.frame_count();
@@ -69,6 +153,7 @@ nlohmann::json marker_take_json(const MarkerTake& take) {
     nlohmann::json events = nlohmann::json::array();
     for (const auto& e : take.events) events.push_back({{"label", e.label}, {"context", e.context}, {"time_s", e.time_s}});
     j["events"] = events;
+    j["segments"] = segments_json(take, segments);
     return j;
 }
 
@@ -78,7 +163,7 @@ std::string percent(double fraction) {
     return s.str();
 }
 
-void print_marker_take(const MarkerTake& take, std::ostream& out) {
+void print_marker_take(const MarkerTake& take, const SegmentReport& segments, std::ostream& out) {
     const Provenance& p = take.provenance;
     out << "file       " << p.file << "\n";
     out << "format     " << p.format;
@@ -111,6 +196,7 @@ void print_marker_take(const MarkerTake& take, std::ostream& out) {
     if (!take.analog.names.empty())
         out << "analog     " << take.analog.names.size() << " channels at " << take.analog.rate_hz << " Hz\n";
     if (!take.events.empty()) out << "events     " << take.events.size() << "\n";
+    print_segments(take, segments, out);
     for (const auto& w : p.warnings) out << "warning    " << w << "\n";
 }
 
@@ -154,9 +240,13 @@ void add_inspect_command(CLI::App& app) {
     auto file = std::make_shared<std::string>();
     auto json = std::make_shared<bool>(false);
     cmd->add_option("FILE", *file, "capture file: C3D, TRC, or a skeleton take (BVH, FBX)")->required();
+    auto marker_set = std::make_shared<std::string>();
     cmd->add_flag("--json", *json, "print one JSON object instead of text");
+    cmd->add_option("--markerset", *marker_set,
+                    "marker set whose segments are checked for rigidity: a built-in name (cmu41, plug_in_gait, "
+                    "opensim_tutorial) or a profile JSON file; default: the one the labels match");
     cmd->footer("Example: mimic inspect take.c3d --json > take.json");
-    cmd->callback([file, json] {
+    cmd->callback([file, json, marker_set] {
         // Build the whole answer before printing anything, so an error leaves no partial output.
         std::ostringstream out;
         if (detect_capture_kind(*file) == CaptureKind::skeleton) {
@@ -165,8 +255,9 @@ void add_inspect_command(CLI::App& app) {
             else print_skeleton_take(take, out);
         } else {
             const MarkerTake take = read_marker_file(*file);
-            if (*json) out << marker_take_json(take).dump(2) << "\n";
-            else print_marker_take(take, out);
+            const SegmentReport segments = segment_report(take, *marker_set);
+            if (*json) out << marker_take_json(take, segments).dump(2) << "\n";
+            else print_marker_take(take, segments, out);
         }
         std::cout << out.str();
     });

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "src/capture/gap_fill_evaluation.hpp"
+#include "src/capture/segment_rigidity.hpp"
 #include "src/capture/gap_runs.hpp"
 #include "src/capture/interpolation_gap_fill.hpp"
 #include "src/capture/kalman_gap_fill.hpp"

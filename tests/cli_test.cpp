@@ -46,6 +46,48 @@ TEST(CliInspect, SaysWhichSamplesTheFileItselfFilled) {
     EXPECT_EQ(j["markers"][0]["filled_frames"], 0);
 }
 
+TEST(CliInspect, SaysHowFarEachMarkerStraysFromItsSegment) {
+    // The CMU head cap: its four markers stray 0.9-2.0 mm RMS from the cap's mean shape; the
+    // right upper arm's shoulder marker 9.4 mm (it rides the acromion, not the humerus). A static
+    // Plug-in Gait trial stays below 1.5 mm everywhere.
+    MIMIC_REQUIRE_FILE(path, mimic::test::data_file("mocap/cmu_02_05.c3d"));
+    std::string out;
+    ASSERT_EQ(run_command(quoted(cli_path()) + " inspect " + quoted(path), &out), 0) << out;
+    EXPECT_NE(out.find("segments   marker set cmu41 (chosen from the labels)"), std::string::npos) << out;
+    EXPECT_NE(out.find("  head                1820 frames   LFHD 1.17 (0.51)  RFHD 0.91 (0.35)  LBHD 1.70 (0.75)  RBHD 2.00 (0.85)\n"),
+              std::string::npos)
+        << out;
+    ASSERT_EQ(run_command(quoted(cli_path()) + " inspect --json --markerset cmu41 " + quoted(path) + " 2>/dev/null", &out), 0)
+        << out;
+    const auto j = nlohmann::json::parse(out)["segments"];
+    EXPECT_EQ(j["marker_set"], "cmu41");
+    EXPECT_EQ(j["note"], "as asked");
+    ASSERT_EQ(j["groups"].size(), 13u);  // the 15 segments but the two thighs (two markers each)
+    bool seen = false;
+    for (const auto& g : j["groups"])
+        if (g["name"] == "right_upper_arm") {
+            seen = true;
+            EXPECT_EQ(g["markers"][0]["name"], "RSHO");
+            EXPECT_NEAR(g["markers"][0]["off_rigid_m"].get<double>(), 9.40e-3, 0.01e-3);
+        }
+    EXPECT_TRUE(seen);
+
+    MIMIC_REQUIRE_FILE(still, mimic::test::data_file("mocap/pig_static_trial.c3d"));
+    ASSERT_EQ(run_command(quoted(cli_path()) + " inspect --json " + quoted(still) + " 2>/dev/null", &out), 0) << out;
+    const auto s = nlohmann::json::parse(out)["segments"];
+    EXPECT_EQ(s["marker_set"], "plug_in_gait");
+    ASSERT_EQ(s["groups"].size(), 13u);  // its thighs have two markers too
+    for (const auto& g : s["groups"])
+        for (const auto& m : g["markers"]) EXPECT_LT(m["off_rigid_m"].get<double>(), 1.5e-3) << g["name"] << " " << m["name"];
+
+    // No marker set with segments: said, not fatal.
+    MIMIC_REQUIRE_FILE(opensim, mimic::test::data_file("mocap/opensim_subject01_walk1.trc"));
+    ASSERT_EQ(run_command(quoted(cli_path()) + " inspect " + quoted(opensim), &out), 0) << out;
+    EXPECT_NE(out.find("segments   marker set opensim_tutorial defines no segments\n"), std::string::npos) << out;
+    EXPECT_NE(run_command(quoted(cli_path()) + " inspect --markerset no_such_set " + quoted(path), &out), 0);
+    EXPECT_NE(out.find("no_such_set"), std::string::npos) << out;
+}
+
 TEST(CliInspect, TextForABvhTakeShowsTheJointTree) {
     MIMIC_REQUIRE_FILE(path, mimic::test::debian_bvh("01_01.bvh"));
     std::string out;
