@@ -81,6 +81,7 @@ SegmentReport segment_report(const MarkerTake& take, const std::string& marker_s
         r.names.push_back(s.name);
     }
     r.rigidity = capture::segment_rigidity(take, capture::resolve_segment_groups(take, groups), 3);
+    if (r.rigidity.empty()) r.note = "no segment of " + profile.name + " has three markers measured together";
     return r;
 }
 
@@ -102,28 +103,25 @@ nlohmann::json segments_json(const MarkerTake& take, const SegmentReport& r) {
 }
 
 void print_segments(const MarkerTake& take, const SegmentReport& r, std::ostream& out) {
-    if (r.marker_set.empty() || r.rigidity.empty()) {
-        out << "segments   " << (r.rigidity.empty() && !r.marker_set.empty() && r.names.size()
-                                     ? "no segment of " + r.marker_set + " has three markers measured together"
-                                     : r.note)
-            << "\n";
+    if (r.rigidity.empty()) {
+        out << "segments   " << r.note << "\n";
         return;
     }
     out << "segments   marker set " << r.marker_set << " (" << r.note
-        << "): each marker's distance from its segment's rigid body, RMS in mm (in brackets: the part that changes every frame)\n";
+        << "): each marker's distance from its segment's rigid body, RMS in mm (in brackets: the part that "
+           "changes every frame)\n";
     std::size_t width = 0;
     for (const auto& segment : r.rigidity) width = std::max(width, r.names[segment.group].size());
+    out << std::fixed << std::setprecision(2);
     for (const auto& segment : r.rigidity) {
         out << "  " << std::left << std::setw(int(width) + 2) << r.names[segment.group] << std::right
             << std::setw(7) << segment.frames << " frames ";
-        for (const auto& m : segment.markers) {
-            char cell[96];
-            std::snprintf(cell, sizeof cell, "  %s %.2f (%.2f)", take.names()[m.marker].c_str(), m.rms_m * 1e3,
-                          m.frame_to_frame_m * 1e3);
-            out << cell;
-        }
+        for (const auto& m : segment.markers)
+            out << "  " << take.names()[m.marker] << " " << m.rms_m * 1e3 << " (" << m.frame_to_frame_m * 1e3 << ")";
         out << "\n";
     }
+    out.unsetf(std::ios::floatfield);
+    out << std::setprecision(6);
 }
 
 nlohmann::json marker_take_json(const MarkerTake& take, const SegmentReport& segments) {

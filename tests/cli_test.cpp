@@ -84,6 +84,12 @@ TEST(CliInspect, SaysHowFarEachMarkerStraysFromItsSegment) {
     MIMIC_REQUIRE_FILE(opensim, mimic::test::data_file("mocap/opensim_subject01_walk1.trc"));
     ASSERT_EQ(run_command(quoted(cli_path()) + " inspect " + quoted(opensim), &out), 0) << out;
     EXPECT_NE(out.find("segments   marker set opensim_tutorial defines no segments\n"), std::string::npos) << out;
+    MIMIC_REQUIRE_FILE(blanks, mimic::test::data_file("mocap/opensim_blanks_for_missing.trc"));
+    ASSERT_EQ(run_command(quoted(cli_path()) + " inspect --json --markerset cmu41 " + quoted(blanks) + " 2>/dev/null", &out), 0)
+        << out;
+    const auto none = nlohmann::json::parse(out)["segments"];
+    EXPECT_EQ(none["note"], "no segment of cmu41 has three markers measured together");
+    EXPECT_TRUE(none["groups"].empty());
     EXPECT_NE(run_command(quoted(cli_path()) + " inspect --markerset no_such_set " + quoted(path), &out), 0);
     EXPECT_NE(out.find("no_such_set"), std::string::npos) << out;
 }
