@@ -1,13 +1,16 @@
 // mimic inspect FILE [--json] [--markerset NAME|FILE]: what a capture file holds: format,
-// processor, rate, frames, duration, units; every marker with its missing fraction, longest gap
-// and the samples the file itself says were filled (C3D residual 0); computed points apart; how
+// processor, rate, frames, duration, units; every marker with its missing fraction, longest gap,
+// the samples the file itself says were filled (C3D residual 0) and its mean residual; computed
+// points apart; how
 // far each marker strays from its segment's rigid body (the segments of the marker set matched
 // from the labels, or of --markerset: a loose or sliding marker, a poor mate for the rigid fill);
 // for a skeleton take, its joint tree.
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <string>
@@ -44,6 +47,19 @@ std::size_t filled_frames(const MarkerTake& take, std::size_t m) {
     std::size_t n = 0;
     for (std::size_t f = 0; f < take.frame_count(); ++f) n += take.visible(f, m) && take.filled(f, m);
     return n;
+}
+
+// Mean of the residuals the file gave a marker's measured samples (C3D, MarkerTake::residuals),
+// in metres; NaN when it gave none.
+double mean_residual(const MarkerTake& take, std::size_t m) {
+    if (!take.has_residuals()) return std::numeric_limits<double>::quiet_NaN();
+    double sum = 0.0;
+    std::size_t n = 0;
+    for (std::size_t f = 0; f < take.frame_count(); ++f) {
+        const double r = take.residuals[f * take.marker_count() + m];
+        if (std::isfinite(r)) sum += r, ++n;
+    }
+    return n ? sum / double(n) : std::numeric_limits<double>::quiet_NaN();
 }
 
 // The take's segments, from --markerset or the built-in marker set its labels match best (at least
@@ -138,6 +154,8 @@ nlohmann::json marker_take_json(const MarkerTake& take, const SegmentReport& seg
                            {"missing_fraction", s.missing_fraction},
                            {"missing_frames", s.missing_frames},
                            {"filled_frames", filled_frames(take, m)},
+                           {"mean_residual_m", std::isfinite(mean_residual(take, m)) ? nlohmann::json(mean_residual(take, m))
+                                                                                     : nlohmann::json(nullptr)},
                            {"longest_gap_frames", s.longest_gap_frames},
                            {"longest_gap_s", take.rate_hz() > 0 ? double(s.longest_gap_frames) / take.rate_hz() : 0.0}});
     }
@@ -174,14 +192,23 @@ void print_marker_take(const MarkerTake& take, const SegmentReport& segments, st
     out << "units      " << p.source_units << " (x" << p.to_metres << " to metres)\n";
     if (!take.subject.empty()) out << "subject    " << take.subject << "\n";
     out << "markers    " << take.marker_count() << "\n";
+    const bool residuals = take.has_residuals();
     out << "  " << std::left << std::setw(24) << "name" << std::setw(10) << "missing" << std::setw(14) << "longest gap"
-        << "filled in file\n";
+        << (residuals ? "filled in file  mean residual\n" : "filled in file\n");
     for (std::size_t m = 0; m < take.marker_count(); ++m) {
         const MarkerGapStats s = gap_stats(take, m);
         const double frames = double(std::max<std::size_t>(take.frame_count(), 1));
         out << "  " << std::setw(24) << take.names()[m] << std::setw(10) << percent(s.missing_fraction)
-            << std::setw(14) << (std::to_string(s.longest_gap_frames) + " frames")
-            << percent(double(filled_frames(take, m)) / frames) << "\n";
+            << std::setw(14) << (std::to_string(s.longest_gap_frames) + " frames");
+        if (!residuals) {
+            out << percent(double(filled_frames(take, m)) / frames) << "\n";
+            continue;
+        }
+        out << std::setw(16) << percent(double(filled_frames(take, m)) / frames);
+        const double r = mean_residual(take, m);
+        if (std::isfinite(r)) out << std::fixed << std::setprecision(2) << r * 1e3 << " mm" << std::defaultfloat;
+        else out << "-";
+        out << "\n";
     }
     out << std::right;
     if (!take.computed.names.empty()) {

@@ -144,14 +144,22 @@ struct PointOut {
 
 // The residual word (C3D User Guide, "3D point residuals"): -1 for a missing sample; 0, "the
 // result of modeling calculations, interpolation, or filtering", for a sample the cleaning stage
-// filled (MarkerTake::filled); 1 for a measured marker sample. The true residual is not kept in a
-// MarkerTake, so 1 (one |POINT:SCALE| step, no camera bits) only says "measured": our reader, and
-// any reader that treats residual 0 as computed, tells the fills from the measurements again.
-// Computed points (angles, forces) are model outputs: 0.
-std::int16_t residual_word(const MarkerTake& take, const PointOut& p, std::size_t f, bool valid) {
+// filled (MarkerTake::filled); for a measured marker sample, the residual and camera mask the
+// source file gave it (MarkerTake::residuals, in this file's |POINT:SCALE| steps, at least one step
+// when no camera bit is set, so it never reads as a fill), or else 1 (one step, no camera bits),
+// which only says "measured": our reader, and any reader that treats residual 0 as computed,
+// tells the fills from the measurements again. Computed points (angles, forces) are model
+// outputs: 0.
+std::int16_t residual_word(const MarkerTake& take, const PointOut& p, std::size_t f, bool valid, double step_m) {
     if (!valid) return -1;
     if (p.marker == SIZE_MAX || take.filled(f, p.marker)) return 0;
-    return 1;
+    if (!take.has_residuals()) return 1;
+    const std::size_t sample = f * take.marker_count() + p.marker;
+    const double residual = take.residuals[sample];
+    if (!std::isfinite(residual) || residual < 0.0) return 1;
+    const unsigned mask = take.camera_masks[sample] & 0x7Fu;  // bit 15 would make the word negative: missing
+    const double steps = std::clamp(std::round(residual / step_m), mask ? 0.0 : 1.0, 255.0);
+    return std::int16_t((mask << 8) | unsigned(steps));
 }
 
 }  // namespace
@@ -336,7 +344,7 @@ std::vector<std::uint8_t> encode_c3d(const MarkerTake& take, const C3dWriteOptio
             const double* s = p.first + f * p.stride;
             const bool valid = std::isfinite(s[0]) && std::isfinite(s[1]) && std::isfinite(s[2]);
             for (int a = 0; a < 3; ++a) put(valid ? s[a] * p.to_file : 0.0, d, "point");
-            const std::int16_t residual = residual_word(take, p, f, valid);
+            const std::int16_t residual = residual_word(take, p, f, valid, opt.scale * unit);
             if (real) c3d::write_real(d, float(residual), opt.processor), d += 4;
             else c3d::write_i16(d, residual, opt.processor), d += 2;
         }

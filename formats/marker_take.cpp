@@ -33,6 +33,8 @@ void MarkerTake::truncate_frames(std::size_t count) {
     frames_ = count;
     positions_.resize(frames_ * names_.size() * 3);
     filled_.resize(frames_ * names_.size());
+    if (!residuals.empty()) residuals.resize(frames_ * names_.size());
+    if (!camera_masks.empty()) camera_masks.resize(frames_ * names_.size());
 }
 
 MarkerGapStats gap_stats(const MarkerTake& take, std::size_t marker) {

@@ -97,6 +97,19 @@ public:
     AnalogChannels analog;
     std::vector<MarkerEvent> events;
 
+    // C3D point residuals as the file stored them, per sample, frame-major like the fill flags
+    // (frame f, marker m at f * marker_count() + m): the residual in metres (the residual word's
+    // low byte times |POINT:SCALE|, C3D User Guide "3D point residuals") and the camera
+    // contribution mask (its high byte: bit k set when camera k + 1 saw the marker). NaN where
+    // the file gives none for a sample (missing, filled, or a residual word that is not a packed
+    // integer). Empty when the source carries no residuals (TRC, a skeleton, a synthesized take, a
+    // C3D with residual 0 everywhere); the C3D writer then stores its own marks (c3d_writer.hpp).
+    std::vector<float> residuals;
+    std::vector<std::uint8_t> camera_masks;
+    bool has_residuals() const {
+        return !residuals.empty() && residuals.size() == frames_ * names_.size() && camera_masks.size() == residuals.size();
+    }
+
 private:
     std::size_t index(std::size_t frame, std::size_t marker) const { return frame * names_.size() + marker; }
 

@@ -3,6 +3,7 @@
 // offset to the next record counted from the offset field, type, dims, data, description), to
 // check the variants our writer never produces: POINT:FRAMES as a real, positive POINT:SCALE
 // with cm units, counts only in the header, descriptions on groups.
+#include <cmath>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -200,6 +201,15 @@ TEST(C3dHandBuilt, ZeroResidualsInAMeasuredTrackAreTheWritersFills) {
     EXPECT_TRUE(t.visible(1, 0));
     EXPECT_DOUBLE_EQ(t.at(1, 0).x(), 0.010);
     for (std::size_t f = 0; f < 4; ++f) EXPECT_FALSE(t.filled(f, 1));
+    // The residuals themselves: 3994 = 0x0F9A is cameras 1-4 and 154 steps of 0.05 mm, 31700 =
+    // 0x7BD4 cameras 1, 2, 4, 5, 6, 7 and 212 steps; none for the fills, nor for B (residual 0).
+    ASSERT_TRUE(t.has_residuals());
+    EXPECT_NEAR(t.residuals[0], 154 * 0.05e-3, 1e-9);
+    EXPECT_EQ(t.camera_masks[0], 0x0F);
+    EXPECT_NEAR(t.residuals[3 * 2], 212 * 0.05e-3, 1e-9);
+    EXPECT_EQ(t.camera_masks[3 * 2], 0x7B);
+    for (std::size_t f : {1, 2}) EXPECT_TRUE(std::isnan(t.residuals[f * 2]));
+    for (std::size_t f = 0; f < 4; ++f) EXPECT_TRUE(std::isnan(t.residuals[f * 2 + 1]));
     ASSERT_EQ(t.provenance.warnings.size(), 1u);
     EXPECT_EQ(t.provenance.warnings[0],
               "2 samples of 1 marker filled by the file's writer (residual 0): kept but not used as measurements");

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <tuple>
 
 #include <gtest/gtest.h>
 
@@ -77,6 +78,46 @@ TEST(C3dWriter, DecAndMipsReadBitwiseEqualToIntel) {
         EXPECT_EQ(same, t.frame_count() * t.marker_count());
         EXPECT_EQ(t.provenance.warnings, intel.provenance.warnings);
     }
+}
+
+// The CMU file's own residuals and camera masks come back from a written copy: exactly at the
+// file's own step (0.05 mm, CMU's |POINT:SCALE|), within half a step at the default 0.1 mm (int16
+// storage, whose positions need a 0.1 mm step to reach CMU's 1.66 m); the lab's fills carry none
+// (residual 0) and stay fills.
+TEST(C3dWriter, CarriesTheFilesResidualsAndCameraMasks) {
+    MIMIC_REQUIRE_FILE(path, test::data_file("mocap/cmu_02_05.c3d"));
+    const MarkerTake intel = read_c3d(path);
+    ASSERT_TRUE(intel.has_residuals());
+    // Frame 1 of RBWT: residual word 3994 = 0x0F9A, cameras 1-4 (mask 0x0F), 154 steps of 0.05 mm.
+    EXPECT_EQ(intel.camera_masks[0], 0x0F);
+    EXPECT_NEAR(intel.residuals[0], 154 * 0.05e-3, 1e-9);
+    for (const auto& [storage, scale, tolerance] :
+         {std::tuple{C3dStorage::float32, 0.05, 1e-9}, std::tuple{C3dStorage::int16, 0.1, 0.05e-3 + 1e-9}}) {
+        SCOPED_TRACE(storage == C3dStorage::int16 ? "int16 at 0.1 mm" : "float at 0.05 mm");
+        const MarkerTake back = reencode(intel, Processor::intel, storage, scale);
+        ASSERT_TRUE(back.has_residuals());
+        std::size_t measured = 0, carried = 0;
+        for (std::size_t k = 0; k < intel.residuals.size(); ++k) {
+            const std::size_t f = k / intel.marker_count(), m = k % intel.marker_count();
+            EXPECT_EQ(back.filled(f, m), intel.filled(f, m));
+            if (!intel.visible(f, m) || intel.filled(f, m)) {
+                EXPECT_TRUE(std::isnan(back.residuals[k]));
+                continue;
+            }
+            ++measured;
+            ASSERT_TRUE(std::isfinite(intel.residuals[k]));
+            carried += std::fabs(back.residuals[k] - intel.residuals[k]) <= tolerance &&
+                       back.camera_masks[k] == intel.camera_masks[k];
+        }
+        EXPECT_EQ(measured, 1854u * 41u - 550u - 3u);  // the lab's fills and RSHN's missing frames apart
+        EXPECT_EQ(carried, measured);
+    }
+    // A take with no residuals of its own (synthesized) gets the plain "measured" mark, which reads
+    // back as one step and no camera.
+    const MarkerTake plain = reencode(synthetic(2, 4), Processor::intel);
+    ASSERT_TRUE(plain.has_residuals());
+    EXPECT_NEAR(plain.residuals[0], 0.1e-3, 1e-9);
+    EXPECT_EQ(plain.camera_masks[0], 0);
 }
 
 // The residual word of each sample, by hand from the bytes (Intel, float and int16): 1 measured,

@@ -33,17 +33,25 @@ TEST(CliInspect, C3dJsonListsMarkersAndComputedPointsApart) {
 
 TEST(CliInspect, SaysWhichSamplesTheFileItselfFilled) {
     // CMU 02_05: the lab's own fills carry a C3D residual of 0 (LFRM: 141 of 1854 frames, 7.6%);
-    // the Plug-in Gait trial is processed throughout (residual 0 everywhere: no fill is told apart).
+    // its measured samples a residual the file states (LFRM: 9.58 mm on average, as the C3D
+    // residual word decodes: low byte x |POINT:SCALE|). The Plug-in Gait trial is processed
+    // throughout (residual 0 everywhere: no fill is told apart, and there is no residual column).
     MIMIC_REQUIRE_FILE(path, mimic::test::data_file("mocap/cmu_02_05.c3d"));
     std::string out;
     ASSERT_EQ(run_command(quoted(cli_path()) + " inspect " + quoted(path), &out), 0) << out;
-    EXPECT_NE(out.find("  LFRM                    0.0%      0 frames      7.6%\n"), std::string::npos) << out;
+    EXPECT_NE(out.find("  name                    missing   longest gap   filled in file  mean residual\n"), std::string::npos)
+        << out;
+    EXPECT_NE(out.find("  LFRM                    0.0%      0 frames      7.6%            9.58 mm\n"), std::string::npos) << out;
     EXPECT_NE(out.find("warning    550 samples of 8 markers filled by the file's writer (residual 0)"), std::string::npos) << out;
     ASSERT_EQ(run_command(quoted(cli_path()) + " inspect --json " + quoted(path) + " 2>/dev/null", &out), 0) << out;
     const auto j = nlohmann::json::parse(out);
     EXPECT_EQ(j["markers"][6]["name"], "LFRM");
     EXPECT_EQ(j["markers"][6]["filled_frames"], 141);
     EXPECT_EQ(j["markers"][0]["filled_frames"], 0);
+    EXPECT_NEAR(j["markers"][6]["mean_residual_m"].get<double>(), 9.58e-3, 0.005e-3);
+    MIMIC_REQUIRE_FILE(pig, mimic::test::data_file("mocap/pig_movement_trial.c3d"));
+    ASSERT_EQ(run_command(quoted(cli_path()) + " inspect --json " + quoted(pig) + " 2>/dev/null", &out), 0) << out;
+    EXPECT_TRUE(nlohmann::json::parse(out)["markers"][0]["mean_residual_m"].is_null());
 }
 
 TEST(CliInspect, SaysHowFarEachMarkerStraysFromItsSegment) {
