@@ -182,8 +182,9 @@ bool residual_valid(double residual) {
 // 16-bit integer as a float). A word that is 0 (a fill) or not such an integer (a float file
 // whose writer stored some other number) gives no residual: residual_m is left NaN.
 void residual_parts(double word, double step_m, float& residual_m, std::uint8_t& mask) {
-    if (!(word >= 1.0 && word <= 32767.0) || word != std::trunc(word)) return;
+    if (!(word >= 1.0 && word <= 32767.0)) return;
     const auto packed = std::uint16_t(word);
+    if (double(packed) != word) return;  // not an integer
     const unsigned low = packed & 0xFFu;  // 0 with camera bits set: seen, with no residual error
     residual_m = float(double(low) * step_m);
     mask = std::uint8_t(packed >> 8);
@@ -384,9 +385,9 @@ MarkerTake read_c3d_bytes(std::span<const std::uint8_t> bytes, const std::string
     // Per marker sample: residual word 0; per marker: some sample carries a positive residual.
     std::vector<std::uint8_t> zero_residual(frames * marker_count, 0), has_residuals(marker_count, 0);
     // The residuals and camera masks themselves, kept so a cleaned take written back to C3D keeps
-    // them (residual_parts).
-    std::vector<float> residuals(frames * marker_count, float(nan));
-    std::vector<std::uint8_t> camera_masks(frames * marker_count, 0);
+    // them (residual_parts); allocated at the first sample that has one.
+    std::vector<float> residuals;
+    std::vector<std::uint8_t> camera_masks;
     const double residual_step_m = std::fabs(scale) * to_metres;
     const std::size_t computed_count = computed.names.size();
     for (std::size_t f = 0; f < frames; ++f) {
@@ -403,11 +404,11 @@ MarkerTake read_c3d_bytes(std::span<const std::uint8_t> bytes, const std::string
             double* out = marker_of[i] != SIZE_MAX ? positions + (f * marker_count + marker_of[i]) * 3
                                                    : computed.values.data() + (f * computed_count + computed_of[i]) * 3;
             if (!residual_valid(residual)) continue;  // stays NaN
-            if (marker_of[i] != SIZE_MAX) {
-                const std::size_t sample = f * marker_count + marker_of[i];
+            const bool marker = marker_of[i] != SIZE_MAX;
+            const std::size_t sample = marker ? f * marker_count + marker_of[i] : 0;
+            if (marker) {
                 if (residual == 0.0) zero_residual[sample] = 1;
                 else has_residuals[marker_of[i]] = 1;
-                residual_parts(residual, residual_step_m, residuals[sample], camera_masks[sample]);
             }
             if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z)) { ++non_finite; continue; }
             if (x == cortex_missing || y == cortex_missing || z == cortex_missing) { ++cortex; continue; }
@@ -415,19 +416,22 @@ MarkerTake read_c3d_bytes(std::span<const std::uint8_t> bytes, const std::string
             if (!std::isfinite(out[0]) || !std::isfinite(out[1]) || !std::isfinite(out[2])) {
                 out[0] = out[1] = out[2] = nan;
                 ++non_finite;
+                continue;
+            }
+            if (marker && residual != 0.0) {
+                if (residuals.empty()) {
+                    residuals.assign(frames * marker_count, float(nan));
+                    camera_masks.assign(frames * marker_count, 0);
+                }
+                residual_parts(residual, residual_step_m, residuals[sample], camera_masks[sample]);
             }
         }
     }
     if (non_finite > 0) warnings.push_back(std::to_string(non_finite) + " samples with non-finite coordinates marked missing");
     if (cortex > 0) warnings.push_back(std::to_string(cortex) + " samples with Cortex's 9999999 marked missing");
     mark_producer_fills(zero_residual, has_residuals, take, warnings);
-    if (std::find(has_residuals.begin(), has_residuals.end(), 1) != has_residuals.end()) {
-        for (std::size_t k = 0; k < residuals.size(); ++k)
-            if (!take.visible(k / std::max<std::size_t>(marker_count, 1), k % std::max<std::size_t>(marker_count, 1)))
-                residuals[k] = float(nan), camera_masks[k] = 0;
-        take.residuals = std::move(residuals);
-        take.camera_masks = std::move(camera_masks);
-    }
+    take.residuals = std::move(residuals);
+    take.camera_masks = std::move(camera_masks);
     take.computed = std::move(computed);
 
     read_analog(params, bytes, data_at, frame_bytes, 4 * points * word_bytes, analog_per_frame, frames, real_storage, rate, take);
