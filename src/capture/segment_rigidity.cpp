@@ -10,7 +10,8 @@ namespace mimic::capture {
 
 std::vector<SegmentRigidity> segment_rigidity(const MarkerTake& take, const ResolvedSegmentGroups& groups,
                                               std::size_t min_markers) {
-    // Five Procrustes rounds: the mean shape moves by well under a micrometre after the second.
+    // Five Procrustes rounds: the results move by under a micrometre after the second (2 against
+    // 10 rounds: at most 0.26 um on CMU 02_05, 0.06 um on the Plug-in Gait trial).
     constexpr int kProcrustesRounds = 5;
     std::vector<SegmentRigidity> out;
     for (std::size_t g = 0; g < groups.groups.size(); ++g) {
