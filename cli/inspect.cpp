@@ -150,12 +150,12 @@ nlohmann::json marker_take_json(const MarkerTake& take, const SegmentReport& seg
     nlohmann::json markers = nlohmann::json::array();
     for (std::size_t m = 0; m < take.marker_count(); ++m) {
         const MarkerGapStats s = gap_stats(take, m);
+        const double residual = mean_residual(take, m);
         markers.push_back({{"name", take.names()[m]},
                            {"missing_fraction", s.missing_fraction},
                            {"missing_frames", s.missing_frames},
                            {"filled_frames", filled_frames(take, m)},
-                           {"mean_residual_m", std::isfinite(mean_residual(take, m)) ? nlohmann::json(mean_residual(take, m))
-                                                                                     : nlohmann::json(nullptr)},
+                           {"mean_residual_m", std::isfinite(residual) ? nlohmann::json(residual) : nlohmann::json(nullptr)},
                            {"longest_gap_frames", s.longest_gap_frames},
                            {"longest_gap_s", take.rate_hz() > 0 ? double(s.longest_gap_frames) / take.rate_hz() : 0.0}});
     }
