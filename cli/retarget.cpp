@@ -28,6 +28,11 @@ void print_summary(const retarget::RetargetSummary& s, const std::string& dir) {
                   m.waist.angle_deg.rms());
     std::cout << line;
     std::snprintf(line, sizeof line,
+                  "  in range (their own joints reach the target): head %.2f deg on %d frames, chest %.2f deg on %d\n",
+                  m.head_in_range.angle_deg.rms(), m.head_in_range.angle_deg.count(), m.chest_in_range.angle_deg.rms(),
+                  m.chest_in_range.angle_deg.count());
+    std::cout << line;
+    std::snprintf(line, sizeof line,
                   "  worst: CoM %.2f mm, head %.2f mm, left wrist %.1f mm, right wrist %.1f mm; unreachable wrist "
                   "frames: left %d, right %d\n",
                   1e3 * m.worst_com_m, 1e3 * m.worst_head_m, 1e3 * m.worst_left_wrist_m, 1e3 * m.worst_right_wrist_m,

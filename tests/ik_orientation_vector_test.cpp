@@ -4,12 +4,15 @@
 // zero, pointing the opposite way: the character validation's proportioned Boxing_Toes head turned
 // half a turn (head normal RMS 1.81, docs/validate-character.md). Past 90 deg the error's size is
 // now 2 - sin(theta), rising to 2 at 180 deg; below 90 deg it is unchanged.
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <numbers>
 
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
+#include "src/eval/tracking_error.hpp"
 #include "src/ik/prioritized_solver.hpp"
 #include "src/ik/tasks.hpp"
 #include "src/retarget/robot_setup.hpp"
@@ -119,3 +122,40 @@ TEST(OrientationVectorTask, ErrorAndJacobianAreContinuousAtNinetyAndExactPastIt)
 }
 
 }  // namespace
+
+// The direction metric's parts add up (eval::direction_parts): yaw^2 + pitch^2 = angle^2 on every
+// pair of vectors, so an RMS part can never exceed the RMS total (issue 15's metric consistency:
+// the old yaw-angle difference gave a head yaw part of 36.37 deg under a total of 36.05).
+
+TEST(DirectionParts, YawAndPitchAddUpToTheAngle) {
+    std::srand(7);
+    auto unit = [] {
+        Eigen::Vector3d v = Eigen::Vector3d::Random();
+        return Eigen::Vector3d(v.normalized());
+    };
+    mimic::eval::DirectionRms rms;
+    for (int i = 0; i < 2000; ++i) {
+        const Eigen::Vector3d t = unit(), v = unit();
+        const auto p = mimic::eval::direction_parts(t, v);
+        EXPECT_NEAR(p.yaw * p.yaw + p.pitch * p.pitch, p.angle * p.angle, 1e-12);
+        EXPECT_NEAR(p.angle, std::acos(std::clamp(t.dot(v), -1.0, 1.0)), 1e-9);
+        rms.add(t, v);
+    }
+    // Near vertical: the robot looks 1 deg from straight down, the target 1 deg the other way.
+    const double d = M_PI / 180.0;
+    const Eigen::Vector3d down_a(std::sin(d), 0, -std::cos(d)), down_b(-std::sin(d), 0, -std::cos(d));
+    const auto near = mimic::eval::direction_parts(down_b, down_a);
+    EXPECT_NEAR(near.angle, 2 * d, 1e-12);
+    EXPECT_LE(std::abs(near.yaw), near.angle + 1e-12);  // the old yaw difference said 180 deg
+    EXPECT_LE(rms.yaw_deg.rms(), rms.angle_deg.rms());
+    EXPECT_LE(rms.pitch_deg.rms(), rms.angle_deg.rms());
+    // A target lower than the robot's vector is a positive pitch (x forward, z up).
+    const auto lower = mimic::eval::direction_parts(Eigen::Vector3d(1, 0, -0.1).normalized(), Eigen::Vector3d::UnitX());
+    EXPECT_GT(lower.pitch, 0.0);
+    EXPECT_NEAR(lower.yaw, 0.0, 1e-12);
+    // A heading compares the horizontal directions only.
+    const auto heading = mimic::eval::direction_parts(Eigen::Vector3d(1, 1, 0.8), Eigen::Vector3d(1, 0, -0.5), true);
+    EXPECT_NEAR(heading.angle, M_PI / 4, 1e-12);
+    EXPECT_NEAR(heading.yaw, M_PI / 4, 1e-12);
+    EXPECT_EQ(heading.pitch, 0.0);
+}

@@ -628,3 +628,34 @@ TEST(StepBounds, IntersectsRangeAndSpeedAndHeadsBackFromOutside) {
 }
 
 }  // namespace
+
+// A bound that a level ran into stays an inequality for the levels below
+// (SolverSettings::reopen_bounds_below): they may move the variable back into its range within
+// the level's null space, the exact feasible set of the lexicographic optimum. Level 1 wants
+// x0 + x1 = 3 (its minimum-norm step 1.5, 1.5 puts x0 past its bound 1, so x0 = 1, x1 = 2);
+// level 2 wants x0 = 0, which the null space of level 1 (x0 - x1 direction) allows: (0, 3).
+// Clamped for every lower level (the old rule) the answer stayed (1, 2).
+TEST(PrioritizedSolver, LowerLevelsMayMoveAVariableBackFromAHigherLevelsBound) {
+    for (const bool reopen : {true, false}) {
+        PrioritizedProblem p(2, 4, 2);
+        p.add_level(1);
+        p.add_level(1);
+        p.jacobian(0) << 1.0, 1.0;
+        p.target(0) << 3.0;
+        p.jacobian(1) << 1.0, 0.0;
+        p.step_min() << -1.0, -10.0;
+        p.step_max() << 1.0, 10.0;
+        for (const double wanted : {0.0, -0.5, 5.0}) {
+            p.target(1) << wanted;
+            SolverSettings settings;
+            settings.reopen_bounds_below = reopen;
+            PrioritizedSolver solver(2, 4, 2, settings);
+            solver.solve(p);
+            const Eigen::VectorXd& x = solver.step();
+            EXPECT_NEAR(x[0] + x[1], 3.0, 1e-12) << "level 1 keeps its optimum";
+            // Pushed outward (5) the variable stays on its bound either way.
+            const double expected = reopen ? std::min(wanted, 1.0) : 1.0;
+            EXPECT_NEAR(x[0], expected, 1e-12) << "reopen " << reopen << " wanted " << wanted;
+        }
+    }
+}

@@ -57,13 +57,32 @@ std::string message_of(const std::string& json) {
     return "accepted";
 }
 
+TEST(TaskStack, TheWaistIsAHeadingAndHeadFirstPutsTheHeadsDirectionAboveItsPosition) {
+    const TaskStack s = builtin_task_stack("feet_fixed");
+    EXPECT_TRUE(s.heading(K::waist));  // the HN waist vector lies on the floor: its yaw only
+    EXPECT_FALSE(s.heading(K::chest));
+    EXPECT_FALSE(s.heading(K::head));
+    const TaskStack h = builtin_task_stack("head_first");
+    const std::vector<std::vector<K>> expected{{K::left_foot, K::right_foot}, {K::com}, {K::head}, {K::head_position},
+                                               {K::left_wrist, K::right_wrist}, {K::chest}, {K::waist}, {K::posture}};
+    EXPECT_EQ(targets_of(h), expected);
+    EXPECT_TRUE(h.heading(K::waist));
+    // A heading takes one weight; the types of other targets do not allow it.
+    EXPECT_EQ(message_of(R"({"levels": [{"tasks": [{"type": "heading", "target": "head", "weights": [2]}]}]})"), "accepted");
+    EXPECT_NE(message_of(R"({"levels": [{"tasks": [{"type": "heading", "target": "head", "weights": [1, 1, 1]}]}]})")
+                  .find("a list of 1 positive weights"),
+              std::string::npos);
+    EXPECT_NE(message_of(R"({"levels": [{"tasks": [{"type": "heading", "target": "com"}]}]})").find("'com_ground'"),
+              std::string::npos);
+}
+
 TEST(TaskStack, WrongFilesNameTheKey) {
     EXPECT_EQ(message_of(R"({"levels": []})"), "s.json: key 'levels': expected a non-empty list of levels, [] is not one");
     EXPECT_NE(message_of(R"({"levels": [{"tasks": [{"type": "pose", "target": "left_hand"}]}]})")
                   .find("key 'levels.0.tasks.0.target': expected one of left_foot, right_foot, com"),
               std::string::npos);
     EXPECT_EQ(message_of(R"({"levels": [{"tasks": [{"type": "position", "target": "chest"}]}]})"),
-              "s.json: key 'levels.0.tasks.0.type': expected 'orientation_vector' (the type of target 'chest'), "
+              "s.json: key 'levels.0.tasks.0.type': expected 'orientation_vector' or 'heading' (the type of target 'chest'), "
               "'position' is not one");
     EXPECT_NE(message_of(R"({"levels": [{"tasks": [{"type": "com_ground", "target": "com", "gain": 2}]}]})")
                   .find("key 'levels.0.tasks.0.gain'"),

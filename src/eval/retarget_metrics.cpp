@@ -17,7 +17,15 @@ json position(const PositionRms& p, bool with_z = true) {
 
 json direction_deg(const DirectionRms& d) {
     // An HN orientation vector has no roll (REFERENCE section 2): roll is null, not zero.
-    return {{"total", d.angle_deg.rms()}, {"roll", nullptr}, {"pitch", d.pitch_deg.rms()}, {"yaw", d.yaw_deg.rms()}};
+    // total^2 = pitch^2 + yaw^2 (eval::direction_parts).
+    return {{"total", d.angle_deg.rms()}, {"roll", nullptr}, {"pitch", d.pitch_deg.rms()}, {"yaw", d.yaw_deg.rms()},
+            {"frames", d.angle_deg.count()}};
+}
+
+json direction_deg(const DirectionRms& all, const DirectionRms& in_range) {
+    json j = direction_deg(all);
+    j["in_range"] = direction_deg(in_range);
+    return j;
 }
 
 json wrist(const WristMetrics& w) {
@@ -45,8 +53,8 @@ json metrics_to_json(const RetargetMetrics& m) {
         {"right_wrist_position_m", wrist(m.right_wrist)},
         {"left_wrist_orientation_deg", m.left_wrist.orientation_deg.rms()},
         {"right_wrist_orientation_deg", m.right_wrist.orientation_deg.rms()},
-        {"head_orientation_deg", direction_deg(m.head)},
-        {"chest_orientation_deg", direction_deg(m.chest)},
+        {"head_orientation_deg", direction_deg(m.head, m.head_in_range)},
+        {"chest_orientation_deg", direction_deg(m.chest, m.chest_in_range)},
         {"waist_orientation_deg", direction_deg(m.waist)},
         {"left_arm_normal", m.left_wrist.arm_normal.difference.rms()},
         {"right_arm_normal", m.right_wrist.arm_normal.difference.rms()},

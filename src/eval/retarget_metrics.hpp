@@ -35,6 +35,9 @@ struct RetargetMetrics {
     PositionRms head_position;
     WristMetrics left_wrist, right_wrist;
     DirectionRms head, chest, waist;
+    // The chest and head over the frames whose target their own joints can reach from the solved
+    // posture, joints in range (src/retarget/direction_reach.hpp): what the stack could have met.
+    DirectionRms head_in_range, chest_in_range;
     // Largest error over the frames (m or deg).
     double worst_com_m = 0, worst_head_m = 0, worst_left_wrist_m = 0, worst_right_wrist_m = 0;
     double worst_head_deg = 0, worst_chest_deg = 0, worst_waist_deg = 0;

@@ -469,6 +469,28 @@ void PrioritizedSolver::commit_null_space() {
     r_ = r - k + kept;
 }
 
+// After a level's step was accepted with bounds it fixed: the steps that keep this level at its
+// optimum are all x with J x = J x* inside the box (J x* is unique, the error being strictly convex
+// in J x), so the levels below get the null space of the level's whole Jacobian in the basis the
+// level started from, not only the part that leaves the fixed variables on their bounds. x stays
+// on those bounds; a lower level's step that would push a variable further out is stopped by its
+// own ratio test, one that moves it back into its range is allowed. Without this a bound that the
+// CoM level touched froze the joint for every level below: HRP-2's neck, pushed onto its velocity
+// bound by the CoM's minimum-norm step, was lost to the head's direction (docs/retarget.md).
+// The level is factorised again in that basis (its step, the same, is not taken again).
+void PrioritizedSolver::reopen_level_bounds(const PrioritizedProblem& p, int level) {
+    off_ = level_off_;
+    r_ = level_r_;
+    z_.middleCols(off_, r_) = z_level_.middleCols(off_, r_);
+    z_is_identity_ = level_identity_;
+    for (const int j : level_fixed_) fixed_[static_cast<std::size_t>(j)] = 0;
+    level_fixed_.clear();
+    level_upper_.clear();
+    level_saved_ = false;
+    solve_level(p, level);
+    ++report_.level_solves;
+}
+
 const SolveReport& PrioritizedSolver::solve(const PrioritizedProblem& p) {
     report_ = SolveReport{};
     residual_.setZero();
@@ -501,7 +523,10 @@ const SolveReport& PrioritizedSolver::solve(const PrioritizedProblem& p) {
             }
             accepted = take_step(p) && !(attempt < 2 * n_ && release_wrong_sign_bound(p, i));
         }
-        if (accepted && i < last_with_rows) commit_null_space();
+        if (accepted && i < last_with_rows) {
+            if (settings_.reopen_bounds_below && !level_fixed_.empty()) reopen_level_bounds(p, i);
+            commit_null_space();
+        }
         if (level_damped_) ++report_.damped_levels;
     }
     for (int i = 0; i < p.n_levels(); ++i) {

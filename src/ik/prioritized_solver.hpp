@@ -25,6 +25,11 @@ namespace mimic::ik {
 struct SolverSettings {
     double epsilon = 0.05;     ///< singular value below which damping acts (task units per rad)
     double lambda_max = 0.02;  ///< damping at a singular value of 0; 0 = plain pseudo-inverse
+    /// A bound that a level's step ran into stays an inequality for the levels below: they may
+    /// move the variable back into its range within the level's null space (the lexicographic
+    /// optimum's exact feasible set). false: the variable stays fixed on its bound for every
+    /// lower level (the clamping of Baerlocher & Boulic 2004), a subset of that set.
+    bool reopen_bounds_below = true;
 };
 
 enum class SolveStatus {
@@ -71,6 +76,7 @@ private:
     void fix_variable(int j, bool upper);
     bool release_wrong_sign_bound(const PrioritizedProblem& problem, int level);
     void commit_null_space();
+    void reopen_level_bounds(const PrioritizedProblem& problem, int level);
     void find_moved_variables(const Eigen::Ref<const Eigen::MatrixXd>& jac);
     void fill_projected_jacobian(const PrioritizedProblem& problem, int level);
 

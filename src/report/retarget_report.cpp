@@ -53,6 +53,14 @@ std::string retarget_report_markdown(const eval::RetargetMetrics& m, const retar
       << " | 4.2 deg (R 1.1 P 6.7 Y 4.8) |\n";
     o << "| waist | - | - | " << deg(m.waist.angle_deg.rms()) << " | " << py_deg(m.waist)
       << " | 6.4 deg (R 1.1 P 4.62 Y 0.52) |\n\n";
+    o << "Pitch and yaw are the parts of the angle about the horizontal and the vertical axis (total^2 = "
+         "pitch^2 + yaw^2)" << (s.stack.heading(retarget::TargetKind::waist) ? "; the waist is a heading (the HN "
+         "waist vector lies on the floor), so only its yaw is compared" : "") << ". In range: the frames whose "
+         "target the link's own joints reach from the solved posture, joints in their ranges (the neck for the "
+         "head, the chest joints for the chest): head " << deg(m.head_in_range.angle_deg.rms()) << " deg on "
+      << m.head_in_range.angle_deg.count() << " of " << m.frames << " frames (" << py_deg(m.head_in_range)
+      << "), chest " << deg(m.chest_in_range.angle_deg.rms()) << " deg on " << m.chest_in_range.angle_deg.count()
+      << " (" << py_deg(m.chest_in_range) << ").\n\n";
 
     o << "## Wrist reach\n\n"
          "A wrist target is reachable when the arm alone, joints in their ranges, gets the wrist within 2 mm of "

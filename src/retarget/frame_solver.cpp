@@ -68,13 +68,13 @@ FrameSolver::FrameSolver(const RobotSetup& setup, const FrameSolverOptions& opti
                     right_wrist_ = static_cast<PointPoseTask*>(task.get());
                     break;
                 case TargetKind::chest:
-                    task = direction_task(m, setup.chest_frame, map.chest.forward, chest_target_);
+                    task = direction_task(m, setup.chest_frame, map.chest.forward, spec.heading, chest_target_);
                     break;
                 case TargetKind::waist:
-                    task = direction_task(m, setup.waist_frame, map.waist.forward, waist_target_);
+                    task = direction_task(m, setup.waist_frame, map.waist.forward, spec.heading, waist_target_);
                     break;
                 case TargetKind::head:
-                    task = direction_task(m, setup.head_frame, map.head.forward, head_target_);
+                    task = direction_task(m, setup.head_frame, map.head.forward, spec.heading, head_target_);
                     break;
                 case TargetKind::posture:
                     task = std::make_unique<ik::PostureTask>(m, setup.q_start.tail(m.num_joints()));
@@ -93,11 +93,17 @@ FrameSolver::FrameSolver(const RobotSetup& setup, const FrameSolverOptions& opti
     }
 }
 
-// The chest, waist or head task: the angle error (DirectionTask) or the thesis's cross product
-// (FrameSolverOptions::cross_product_directions); `target` is pointed at the task's target vector.
+// The chest, waist or head task: a heading (HeadingTask, the stack's "type": "heading"), the angle
+// error (DirectionTask) or the thesis's cross product (FrameSolverOptions::cross_product_directions);
+// `target` is pointed at the task's target vector.
 std::unique_ptr<ik::Task> FrameSolver::direction_task(const robot::RobotModel& m, int frame, const Eigen::Vector3d& axis,
-                                                      Eigen::Vector3d*& target) const {
+                                                      bool heading, Eigen::Vector3d*& target) const {
     const Eigen::Vector3d x = Eigen::Vector3d::UnitX();
+    if (heading) {
+        auto task = std::make_unique<HeadingTask>(m, frame, axis, x);
+        target = &task->target;
+        return task;
+    }
     if (options_.cross_product_directions) {
         auto task = std::make_unique<ik::OrientationVectorTask>(m, frame, axis, x);
         target = &task->target;

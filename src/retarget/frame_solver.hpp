@@ -76,6 +76,7 @@ struct FrameSolverOptions {
     // (what the metrics score) are not changed. Off by default for robots (measured in
     // docs/retarget.md); the character validation turns it on.
     bool limit_wrist_reach = false;
+
     double reach_blend_m = 0.02;
 };
 
@@ -113,7 +114,7 @@ public:
 
 private:
     std::unique_ptr<ik::Task> direction_task(const robot::RobotModel& m, int frame, const Eigen::Vector3d& axis,
-                                             Eigen::Vector3d*& target) const;
+                                             bool heading, Eigen::Vector3d*& target) const;
     std::unique_ptr<ik::Task> wrist_task(const robot::RobotModel& m, int frame, const Eigen::Vector3d& offset,
                                          const ArmReach& arm, ReachLimitedPoseTask*& limited) const;
     void set_targets(const FrameTargets& targets);

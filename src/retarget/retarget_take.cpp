@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <numbers>
 #include <optional>
 
 #include <nlohmann/json.hpp>
@@ -17,6 +18,7 @@
 #include "src/eval/support_polygon.hpp"
 #include "src/report/retarget_report.hpp"
 #include "src/retarget/arm_reach.hpp"
+#include "src/retarget/direction_reach.hpp"
 #include "src/retarget/targets_csv.hpp"
 #include "src/robot/center_of_mass.hpp"
 #include "src/robot/forward_kinematics.hpp"
@@ -74,6 +76,12 @@ Eigen::Vector3d head_offset(const HumanTake& human, const FrameTargets& start) {
     return n > 0 ? Eigen::Vector3d(start.head_position - sum / n) : Eigen::Vector3d::Zero();
 }
 
+// The chest, waist or head error (deg) as the metrics measure it: a heading task's horizontal
+// directions, else the vectors (eval::direction_parts).
+double direction_deg(const RobotSetup& s, TargetKind kind, const Eigen::Vector3d& target, const Eigen::Vector3d& robot) {
+    return eval::direction_parts(target, robot, s.stack.heading(kind)).angle * 180.0 / std::numbers::pi;
+}
+
 double percentile(std::vector<double> v, double p) {
     if (v.empty()) return 0.0;
     std::sort(v.begin(), v.end());
@@ -86,6 +94,7 @@ struct Solved {
     std::vector<FrameTargets> robot;      // the robot's features per frame
     std::vector<char> left_reachable, right_reachable;     // the arm alone reaches the target (ArmReachCheck)
     std::vector<char> left_beyond_length, right_beyond_length;  // the target is further than the arm's length
+    std::vector<char> chest_in_range, head_in_range;  // their own joints reach the target (DirectionReachCheck)
     std::vector<double> ik_us;
     std::vector<int> iterations;
     std::vector<Eigen::Vector2d> zmp;    // per frame; NaN-free: frames without a ZMP hold (0, 0)
@@ -95,16 +104,13 @@ struct Solved {
 // tracking.csv: per frame, the stance, the task errors (m, deg), the solver's iterations, whether
 // each wrist target is within reach, and the multi-body ZMP with its margin: the data behind the
 // RMS figures, for plots.
-void write_tracking_csv(const Solved& solved, double rate_hz, const std::string& path) {
+void write_tracking_csv(const RobotSetup& s, const Solved& solved, double rate_hz, const std::string& path) {
     write_file_atomically(path, [&](std::ostream& out) {
         out.imbue(std::locale::classic());
         out.precision(6);
         out << "time,stance,com_error_m,head_error_m,left_wrist_error_m,right_wrist_error_m,left_wrist_deg,"
                "right_wrist_deg,chest_deg,waist_deg,head_deg,iterations,left_reachable,right_reachable,zmp_x,zmp_y,"
                "zmp_margin_m\n";
-        auto angle = [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-            return std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0)) * 180.0 / 3.14159265358979323846;
-        };
         for (std::size_t i = 0; i < solved.targets.size(); ++i) {
             const FrameTargets& t = solved.targets[i];
             const FrameTargets& r = solved.robot[i];
@@ -112,8 +118,10 @@ void write_tracking_csv(const Solved& solved, double rate_hz, const std::string&
                 << (t.head_position - r.head_position).norm() << ',' << (t.left_wrist.p - r.left_wrist.p).norm() << ','
                 << (t.right_wrist.p - r.right_wrist.p).norm() << ','
                 << eval::rotation_angle_deg(t.left_wrist.R, r.left_wrist.R) << ','
-                << eval::rotation_angle_deg(t.right_wrist.R, r.right_wrist.R) << ',' << angle(t.chest, r.chest) << ','
-                << angle(t.waist, r.waist) << ',' << angle(t.head, r.head) << ',' << solved.iterations[i] << ','
+                << eval::rotation_angle_deg(t.right_wrist.R, r.right_wrist.R) << ','
+                << direction_deg(s, TargetKind::chest, t.chest, r.chest) << ','
+                << direction_deg(s, TargetKind::waist, t.waist, r.waist) << ','
+                << direction_deg(s, TargetKind::head, t.head, r.head) << ',' << solved.iterations[i] << ','
                 << int(solved.left_reachable[i]) << ',' << int(solved.right_reachable[i]) << ',' << solved.zmp[i].x()
                 << ',' << solved.zmp[i].y() << ',' << solved.zmp_margin[i] << '\n';
         }
@@ -144,15 +152,14 @@ void tracking_metrics(const RobotSetup& s, const Solved& solved, eval::RetargetM
                   solved.left_beyond_length[i], m.worst_left_wrist_m);
         add_wrist(m.right_wrist, t.right_wrist, r.right_wrist, s.map.right_wrist, solved.right_reachable[i],
                   solved.right_beyond_length[i], m.worst_right_wrist_m);
-        m.head.add(t.head, r.head);
-        m.chest.add(t.chest, r.chest);
-        m.waist.add(t.waist, r.waist);
-        auto angle = [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-            return std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0)) * 180.0 / 3.14159265358979323846;
-        };
-        m.worst_head_deg = std::max(m.worst_head_deg, angle(t.head, r.head));
-        m.worst_chest_deg = std::max(m.worst_chest_deg, angle(t.chest, r.chest));
-        m.worst_waist_deg = std::max(m.worst_waist_deg, angle(t.waist, r.waist));
+        m.head.add(t.head, r.head, s.stack.heading(TargetKind::head));
+        m.chest.add(t.chest, r.chest, s.stack.heading(TargetKind::chest));
+        if (solved.head_in_range[i]) m.head_in_range.add(t.head, r.head, s.stack.heading(TargetKind::head));
+        if (solved.chest_in_range[i]) m.chest_in_range.add(t.chest, r.chest, s.stack.heading(TargetKind::chest));
+        m.waist.add(t.waist, r.waist, s.stack.heading(TargetKind::waist));
+        m.worst_head_deg = std::max(m.worst_head_deg, direction_deg(s, TargetKind::head, t.head, r.head));
+        m.worst_chest_deg = std::max(m.worst_chest_deg, direction_deg(s, TargetKind::chest, t.chest, r.chest));
+        m.worst_waist_deg = std::max(m.worst_waist_deg, direction_deg(s, TargetKind::waist, t.waist, r.waist));
         if (t.stance == balance::Stance::double_support) ++m.double_support_frames;
         else ++m.single_support_frames;
     }
@@ -224,12 +231,15 @@ Solved solve_take(const HumanTake& human, const RobotSetup& s, const RetargetOpt
     out.targets.resize(n), out.robot.resize(n);
     out.left_reachable.resize(n), out.right_reachable.resize(n);
     out.left_beyond_length.resize(n), out.right_beyond_length.resize(n);
+    out.chest_in_range.resize(n), out.head_in_range.resize(n);
     out.ik_us.resize(n);
     out.iterations.resize(n);
 
     FrameSolver solver(s, options.ik);
     ArmReachCheck left_reach(s, s.left_wrist_frame, s.map.left_wrist.offset, s.left_arm);
     ArmReachCheck right_reach(s, s.right_wrist_frame, s.map.right_wrist.offset, s.right_arm);
+    DirectionReachCheck chest_reach(s, s.chest_frame, s.waist_frame, s.map.chest.forward);
+    DirectionReachCheck head_reach(s, s.head_frame, s.chest_frame, s.map.head.forward);
     Eigen::VectorXd q = s.q_start;
     solver.update(q);
     FrameTargets targets = robot_features(s, solver.data());
@@ -318,6 +328,13 @@ Solved solve_take(const HumanTake& human, const RobotSetup& s, const RetargetOpt
         };
         out.left_reachable[i] = reachable(left_reach, targets.left_wrist.p, out.robot[i].left_wrist.p);
         out.right_reachable[i] = reachable(right_reach, targets.right_wrist.p, out.robot[i].right_wrist.p);
+        auto in_range = [&](DirectionReachCheck& check, TargetKind kind, const Eigen::Vector3d& target,
+                            const Eigen::Vector3d& reached) {
+            return direction_deg(s, kind, target, reached) * std::numbers::pi / 180.0 <= check.tolerance_rad ||
+                   check.residual(d, q, target) <= check.tolerance_rad;
+        };
+        out.chest_in_range[i] = in_range(chest_reach, TargetKind::chest, targets.chest, out.robot[i].chest);
+        out.head_in_range[i] = in_range(head_reach, TargetKind::head, targets.head, out.robot[i].head);
     }
     m.iterations_mean = iterations / double(n);
     m.held_head_position = held.head_position, m.held_left_wrist = held.left_wrist, m.held_right_wrist = held.right_wrist;
@@ -397,7 +414,7 @@ RetargetSummary retarget_take(const std::string& input, const RobotSetup& setup,
     write_motion_csv(motion, (out_dir / "motion.csv").string());
     write_motion_json(motion, provenance(input, setup, options, human), (out_dir / "motion.json").string());
     write_targets_csv(solved.targets, rate, (out_dir / "targets.csv").string());
-    write_tracking_csv(solved, rate, (out_dir / "tracking.csv").string());
+    write_tracking_csv(setup, solved, rate, (out_dir / "tracking.csv").string());
     const nlohmann::json metrics = eval::metrics_to_json(m);
     write_file_atomically((out_dir / "metrics.json").string(), [&](std::ostream& o) { o << metrics.dump(2) << '\n'; });
     if (options.write_report) report::write_retarget_report(m, setup, (out_dir / "report.md").string());

@@ -52,14 +52,18 @@ TaskSpec read_task(const JsonField& task) {
     }
     if (!found) target.fail("one of " + target_list());
     const JsonField type = task.at("type", "a task type");
-    if (type.string("a task type") != info(spec.target).type)
-        type.fail("'" + std::string(info(spec.target).type) + "' (the type of target '" + name + "')");
+    const std::string type_name = type.string("a task type");
+    const bool direction = info(spec.target).type == "orientation_vector";
+    spec.heading = direction && type_name == "heading";
+    if (type_name != info(spec.target).type && !spec.heading)
+        type.fail("'" + std::string(info(spec.target).type) + "'" + (direction ? " or 'heading'" : "") +
+                  " (the type of target '" + name + "')");
     if (const auto g = task.find("gain")) {
         spec.gain = g->number(1e-6, 1.0, "a gain in (0, 1]");
     }
     if (const auto w = task.find("weight")) spec.weight = w->number(1e-9, 1e9, "a positive weight");
     if (const auto w = task.find("weights")) {
-        const int rows = info(spec.target).rows;
+        const int rows = spec.heading ? 1 : info(spec.target).rows;
         if (spec.target == TargetKind::posture) w->fail("no 'weights' for the posture (use 'weight')");
         const std::string form = "a list of " + std::to_string(rows) + " positive weights (one per row)";
         if (!w->json().is_array() || int(w->json().size()) != rows) w->fail(form);
@@ -81,6 +85,13 @@ int TaskStack::total_rows(int joints) const {
     for (const auto& level : levels)
         for (const auto& t : level) n += target_rows(t.target, joints);
     return n;
+}
+
+bool TaskStack::heading(TargetKind kind) const {
+    for (const auto& level : levels)
+        for (const auto& t : level)
+            if (t.target == kind) return t.heading;
+    return false;
 }
 
 bool TaskStack::has(TargetKind kind) const {
@@ -124,7 +135,7 @@ TaskStack read_task_stack(const std::string& path) { return parse_task_stack(rea
 TaskStack builtin_task_stack(const std::string& name) {
     std::string_view text;
     if (!embedded_sample("stacks/" + name + ".json", text))
-        throw FormatError(name, "no built-in task stack of that name (built in: feet_fixed, thesis_8_levels)");
+        throw FormatError(name, "no built-in task stack of that name (built in: feet_fixed, head_first, thesis_8_levels, character)");
     const std::string path = "samples/stacks/" + name + ".json";
     return parse_task_stack(parse_json_text(std::string(text), path), path);
 }

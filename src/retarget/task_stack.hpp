@@ -6,6 +6,7 @@
 //   head_position              position             P_h
 //   left_wrist, right_wrist    pose (6D)            P_lh/P_rh with R = [N x V, N, V] (eq. 4.14)
 //   chest, waist, head         orientation_vector   N_c, V_w, V_h
+//                              or heading (1 row)   the horizontal direction only
 //   posture                    posture (one row per joint)  the starting posture: at the lowest
 //                              priority it settles the joints no task needs (hands, redundant
 //                              arm and leg motions) instead of letting them drift or chatter
@@ -24,7 +25,8 @@ enum class TargetKind { left_foot, right_foot, com, head_position, left_wrist, r
 std::string_view target_name(TargetKind kind);
 // "pose", "com_ground", "position" or "orientation_vector".
 std::string_view target_task_type(TargetKind kind);
-// Rows the task puts in its level (6, 2, 3 or 3; the posture: the robot's joint count).
+// Rows the task puts in its level at most (6, 2, 3 or 3; the posture: the robot's joint count; a
+// heading puts 1).
 int target_rows(TargetKind kind, int joints);
 
 struct TaskSpec {
@@ -34,6 +36,9 @@ struct TaskSpec {
     // Per-row weights (target_rows entries; not for the posture) instead of `weight`, e.g. [1, 1, 1, 0.01, 0.01, 0.01]
     // for a pose whose position matters more than its rotation; empty: `weight` on every row.
     std::vector<double> weights;
+    // chest, waist, head: "type": "heading" compares the horizontal direction only (1 row,
+    // HeadingTask), for a target that is projected on the floor (the HN waist_forward).
+    bool heading = false;
 };
 
 struct TaskStack {
@@ -44,6 +49,8 @@ struct TaskStack {
     int total_rows(int joints) const;
     // True when some level has a task with this target.
     bool has(TargetKind kind) const;
+    // True when the task with this target is a heading (TaskSpec::heading).
+    bool heading(TargetKind kind) const;
 };
 
 // Reads and checks a stack file: FormatError "FILE: key 'levels.2.tasks.0.target': expected ..."
