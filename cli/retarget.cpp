@@ -74,8 +74,11 @@ void add_retarget_command(CLI::App& app) {
     cmd->add_option("--iterations", a->options.ik.max_iterations, "IK iterations per frame at most (default 20)")
         ->check(CLI::Range(1, 1000));
     cmd->add_option("--max-acceleration", a->options.ik.max_acceleration,
-                    "joint acceleration bound in rad/s^2 (default 0: none; see docs/retarget.md)")
+                    "joint acceleration bound in rad/s^2 for every joint (default 0: none; see docs/retarget.md)")
         ->check(CLI::Range(0.0, 1e6));
+    cmd->add_flag("--robot-acceleration-bound", a->options.ik.robot_acceleration_bound,
+                  "bound each joint's acceleration by what its motor can give what it swings (effort / inertia at "
+                  "the starting posture; metrics.json ik.acceleration_bound; docs/retarget.md)");
     cmd->add_flag("--raw-head", a->raw_head, "track the HN head as it is (no alignment at the standing posture)");
     add_cleaning_options(*cmd, a->cleaning);
     cmd->footer("Example: mimic retarget take.c3d --robot hrp2 -o out/take\n"

@@ -96,7 +96,13 @@ json metrics_to_json(const RetargetMetrics& m) {
                {"iterations_max", m.iterations_max},
                {"frames_at_iteration_cap", m.frames_at_iteration_cap},
                {"frames_not_converged", m.frames_not_converged},
-               {"non_finite_frames", m.non_finite_frames}};
+               {"non_finite_frames", m.non_finite_frames},
+               {"acceleration_bound",
+                {{"source", m.acceleration_bound},
+                 {"joints", m.acceleration_bounded_joints},
+                 {"min_rad_s2", m.acceleration_bound_min},
+                 {"median_rad_s2", m.acceleration_bound_median},
+                 {"max_rad_s2", m.acceleration_bound_max}}}};
     j["stance"] = {{"double_support_frames", m.double_support_frames}, {"single_support_frames", m.single_support_frames}};
     j["held_targets"] = {{"head_position", m.held_head_position}, {"left_wrist", m.held_left_wrist},
                          {"right_wrist", m.held_right_wrist},     {"chest", m.held_chest},

@@ -51,6 +51,12 @@ struct RetargetMetrics {
     SelfCollisionCount self_collisions;
     FeetFixedCheck feet_fixed;    // does the take suit feet-fixed retargeting, and if not why
 
+    // The IK's joint acceleration bound: "robot" (each joint's effort / inertia), "option" (one
+    // value for every joint) or "none"; its smallest, median and largest value over the bounded
+    // joints (rad/s^2) and how many joints are bounded.
+    std::string acceleration_bound = "none";
+    double acceleration_bound_min = 0, acceleration_bound_median = 0, acceleration_bound_max = 0;
+    int acceleration_bounded_joints = 0;
     double iterations_mean = 0;
     int iterations_max = 0, frames_at_iteration_cap = 0, frames_not_converged = 0;
     int double_support_frames = 0, single_support_frames = 0;

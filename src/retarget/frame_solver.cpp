@@ -179,10 +179,17 @@ FrameSolveStats FrameSolver::solve(const FrameTargets& targets, double dt, Eigen
             lo_[j] = hi_[j] = q[7 + j];
             continue;
         }
-        if (options_.max_acceleration <= 0) continue;
-        const double dv = options_.max_acceleration * dt;
-        const double lo_a = q[7 + j] + (joint_velocity_[j] - dv) * dt;
-        const double hi_a = q[7 + j] + (joint_velocity_[j] + dv) * dt;
+        const double a_max = options_.max_acceleration > 0                                ? options_.max_acceleration
+                             : options_.robot_acceleration_bound && setup_->a_max.size() == nj ? setup_->a_max[j]
+                                                                                              : std::numeric_limits<double>::infinity();
+        if (!std::isfinite(a_max)) continue;
+        const double dv = a_max * dt;
+        // The box always holds the joint still (q_prev): stopping is never refused. A greedy
+        // per-frame solver cannot plan its braking, so a box that excluded it kept a joint moving
+        // past its target and the posture ran away (the standing trial 1.2 m off). Speeding up,
+        // and so reversing after the stop, stays within a_max.
+        const double lo_a = std::min(q[7 + j], q[7 + j] + (joint_velocity_[j] - dv) * dt);
+        const double hi_a = std::max(q[7 + j], q[7 + j] + (joint_velocity_[j] + dv) * dt);
         const double lo_pv = lo_[j], hi_pv = hi_[j];
         lo_[j] = std::clamp(lo_a, lo_pv, hi_pv);
         hi_[j] = std::clamp(hi_a, lo_pv, hi_pv);

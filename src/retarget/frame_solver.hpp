@@ -44,7 +44,14 @@ namespace mimic::retarget {
 struct FrameSolverOptions {
     int max_iterations = 20;
     double tolerance = 1e-5;       // m or rad, largest task error (max norm) that counts as solved
-    double max_acceleration = 0.0;  // rad/s^2 (m/s^2), every joint; <= 0 (the default): no acceleration bound
+    // Joint acceleration bound: > 0 the same for every joint (rad/s^2, m/s^2); with
+    // robot_acceleration_bound each joint's own, what its motor can give what it swings
+    // (RobotSetup::a_max); neither (the default): none. Measured in docs/retarget.md ("Joint
+    // accelerations"): on the slow boxing take it halves the 95th percentile of the joints'
+    // accelerations and moves the ZMP inside on 88% of the frames instead of 80%, but a greedy
+    // per-frame solver that may not speed up lags the fast take (head 26 mm): not the default yet.
+    double max_acceleration = 0.0;
+    bool robot_acceleration_bound = false;
     double min_step = 1e-4;        // rad: stop when the step's largest entry is below this (0.05 mm at 0.5 m)
     // A level is done when an iteration leaves more than this fraction of its error (stalled).
     double stall_ratio = 0.5;

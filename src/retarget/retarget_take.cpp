@@ -223,6 +223,25 @@ void dynamics_metrics(const RobotSetup& s, Solved& solved, double dt, const Reta
     m.self_collisions.deepest_frame = deepest.deepest_frame;
 }
 
+// What bounded the joints' accelerations (metrics.json ik.acceleration_bound).
+void report_acceleration_bound(const RobotSetup& s, const FrameSolverOptions& ik, eval::RetargetMetrics& m) {
+    std::vector<double> bounds;
+    for (int j = 0; j < s.model.num_joints(); ++j) {
+        if (s.locked[std::size_t(j)]) continue;
+        const double a = ik.max_acceleration > 0                          ? ik.max_acceleration
+                         : ik.robot_acceleration_bound && s.a_max.size() > j ? s.a_max[j]
+                                                                              : 0.0;
+        if (std::isfinite(a) && a > 0) bounds.push_back(a);
+    }
+    m.acceleration_bound = bounds.empty() ? "none" : ik.max_acceleration > 0 ? "option" : "robot";
+    m.acceleration_bounded_joints = int(bounds.size());
+    if (bounds.empty()) return;
+    std::sort(bounds.begin(), bounds.end());
+    m.acceleration_bound_min = bounds.front();
+    m.acceleration_bound_median = bounds[bounds.size() / 2];
+    m.acceleration_bound_max = bounds.back();
+}
+
 Solved solve_take(const HumanTake& human, const RobotSetup& s, const RetargetOptions& options, eval::RetargetMetrics& m) {
     const double dt = 1.0 / human.markers.rate_hz();
     const std::size_t n = human.hn.size();
@@ -337,6 +356,7 @@ Solved solve_take(const HumanTake& human, const RobotSetup& s, const RetargetOpt
         out.head_in_range[i] = in_range(head_reach, TargetKind::head, targets.head, out.robot[i].head);
     }
     m.iterations_mean = iterations / double(n);
+    report_acceleration_bound(s, options.ik, m);
     m.held_head_position = held.head_position, m.held_left_wrist = held.left_wrist, m.held_right_wrist = held.right_wrist;
     m.held_chest = held.chest, m.held_waist = held.waist, m.held_head = held.head;
     return out;
@@ -372,6 +392,7 @@ nlohmann::json provenance(const std::string& input, const RobotSetup& s, const R
               {"ik_max_iterations", o.ik.max_iterations},
               {"ik_tolerance", o.ik.tolerance},
               {"ik_max_acceleration", o.ik.max_acceleration},
+              {"ik_robot_acceleration_bound", o.ik.robot_acceleration_bound},
               {"align_head", o.align_head}}}};
 }
 

@@ -9,6 +9,7 @@
 #include "formats/format_error.hpp"
 #include "src/core/embedded_samples.hpp"
 #include "src/robot/configuration.hpp"
+#include "src/robot/joint_acceleration_limits.hpp"
 #include "src/robot/forward_kinematics.hpp"
 #include "src/robot/robot_data.hpp"
 #include "src/robot/robot_map_guess.hpp"
@@ -283,6 +284,12 @@ RobotSetup load_robot_setup(const std::string& robot, const std::string& map_fil
     }
     if (!locked_names.empty()) s.notes.push_back("held at the starting posture (they move no mapped frame): " + locked_names);
     place_start_posture(s);
+    {
+        robot::RobotData data(m);
+        robot::forward_kinematics(m, data, s.q_start);
+        s.a_max = robot::joint_acceleration_limits(
+            m, data, {m.frames[std::size_t(s.left_foot_frame)].body, m.frames[std::size_t(s.right_foot_frame)].body});
+    }
     if (!m.collisions.empty()) {
         s.self_collision = std::make_shared<const collision::SelfCollisionChecker>(m, s.q_start);
         for (const auto& w : s.self_collision->warnings()) s.notes.push_back("self-collision: " + w);

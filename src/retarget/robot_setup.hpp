@@ -47,6 +47,10 @@ struct RobotSetup {
     // (under the performer's feet centre, the origin of the floor frame) and the soles on z = 0.
     Eigen::VectorXd q_start;
     Eigen::VectorXd q_min, q_max, v_max;  // per joint; v_max from the URDF (5 rad/s when it gives none)
+    // Per joint: the acceleration its motor can give what it swings at q_start, effort / inertia
+    // (robot::joint_acceleration_limits; infinity without an effort): the IK's default
+    // acceleration bound (FrameSolverOptions::max_acceleration).
+    Eigen::VectorXd a_max;
     // Per joint: 1 when the joint moves none of the map's frames (grippers, fingers): it only
     // nudges the CoM, so the solver would use it as a cheap, jittery CoM actuator. Held at q_start.
     std::vector<char> locked;
