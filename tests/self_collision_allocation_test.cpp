@@ -7,8 +7,10 @@
 
 #include <gtest/gtest.h>
 
+#include "src/collision/collision_distance.hpp"
 #include "src/collision/self_collision.hpp"
 #include "src/robot/forward_kinematics.hpp"
+#include "src/robot/frame_jacobian.hpp"
 #include "tests/malloc_counter.hpp"
 #include "tests/test_support.hpp"
 
@@ -39,6 +41,22 @@ void expect_no_allocation(const std::string& path) {
     }
     const long after = g_allocations.load();
     EXPECT_EQ(after - before, 0) << path;
+
+    // The distance rows too: every active pair's distance and Jacobian row (closed forms, GJK on the
+    // cores, EPA on overlapping pairs), with the activation wide enough that every path runs.
+    CollisionDistance distances(checker, CollisionDistanceOptions{0.1});
+    Eigen::MatrixXd rows(static_cast<Eigen::Index>(checker.tested_pairs().size()), model.nv);
+    std::size_t rows_filled = 0;
+    const long before_rows = g_allocations.load();
+    for (const Eigen::VectorXd& q : postures) {
+        robot::forward_kinematics(model, data, q);
+        robot::compute_joint_jacobians(model, data);
+        Eigen::Index k = 0;
+        for (const PairDistance& p : distances.compute(data)) CollisionDistance::jacobian_row(model, data, p, rows.row(k++));
+        rows_filled += static_cast<std::size_t>(k);
+    }
+    EXPECT_EQ(g_allocations.load() - before_rows, 0) << path;
+    EXPECT_GT(rows_filled, postures.size());
     EXPECT_GT(colliding, 10) << path;
     EXPECT_GT(free, 0) << path;
 }

@@ -4,9 +4,7 @@
 #include <limits>
 
 namespace mimic::collision {
-namespace {
 
-// A sphere or capsule as its core segment.
 void core_segment(const ConvexShape& s, Eigen::Vector3d& p, Eigen::Vector3d& q) {
     const Eigen::Vector3d half = s.kind == ShapeKind::Capsule ? Eigen::Vector3d(s.half_length * s.axis())
                                                               : Eigen::Vector3d::Zero();
@@ -14,10 +12,14 @@ void core_segment(const ConvexShape& s, Eigen::Vector3d& p, Eigen::Vector3d& q) 
     q = s.p + half;
 }
 
-}  // namespace
-
 double segment_segment_distance2(const Eigen::Vector3d& p1, const Eigen::Vector3d& q1, const Eigen::Vector3d& p2,
                                  const Eigen::Vector3d& q2) {
+    Eigen::Vector3d c1, c2;
+    return segment_segment_closest(p1, q1, p2, q2, c1, c2);
+}
+
+double segment_segment_closest(const Eigen::Vector3d& p1, const Eigen::Vector3d& q1, const Eigen::Vector3d& p2,
+                               const Eigen::Vector3d& q2, Eigen::Vector3d& c1, Eigen::Vector3d& c2) {
     constexpr double kEps = 1e-18;
     const Eigen::Vector3d d1 = q1 - p1;
     const Eigen::Vector3d d2 = q2 - p2;
@@ -27,7 +29,10 @@ double segment_segment_distance2(const Eigen::Vector3d& p1, const Eigen::Vector3
     const double f = d2.dot(r);
     double s = 0.0;
     double t = 0.0;
-    if (a <= kEps && e <= kEps) return r.squaredNorm();
+    if (a <= kEps && e <= kEps) {
+        c1 = p1, c2 = p2;
+        return r.squaredNorm();
+    }
     if (a <= kEps) {
         t = std::clamp(f / e, 0.0, 1.0);
     } else {
@@ -48,7 +53,9 @@ double segment_segment_distance2(const Eigen::Vector3d& p1, const Eigen::Vector3
             }
         }
     }
-    return (p1 + d1 * s - (p2 + d2 * t)).squaredNorm();
+    c1 = p1 + d1 * s;
+    c2 = p2 + d2 * t;
+    return (c1 - c2).squaredNorm();
 }
 
 double round_round_depth(const ConvexShape& a, const ConvexShape& b, double margin) {

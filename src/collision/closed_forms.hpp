@@ -15,6 +15,13 @@ namespace mimic::collision {
 double segment_segment_distance2(const Eigen::Vector3d& p1, const Eigen::Vector3d& q1, const Eigen::Vector3d& p2,
                                  const Eigen::Vector3d& q2);
 
+// The same, with the closest points c1 (on p1 q1) and c2 (on p2 q2).
+double segment_segment_closest(const Eigen::Vector3d& p1, const Eigen::Vector3d& q1, const Eigen::Vector3d& p2,
+                               const Eigen::Vector3d& q2, Eigen::Vector3d& c1, Eigen::Vector3d& c2);
+
+// A sphere or a capsule as its core segment p q (p = q for a sphere).
+void core_segment(const ConvexShape& s, Eigen::Vector3d& p, Eigen::Vector3d& q);
+
 // a and b are each a sphere or a capsule (a sphere is a capsule with a zero-length segment).
 double round_round_depth(const ConvexShape& a, const ConvexShape& b, double margin);
 // sphere against box.

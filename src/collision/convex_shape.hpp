@@ -56,12 +56,13 @@ inline Eigen::Vector3d support(const ConvexShape& s, const Eigen::Vector3d& d, d
             break;
         }
         case ShapeKind::Cylinder: {
-            const Eigen::Vector3d a = s.axis();
-            const double along = a.dot(n);
-            out += (along >= 0.0 ? s.half_length : -s.half_length) * a;
-            const Eigen::Vector3d radial = n - along * a;
-            const double rn = radial.norm();
-            if (rn > 1e-12) out += (s.radius / rn) * radial;
+            // In the cylinder's frame, so that the rim offset has no axial part at all: n - (a.n) a
+            // computed in the world keeps a rounding residue along a, which the division by a small
+            // radial norm (n nearly axial, a face-on contact) blows up to 1e-8 m off the rim.
+            const Eigen::Vector3d local = s.R.transpose() * n;
+            out += (local.z() >= 0.0 ? s.half_length : -s.half_length) * s.R.col(2);
+            const double rn = std::hypot(local.x(), local.y());
+            if (rn > 1e-12) out += (s.radius / rn) * (local.x() * s.R.col(0) + local.y() * s.R.col(1));
             break;
         }
     }

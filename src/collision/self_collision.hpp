@@ -40,6 +40,12 @@ struct SelfCollisionResult {
 
 class SelfCollisionChecker {
 public:
+    // Two shapes of a tested link pair.
+    struct ShapePair {
+        int a, b;  // indices in collision_model().shapes, a's link before b's
+        int pair;  // index in tested_pairs()
+    };
+
     // reference_q: a posture (size model.nq) in which the robot is known not to collide with itself;
     // link pairs that overlap there are not tested. Throws FormatError on a wrong-sized q.
     SelfCollisionChecker(const robot::RobotModel& model, const Eigen::VectorXd& reference_q,
@@ -60,12 +66,10 @@ public:
     const std::vector<std::string>& warnings() const { return collision_.warnings; }
     const SelfCollisionResult& last() const { return result_; }
 
-private:
-    struct ShapePair {
-        int a, b;  // indices in collision_.shapes
-        int pair;  // index in tested_
-    };
+    // Every shape pair of the tested link pairs (what check() tests, and CollisionDistance).
+    const std::vector<ShapePair>& shape_pairs() const { return shape_pairs_; }
 
+private:
     void place_all(const robot::RobotData& data);
 
     SelfCollisionOptions options_;
