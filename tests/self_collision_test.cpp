@@ -190,13 +190,14 @@ TEST(MeshCapsule, G1ThighCapsuleCoversEveryVertex) {
 // ---- whole robots ----
 
 // hrp2's right arm straight down, rolled in (about x) by theta at the shoulder, elbow bent 90 deg so
-// the forearm points forward, out of the way. In the chest frame (CHEST_LINK1) the shoulder is at
-// y = -0.25, the chest box's right face at y = -0.15 (0.3 wide), and the upper-arm cylinder
-// (radius 0.0605, length 0.25 from the shoulder) reaches y_max = -0.25 + 0.25 sin(theta) +
-// 0.0605 cos(theta) at its lower rim, which lies inside that face (z and x within the box). The
-// shortest way out is then along the face normal: depth = y_max + 0.15. The forearm (radius 0.05,
-// along x from the elbow at y = -0.25 + 0.25 sin(theta)) enters less: 0.25 sin(theta) + 0.05 - 0.10.
-TEST(SelfCollision, Hrp2RightUpperArmIntoChestHasTheHandComputedDepth) {
+// the forearm points forward. In the chest frame (CHEST_LINK1) the shoulder is at y = -0.25 and
+// 0.38 above the pitch axis, the chest box's right face at y = -0.15 (0.3 wide, from 0.14 above the
+// axis up). The forearm (radius 0.05, along x from the elbow at y = -0.25 + 0.25 sin(theta), 0.145
+// above the axis at theta = 0.35) reaches y = -0.25 + 0.25 sin(theta) + 0.05, inside that face, so
+// its depth is 0.25 sin(theta) + 0.05 - 0.10. The upper arm's lower cylinder (radius 0.05, down to
+// the elbow) reaches -0.25 + 0.25 sin(theta) + 0.05 cos(theta) at its rim: 0.25 sin(theta) +
+// 0.05 cos(theta) - 0.10 deep; its upper cylinder (radius 0.0605, 0.12 long) stays outside.
+TEST(SelfCollision, Hrp2RightArmRolledIntoChestHasTheHandComputedDepths) {
     const robot::RobotModel model = robot::load_urdf_file(hrp2_path());
     const Eigen::VectorXd half_sitting = hrp2_half_sitting(model);
     SelfCollisionChecker checker(model, half_sitting);
@@ -211,33 +212,29 @@ TEST(SelfCollision, Hrp2RightUpperArmIntoChestHasTheHandComputedDepth) {
     set_joint(model, q, "RARM_JOINT1", theta);
     set_joint(model, q, "RARM_JOINT3", -kPi / 2);
     const SelfCollisionResult& r = check_at(model, checker, data, q);
-    const double upper_arm = 0.25 * std::sin(theta) + 0.0605 * std::cos(theta) - 0.10;  // 0.042557
+    const double forearm = 0.25 * std::sin(theta) + 0.05 - 0.10;                     // 0.035717
+    const double upper_arm = 0.25 * std::sin(theta) + 0.05 * std::cos(theta) - 0.10;  // 0.032680
     EXPECT_TRUE(r.colliding);
     EXPECT_EQ(r.link_a, "CHEST_LINK1");
-    EXPECT_EQ(r.link_b, "RARM_LINK2");
-    EXPECT_NEAR(r.max_depth_m, upper_arm, 1e-5);
+    EXPECT_EQ(r.link_b, "RARM_LINK3");
+    EXPECT_NEAR(r.max_depth_m, forearm, 1e-5);
     EXPECT_EQ(r.pairs_in_contact, 2);
     const auto names = checker.tested_pair_names();
-    int forearm = -1;
+    int upper = -1;
     for (std::size_t k = 0; k < names.size(); ++k)
-        if (names[k] == std::make_pair(std::string("CHEST_LINK1"), std::string("RARM_LINK3"))) forearm = static_cast<int>(k);
-    ASSERT_GE(forearm, 0);
-    EXPECT_NEAR(checker.pair_depth(forearm), 0.25 * std::sin(theta) + 0.05 - 0.10, 1e-5);
+        if (names[k] == std::make_pair(std::string("CHEST_LINK1"), std::string("RARM_LINK2"))) upper = static_cast<int>(k);
+    ASSERT_GE(upper, 0);
+    EXPECT_NEAR(checker.pair_depth(upper), upper_arm, 1e-5);
 
-    // Rolled in less, the rim stays 5 mm outside the chest: free, and within a 1 cm margin 5 mm deep.
-    // theta with y_max = -0.155 by bisection (y_max grows with theta on [0, 0.35]).
-    double lo = 0.0, hi = theta;
-    for (int i = 0; i < 60; ++i) {
-        const double mid = 0.5 * (lo + hi);
-        (0.25 * std::sin(mid) + 0.0605 * std::cos(mid) - 0.10 < -0.005 ? lo : hi) = mid;
-    }
-    set_joint(model, q, "RARM_JOINT1", lo);
-    EXPECT_FALSE(check_at(model, checker, data, q).colliding);
+    // With a 1 cm margin every shape grows by 5 mm: a face contact is 1 cm deeper.
     SelfCollisionChecker with_margin(model, half_sitting, SelfCollisionOptions{0.01});
     const SelfCollisionResult& m = check_at(model, with_margin, data, q);
     EXPECT_TRUE(m.colliding);
-    EXPECT_EQ(m.link_b, "RARM_LINK2");
-    EXPECT_NEAR(m.max_depth_m, 0.005, 1e-5);
+    EXPECT_EQ(m.link_b, "RARM_LINK3");
+    EXPECT_NEAR(m.max_depth_m, forearm + 0.01, 1e-5);
+    // Rolled in only to the 10 deg the shoulder allows, the arm clears the chest.
+    set_joint(model, q, "RARM_JOINT1", 10.0 * kPi / 180.0);
+    EXPECT_FALSE(check_at(model, checker, data, q).colliding);
 }
 
 // hrp2's right hand driven into the front of the chest. Shoulder pitch -pi/2 + delta (upper arm
@@ -290,7 +287,8 @@ TEST(SelfCollision, Hrp2HalfSittingIsFreeAndItsContactsAreNotTested) {
     EXPECT_TRUE(checker.warnings().empty());
     EXPECT_EQ(checker.collision_model().links.size(), 31u);  // every link with a <collision>
     EXPECT_EQ(checker.link_pairs().size(), 31u * 30u / 2u);
-    EXPECT_EQ(checker.tested_pairs().size(), 425u);  // 465 - 30 adjacent - 10 in contact at half sitting
+    EXPECT_EQ(checker.collision_model().shapes.size(), 34u);
+    EXPECT_EQ(checker.tested_pairs().size(), 427u);  // 465 - 30 adjacent - 8 in contact at half sitting
     const SelfCollisionResult& r = check_at(model, checker, data, half_sitting);
     EXPECT_FALSE(r.colliding);
     EXPECT_EQ(r.max_depth_m, 0.0);
@@ -385,14 +383,21 @@ TEST(SelfCollision, WrongReferencePostureOrMarginIsAFormatError) {
 
 TEST(SelfCollision, UrdfCollisionElementsAreKeptAsWritten) {
     const robot::RobotModel model = robot::load_urdf_file(hrp2_path());
-    ASSERT_EQ(model.collisions.size(), 31u);
-    const robot::CollisionGeometry& chest = model.collisions[static_cast<std::size_t>(
-        std::find_if(model.collisions.begin(), model.collisions.end(),
-                     [](const robot::CollisionGeometry& g) { return g.link == "CHEST_LINK1"; }) -
-        model.collisions.begin())];
+    // 31 links, the chest and both upper arms with two elements each (make_hrp2_urdf.py).
+    ASSERT_EQ(model.collisions.size(), 34u);
+    const auto chest_at = std::find_if(model.collisions.begin(), model.collisions.end(),
+                                       [](const robot::CollisionGeometry& g) { return g.link == "CHEST_LINK1"; });
+    ASSERT_TRUE(chest_at + 1 < model.collisions.end());
+    const robot::CollisionGeometry& chest = *chest_at;
     EXPECT_EQ(chest.kind, robot::CollisionGeometry::Kind::Box);
-    EXPECT_TRUE(chest.size.isApprox(Eigen::Vector3d(0.355, 0.3, 0.42)));
-    EXPECT_TRUE(chest.origin.p.isApprox(Eigen::Vector3d(0.0125, 0.0, 0.23)));
+    EXPECT_TRUE(chest.size.isApprox(Eigen::Vector3d(0.355, 0.3, 0.3)));
+    EXPECT_TRUE(chest.origin.p.isApprox(Eigen::Vector3d(0.0125, 0.0, 0.29)));
+    // The lower trunk: a cylinder lying along y (rpy 1.5708 0 0 turns z onto -y) at 0.10 m.
+    const robot::CollisionGeometry& trunk = *(chest_at + 1);
+    EXPECT_EQ(trunk.link, "CHEST_LINK1");
+    EXPECT_EQ(trunk.kind, robot::CollisionGeometry::Kind::Cylinder);
+    EXPECT_NEAR(std::abs((trunk.origin.R * Eigen::Vector3d::UnitZ()).y()), 1.0, 1e-9);
+    EXPECT_TRUE(trunk.origin.p.isApprox(Eigen::Vector3d(0.0, 0.0, 0.10)));
     const auto bad = std::string(R"(<robot name="r"><link name="a"><collision><geometry><box size="1 -2 1"/>)") +
                      "</geometry></collision></link></robot>";
     EXPECT_THROW(robot::load_urdf_string(bad, "bad.urdf"), FormatError);

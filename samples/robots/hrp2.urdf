@@ -362,8 +362,12 @@
       <material name="white"/>
     </visual>
     <collision>
-      <origin xyz="0.0125 0 0.23" rpy="0 0 0"/>
-      <geometry><box size="0.355 0.3 0.42"/></geometry>
+      <origin xyz="0.0125 0 0.29" rpy="0 0 0"/>
+      <geometry><box size="0.355 0.3 0.3"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0 0 0.1" rpy="1.5708 0 0"/>
+      <geometry><cylinder radius="0.07" length="0.22"/></geometry>
     </collision>
   </link>
   <joint name="HEAD_JOINT0" type="revolute">
@@ -489,8 +493,12 @@
       <material name="white"/>
     </visual>
     <collision>
-      <origin xyz="0 0 -0.125" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.0605" length="0.25"/></geometry>
+      <origin xyz="0 0 -0.06" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.0605" length="0.12"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0 0 -0.185" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.05" length="0.13"/></geometry>
     </collision>
   </link>
   <joint name="RARM_JOINT3" type="revolute">
@@ -512,8 +520,8 @@
       <material name="white"/>
     </visual>
     <collision>
-      <origin xyz="0 0 -0.125" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.05" length="0.25"/></geometry>
+      <origin xyz="0 0 -0.095" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.05" length="0.19"/></geometry>
     </collision>
   </link>
   <joint name="RARM_JOINT4" type="revolute">
@@ -656,8 +664,12 @@
       <material name="white"/>
     </visual>
     <collision>
-      <origin xyz="0 0 -0.125" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.0605" length="0.25"/></geometry>
+      <origin xyz="0 0 -0.06" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.0605" length="0.12"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0 0 -0.185" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.05" length="0.13"/></geometry>
     </collision>
   </link>
   <joint name="LARM_JOINT3" type="revolute">
@@ -679,8 +691,8 @@
       <material name="white"/>
     </visual>
     <collision>
-      <origin xyz="0 0 -0.125" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.05" length="0.25"/></geometry>
+      <origin xyz="0 0 -0.095" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.05" length="0.19"/></geometry>
     </collision>
   </link>
   <joint name="LARM_JOINT4" type="revolute">

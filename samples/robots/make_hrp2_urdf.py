@@ -110,20 +110,63 @@ def geometry(shape, size):
     return f'<cylinder radius="{size[0]:.6g}" length="{size[1]:.6g}"/>'
 
 
-# Collision proxies that differ from the visual shape. The head box's lower front edge would dip
-# into the chest box for any head pitch over 18 deg, a contact the real, rounded head does not
-# make: its proxy is the sphere inside the box (at the full 45 deg pitch it clears the chest by 3 mm).
+# Collision proxies that differ from the visual shape: (shape, size, centre, rpy) per element, several
+# per link where one box would touch what the real robot does not. A proxy here is a guess at the
+# robot's published outline (Kaneko et al. 2004, fig. 1 and the photographs), made so that within the
+# joint ranges only contacts the real robot can make are flagged; tests/self_collision_sweep_test.cpp
+# sweeps every joint to check it.
+#  - Head: the head box's lower front edge would dip into the chest box for any head pitch over
+#    18 deg, a contact the real, rounded head does not make: its proxy is the sphere inside the box
+#    (at the full 45 deg pitch it clears the chest by 3 mm).
+#  - Chest: one 0.42 m box whose lower edge is 2 cm above the chest-pitch axis sinks its front
+#    corner 11 cm into the waist at the 60 deg of pitch the joint allows. HRP-2's trunk narrows above
+#    the waist joint (the chest unit sits on a slim lower trunk), so the proxy is the chest box from
+#    CHEST_BOX_BOTTOM up plus a lower trunk rounded about an axis parallel to the pitch axis. The box
+#    bottom is where, at 60 deg of pitch and any chest yaw, its front edge passes outside the waist's
+#    top corners (0.164 m from the yaw axis; 2 cm to spare); the round part's lowest point at 60 deg,
+#    0.5 * 0.10 - 0.07 = -0.02 m, stays 2 cm above the waist top (0.04 m below the pitch axis).
+#  - Forearm: its proxy stops FOREARM_SHORT above the wrist pitch axis. Those last centimetres are the
+#    wrist's housing (the wrist yaw link's own proxy), beside which the hand folds at the +-90 deg the
+#    wrist pitch allows; a forearm cylinder down to the axis put the folded hand 2 cm inside it.
+#  - Upper arm: its proxy tapers (0.0605 m at the shoulder, 0.05 m from mid-arm to the elbow): with
+#    the full-width cylinder the elbow rim entered the chest side at the 10 deg inward roll the
+#    shoulder allows, which is the roll limit HRP-2 has so that its arms clear the trunk.
+CHEST_BOX_BOTTOM = 0.14
+CHEST_TOP = LINKS["CHEST_LINK1"][3][2] + LINKS["CHEST_LINK1"][2][2] / 2
+UPPER_ARM_TOP = 0.12
+FOREARM_SHORT = 0.06
+QUARTER = math.pi / 2
 COLLISION = {
-    "HEAD_LINK1": ("sphere", (0.08,), (0.01, 0.0, HEAD_BOX_HEIGHT / 2)),
+    "HEAD_LINK1": [("sphere", (0.08,), (0.01, 0.0, HEAD_BOX_HEIGHT / 2), (0, 0, 0))],
+    "CHEST_LINK1": [
+        ("box", (DEPTH, 0.30, CHEST_TOP - CHEST_BOX_BOTTOM),
+         (DEPTH / 2 - 0.165, 0.0, (CHEST_TOP + CHEST_BOX_BOTTOM) / 2), (0, 0, 0)),
+        ("cylinder", (0.07, 0.22), (0.0, 0.0, 0.10), (QUARTER, 0, 0)),
+    ],
+    "ARM_LINK3": [("cylinder", (0.05, FOREARM - FOREARM_SHORT), (0.0, 0.0, -(FOREARM - FOREARM_SHORT) / 2), (0, 0, 0))],
+    "ARM_LINK2": [
+        ("cylinder", (UPPER_ARM_RADIUS, UPPER_ARM_TOP), (0.0, 0.0, -UPPER_ARM_TOP / 2), (0, 0, 0)),
+        ("cylinder", (0.05, UPPER_ARM - UPPER_ARM_TOP), (0.0, 0.0, -(UPPER_ARM + UPPER_ARM_TOP) / 2), (0, 0, 0)),
+    ],
 }
+
+
+def collision_xml(key):
+    mass, shape, size, centre = LINKS[key]
+    out = []
+    for c_shape, c_size, c_centre, c_rpy in COLLISION.get(key, [(shape, size, centre, (0, 0, 0))]):
+        out.append(f"""    <collision>
+      <origin xyz="{fmt(c_centre)}" rpy="{fmt(c_rpy)}"/>
+      <geometry>{geometry(c_shape, c_size)}</geometry>
+    </collision>
+""")
+    return "".join(out)
 
 
 def link_xml(name, key, material):
     mass, shape, size, centre = LINKS[key]
     ixx, iyy, izz = inertia(mass, shape, size)
     geo = geometry(shape, size)
-    c_shape, c_size, c_centre = COLLISION.get(key, (shape, size, centre))
-    c_geo = geometry(c_shape, c_size)
     return f"""  <link name="{name}">
     <inertial>
       <origin xyz="{fmt(centre)}" rpy="0 0 0"/>
@@ -135,11 +178,7 @@ def link_xml(name, key, material):
       <geometry>{geo}</geometry>
       <material name="{material}"/>
     </visual>
-    <collision>
-      <origin xyz="{fmt(c_centre)}" rpy="0 0 0"/>
-      <geometry>{c_geo}</geometry>
-    </collision>
-  </link>
+{collision_xml(key)}  </link>
 """
 
 
