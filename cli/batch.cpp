@@ -25,6 +25,31 @@ namespace mimic::cli {
 
 namespace {
 
+// For a job with a self_collision_frames column (retarget): "; self-collisions on K of N takes (F
+// frames)", and how many takes could not be checked; "" for other jobs.
+std::string self_collision_totals(const batch::BatchJob& job, const std::vector<batch::TakeRow>& rows) {
+    const auto column = std::find(job.columns.begin(), job.columns.end(), "self_collision_frames");
+    if (column == job.columns.end()) return "";
+    const auto k = static_cast<std::size_t>(column - job.columns.begin());
+    std::size_t takes = 0, colliding = 0, unchecked = 0;
+    long frames = 0;
+    for (const auto& r : rows) {
+        if (r.status != "ok" || k >= r.outcome.values.size()) continue;
+        ++takes;
+        const std::string& v = r.outcome.values[k];
+        if (v.empty()) {
+            ++unchecked;  // the take's metrics say why (self_collisions.reason)
+        } else if (v != "0") {
+            ++colliding;
+            frames += std::stol(v);
+        }
+    }
+    std::string out = "; self-collisions on " + std::to_string(colliding) + " of " + std::to_string(takes) + " takes (" +
+                      std::to_string(frames) + " frames)";
+    if (unchecked > 0) out += ", " + std::to_string(unchecked) + " not checked";
+    return out;
+}
+
 struct BatchArgs {
     std::vector<std::string> inputs;
     std::string output, job = "retarget", robot, map, stack, marker_set, shard;
@@ -112,6 +137,7 @@ int run(const BatchArgs& a) {
         if (kept) std::cerr << " (" << kept << " kept from an earlier run)";
         std::cerr << ", " << failed << " failed";
         if (!shard.whole()) std::cerr << " (shard " << shard.index << " of " << shard.count << ", " << all.size() << " takes in all)";
+        std::cerr << self_collision_totals(job, rows);
         char buf[64];
         std::snprintf(buf, sizeof buf, " in %.1f s", s.elapsed_s);
         std::cerr << buf << "; summary: " << summary << "\n";

@@ -39,6 +39,7 @@ void print_summary(const retarget::RetargetSummary& s, const std::string& dir) {
                   m.violations.joint_position, m.violations.joint_velocity, 100.0 * m.zmp_inside_fraction(), m.zmp_frames,
                   1e3 * m.zmp_min_margin_m, m.zmp_unloaded_frames);
     std::cout << line;
+    std::cout << "  self-collisions: " << eval::describe_self_collisions(m.self_collisions, m.frames) << '\n';
     std::snprintf(line, sizeof line, "  speed: %.0f frames/s (IK %.1f us/frame median, %.1f p99; %.2f iterations/frame)\n",
                   m.frames_per_second, m.ik_us_median, m.ik_us_p99, m.iterations_mean);
     std::cout << line;

@@ -306,6 +306,9 @@ TEST(CliBatch, RetargetJobWritesRetargetFoldersAndQualityColumns) {
     for (const char* file : {"motion.csv", "motion.json", "targets.csv", "metrics.json", "report.md"})
         EXPECT_TRUE(fs::exists(root / "out" / "pig_static_trial" / file)) << file;
     EXPECT_FALSE(fs::exists(root / "out" / "opensim_blanks_for_missing"));
+    // The closing line counts the self-collisions of the takes that ran (the standing trial: none).
+    EXPECT_NE(log.find("mimic batch: 1 ok, 1 failed; self-collisions on 0 of 1 takes (0 frames) in "), std::string::npos)
+        << log;
 }
 
 }  // namespace

@@ -35,7 +35,12 @@ TEST(RetargetCli, WritesTheFolderAndPrintsTheSummary) {
         EXPECT_TRUE(m["rms"].contains(key)) << key;
     EXPECT_TRUE(m["zmp"].contains("inside_support_fraction"));
     EXPECT_TRUE(m["zmp"].contains("min_margin_m"));
-    EXPECT_TRUE(m.contains("self_collisions"));
+    // The summary states the self-collision count, the same as metrics.json.
+    ASSERT_TRUE(m["self_collisions"]["checked"].get<bool>());
+    EXPECT_TRUE(m["self_collisions"]["reason"].is_null());
+    EXPECT_TRUE(m["self_collisions"]["links_not_checked"].empty());
+    const int colliding = m["self_collisions"]["frames"].get<int>();
+    EXPECT_NE(text.find("  self-collisions: " + std::to_string(colliding) + " of 498 frames"), std::string::npos) << text;
     for (const char* key : {"frames_per_second", "ik_us_per_frame_median", "ik_us_per_frame_p99"})
         EXPECT_TRUE(m["timing"].contains(key)) << key;
     nlohmann::json motion;
@@ -47,6 +52,76 @@ TEST(RetargetCli, WritesTheFolderAndPrintsTheSummary) {
     std::string header;
     std::getline(csv, header);
     EXPECT_EQ(header.rfind("time,base_x,base_y,base_z,base_qw,base_qx,base_qy,base_qz,", 0), 0u) << header;
+}
+
+// The G1's <collision> elements of which `keep` is true (a mesh, or any element).
+std::string g1_collisions_kept(std::string urdf, bool (*keep)(const std::string& element)) {
+    for (std::size_t at = urdf.find("<collision"); at != std::string::npos;) {
+        const std::size_t end = urdf.find("</collision>", at) + std::string("</collision>").size();
+        if (keep(urdf.substr(at, end - at))) {
+            at = urdf.find("<collision", end);
+        } else {
+            urdf.erase(at, end - at);
+            at = urdf.find("<collision", at);
+        }
+    }
+    return urdf;
+}
+
+// Copies of the G1 URDF (same file name, so the built-in G1 map applies) in a folder without its
+// meshes. With only its mesh collisions left, none can be read: the run says it could not check
+// self-collisions, and why, never "0 collisions"; the same without any <collision>. With the meshes
+// found except both knees', the rest is checked and the knees are listed as not checked.
+TEST(RetargetCli, RobotWithoutUsableCollisionGeometryReportsNotChecked) {
+    MIMIC_REQUIRE_FILE(take, mimic::test::data_file("mocap/pig_static_trial.c3d"));
+    MIMIC_REQUIRE_FILE(g1, mimic::test::data_file("robots/unitree_g1/g1_29dof_rev_1_0.urdf"));
+    const fs::path dir = mimic::test::temp_dir("retarget_cli_no_meshes");
+    const fs::path copy = dir / "g1_29dof_rev_1_0.urdf";
+    const auto retarget = [&](const std::string& urdf, const std::string& out, nlohmann::json& m, std::string& text) {
+        std::ofstream(copy, std::ios::trunc) << urdf;
+        ASSERT_EQ(run_command(quoted(cli_path()) + " retarget " + quoted(take) + " --robot " + quoted(copy.string()) +
+                                  " -o " + quoted((dir / out).string()),
+                              &text),
+                  0)
+            << text;
+        std::ifstream(dir / out / "metrics.json") >> m;
+    };
+    const std::string original = mimic::test::slurp(g1);
+    nlohmann::json m;
+    std::string text;
+
+    retarget(g1_collisions_kept(original, [](const std::string& e) { return e.find("<mesh") != std::string::npos; }),
+             "meshes_missing", m, text);
+    EXPECT_FALSE(m["self_collisions"]["checked"].get<bool>());
+    EXPECT_TRUE(m["self_collisions"]["frames"].is_null());
+    const std::string reason = m["self_collisions"]["reason"].get<std::string>();
+    EXPECT_EQ(reason.rfind("none of the robot's 24 collision elements has a usable shape (", 0), 0u) << reason;
+    EXPECT_NE(reason.find("meshes/pelvis_contour_link.STL' not found"), std::string::npos) << reason;
+    EXPECT_NE(reason.find("; 23 more like it)"), std::string::npos) << reason;
+    EXPECT_NE(text.find("  self-collisions: not checked: none of the robot's 24 collision elements"), std::string::npos)
+        << text;
+
+    retarget(g1_collisions_kept(original, [](const std::string&) { return false; }), "no_collision", m, text);
+    EXPECT_FALSE(m["self_collisions"]["checked"].get<bool>());
+    EXPECT_EQ(m["self_collisions"]["reason"], "the robot's URDF has no <collision> element");
+    EXPECT_NE(text.find("  self-collisions: not checked: the robot's URDF has no <collision> element"), std::string::npos)
+        << text;
+
+    // Mesh paths made absolute (the G1's own meshes) except both knees', which name a missing file.
+    std::string urdf = original;
+    const auto replace_all = [&urdf](const std::string& from, const std::string& to) {
+        for (std::size_t at = urdf.find(from); at != std::string::npos; at = urdf.find(from, at + to.size()))
+            urdf.replace(at, from.size(), to);
+    };
+    replace_all("meshes/left_knee_link.STL", "no_such_knee.STL");
+    replace_all("meshes/right_knee_link.STL", "no_such_knee.STL");
+    replace_all("filename=\"meshes/", "filename=\"" + fs::path(g1).parent_path().string() + "/meshes/");
+    retarget(urdf, "partial", m, text);
+    EXPECT_TRUE(m["self_collisions"]["checked"].get<bool>());
+    EXPECT_TRUE(m["self_collisions"]["frames"].is_number());
+    EXPECT_EQ(m["self_collisions"]["links_not_checked"], nlohmann::json({"left_knee_link", "right_knee_link"}));
+    EXPECT_NE(text.find("links not checked (no collision proxy): left_knee_link, right_knee_link"), std::string::npos)
+        << text;
 }
 
 TEST(RetargetCli, TakeWithoutArmMarkersExits2AndLeavesNoFolder) {

@@ -1,5 +1,6 @@
 #include "src/collision/collision_model.hpp"
 
+#include <algorithm>
 #include <exception>
 
 #include <Eigen/Geometry>
@@ -65,7 +66,11 @@ CollisionModel build_collision_model(const robot::RobotModel& model) {
     std::vector<int> link_of_frame(model.frames.size(), -1);
     for (const Geometry& g : model.collisions) {
         LinkShape s;
-        if (!make_shape(model, g, s, out.warnings)) continue;
+        if (!make_shape(model, g, s, out.warnings)) {
+            auto& skipped = out.links_not_checked;
+            if (std::find(skipped.begin(), skipped.end(), g.link) == skipped.end()) skipped.push_back(g.link);
+            continue;
+        }
         const auto f = static_cast<std::size_t>(g.frame);
         if (link_of_frame[f] < 0) {
             link_of_frame[f] = static_cast<int>(out.links.size());

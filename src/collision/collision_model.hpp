@@ -31,6 +31,9 @@ struct CollisionModel {
     std::vector<CollisionLink> links;  // links with at least one proxy, in RobotModel frame order
     std::vector<LinkShape> shapes;
     std::vector<std::string> warnings;
+    // Links with a <collision> element that got no proxy (mesh missing or unreadable), once each in
+    // URDF order: self-collision does not check them, or checks them only in part.
+    std::vector<std::string> links_not_checked;
 };
 
 CollisionModel build_collision_model(const robot::RobotModel& model);

@@ -69,6 +69,8 @@ json metrics_to_json(const RetargetMetrics& m) {
                 {"frames_defined", m.zmp_frames},
                 {"frames_unloaded", m.zmp_unloaded_frames}};
     j["self_collisions"] = {{"checked", m.self_collisions.checked},
+                            {"reason", m.self_collisions.checked ? json(nullptr) : json(m.self_collisions.reason)},
+                            {"links_not_checked", m.self_collisions.links_not_checked},
                             {"frames", m.self_collisions.checked ? json(m.self_collisions.frames) : json(nullptr)},
                             {"first_frame", m.self_collisions.first_frame},
                             {"max_depth_m", m.self_collisions.max_depth_m},

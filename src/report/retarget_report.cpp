@@ -85,9 +85,7 @@ std::string retarget_report_markdown(const eval::RetargetMetrics& m, const retar
     if (m.zmp_unloaded_frames > 0)
         o << "; not defined on " << m.zmp_unloaded_frames
           << " frames where the vertical ground force is under 10% of the weight (the motion would lift the feet off)";
-    o << "\n- self-collisions: "
-      << (m.self_collisions.checked ? std::to_string(m.self_collisions.frames) + " frames" : std::string("not checked"))
-      << "\n";
+    o << "\n- self-collisions: " << eval::describe_self_collisions(m.self_collisions, m.frames) << "\n";
     o << "- stance: " << m.double_support_frames << " frames double support, " << m.single_support_frames
       << " single support (the robot's feet stay fixed; single support moves the CoM target onto the support "
          "foot)\n";

@@ -160,6 +160,23 @@ void tracking_metrics(const RobotSetup& s, const Solved& solved, eval::RetargetM
     m.right_wrist.arm_length_m = s.right_arm.length_m;
 }
 
+// Why self-collisions cannot be counted for this run ("" when they can): a robot without usable
+// collision geometry reports that, not 0 collisions.
+std::string self_collision_unchecked_reason(const RobotSetup& s, const RetargetOptions& options) {
+    if (!options.check_self_collisions) return "turned off (RetargetOptions::check_self_collisions)";
+    if (!s.self_collision) return "the robot's URDF has no <collision> element";
+    const collision::CollisionModel& c = s.self_collision->collision_model();
+    if (c.shapes.empty())
+        return "none of the robot's " + std::to_string(s.model.collisions.size()) +
+               " collision elements has a usable shape (" +
+               (c.warnings.empty() ? std::string("no proxy") : c.warnings.front()) +
+               (c.warnings.size() > 1 ? "; " + std::to_string(c.warnings.size() - 1) + " more like it" : std::string()) +
+               ")";
+    if (s.self_collision->tested_pairs().empty())
+        return "no link pair to test (every pair with shapes is adjacent or in contact at the starting posture)";
+    return "";
+}
+
 void dynamics_metrics(const RobotSetup& s, Solved& solved, double dt, const RetargetOptions& options,
                       eval::RetargetMetrics& m) {
     const int nj = s.model.num_joints();
@@ -195,9 +212,10 @@ void dynamics_metrics(const RobotSetup& s, Solved& solved, double dt, const Reta
     std::optional<collision::SelfCollisionChecker> checker;
     eval::SelfCollisionCount deepest;
     robot::RobotData collision_data(s.model);
+    const std::string unchecked = options.self_collision ? std::string() : self_collision_unchecked_reason(s, options);
     if (options.self_collision) {
         colliding = [&](int i) { return options.self_collision(s, solved.q.col(i)); };
-    } else if (options.check_self_collisions && s.self_collision) {
+    } else if (unchecked.empty()) {
         checker.emplace(*s.self_collision);  // this call's own buffers
         colliding = [&](int i) {
             robot::forward_kinematics(s.model, collision_data, solved.q.col(i));
@@ -211,6 +229,8 @@ void dynamics_metrics(const RobotSetup& s, Solved& solved, double dt, const Reta
         };
     }
     m.self_collisions = eval::count_self_collisions(int(solved.q.cols()), colliding);
+    m.self_collisions.reason = unchecked;
+    if (checker) m.self_collisions.links_not_checked = checker->collision_model().links_not_checked;
     m.self_collisions.max_depth_m = deepest.max_depth_m;
     m.self_collisions.deepest_pair = deepest.deepest_pair;
     m.self_collisions.deepest_frame = deepest.deepest_frame;
