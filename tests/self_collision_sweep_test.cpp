@@ -208,7 +208,7 @@ TEST(CollisionSweep, G1SingleJoints) {
         "left_shoulder_yaw_link / left_wrist_roll_link", "left_elbow_link / left_wrist_yaw_link",
         "right_shoulder_yaw_link / right_wrist_roll_link", "right_elbow_link / right_wrist_yaw_link"};
     EXPECT_EQ(close, expected);
-    EXPECT_EQ(flags.size(), 90u);
+    EXPECT_EQ(flags.size(), 86u);
 }
 
 TEST(CollisionSweep, H1SingleJoints) {

@@ -309,10 +309,18 @@ TEST(SelfCollision, G1ZeroPostureIsFreeAndLeftLegCrossingTheRightIsReported) {
     robot::RobotData data(model);
     EXPECT_TRUE(checker.warnings().empty());
     const auto& shapes = checker.collision_model().shapes;
-    EXPECT_EQ(shapes.size(), 36u);  // 24 mesh capsules, 8 foot spheres, 4 shoulder cylinders
+    // 24 meshes (21 capsules, 3 plates as boxes: the logo and both ankle pitch links), 8 foot
+    // spheres, 4 shoulder cylinders.
+    EXPECT_EQ(shapes.size(), 36u);
     EXPECT_EQ(std::count_if(shapes.begin(), shapes.end(),
                             [](const LinkShape& s) { return s.shape.kind == ShapeKind::Capsule; }),
-              24);
+              21);
+    const auto logo = std::find_if(shapes.begin(), shapes.end(), [&](const LinkShape& s) {
+        return checker.collision_model().links[static_cast<std::size_t>(s.link)].name == "logo_link";
+    });
+    ASSERT_NE(logo, shapes.end());
+    EXPECT_EQ(logo->shape.kind, ShapeKind::Box);
+    EXPECT_LT(logo->shape.half_extents.minCoeff(), 0.02);  // the plate's 3 cm, not a 16 cm thick capsule
     // 435 pairs - 36 adjacent (3 of them across a shapeless body) - 11 in contact at zero.
     EXPECT_EQ(checker.tested_pairs().size(), 388u);
     EXPECT_FALSE(check_at(model, checker, data, zero).colliding);

@@ -43,7 +43,23 @@ bool make_shape(const robot::RobotModel& model, const Geometry& g, LinkShape& ou
         return false;
     }
     try {
-        const CapsuleFit fit = fit_capsule(load_mesh_vertices(g.path, g.scale));
+        const std::vector<Eigen::Vector3d> vertices = load_mesh_vertices(g.path, g.scale);
+        const CapsuleFit fit = fit_capsule(vertices);
+        const BoxFit plate = fit_box(vertices);
+        constexpr double kPi = 3.14159265358979323846;
+        const double capsule_volume = kPi * fit.radius * fit.radius * (2.0 * fit.half_length + 4.0 / 3.0 * fit.radius);
+        if (plate.is_plate() && 8.0 * plate.half_extents.prod() < capsule_volume) {
+            // A capsule around a plate stands out of it by nearly the plate's half width: the G1's
+            // logo capsule (radius 0.079 m around a 3 cm plate) stood 6 cm proud of the chest and
+            // took every arm passing in front of it. The plate's box covers the same vertices in
+            // a seventh of the volume (the G1's ankle pitch links are the other two plates).
+            robot::SE3 mesh_M_box;
+            mesh_M_box.p = plate.centre;
+            out.frame_M_shape = g.origin * mesh_M_box;
+            out.shape.kind = ShapeKind::Box;
+            out.shape.half_extents = plate.half_extents;
+            return true;
+        }
         robot::SE3 mesh_M_capsule;
         mesh_M_capsule.R = frame_with_z(fit.axis);
         mesh_M_capsule.p = fit.centre;

@@ -70,6 +70,25 @@ CapsuleFit fit_capsule(const std::vector<Eigen::Vector3d>& points) {
     return fit;
 }
 
+BoxFit fit_box(const std::vector<Eigen::Vector3d>& points) {
+    if (points.empty()) throw std::invalid_argument("fit_box: no points");
+    Eigen::Vector3d lo = points.front(), hi = points.front();
+    for (const Eigen::Vector3d& p : points) {
+        lo = lo.cwiseMin(p);
+        hi = hi.cwiseMax(p);
+    }
+    BoxFit fit;
+    fit.centre = 0.5 * (lo + hi);
+    fit.half_extents = 0.5 * (hi - lo);
+    return fit;
+}
+
+bool BoxFit::is_plate() const {
+    Eigen::Vector3d e = half_extents;
+    std::sort(e.data(), e.data() + 3);
+    return e[0] < 0.5 * e[1];
+}
+
 namespace {
 
 void collect(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent, const Eigen::Vector3d& scale,
