@@ -1,5 +1,6 @@
 #include "src/collision/collision_distance.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -32,6 +33,18 @@ V fallback_normal(const ConvexShape& a, const ConvexShape& b) {
     return n > 1e-12 ? V(d / n) : V::UnitZ();
 }
 
+// A lower bound on the distance of shape s to any shape inside the ball (centre, radius): the ball's
+// distance from s's bounding sphere, and for a box from the box itself (Ericson sec. 5.1.3, the
+// closest point of an OBB). A box's bounding sphere is loose (the chest box's reaches 0.25 m from its
+// centre), and this skips most of the GJK calls a box would otherwise cost.
+double distance_lower_bound(const ConvexShape& s, double s_bound, const V& centre, double radius) {
+    const double spheres = (s.p - centre).norm() - s_bound - radius;
+    if (s.kind != ShapeKind::Box) return spheres;
+    const V local = s.R.transpose() * (centre - s.p);
+    const V outside = local - local.cwiseMax(-s.half_extents).cwiseMin(s.half_extents);
+    return std::max(spheres, outside.norm() - radius);
+}
+
 // Writes out from core witness points ca, cb at core distance dc (> 0) and the two radii.
 void from_cores(const V& ca, const V& cb, double dc, double ra, double rb, const V& n, ShapeDistance& out) {
     out.distance = dc - ra - rb;
@@ -42,7 +55,7 @@ void from_cores(const V& ca, const V& cb, double dc, double ra, double rb, const
 
 }  // namespace
 
-void shape_distance(const ConvexShape& a, const ConvexShape& b, ShapeDistance& out) {
+void shape_distance(const ConvexShape& a, const ConvexShape& b, ShapeDistance& out, const V* normal_hint) {
     const double ra = rounding(a), rb = rounding(b);
     if (round(a) && round(b)) {
         V pa, qa, pb, qb, ca, cb;
@@ -53,7 +66,7 @@ void shape_distance(const ConvexShape& a, const ConvexShape& b, ShapeDistance& o
         return;
     }
     ClosestPoints cores;
-    if (gjk_closest_points(core_of(a), core_of(b), cores) && cores.distance > 1e-9) {
+    if (gjk_closest_points(core_of(a), core_of(b), cores, GjkEpaOptions{}, normal_hint) && cores.distance > 1e-9) {
         from_cores(cores.point_a, cores.point_b, cores.distance, ra, rb,
                    (cores.point_b - cores.point_a) / cores.distance, out);
         return;
@@ -92,6 +105,7 @@ CollisionDistance::CollisionDistance(const SelfCollisionChecker& checker, Collis
         p.body_b = collision_.links[static_cast<std::size_t>(p.link_b)].body;
     }
     active_.reserve(tested_.size());
+    last_normal_.assign(shape_pairs_.size(), V::Zero());
 }
 
 const std::vector<PairDistance>& CollisionDistance::compute(const robot::RobotData& data) {
@@ -102,11 +116,18 @@ const std::vector<PairDistance>& CollisionDistance::compute(const robot::RobotDa
     for (PairDistance& p : best_) p.distance = std::numeric_limits<double>::infinity();
     const double activation = options_.activation_m;
     ShapeDistance d;
-    for (const SelfCollisionChecker::ShapePair& sp : shape_pairs_) {
+    for (std::size_t k = 0; k < shape_pairs_.size(); ++k) {
+        const SelfCollisionChecker::ShapePair& sp = shape_pairs_[k];
         const auto ia = static_cast<std::size_t>(sp.a), ib = static_cast<std::size_t>(sp.b);
         const double reach = bound_[ia] + bound_[ib] + activation;
         if ((world_[ia].p - world_[ib].p).squaredNorm() > reach * reach) continue;  // bounding spheres apart
-        shape_distance(world_[ia], world_[ib], d);
+        if (distance_lower_bound(world_[ia], bound_[ia], world_[ib].p, bound_[ib]) >= activation ||
+            distance_lower_bound(world_[ib], bound_[ib], world_[ia].p, bound_[ia]) >= activation)
+            continue;
+        // Warm start from this pair's last normal: an IK iterate, or the next frame, moves the
+        // shapes little, and GJK then stops after a few steps.
+        shape_distance(world_[ia], world_[ib], d, &last_normal_[k]);
+        last_normal_[k] = d.normal;
         PairDistance& p = best_[static_cast<std::size_t>(sp.pair)];
         if (d.distance >= p.distance) continue;
         p.distance = d.distance;

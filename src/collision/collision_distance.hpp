@@ -46,7 +46,9 @@ struct ShapeDistance {
 // Collision Detection, 2005, sec. 5.1.9), exact. Otherwise GJK on the cores (a sphere's centre, a
 // capsule's segment, boxes and cylinders as they are) minus the radii while the cores are apart,
 // and EPA with witness points on the whole shapes once they overlap (gjk_epa.hpp).
-void shape_distance(const ConvexShape& a, const ConvexShape& b, ShapeDistance& out);
+// `normal_hint`, when given, starts GJK's search there (the last normal of the same pair).
+void shape_distance(const ConvexShape& a, const ConvexShape& b, ShapeDistance& out,
+                    const Eigen::Vector3d* normal_hint = nullptr);
 
 struct PairDistance {
     int pair = -1;                 // index in SelfCollisionChecker::tested_pairs()
@@ -94,6 +96,7 @@ private:
     std::vector<double> bound_;        // per shape: bounding radius
     std::vector<ConvexShape> world_;   // per shape, placed (per-call buffer)
     std::vector<PairDistance> best_;   // per tested pair (per-call buffer)
+    std::vector<Eigen::Vector3d> last_normal_;  // per shape pair: GJK's warm start (zero: none yet)
     std::vector<PairDistance> active_;  // capacity: every tested pair
 };
 

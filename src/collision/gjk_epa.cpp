@@ -400,7 +400,8 @@ double gjk_epa_depth(const ConvexShape& a, const ConvexShape& b, double margin, 
     return run_epa(support_ab, s, options, nullptr);
 }
 
-bool gjk_closest_points(const ConvexShape& a, const ConvexShape& b, ClosestPoints& out, const GjkEpaOptions& options) {
+bool gjk_closest_points(const ConvexShape& a, const ConvexShape& b, ClosestPoints& out, const GjkEpaOptions& options,
+                        const Eigen::Vector3d* direction) {
     // GJK as a distance algorithm (Gilbert, Johnson, Keerthi 1988; the stopping rule of van den
     // Bergen, J. Graphics Tools 4(2), 1999): v is the point of the current simplex nearest the
     // origin, w the support point of A - B against v; |v| - v.w / |v| bounds how far |v| is above
@@ -409,7 +410,8 @@ bool gjk_closest_points(const ConvexShape& a, const ConvexShape& b, ClosestPoint
     Simplex s;
     std::array<double, 4> weight{1.0, 0.0, 0.0, 0.0};
     ClosestOnSimplex closest;
-    V v = a.p - b.p;  // a point of A - B (both centres are inside their shapes)
+    // v only sets the first search direction (-v); the simplex starts from that support point.
+    V v = direction != nullptr && direction->squaredNorm() > 0.0 ? V(-*direction) : V(a.p - b.p);
     if (v.squaredNorm() < 1e-24) return false;
     s.n = 0;
     for (int it = 0; it < options.max_distance_iterations; ++it) {

@@ -41,7 +41,10 @@ double gjk_epa_depth(const ConvexShape& a, const ConvexShape& b, double margin, 
 
 // GJK as a distance query: true and the closest points when a and b are apart, false when they
 // overlap or touch (distance below about 1e-12 m). Allocation-free.
-bool gjk_closest_points(const ConvexShape& a, const ConvexShape& b, ClosestPoints& out, const GjkEpaOptions& options = {});
+// `direction`, when given, is where the search starts (a guess of point_b - point_a, such as the
+// last answer for the same pair: GJK then needs a few iterations instead of 10 to 35 on cylinders).
+bool gjk_closest_points(const ConvexShape& a, const ConvexShape& b, ClosestPoints& out, const GjkEpaOptions& options = {},
+                        const Eigen::Vector3d* direction = nullptr);
 
 // GJK then EPA with witness points: true when a and b overlap (depth > 0 within EPA's tolerance).
 // The witness points come from the barycentric coordinates of EPA's nearest face.
