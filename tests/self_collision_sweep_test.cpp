@@ -185,19 +185,29 @@ TEST(CollisionSweep, Hrp2NeighbouringJointPairsNeverFlagCloseLinks) {
     }
 }
 
-TEST(CollisionSweep, G1SingleJoints) {
-    MIMIC_REQUIRE_FILE(path, test::data_file(kG1));
+// Single-joint sweeps of a Unitree robot from its zero posture: what is flagged, and the names of
+// the flagged pairs at most three joints apart.
+struct ZeroSweep {
+    Flags flags;
+    std::vector<std::string> close;
+};
+ZeroSweep sweep_from_zero(const std::string& path, const std::string& title) {
     const robot::RobotModel model = robot::load_urdf_file(path);
     Sweeper sweeper(model, zero_posture(model));
-    const Flags flags = single_joint_sweeps(sweeper, model, 91);
-    print("G1 single joints", flags);
+    ZeroSweep out{single_joint_sweeps(sweeper, model, 91), {}};
+    print(title, out.flags);
+    for (const std::string& c : sweeper.close_in_tree(out.flags, 3)) out.close.push_back(c.substr(0, c.find(" (")));
+    return out;
+}
+
+TEST(CollisionSweep, G1SingleJoints) {
+    MIMIC_REQUIRE_FILE(path, test::data_file(kG1));
+    const ZeroSweep sweep = sweep_from_zero(path, "G1 single joints");
     // The G1's ranges let close links meet (docs/self-collision.md, "Joint sweeps"): an upper arm
     // rolled or pitched across the torso's logo and head (real: the arm's range reaches through the
     // trunk unless the other shoulder joints move it clear), the shin at full knee flexion against the
     // hip roll and pitch motors (a squat's contact), and two wrist contacts of a few millimetres at the
     // end of a range that the covering capsules may cause. This list pins them.
-    std::vector<std::string> close;
-    for (const std::string& c : sweeper.close_in_tree(flags, 3)) close.push_back(c.substr(0, c.find(" (")));
     const std::vector<std::string> expected = {
         "left_hip_pitch_link / left_knee_link",         "left_hip_roll_link / left_knee_link",
         "right_hip_pitch_link / right_knee_link",       "right_hip_roll_link / right_knee_link",
@@ -207,20 +217,17 @@ TEST(CollisionSweep, G1SingleJoints) {
         "head_link / right_shoulder_roll_link",         "head_link / right_shoulder_yaw_link",
         "left_shoulder_yaw_link / left_wrist_roll_link", "left_elbow_link / left_wrist_yaw_link",
         "right_shoulder_yaw_link / right_wrist_roll_link", "right_elbow_link / right_wrist_yaw_link"};
-    EXPECT_EQ(close, expected);
-    EXPECT_EQ(flags.size(), 86u);
+    EXPECT_EQ(sweep.close, expected);
+    EXPECT_EQ(sweep.flags.size(), 86u);
 }
 
 TEST(CollisionSweep, H1SingleJoints) {
     MIMIC_REQUIRE_FILE(path, test::data_file(kH1));
-    const robot::RobotModel model = robot::load_urdf_file(path);
-    Sweeper sweeper(model, zero_posture(model));
-    const Flags flags = single_joint_sweeps(sweeper, model, 91);
-    print("H1 single joints", flags);
-    EXPECT_TRUE(sweeper.close_in_tree(flags, 3).empty()) << ::testing::PrintToString(sweeper.close_in_tree(flags, 3));
+    const ZeroSweep sweep = sweep_from_zero(path, "H1 single joints");
+    EXPECT_TRUE(sweep.close.empty()) << ::testing::PrintToString(sweep.close);
     // An elbow against the hip or the camera, a knee against a shoulder at full hip flexion, an
     // elbow across the torso at the end of the shoulder yaw: all contacts the real H1 makes.
-    EXPECT_EQ(flags.size(), 7u);
+    EXPECT_EQ(sweep.flags.size(), 7u);
 }
 
 }  // namespace
