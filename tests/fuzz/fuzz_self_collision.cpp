@@ -2,14 +2,18 @@
 // collision primitives of any kind, size and origin, including zero and huge sizes), its
 // SelfCollisionChecker at the zero posture, then check() at postures from the input. Every result
 // must be finite and consistent (colliding == depth > 0 == a named pair); a crash, hang or NaN is a bug.
+// CollisionDistance on the same pairs: finite distances, unit normals, distance = n . (b - a), and
+// a finite Jacobian row for every active pair.
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <string>
 
 #include "formats/format_error.hpp"
+#include "src/collision/collision_distance.hpp"
 #include "src/collision/self_collision.hpp"
 #include "src/robot/forward_kinematics.hpp"
+#include "src/robot/frame_jacobian.hpp"
 
 namespace {
 
@@ -76,6 +80,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* bytes, std::size_t siz
     q[3] = 1.0;
     collision::SelfCollisionChecker checker(model, q, collision::SelfCollisionOptions{in.length() * 0.1});
     robot::RobotData data(model);
+    collision::CollisionDistance distances(checker, collision::CollisionDistanceOptions{0.01 + in.length()});
+    Eigen::RowVectorXd row(model.nv);
     for (int posture = 0; posture < 4; ++posture) {
         for (int i = 7; i < model.nq; ++i) q[i] = in.angle();
         robot::forward_kinematics(model, data, q);
@@ -84,6 +90,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* bytes, std::size_t siz
         if (r.colliding != (r.max_depth_m > 0.0) || r.colliding != !r.link_a.empty()) std::abort();
         if (r.pairs_in_contact < 0 || (r.colliding && r.pairs_in_contact == 0)) std::abort();
         if (r.max_depth_m > 10.0) std::abort();  // deeper than any two of these shapes can overlap
+        robot::compute_joint_jacobians(model, data);
+        for (const collision::PairDistance& p : distances.compute(data)) {
+            if (!std::isfinite(p.distance) || p.distance >= distances.activation_m() || p.distance < -10.0) std::abort();
+            if (std::abs(p.normal.norm() - 1.0) > 1e-9) std::abort();
+            if (std::abs(p.normal.dot(p.point_b - p.point_a) - p.distance) > 1e-9) std::abort();
+            collision::CollisionDistance::jacobian_row(model, data, p, row);
+            if (!row.allFinite()) std::abort();
+        }
     }
     return 0;
 }
