@@ -79,10 +79,13 @@ void shape_distance(const ConvexShape& a, const ConvexShape& b, ShapeDistance& o
         out.point_b = deep.point_b;
         return;
     }
-    // Cores touching and the shapes not overlapping beyond EPA's tolerance: in contact.
-    out.distance = 0.0;
+    // Cores touching and the shapes not overlapping beyond EPA's tolerance (or EPA's tetrahedron
+    // flat): in contact, near 0. Along the centres' line, the points where each shape faces the
+    // other, and the gap between their support planes (a lower bound of the distance) as distance.
     out.normal = fallback_normal(a, b);
-    out.point_a = out.point_b = cores.point_a;
+    out.point_a = support(a, out.normal);
+    out.point_b = support(b, -out.normal);
+    out.distance = out.normal.dot(out.point_b - out.point_a);
 }
 
 CollisionDistance::CollisionDistance(const SelfCollisionChecker& checker, CollisionDistanceOptions options)
