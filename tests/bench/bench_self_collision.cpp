@@ -1,10 +1,12 @@
-// Self-collision check per frame on hrp2 (31 boxes and cylinders, 425 tested link pairs) and the
-// Unitree G1 (24 mesh capsules, 8 spheres, 4 cylinders, 391 pairs): mimic's SelfCollisionChecker
+// Self-collision check per frame on hrp2 (34 boxes and cylinders, 427 tested link pairs) and the
+// Unitree G1 (21 mesh capsules, 3 mesh boxes, 8 spheres, 4 cylinders, 388 pairs): mimic's SelfCollisionChecker
 // against DART 6.12's FCL detector in the same run, on the same 64 postures (random within the limits,
 // blended with the reference posture so about half collide). Both answer yes/no over the same pairs
 // (DART black-lists every pair mimic does not test); mimic also returns the deepest pair and its depth.
 // DART runs its forward kinematics inside collide(), so compare BM_DartCollide with BM_MimicFkAndCheck.
 // On G1 DART collides the real meshes (mimic: their capsules): same question, different shapes.
+// BM_MimicDistances: CollisionDistance (5 cm activation) and every active pair's Jacobian row, on a
+// path through the same postures (20 steps between two), as consecutive IK iterates see them.
 // Run: build/dev/tests/bench_self_collision --benchmark_repetitions=5 --benchmark_report_aggregates_only
 #include <random>
 #include <string>
@@ -12,8 +14,10 @@
 
 #include <benchmark/benchmark.h>
 
+#include "src/collision/collision_distance.hpp"
 #include "src/collision/self_collision.hpp"
 #include "src/robot/forward_kinematics.hpp"
+#include "src/robot/frame_jacobian.hpp"
 #include "tests/test_support.hpp"
 #if defined(MIMIC_HAVE_DART)
 #include "tests/dart_self_collision.hpp"
@@ -112,6 +116,36 @@ void BM_MimicFkAndCheck(benchmark::State& state) {
     state.counters["colliding_fraction"] = static_cast<double>(colliding) / static_cast<double>(state.iterations());
 }
 
+void BM_MimicDistances(benchmark::State& state) {
+    const Robot& r = robot_named(static_cast<int>(state.range(0)));
+    if (!available(state, r)) return;
+    const collision::SelfCollisionChecker checker(r.model, r.reference);
+    collision::CollisionDistance distances(checker, collision::CollisionDistanceOptions{0.05});
+    std::vector<robot::RobotData> datas;
+    for (std::size_t i = 0; i < r.postures.size(); ++i) {
+        const Eigen::VectorXd& from = r.postures[i];
+        const Eigen::VectorXd& to = r.postures[(i + 1) % r.postures.size()];
+        for (int step = 0; step < 20; ++step) {
+            datas.emplace_back(r.model);
+            robot::forward_kinematics(r.model, datas.back(), from + (to - from) * (step / 20.0));
+            robot::compute_joint_jacobians(r.model, datas.back());
+        }
+    }
+    Eigen::MatrixXd rows(static_cast<Eigen::Index>(checker.tested_pairs().size()), r.model.nv);
+    std::size_t k = 0;
+    double active = 0;
+    for (auto _ : state) {
+        Eigen::Index n = 0;
+        for (const collision::PairDistance& p : distances.compute(datas[k]))
+            collision::CollisionDistance::jacobian_row(r.model, datas[k], p, rows.row(n++));
+        active += static_cast<double>(n);
+        benchmark::DoNotOptimize(rows.data());
+        k = (k + 1) % datas.size();
+    }
+    state.SetLabel(label(static_cast<int>(state.range(0))));
+    state.counters["active_pairs"] = active / static_cast<double>(state.iterations());
+}
+
 #if defined(MIMIC_HAVE_DART)
 // Baseline: DART sets the joint positions and collides the skeleton's group, yes/no (no contacts).
 void BM_DartCollide(benchmark::State& state) {
@@ -133,6 +167,7 @@ BENCHMARK(BM_DartCollide)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 BENCHMARK(BM_MimicCheck)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_MimicFkAndCheck)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_MimicDistances)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
