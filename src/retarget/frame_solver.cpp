@@ -12,7 +12,17 @@ namespace mimic::retarget {
 
 namespace {
 
-int count_levels(const TaskStack& stack) { return static_cast<int>(stack.levels.size()); }
+bool avoids(const RobotSetup& setup, const FrameSolverOptions& options) {
+    return options.avoid_self_collision && setup.self_collision && options.collision_rows > 0 && setup.stack.levels.size() > 2;
+}
+
+int count_levels(const RobotSetup& setup, const FrameSolverOptions& options) {
+    return static_cast<int>(setup.stack.levels.size()) + (avoids(setup, options) ? 1 : 0);
+}
+
+int count_rows(const RobotSetup& setup, const FrameSolverOptions& options) {
+    return setup.stack.total_rows(setup.model.num_joints()) + (avoids(setup, options) ? options.collision_rows : 0);
+}
 
 }  // namespace
 
@@ -20,15 +30,15 @@ FrameSolver::FrameSolver(const RobotSetup& setup, const FrameSolverOptions& opti
     : setup_(&setup),
       options_(options),
       data_(setup.model),
-      problem_(setup.model.nv, setup.stack.total_rows(setup.model.num_joints()), count_levels(setup.stack)),
-      solver_(setup.model.nv, setup.stack.total_rows(setup.model.num_joints()), count_levels(setup.stack), options.solver),
+      problem_(setup.model.nv, count_rows(setup, options), count_levels(setup, options)),
+      solver_(setup.model.nv, count_rows(setup, options), count_levels(setup, options), options.solver),
       no_speed_limit_(Eigen::VectorXd::Constant(setup.model.num_joints(), std::numeric_limits<double>::infinity())),
       step_limit_(Eigen::VectorXd::Constant(setup.model.num_joints(), options.max_step > 0 ? options.max_step : std::numeric_limits<double>::infinity())),
       joint_velocity_(Eigen::VectorXd::Zero(setup.model.num_joints())),
       q_before_(setup.model.nq),
       frame_motion_(Eigen::VectorXd::Zero(setup.model.nv)),
-      level_error_(Eigen::VectorXd::Zero(count_levels(setup.stack))),
-      previous_level_error_(Eigen::VectorXd::Zero(count_levels(setup.stack))) {
+      level_error_(Eigen::VectorXd::Zero(count_levels(setup, options))),
+      previous_level_error_(Eigen::VectorXd::Zero(count_levels(setup, options))) {
     const auto& m = setup.model;
     const auto& map = setup.map;
     for (const int wrist_frame : {setup.left_wrist_frame, setup.right_wrist_frame}) {
@@ -90,6 +100,18 @@ FrameSolver::FrameSolver(const RobotSetup& setup, const FrameSolverOptions& opti
         }
         level_rows_.push_back(row);
         ++level;
+    }
+    if (avoids(setup, options_)) {
+        // The collision level goes right below the first two (the feet, the CoM): every later level
+        // moves down. Above the CoM it moved the CoM 2.3 mm on cmu_02_05 (0.34 below it).
+        collision_level_ = 2;
+        for (Slot& s : slots_)
+            if (s.level >= collision_level_) ++s.level;
+        if (com_level_ >= collision_level_) ++com_level_;
+        level_rows_.insert(level_rows_.begin() + collision_level_, options_.collision_rows);
+        distance_ = std::make_unique<collision::CollisionDistance>(
+            *setup.self_collision, collision::CollisionDistanceOptions{options_.collision_margin_m + 0.04});
+        closest_.reserve(distance_->collision_model().links.size() * distance_->collision_model().links.size());
     }
 }
 
@@ -163,7 +185,37 @@ double FrameSolver::fill(const Eigen::VectorXd& q) {
         if (s.weights.size() == d) problem_.weights(s.level).segment(s.first_row, d) = s.weights;
         else if (s.weight != 1.0) problem_.weights(s.level).segment(s.first_row, d).setConstant(s.weight);
     }
+    if (distance_) {
+        fill_collision_rows();
+        const double e = problem_.target(collision_level_).cwiseAbs().maxCoeff();
+        worst = std::max(worst, e);
+        level_error_[collision_level_] = e;
+    }
     return worst;
+}
+
+// The pairs closer than the margin, the closest first, one row each; unused rows weigh nothing.
+void FrameSolver::fill_collision_rows() {
+    const auto& pairs = distance_->compute(data_);
+    closest_.clear();
+    for (const auto& p : pairs)
+        if (p.distance < options_.collision_margin_m) closest_.push_back(&p);
+    std::sort(closest_.begin(), closest_.end(), [](const auto* a, const auto* b) { return a->distance < b->distance; });
+    const int rows = options_.collision_rows;
+    auto jac = problem_.jacobian(collision_level_);
+    auto target = problem_.target(collision_level_);
+    auto weights = problem_.weights(collision_level_);
+    for (int r = 0; r < rows; ++r) {
+        if (r < int(closest_.size())) {
+            collision::CollisionDistance::jacobian_row(setup_->model, data_, *closest_[std::size_t(r)], jac.row(r));
+            target[r] = options_.collision_margin_m - closest_[std::size_t(r)]->distance;
+            weights[r] = 1.0;
+        } else {
+            jac.row(r).setZero();
+            target[r] = 0.0;
+            weights[r] = 0.0;
+        }
+    }
 }
 
 FrameSolveStats FrameSolver::solve(const FrameTargets& targets, double dt, Eigen::VectorXd& q, int max_iterations,

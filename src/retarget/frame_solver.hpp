@@ -29,6 +29,7 @@
 
 #include <Eigen/Core>
 
+#include "src/collision/collision_distance.hpp"
 #include "src/ik/prioritized_solver.hpp"
 #include "src/ik/task_level.hpp"
 #include "src/ik/tasks.hpp"
@@ -83,6 +84,17 @@ struct FrameSolverOptions {
     // (what the metrics score) are not changed. Off by default for robots (measured in
     // docs/retarget.md); the character validation turns it on.
     bool limit_wrist_reach = false;
+    // Self-collision avoidance (issue 15 item 3; off by default, measured in docs/retarget.md): a
+    // level right below the first two (the feet and the CoM) keeps every tested link pair of the
+    // robot's collision proxies (RobotSetup::self_collision, src/collision/collision_distance.hpp)
+    // at least `collision_margin_m` apart. Each pair closer than the margin gets a row
+    // n^T (J_b - J_a) dq = margin - d (Kanoun, Lamiraux & Wieber 2011's distance rows, taken as
+    // equalities while violated: the solver has no general inequalities), so the levels below
+    // cannot push it further in, and the next iteration pushes it back out. At most
+    // `collision_rows` pairs, the closest first.
+    bool avoid_self_collision = false;
+    double collision_margin_m = 0.02;
+    int collision_rows = 12;
 
     double reach_blend_m = 0.02;
 };
@@ -161,6 +173,12 @@ private:
     Eigen::VectorXd level_error_, previous_level_error_;
     std::vector<int> arm_columns_;  // velocity indices of the arm joints (shoulder to wrist, both arms)
     int com_level_ = -1;
+    // Self-collision avoidance: the distances (empty when off or the robot has no proxies), its
+    // level, and the pairs of the last fill sorted by distance.
+    std::unique_ptr<collision::CollisionDistance> distance_;
+    int collision_level_ = -1;
+    std::vector<const collision::PairDistance*> closest_;
+    void fill_collision_rows();
 };
 
 }  // namespace mimic::retarget

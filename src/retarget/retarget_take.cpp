@@ -413,6 +413,7 @@ nlohmann::json provenance(const std::string& input, const RobotSetup& s, const R
               {"ik_tolerance", o.ik.tolerance},
               {"ik_max_acceleration", o.ik.max_acceleration},
               {"ik_robot_acceleration_bound", o.ik.robot_acceleration_bound},
+              {"ik_avoid_self_collision", o.ik.avoid_self_collision},
               {"align_head", o.align_head}}}};
 }
 
