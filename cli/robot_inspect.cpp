@@ -9,6 +9,7 @@
 #include <memory>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -21,6 +22,7 @@
 #include "src/robot/robot_map.hpp"
 #include "src/robot/robot_map_guess.hpp"
 #include "src/robot/robot_model.hpp"
+#include "src/robot/urdf_validity.hpp"
 
 namespace mimic::cli {
 
@@ -50,6 +52,18 @@ Inspection inspect_robot(const std::string& robot, const std::string& map_file) 
         if (!std::filesystem::exists(builtin_map))
             throw FormatError(robot, "not a URDF file nor a built-in robot (built-in: hrp2)");
         in.urdf_path = robot_map_urdf_path(read_robot_map(builtin_map));
+        // g1 and h1: maps written for Unitree's files, which the repository does not hold.
+        if (!std::filesystem::exists(in.urdf_path))
+            throw FormatError(robot, "only the map is built in: the robot's URDF " +
+                                         std::filesystem::path(in.urdf_path).filename().string() +
+                                         " is not shipped with mimic; give that file (it gets the " + robot +
+                                         " map from its name)");
+    }
+    // A broken file is refused like everywhere else, but with every problem listed, not only the
+    // first: the user fixes them in one pass.
+    if (const std::vector<std::string> problems = urdf_file_problems(in.urdf_path); !problems.empty()) {
+        for (const std::string& p : problems) std::cerr << "mimic: error: " << FormatError(in.urdf_path, p).what() << "\n";
+        throw ExitStatus{2};
     }
     UrdfOptions options;
     options.package_paths.push_back(std::filesystem::path(in.urdf_path).parent_path().parent_path().string());
@@ -75,6 +89,7 @@ Inspection inspect_robot(const std::string& robot, const std::string& map_file) 
         if (!fixed_frame) in.suspicious.push_back(w);
     }
     for (const auto& j : in.model.joints) {
+        // lower > upper never gets here (urdf_validity refuses it); lower == upper is a locked joint.
         if (j.type != "continuous" && !(j.upper > j.lower)) in.suspicious.push_back("joint " + j.name + ": zero-width range");
         if (!(j.velocity > 0)) in.suspicious.push_back("joint " + j.name + ": no velocity limit");
         if (!(j.effort > 0)) in.suspicious.push_back("joint " + j.name + ": no effort limit");

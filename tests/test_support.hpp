@@ -3,6 +3,7 @@
 
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -24,6 +25,10 @@ std::string temp_dir(const std::string& tag);
 std::string slurp(const std::string& path);
 // Runs a shell command, returns its exit status and fills `output` with stdout+stderr.
 int run_command(const std::string& command, std::string* output = nullptr);
+// `text` in single quotes, for a shell command line (the test paths hold no quote).
+std::string quoted(const std::string& text);
+// The names in a folder, sorted.
+std::vector<std::string> folder_entries(const std::string& dir);
 
 }  // namespace mimic::test
 

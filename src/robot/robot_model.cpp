@@ -19,6 +19,7 @@
 
 #include "formats/format_error.hpp"
 #include "src/robot/urdf_joint_order.hpp"
+#include "src/robot/urdf_validity.hpp"
 
 namespace mimic::robot {
 namespace {
@@ -46,13 +47,27 @@ SE3 to_se3(const urdf::Pose& pose) {
     return m;
 }
 
-// Collects urdfdom's error messages while it parses (it reports them through console_bridge only).
+// Collects urdfdom's error messages while it parses (it reports them through console_bridge only),
+// on one line: the first says what ("Unable to parse component [nan]"), the next where ("... for
+// joint [KNEE]").
 class CaptureErrors : public console_bridge::OutputHandler {
 public:
     void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
-        if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR && first_error.empty()) first_error = text;
+        if (level < console_bridge::CONSOLE_BRIDGE_LOG_ERROR) return;
+        std::string line = text;
+        while (!line.empty() && (line.back() == '\n' || line.back() == '.' || line.back() == ' ')) line.pop_back();
+        for (char& c : line)
+            if (c == '\n') c = ' ';
+        if (!line.empty()) errors += (errors.empty() ? "" : "; ") + line;
     }
-    std::string first_error;
+    std::string errors;
+};
+
+struct ParsedUrdf {
+    urdf::ModelInterfaceSharedPtr model;
+    // What urdfdom logged although it returned a model: it drops an <inertial> it cannot read
+    // (mass "nan" leaves a massless link) and goes on, which must not pass silently.
+    std::string dropped;
 };
 
 // Offset of the first byte that is a NUL or not part of a complete UTF-8 sequence; npos if none.
@@ -77,7 +92,7 @@ std::size_t first_invalid_utf8(const std::string& text) {
     return std::string::npos;
 }
 
-urdf::ModelInterfaceSharedPtr parse_urdf(const std::string& xml, const std::string& source) {
+ParsedUrdf parse_urdf(const std::string& xml, const std::string& source) {
     if (const std::size_t bad = first_invalid_utf8(xml); bad != std::string::npos)
         throw FormatError(source, "not UTF-8 text (byte " + std::to_string(bad) + ")");
     // console_bridge's handler is process-global: serialize parses that swap it.
@@ -85,21 +100,34 @@ urdf::ModelInterfaceSharedPtr parse_urdf(const std::string& xml, const std::stri
     const std::lock_guard<std::mutex> lock(parse_mutex);
     CaptureErrors capture;
     console_bridge::useOutputHandler(&capture);
-    urdf::ModelInterfaceSharedPtr model;
+    ParsedUrdf parsed;
     try {
-        model = urdf::parseURDF(xml);
+        parsed.model = urdf::parseURDF(xml);
     } catch (const std::exception& e) {
-        capture.first_error = e.what();
+        capture.log(e.what(), console_bridge::CONSOLE_BRIDGE_LOG_ERROR, "", 0);
     }
     console_bridge::restorePreviousOutputHandler();
-    if (!model) {
-        std::string why = capture.first_error.empty() ? "not a valid URDF" : capture.first_error;
-        while (!why.empty() && (why.back() == '\n' || why.back() == '.')) why.pop_back();
-        for (char& c : why)
-            if (c == '\n') c = ' ';
-        throw FormatError(source, "URDF parse error: " + why);
-    }
-    return model;
+    if (!parsed.model)
+        throw FormatError(source, "URDF parse error: " + (capture.errors.empty() ? "not a valid URDF" : capture.errors));
+    parsed.dropped = capture.errors;
+    return parsed;
+}
+
+// Everything wrong with a parsed file that urdfdom let through, for urdf_problems and the loader.
+std::vector<std::string> problems_of(const ParsedUrdf& parsed) {
+    std::vector<std::string> problems;
+    if (!parsed.dropped.empty()) problems.push_back("URDF parse error: " + parsed.dropped);
+    for (std::string& p : physical_problems(*parsed.model)) problems.push_back(std::move(p));
+    return problems;
+}
+
+std::string read_urdf_text(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw FormatError(path, "cannot open URDF file");
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (in.bad()) throw FormatError(path, "cannot read URDF file");
+    return text.str();
 }
 
 class TreeBuilder {
@@ -415,7 +443,13 @@ int RobotModel::joint_index(const std::string& joint_name) const {
 
 RobotModel load_urdf_string(const std::string& xml, const std::string& source, const std::string& base_dir,
                             const UrdfOptions& options) {
-    const urdf::ModelInterfaceSharedPtr urdf = parse_urdf(xml, source);
+    const ParsedUrdf parsed = parse_urdf(xml, source);
+    if (const std::vector<std::string> problems = problems_of(parsed); !problems.empty())
+        throw FormatError(source, problems.front() +
+                                      (problems.size() == 1 ? std::string()
+                                                            : " (and " + std::to_string(problems.size() - 1) +
+                                                                  " more problems: mimic robot inspect lists them)"));
+    const urdf::ModelInterface* urdf = parsed.model.get();
     RobotModel model;
     model.name = urdf->getName();
     model.source = source;
@@ -425,13 +459,14 @@ RobotModel load_urdf_string(const std::string& xml, const std::string& source, c
 }
 
 RobotModel load_urdf_file(const std::string& path, const UrdfOptions& options) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw FormatError(path, "cannot open URDF file");
-    std::ostringstream text;
-    text << in.rdbuf();
-    if (in.bad()) throw FormatError(path, "cannot read URDF file");
     const fs::path dir = fs::path(path).parent_path();
-    return load_urdf_string(text.str(), path, dir.empty() ? "." : dir.string(), options);
+    return load_urdf_string(read_urdf_text(path), path, dir.empty() ? "." : dir.string(), options);
 }
+
+std::vector<std::string> urdf_problems(const std::string& xml, const std::string& source) {
+    return problems_of(parse_urdf(xml, source));
+}
+
+std::vector<std::string> urdf_file_problems(const std::string& path) { return urdf_problems(read_urdf_text(path), path); }
 
 }  // namespace mimic::robot

@@ -1,6 +1,10 @@
 // Fuzz target: URDF text -> RobotModel, then the whole per-frame path at a configuration derived
-// from the input. Any input either throws FormatError or gives a model whose kinematics and
-// dynamics are finite; a crash, hang, other exception or NaN is a bug.
+// from the input. Any input either throws FormatError or gives a model that is physically valid
+// (ranges in order, no negative limit or mass: src/robot/urdf_validity.hpp) and whose kinematics
+// and dynamics are finite; a crash, hang, other exception, NaN or invalid model is a bug. The
+// corpus seeds one file per refused mutation (inverted limits, a zero axis, a negative mass or
+// velocity, inertias that are not positive definite or break the triangle inequality, a NaN mass
+// urdfdom drops) and a locked joint that must load, so the fuzzer starts at the line drawn.
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -18,6 +22,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* bytes, std::size_t siz
     } catch (const mimic::FormatError&) {
         return 0;
     }
+    for (const auto& j : model.joints)
+        if (j.lower > j.upper || j.velocity < 0 || j.effort < 0) std::abort();
+    for (const auto& body : model.bodies)
+        if (!(body.inertia.mass >= 0)) std::abort();
     if (model.num_bodies() > 500) return 0;  // keep each run short
     RobotData data(model);
     Eigen::VectorXd q = neutral_configuration(model);
