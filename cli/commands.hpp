@@ -2,6 +2,8 @@
 // them and turns errors into exit status 2 with a one-line message.
 #pragma once
 
+#include <string>
+
 #include <CLI/CLI.hpp>
 
 namespace mimic::cli {
@@ -14,6 +16,12 @@ void add_synth_markers_command(CLI::App& app);
 void add_retarget_command(CLI::App& app);
 void add_validate_character_command(CLI::App& app);
 void add_batch_command(CLI::App& app);
+
+// --markerset's help, the same on every command that reads markers: where a lab's own profile's
+// format is described.
+inline const std::string kMarkerSetHelp =
+    "built-in name (cmu41, plug_in_gait, opensim_tutorial) or a profile JSON file (format: docs/hn-model.md, "
+    "\"Marker-set profiles\"; samples/markersets/cmu41.json is one)";
 
 // Thrown by a command that finished but must exit with a status other than 0 (batch: 3 when some
 // takes failed); main returns `status` without printing anything.

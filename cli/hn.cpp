@@ -28,8 +28,7 @@ void add_hn_command(CLI::App& app) {
     cmd->add_option("FILE", a->file, "marker take (C3D, TRC) or skeleton take (BVH, FBX)")->required();
     cmd->add_option("-o,--output", a->output, "output file: .csv or .json")->required();
     cmd->add_option("--markerset", a->marker_set,
-                    "marker-set profile: built-in name (cmu41, plug_in_gait, opensim_tutorial) or a JSON file; "
-                    "default: chosen from the labels");
+                    "marker set: " + kMarkerSetHelp + "; default: chosen from the labels");
     cmd->add_option("--height", a->height, "scale positions to this height in metres (e.g. 1.539 for HRP-2); "
                                            "default: the performer's own size")
         ->check(CLI::Range(0.0, 5.0));

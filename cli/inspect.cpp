@@ -268,8 +268,8 @@ void add_inspect_command(CLI::App& app) {
     auto marker_set = std::make_shared<std::string>();
     cmd->add_flag("--json", *json, "print one JSON object instead of text");
     cmd->add_option("--markerset", *marker_set,
-                    "marker set whose segments are checked for rigidity: a built-in name (cmu41, plug_in_gait, "
-                    "opensim_tutorial) or a profile JSON file; default: the one the labels match");
+                    "marker set whose segments are checked for rigidity: " + kMarkerSetHelp +
+                    "; default: the one the labels match");
     cmd->footer("Example: mimic inspect take.c3d --json > take.json");
     cmd->callback([file, json, marker_set] {
         // Build the whole answer before printing anything, so an error leaves no partial output.

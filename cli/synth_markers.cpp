@@ -33,7 +33,8 @@ void add_synth_markers_command(CLI::App& app) {
     auto a = std::make_shared<Args>();
     cmd->add_option("TAKE", a->file, "skeleton take: BVH or FBX")->required();
     cmd->add_option("-o,--output", a->output, "output file: .trc (mm) or .c3d (mm, float)")->required();
-    cmd->add_option("--markerset", a->marker_set, "marker set with a placement: cmu41 (default) or a profile JSON file");
+    cmd->add_option("--markerset", a->marker_set, "marker set with a placement: cmu41 (default), plug_in_gait, opensim_tutorial, or a profile JSON file "
+                    "with a \"placement\" (format: docs/hn-model.md, \"Virtual markers\")");
     cmd->add_option("--skeleton", a->skeleton, "skeleton map: cmu_bvh or a JSON file; default: chosen from the joint names");
     cmd->add_option("--noise-mm", a->noise_mm, "Gaussian noise, standard deviation per coordinate in mm")
         ->check(CLI::Range(0.0, 100.0));

@@ -3,9 +3,12 @@
 // quality of the thesis's table 4.1 (issue 5's must-show list).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
+#include <string>
 
 #include <nlohmann/json.hpp>
 
@@ -55,6 +58,43 @@ TakeRun run(const std::string& take, const RobotSetup& setup, const std::string&
     return r;
 }
 
+// Issue 16: a ZMP margin only where the ZMP is defined (the feet carry a tenth of the weight).
+// tracking.csv leaves the ZMP cells empty on the frames left out, exactly frames_unloaded of
+// them, and the margins it shows are never below metrics.json's min_margin_m (null when no frame
+// has a ZMP). Before, those frames showed 0 (a ZMP on the polygon's edge).
+void expect_zmp_only_where_defined(const TakeRun& r) {
+    std::ifstream csv(r.dir / "tracking.csv");
+    std::string line;
+    ASSERT_TRUE(std::getline(csv, line));
+    ASSERT_TRUE(line.ends_with(",zmp_x,zmp_y,zmp_margin_m")) << line;
+    int left_out = 0, shown = 0;
+    double lowest = std::numeric_limits<double>::infinity();
+    while (std::getline(csv, line)) {
+        if (line.ends_with(",,,")) {
+            ++left_out;
+            continue;
+        }
+        ++shown;
+        lowest = std::min(lowest, std::stod(line.substr(line.rfind(',') + 1)));
+    }
+    const auto& zmp = r.metrics["zmp"];
+    EXPECT_EQ(left_out, zmp["frames_unloaded"].get<int>());
+    EXPECT_EQ(shown, zmp["frames_defined"].get<int>());
+    if (shown == 0) {
+        EXPECT_TRUE(zmp["min_margin_m"].is_null());
+        EXPECT_TRUE(zmp["median_margin_m"].is_null());
+    } else {
+        // tracking.csv prints 6 significant digits.
+        EXPECT_NEAR(lowest, zmp["min_margin_m"].get<double>(), 1e-5 * (1 + std::abs(lowest)));
+        EXPECT_GE(zmp["median_margin_m"].get<double>(), zmp["min_margin_m"].get<double>());
+    }
+    if (left_out > 0) {
+        EXPECT_NE(test::slurp((r.dir / "report.md").string())
+                      .find("; " + std::to_string(left_out) + " frames left out (no ZMP, no margin)"),
+                  std::string::npos);
+    }
+}
+
 void expect_files_and_no_nan(const TakeRun& r, const RobotSetup& setup) {
     for (const char* f : {"motion.csv", "motion.json", "targets.csv", "metrics.json", "report.md"})
         EXPECT_TRUE(fs::exists(r.dir / f)) << f;
@@ -69,6 +109,7 @@ void expect_files_and_no_nan(const TakeRun& r, const RobotSetup& setup) {
     EXPECT_EQ(r.metrics["violations"]["joint_position"], 0);
     EXPECT_EQ(r.metrics["violations"]["joint_velocity"], 0);
     EXPECT_EQ(r.metrics["ik"]["non_finite_frames"], 0);
+    expect_zmp_only_where_defined(r);
 }
 
 double rms(const TakeRun& r, const char* key) {
@@ -117,6 +158,11 @@ TEST(RetargetTake, Cmu0205OnHrp2) {
     const int defined = r.metrics["zmp"]["frames_defined"].get<int>(), unloaded = r.metrics["zmp"]["frames_unloaded"].get<int>();
     EXPECT_EQ(defined + unloaded, 1854);
     EXPECT_GT(unloaded, 0);
+    // The worst loaded frames are metres outside (measured -5.6 m, at 10-20 % of the weight; the
+    // joints chatter at their velocity limits), the typical one is not: median measured 37 mm.
+    const double median = r.metrics["zmp"]["median_margin_m"].get<double>();
+    EXPECT_GT(median, -0.05);
+    EXPECT_LT(median, 0.1);
 }
 
 // A standing (static) trial: the slowest take, where the feet-fixed method should track closely.

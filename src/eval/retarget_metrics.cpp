@@ -64,7 +64,9 @@ json metrics_to_json(const RetargetMetrics& m) {
                        {"worst_velocity_ratio", m.violations.worst_velocity_ratio},
                        {"frames_at_velocity_limit", m.violations.frames_at_velocity_limit}};
     j["zmp"] = {{"inside_support_fraction", m.zmp_inside_fraction()},
-                {"min_margin_m", m.zmp_min_margin_m},
+                // null when no frame has a ZMP: 0 would read as "on the edge".
+                {"min_margin_m", m.zmp_frames > 0 ? json(m.zmp_min_margin_m) : json(nullptr)},
+                {"median_margin_m", m.zmp_frames > 0 ? json(m.zmp_median_margin_m) : json(nullptr)},
                 {"worst_frame", m.zmp_worst_frame},
                 {"frames_defined", m.zmp_frames},
                 {"frames_unloaded", m.zmp_unloaded_frames}};

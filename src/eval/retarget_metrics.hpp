@@ -45,6 +45,10 @@ struct RetargetMetrics {
     int zmp_inside_frames = 0;
     double zmp_min_margin_m = 0;  // signed distance to the support polygon edge, worst frame
     int zmp_worst_frame = -1;
+    // The median margin: on a take whose joints run at their velocity limits the worst frames lie
+    // metres outside even with the feet loaded (the finite-difference accelerations are huge), so
+    // the minimum alone does not say how the take balances.
+    double zmp_median_margin_m = 0;
     SelfCollisionCount self_collisions;
     FeetFixedCheck feet_fixed;    // does the take suit feet-fixed retargeting, and if not why
 

@@ -79,12 +79,18 @@ std::string retarget_report_markdown(const eval::RetargetMetrics& m, const retar
       << num(m.violations.worst_position_excess, "%.2e") << ")\n";
     o << "- joint velocity violations: " << m.violations.joint_velocity << " joint-frames (fastest "
       << num(100.0 * m.violations.worst_velocity_ratio, "%.1f") << "% of its limit)\n";
-    o << "- multi-body ZMP inside the support polygon: " << num(100.0 * m.zmp_inside_fraction(), "%.1f")
-      << "% of " << m.zmp_frames << " frames; smallest margin " << mm(m.zmp_min_margin_m) << " mm";
-    if (m.zmp_worst_frame >= 0) o << " at frame " << m.zmp_worst_frame;
+    if (m.zmp_frames > 0) {
+        o << "- multi-body ZMP inside the support polygon: " << num(100.0 * m.zmp_inside_fraction(), "%.1f")
+          << "% of " << m.zmp_frames << " frames; smallest margin " << mm(m.zmp_min_margin_m) << " mm";
+        if (m.zmp_worst_frame >= 0) o << " at frame " << m.zmp_worst_frame;
+        o << ", median " << mm(m.zmp_median_margin_m) << " mm";
+    } else {
+        o << "- multi-body ZMP: defined on no frame";
+    }
     if (m.zmp_unloaded_frames > 0)
-        o << "; not defined on " << m.zmp_unloaded_frames
-          << " frames where the vertical ground force is under 10% of the weight (the motion would lift the feet off)";
+        o << "; " << m.zmp_unloaded_frames
+          << " frames left out (no ZMP, no margin): the vertical ground force is under 10% of the weight there "
+             "(the motion would lift the feet off)";
     o << "\n- self-collisions: "
       << (m.self_collisions.checked ? std::to_string(m.self_collisions.frames) + " frames" : std::string("not checked"))
       << "\n";

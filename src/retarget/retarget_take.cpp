@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <limits>
 #include <optional>
 
 #include <nlohmann/json.hpp>
@@ -88,13 +90,16 @@ struct Solved {
     std::vector<char> left_beyond_length, right_beyond_length;  // the target is further than the arm's length
     std::vector<double> ik_us;
     std::vector<int> iterations;
-    std::vector<Eigen::Vector2d> zmp;    // per frame; NaN-free: frames without a ZMP hold (0, 0)
-    std::vector<double> zmp_margin;      // signed distance to the support polygon; 0 when undefined
+    std::vector<Eigen::Vector2d> zmp;    // per frame; frames without a ZMP hold (0, 0), never read
+    // Signed distance to the support polygon; NaN where the ZMP is left out (the feet unloaded,
+    // dynamics_metrics), so that no file shows a margin for it.
+    std::vector<double> zmp_margin;
 };
 
 // tracking.csv: per frame, the stance, the task errors (m, deg), the solver's iterations, whether
 // each wrist target is within reach, and the multi-body ZMP with its margin: the data behind the
-// RMS figures, for plots.
+// RMS figures, for plots. The ZMP cells are empty on frames whose ZMP is left out (the feet
+// unloaded): a number there, even 0, would read as a margin.
 void write_tracking_csv(const Solved& solved, double rate_hz, const std::string& path) {
     write_file_atomically(path, [&](std::ostream& out) {
         out.imbue(std::locale::classic());
@@ -114,8 +119,9 @@ void write_tracking_csv(const Solved& solved, double rate_hz, const std::string&
                 << eval::rotation_angle_deg(t.left_wrist.R, r.left_wrist.R) << ','
                 << eval::rotation_angle_deg(t.right_wrist.R, r.right_wrist.R) << ',' << angle(t.chest, r.chest) << ','
                 << angle(t.waist, r.waist) << ',' << angle(t.head, r.head) << ',' << solved.iterations[i] << ','
-                << int(solved.left_reachable[i]) << ',' << int(solved.right_reachable[i]) << ',' << solved.zmp[i].x()
-                << ',' << solved.zmp[i].y() << ',' << solved.zmp_margin[i] << '\n';
+                << int(solved.left_reachable[i]) << ',' << int(solved.right_reachable[i]) << ',';
+            if (std::isnan(solved.zmp_margin[i])) out << ",,\n";
+            else out << solved.zmp[i].x() << ',' << solved.zmp[i].y() << ',' << solved.zmp_margin[i] << '\n';
         }
     });
 }
@@ -171,7 +177,7 @@ void dynamics_metrics(const RobotSetup& s, Solved& solved, double dt, const Reta
     robot::RobotData data(s.model);
     m.zmp_min_margin_m = std::numeric_limits<double>::infinity();
     solved.zmp.assign(std::size_t(solved.q.cols()), Eigen::Vector2d::Zero());
-    solved.zmp_margin.assign(std::size_t(solved.q.cols()), 0.0);
+    solved.zmp_margin.assign(std::size_t(solved.q.cols()), std::numeric_limits<double>::quiet_NaN());
     // A ZMP needs the feet loaded: below a tenth of the weight the division by f_z puts it metres
     // away (cmu_02_05 on G1: -251 m), which measures the unloading, not the balance.
     const double min_normal_force = 0.1 * s.model.total_mass * s.model.gravity.norm();
@@ -191,6 +197,10 @@ void dynamics_metrics(const RobotSetup& s, Solved& solved, double dt, const Reta
         if (margin < m.zmp_min_margin_m) m.zmp_min_margin_m = margin, m.zmp_worst_frame = int(i);
     }
     if (m.zmp_frames == 0) m.zmp_min_margin_m = 0;
+    std::vector<double> margins;
+    for (const double margin : solved.zmp_margin)
+        if (!std::isnan(margin)) margins.push_back(margin);
+    m.zmp_median_margin_m = percentile(margins, 0.5);
     std::function<bool(int)> colliding;
     std::optional<collision::SelfCollisionChecker> checker;
     eval::SelfCollisionCount deepest;

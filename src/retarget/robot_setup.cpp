@@ -168,8 +168,9 @@ void load_model_and_map(RobotSetup& s, const std::string& robot, const std::stri
         const RobotMap builtin = builtin_robot_map(robot);  // FormatError for an unknown name
         s.urdf = "samples/robots/" + builtin.urdf;
         if (!embedded_sample("robots/" + builtin.urdf, text))
-            throw FormatError(robot, "the built-in robot's map names " + builtin.urdf +
-                                         ", which is not built in: give its URDF file instead");
+            throw FormatError(robot, "only the map is built in: the robot's URDF " + builtin.urdf +
+                                         " is not shipped with mimic; give that file as --robot (it gets the " + robot +
+                                         " map from its name)");
         s.model = robot::load_urdf_string(std::string(text), s.urdf);
         summary = parse_urdf_summary(std::string(text), s.urdf);
         map_name = robot;
