@@ -16,6 +16,7 @@
 
 #include "cli/cleaning_args.hpp"
 #include "cli/commands.hpp"
+#include "formats/output_folder.hpp"
 #include "src/batch/batch_engine.hpp"
 #include "src/batch/clean_job.hpp"
 #include "src/batch/hn_job.hpp"
@@ -29,7 +30,7 @@ struct BatchArgs {
     std::vector<std::string> inputs;
     std::string output, job = "retarget", robot, map, stack, marker_set, shard;
     unsigned jobs = 0;
-    bool resume = false, quiet = false;
+    bool resume = false, quiet = false, overwrite = false;
     CleaningArgs cleaning;
 };
 
@@ -43,7 +44,7 @@ struct JobEntry {
 const std::vector<JobEntry>& job_entries() {
     static const std::vector<JobEntry> entries{
         {"retarget", [](const BatchArgs& a) {
-             if (a.robot.empty()) throw std::invalid_argument("--do retarget needs --robot (hrp2, g1, h1 or a URDF)");
+             if (a.robot.empty()) throw std::invalid_argument("--do retarget needs --robot (hrp2 or a URDF file)");
              retarget::RetargetOptions options;
              options.human.marker_set = a.marker_set;
              apply_cleaning_args(a.cleaning, options.human.cleaning);
@@ -79,6 +80,10 @@ batch::BatchJob make_job(const BatchArgs& a) {
 
 int run(const BatchArgs& a) {
     const batch::Shard shard = a.shard.empty() ? batch::Shard{} : batch::parse_shard(a.shard);
+    const OutputFolderClaim claim = claim_output_folder(a.output, batch::batch_output_kind(), a.overwrite);
+    // --resume into its own earlier output replaces nothing it can keep: the final line says what was kept.
+    if (!a.quiet && !claim.note.empty() && !(claim.earlier_output && a.resume))
+        std::cerr << "mimic batch: " << claim.note << "\n";
     const batch::BatchJob job = make_job(a);
     const auto all = batch::collect_takes(a.inputs, job.accepts, a.output);
     if (all.empty()) throw std::invalid_argument("no takes found in the inputs for the " + job.name + " job");
@@ -125,18 +130,26 @@ void add_batch_command(CLI::App& app) {
     auto* cmd = app.add_subcommand("batch", "Run a job over many takes: threads, cluster shards, resume, summary CSV");
     auto a = std::make_shared<BatchArgs>();
     cmd->add_option("INPUT", a->inputs, "take files, or folders searched recursively")->required();
-    cmd->add_option("-o,--output", a->output, "output folder: one folder per take and summary.csv")->required();
+    cmd->add_option("-o,--output", a->output,
+                    "output folder: one folder per take and summary.csv; an earlier batch output there is written "
+                    "into (--resume keeps its finished takes), any other non-empty folder refused")
+        ->required();
     cmd->add_option("--do", a->job, "the job per take: retarget (mimic retarget's outputs), hn (the Humanoid Normalized model) or clean "
                     "(cleaned.c3d and cleaning.json, as mimic clean)")
         ->capture_default_str();
-    cmd->add_option("--robot", a->robot, "robot: built-in name (hrp2, g1, h1) or a URDF (retarget); hn: a name or map file, to scale to its height");
+    cmd->add_option("--robot", a->robot, "retarget: built-in hrp2 or a URDF file (Unitree's g1_29dof_rev_1_0.urdf and h1.urdf, not shipped, get "
+                    "their built-in maps from the file name); hn: hrp2, g1, h1 (built-in maps) or a map file, to scale to "
+                    "its height");
     cmd->add_option("--map", a->map, "retarget: robot map JSON (default: built-in, or guessed from the URDF)");
-    cmd->add_option("--stack", a->stack, "retarget: task stack, built-in name or JSON file (default: feet_fixed)");
-    cmd->add_option("--markerset", a->marker_set, "marker-set profile for every take (default: chosen per take)");
+    cmd->add_option("--stack", a->stack, "retarget: task stack, built-in feet_fixed (the default), thesis_8_levels or character, or a JSON file");
+    cmd->add_option("--markerset", a->marker_set, "marker set for every take: " + kMarkerSetHelp + "; default: chosen per take");
     cmd->add_option("-j,--jobs", a->jobs, "worker threads (default: the machine's hardware threads)")
         ->check(CLI::Range(1u, 4096u));
     cmd->add_option("--shard", a->shard, "I/N: do only takes k with k mod N == I (0-based; for job arrays)");
     cmd->add_flag("--resume", a->resume, "keep the take folders a previous run finished");
+    cmd->add_flag("--overwrite", a->overwrite,
+                  "write into an output folder that holds entries mimic did not write (a take's folder of the same "
+                  "name is replaced, the others kept); without it such a folder is refused");
     cmd->add_flag("-q,--quiet", a->quiet, "no progress or summary on stderr");
     add_cleaning_options(*cmd, a->cleaning);
     cmd->footer("Exit status: 0 all takes ok, 3 some failed (see summary.csv), 2 the command was refused.\n"

@@ -7,6 +7,7 @@
 
 #include "cli/cleaning_args.hpp"
 #include "cli/commands.hpp"
+#include "formats/output_folder.hpp"
 #include "formats/staged_directory.hpp"
 #include "src/retarget/retarget_take.hpp"
 
@@ -33,12 +34,23 @@ void print_summary(const retarget::RetargetSummary& s, const std::string& dir) {
                   1e3 * m.worst_com_m, 1e3 * m.worst_head_m, 1e3 * m.worst_left_wrist_m, 1e3 * m.worst_right_wrist_m,
                   m.left_wrist.unreachable.norm.count(), m.right_wrist.unreachable.norm.count());
     std::cout << line;
-    std::snprintf(line, sizeof line,
-                  "  violations: joint position %d, joint velocity %d; ZMP inside the support polygon %.1f%% "
-                  "of %d frames (min margin %.1f mm), %d frames with the feet unloaded\n",
-                  m.violations.joint_position, m.violations.joint_velocity, 100.0 * m.zmp_inside_fraction(), m.zmp_frames,
-                  1e3 * m.zmp_min_margin_m, m.zmp_unloaded_frames);
+    std::snprintf(line, sizeof line, "  violations: joint position %d, joint velocity %d; ", m.violations.joint_position,
+                  m.violations.joint_velocity);
     std::cout << line;
+    // The ZMP and its margin only where the feet carry a tenth of the weight: elsewhere the
+    // division by the vertical force puts it metres away, which says nothing about balance.
+    if (m.zmp_frames > 0)
+        std::snprintf(line, sizeof line,
+                      "ZMP inside the support polygon %.1f%% of %d frames (margin: min %.1f mm, median %.1f mm)",
+                      100.0 * m.zmp_inside_fraction(), m.zmp_frames, 1e3 * m.zmp_min_margin_m,
+                      1e3 * m.zmp_median_margin_m);
+    else
+        std::snprintf(line, sizeof line, "no frame with a ZMP");
+    std::cout << line;
+    if (m.zmp_unloaded_frames > 0)
+        std::cout << "; " << m.zmp_unloaded_frames
+                  << " frames left out, the feet carrying under 10% of the weight (the ZMP is not defined there)";
+    std::cout << '\n';
     std::snprintf(line, sizeof line, "  speed: %.0f frames/s (IK %.1f us/frame median, %.1f p99; %.2f iterations/frame)\n",
                   m.frames_per_second, m.ik_us_median, m.ik_us_p99, m.iterations_mean);
     std::cout << line;
@@ -52,16 +64,22 @@ void add_retarget_command(CLI::App& app) {
     struct Args {
         std::string take, robot, map, stack, output;
         retarget::RetargetOptions options;
-        bool raw_head = false;
+        bool raw_head = false, overwrite = false;
         CleaningArgs cleaning;
     };
     auto a = std::make_shared<Args>();
     cmd->add_option("TAKE", a->take, "marker take: C3D or TRC")->required();
-    cmd->add_option("--robot", a->robot, "built-in robot (hrp2) or a URDF file")->required();
+    cmd->add_option("--robot", a->robot, "built-in robot (hrp2) or a URDF file; Unitree's g1_29dof_rev_1_0.urdf and h1.urdf "
+                    "(not shipped) get their built-in maps from the file name")->required();
     cmd->add_option("--map", a->map, "robot map JSON (default: the built-in map, or guessed from the URDF)");
-    cmd->add_option("--stack", a->stack, "task stack JSON (default: samples/stacks/feet_fixed.json)");
-    cmd->add_option("-o,--output", a->output, "output folder (replaced as a whole)")->required();
-    cmd->add_option("--markerset", a->options.human.marker_set, "marker-set profile (default: chosen from the labels)");
+    cmd->add_option("--stack", a->stack, "task stack: built-in feet_fixed (the default), thesis_8_levels (the thesis's stack) or character, or a "
+                    "JSON file (docs/retarget.md)");
+    cmd->add_option("-o,--output", a->output,
+                    "output folder, written whole; an earlier mimic retarget output there is replaced, any other "
+                    "non-empty folder refused")
+        ->required();
+    cmd->add_flag("--overwrite", a->overwrite, "replace the output folder even when it holds files mimic did not write");
+    cmd->add_option("--markerset", a->options.human.marker_set, "marker set: " + kMarkerSetHelp + "; default: chosen from the labels");
     cmd->add_option("--alpha", a->options.com.alpha, "CoM anticipation alpha, double support (thesis: 0.12)")
         ->check(CLI::Range(0.0, 10.0));
     cmd->add_option("--beta", a->options.com.beta, "CoM anticipation beta in s, single support (thesis: 0.01)")
@@ -74,14 +92,17 @@ void add_retarget_command(CLI::App& app) {
     cmd->add_flag("--raw-head", a->raw_head, "track the HN head as it is (no alignment at the standing posture)");
     add_cleaning_options(*cmd, a->cleaning);
     cmd->footer("Example: mimic retarget take.c3d --robot hrp2 -o out/take\n"
-                "Writes motion.csv, motion.json, targets.csv, metrics.json and report.md into the folder.");
+                "Writes motion.csv, motion.json, targets.csv, tracking.csv (per frame: task errors, reach, ZMP and its\n"
+                "margin), metrics.json and report.md into the folder. See docs/retarget.md.");
     cmd->callback([a] {
+        const OutputFolderClaim claim = claim_output_folder(a->output, retarget_output_kind(), a->overwrite);
         a->options.align_head = !a->raw_head;
         apply_cleaning_args(a->cleaning, a->options.human.cleaning);
         const retarget::RobotSetup setup = retarget::load_robot_setup(a->robot, a->map, a->stack);
         StagedDirectory dir(a->output);
         const retarget::RetargetSummary summary = retarget::retarget_take(a->take, setup, a->options, dir.staging());
         dir.commit();
+        if (!claim.note.empty()) std::cerr << "mimic retarget: " << claim.note << '\n';
         print_summary(summary, a->output);
     });
 }

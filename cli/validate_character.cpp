@@ -7,6 +7,7 @@
 #include "cli/commands.hpp"
 #include "formats/staged_directory.hpp"
 #include "src/character/character_validation.hpp"
+#include "src/character/validation_folder.hpp"
 
 namespace mimic::cli {
 
@@ -18,11 +19,18 @@ void add_validate_character_command(CLI::App& app) {
     struct Args {
         std::string file, output;
         character::ValidationOptions options;
+        bool overwrite = false;
     };
     auto a = std::make_shared<Args>();
     cmd->add_option("TAKE", a->file, "skeleton take: BVH or FBX (the leading T-pose of CMU conversions is dropped)")->required();
-    cmd->add_option("-o,--output", a->output, "output folder (written whole, or not at all)")->required();
-    cmd->add_option("--markerset", a->options.marker_set, "marker set synthesized on the take: cmu41 (default), another built-in or profile file, or joints (the skeleton's joint centres)");
+    cmd->add_option("-o,--output", a->output,
+                    "output folder, written whole or not at all; an earlier validation there is replaced, any other "
+                    "non-empty folder refused")
+        ->required();
+    cmd->add_flag("--overwrite", a->overwrite, "replace the output folder even when it holds files mimic did not write");
+    cmd->add_option("--markerset", a->options.marker_set,
+                    "marker set synthesized on the take: cmu41 (default), joints (the skeleton's joint centres), or a " +
+                        kMarkerSetHelp + " with a placement");
     cmd->add_option("--frames", a->options.max_frames, "only the first N frames of the take (default: all)");
     cmd->add_option("--noise-mm", a->options.noise_mm, "Gaussian marker noise, mm per coordinate (default 0)")
         ->check(CLI::Range(0.0, 100.0));
@@ -42,9 +50,11 @@ void add_validate_character_command(CLI::App& app) {
         "retarget outputs), DIR/validation.json and DIR/validation.md. See docs/validate-character.md.\n"
         "Example: mimic validate-character /usr/share/assimp/models/BVH/01_01.bvh -o out/validation");
     cmd->callback([a] {
+        const OutputFolderClaim claim = claim_output_folder(a->output, character::validation_output_kind(), a->overwrite);
         StagedDirectory staged(a->output);
         const character::ValidationResult r = character::validate_character(a->file, a->options, staged.staging());
         staged.commit();
+        if (!claim.note.empty()) std::cerr << "validate-character: " << claim.note << '\n';
         std::cout << "validate-character: " << r.input << ", " << r.frames << " frames, character "
                   << std::fixed << std::setprecision(3) << r.character_height_m << " m\n";
         std::cout << "  HN-property RMS (thesis table 3.3: arms 0.103 / 0.136, chest 0.110, head 0.284)\n";

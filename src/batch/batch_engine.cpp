@@ -4,6 +4,7 @@
 #include <atomic>
 #include <chrono>
 #include <exception>
+#include <fstream>
 #include <set>
 #include <string>
 #include <system_error>
@@ -29,6 +30,23 @@ std::string leftover_owner(const std::string& entry) {
             return entry.substr(0, at);
     }
     return {};
+}
+
+// "summary.csv" or "summary.shard-I-of-N.csv" (summary_file_name).
+bool is_summary_name(const std::string& name) {
+    if (name == "summary.csv") return true;
+    const std::string prefix = "summary.shard-", suffix = ".csv";
+    if (name.size() <= prefix.size() + suffix.size() || name.rfind(prefix, 0) != 0 || !name.ends_with(suffix))
+        return false;
+    const std::string middle = name.substr(prefix.size(), name.size() - prefix.size() - suffix.size());
+    const auto of = middle.find("-of-");
+    const auto digits = [](const std::string& t) { return !t.empty() && t.find_first_not_of("0123456789") == std::string::npos; };
+    return of != std::string::npos && digits(middle.substr(0, of)) && digits(middle.substr(of + 4));
+}
+
+bool has_take_record(const fs::path& folder) {
+    std::error_code ec;
+    return fs::is_regular_file(folder / kTakeRecordFile, ec);
 }
 
 TakeRow run_one(const Take& take, const BatchJob& job, const BatchOptions& options) {
@@ -79,6 +97,31 @@ void remove_leftovers(const fs::path& out_dir, const std::set<std::string>& name
             fs::remove_all(it->path(), ignored);
         }
     }
+}
+
+const OutputFolderKind& batch_output_kind() {
+    static const OutputFolderKind kind{
+        "mimic batch", "summary.csv, or a take folder with its batch.json",
+        "write into it: a take's folder of the same name and the summary are replaced, the other entries kept",
+        [](const fs::path& dir) {
+            std::error_code ec;
+            for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+                const std::string name = it->path().filename().string();
+                if (is_summary_name(name)) {
+                    std::ifstream in(it->path());
+                    std::string header;
+                    if (std::getline(in, header) && header.rfind("index,input,output,status,", 0) == 0) return true;
+                }
+                if (it->is_directory(ec) && has_take_record(it->path())) return true;
+                // Another shard's staging folder before its first take is done: shards start together.
+                if (!leftover_owner(name).empty()) return true;
+            }
+            return false;
+        },
+        [](const fs::path& dir, const std::string& name) {
+            return is_summary_name(name) || !leftover_owner(name).empty() || has_take_record(dir / name);
+        }};
+    return kind;
 }
 
 void make_output_folder(const fs::path& out_dir) {

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "formats/output_folder.hpp"
 #include "src/batch/batch_job.hpp"
 #include "src/batch/batch_progress.hpp"
 #include "src/batch/shard.hpp"
@@ -35,6 +36,15 @@ std::vector<Take> shard_takes(const std::vector<Take>& all, const Shard& shard);
 // take's failure; throws FormatError only when the output folder itself cannot be created.
 std::vector<TakeRow> run_batch(const std::vector<Take>& takes, const BatchJob& job, const BatchOptions& options,
                                BatchProgress* progress = nullptr);
+
+// What a batch writes into its output folder, for the output-folder rule (formats/output_folder.hpp):
+// summary.csv or summary.shard-I-of-N.csv, one folder per take holding its record (batch.json),
+// and the leftovers of a killed run. Recognised by a summary whose header is the batch's or by a
+// take folder with its record or a staging folder, so a killed run's folder (no summary yet) is
+// resumed too, and shards started together into one folder do not refuse each other.
+// --overwrite writes into a folder that holds other entries: only a take's folder of the same
+// name and the summary are replaced, the rest is left as it is.
+const OutputFolderKind& batch_output_kind();
 
 // Creates the batch's output folder (and its parents); FormatError naming it when it cannot.
 void make_output_folder(const std::filesystem::path& out_dir);
