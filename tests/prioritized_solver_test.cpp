@@ -629,9 +629,9 @@ TEST(StepBounds, IntersectsRangeAndSpeedAndHeadsBackFromOutside) {
 
 }  // namespace
 
-// A bound that a level ran into stays an inequality for the levels below
-// (SolverSettings::reopen_bounds_below): they may move the variable back into its range within
-// the level's null space, the exact feasible set of the lexicographic optimum. Level 1 wants
+// With SolverSettings::reopen_bounds_below, a bound that a level ran into stays an inequality for
+// the levels below: they may move the variable back into its range within the level's null space,
+// the exact feasible set of the lexicographic optimum. Level 1 wants
 // x0 + x1 = 3 (its minimum-norm step 1.5, 1.5 puts x0 past its bound 1, so x0 = 1, x1 = 2);
 // level 2 wants x0 = 0, which the null space of level 1 (x0 - x1 direction) allows: (0, 3).
 // Clamped for every lower level (the old rule) the answer stayed (1, 2).

@@ -474,9 +474,8 @@ void PrioritizedSolver::commit_null_space() {
 // in J x), so the levels below get the null space of the level's whole Jacobian in the basis the
 // level started from, not only the part that leaves the fixed variables on their bounds. x stays
 // on those bounds; a lower level's step that would push a variable further out is stopped by its
-// own ratio test, one that moves it back into its range is allowed. Without this a bound that the
-// CoM level touched froze the joint for every level below: HRP-2's neck, pushed onto its velocity
-// bound by the CoM's minimum-norm step, was lost to the head's direction (docs/retarget.md).
+// own ratio test, one that moves it back into its range is allowed. Off by default
+// (SolverSettings::reopen_bounds_below: measured worse across the IK's iterations).
 // The level is factorised again in that basis (its step, the same, is not taken again).
 void PrioritizedSolver::reopen_level_bounds(const PrioritizedProblem& p, int level) {
     off_ = level_off_;

@@ -25,11 +25,14 @@ namespace mimic::ik {
 struct SolverSettings {
     double epsilon = 0.05;     ///< singular value below which damping acts (task units per rad)
     double lambda_max = 0.02;  ///< damping at a singular value of 0; 0 = plain pseudo-inverse
-    /// A bound that a level's step ran into stays an inequality for the levels below: they may
-    /// move the variable back into its range within the level's null space (the lexicographic
-    /// optimum's exact feasible set). false: the variable stays fixed on its bound for every
-    /// lower level (the clamping of Baerlocher & Boulic 2004), a subset of that set.
-    bool reopen_bounds_below = true;
+    /// true: a bound that a level's step ran into stays an inequality for the levels below: they
+    /// may move the variable back into its range within the level's null space (the lexicographic
+    /// optimum's exact feasible set). false (the default): the variable stays fixed on its bound for
+    /// every lower level (the clamping of Baerlocher & Boulic 2004), a subset of that set. Measured
+    /// in docs/retarget.md: exact on a single solve, but across the IK's iterations the released
+    /// variables make the character validation's arm normals 5x worse (0.016 -> 0.079) and hrp2's
+    /// wrists on cmu_02_05 16 / 23 -> 37 / 27 mm, so it is off.
+    bool reopen_bounds_below = false;
 };
 
 enum class SolveStatus {

@@ -8,6 +8,20 @@
 
 namespace mimic::retarget {
 
+void clamped_dls_step(Eigen::Matrix<double, 3, Eigen::Dynamic>& jacobian, const Eigen::Vector3d& e, double damping2,
+                      double trust, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi, Eigen::VectorXd& qa,
+                      Eigen::VectorXd& dq) {
+    for (Eigen::Index i = 0; i < qa.size(); ++i) {
+        const double pull = jacobian.col(i).dot(e);
+        if ((qa[i] <= lo[i] && pull < 0) || (qa[i] >= hi[i] && pull > 0)) jacobian.col(i).setZero();
+    }
+    const Eigen::Matrix3d a = jacobian * jacobian.transpose() + damping2 * Eigen::Matrix3d::Identity();
+    dq.noalias() = jacobian.transpose() * a.ldlt().solve(e);
+    const double largest = dq.cwiseAbs().maxCoeff();
+    if (largest > trust) dq *= trust / largest;
+    qa = (qa + dq).cwiseMax(lo).cwiseMin(hi);
+}
+
 ArmReachCheck::ArmReachCheck(const RobotSetup& setup, int wrist_frame, const Eigen::Vector3d& wrist_offset,
                              const ArmReach& reach)
     : setup_(&setup), wrist_frame_(wrist_frame), offset_(wrist_offset) {
@@ -55,16 +69,7 @@ double ArmReachCheck::residual(const robot::RobotData& data, const Eigen::Vector
     double best = (target - wrist_point(nullptr)).norm();
     for (int it = 0; it < max_iterations && best > tolerance_m; ++it) {
         const Eigen::Vector3d e = target - wrist_point(&jacobian_);
-        // A joint at a bound that the error pulls further out is dropped from this step.
-        for (int i = 0; i < k; ++i) {
-            const double pull = jacobian_.col(i).dot(e);
-            if ((qa_[i] <= lo_[i] && pull < 0) || (qa_[i] >= hi_[i] && pull > 0)) jacobian_.col(i).setZero();
-        }
-        const Eigen::Matrix3d a = jacobian_ * jacobian_.transpose() + damping2 * Eigen::Matrix3d::Identity();
-        dq_.noalias() = jacobian_.transpose() * a.ldlt().solve(e);
-        const double largest = dq_.cwiseAbs().maxCoeff();
-        if (largest > 0.2) dq_ *= 0.2 / largest;  // a trust region: the linearisation holds
-        qa_ = (qa_ + dq_).cwiseMax(lo_).cwiseMin(hi_);
+        clamped_dls_step(jacobian_, e, damping2, 0.2, lo_, hi_, qa_, dq_);
         const double now = (target - wrist_point(nullptr)).norm();
         if (now > best - 1e-5) {  // no progress: the closest the arm gets from here
             best = std::min(best, now);

@@ -20,6 +20,14 @@
 
 namespace mimic::retarget {
 
+// One step of the chain checks (ArmReachCheck, DirectionReachCheck): a joint on a bound that the
+// error e pulls further out is dropped (its column zeroed), then dq = J^T (J J^T + damping2 I)^-1 e,
+// scaled so that no joint moves more than `trust` rad (the linearisation holds), and qa + dq
+// clamped into [lo, hi].
+void clamped_dls_step(Eigen::Matrix<double, 3, Eigen::Dynamic>& jacobian, const Eigen::Vector3d& e, double damping2,
+                      double trust, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi, Eigen::VectorXd& qa,
+                      Eigen::VectorXd& dq);
+
 class ArmReachCheck {
 public:
     // The arm of `wrist_frame` (RobotSetup::left_wrist_frame or right_wrist_frame) with the map's

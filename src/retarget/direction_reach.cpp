@@ -2,9 +2,9 @@
 
 #include <algorithm>
 
-#include <Eigen/Cholesky>
 #include <Eigen/Geometry>
 
+#include "src/retarget/arm_reach.hpp"
 #include "src/retarget/direction_task.hpp"
 #include "src/robot/forward_kinematics.hpp"
 
@@ -67,16 +67,7 @@ double DirectionReachCheck::residual(const robot::RobotData& data, const Eigen::
     const double damping2 = 1e-4;  // (0.01 rad)^2: finite steps at the chain's singularities
     double best = direction_error(vector(false), t).norm();
     for (int it = 0; it < max_iterations && best > tolerance_rad && k > 0; ++it) {
-        const Eigen::Vector3d e = direction_error(vector(true), t);
-        for (int i = 0; i < k; ++i) {  // a joint on a bound that the error pulls further out
-            const double pull = jacobian_.col(i).dot(e);
-            if ((qa_[i] <= lo_[i] && pull < 0) || (qa_[i] >= hi_[i] && pull > 0)) jacobian_.col(i).setZero();
-        }
-        const Eigen::Matrix3d a = jacobian_ * jacobian_.transpose() + damping2 * Eigen::Matrix3d::Identity();
-        dq_.noalias() = jacobian_.transpose() * a.ldlt().solve(e);
-        const double largest = dq_.cwiseAbs().maxCoeff();
-        if (largest > 0.3) dq_ *= 0.3 / largest;  // trust region
-        qa_ = (qa_ + dq_).cwiseMax(lo_).cwiseMin(hi_);
+        clamped_dls_step(jacobian_, direction_error(vector(true), t), damping2, 0.3, lo_, hi_, qa_, dq_);
         const double now = direction_error(vector(false), t).norm();
         if (now > best - 1e-6) {  // no progress: the closest the chain gets from here
             best = std::min(best, now);
