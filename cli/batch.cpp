@@ -33,6 +33,13 @@ struct BatchArgs {
     CleaningArgs cleaning;
 };
 
+// The cleaning flags for a job: the batch's workers already run one take per core, so each take's
+// segment fill keeps to its worker's thread (CleaningOptions::threads; the output is the same).
+void apply_batch_cleaning(const BatchArgs& a, capture::CleaningOptions& options) {
+    apply_cleaning_args(a.cleaning, options);
+    options.threads = 1;
+}
+
 // The jobs `--do` can name. A new job is one more entry: its name, and how to build it from the
 // arguments (loading what all takes share, e.g. a robot, once, before the workers start).
 struct JobEntry {
@@ -46,14 +53,14 @@ const std::vector<JobEntry>& job_entries() {
              if (a.robot.empty()) throw std::invalid_argument("--do retarget needs --robot (hrp2, g1, h1 or a URDF)");
              retarget::RetargetOptions options;
              options.human.marker_set = a.marker_set;
-             apply_cleaning_args(a.cleaning, options.human.cleaning);
+             apply_batch_cleaning(a, options.human.cleaning);
              auto setup = std::make_shared<const retarget::RobotSetup>(retarget::load_robot_setup(a.robot, a.map, a.stack));
              return batch::make_retarget_job(std::move(setup), options);
          }},
         {"hn", [](const BatchArgs& a) {
              HumanOptions options;
              options.marker_set = a.marker_set;
-             apply_cleaning_args(a.cleaning, options.cleaning);
+             apply_batch_cleaning(a, options.cleaning);
              if (!a.robot.empty()) options.calibration.target_height_m = batch::robot_height_for_hn(a.robot);
              return batch::make_hn_job(options);
          }},
@@ -61,7 +68,7 @@ const std::vector<JobEntry>& job_entries() {
              if (!a.robot.empty() || !a.marker_set.empty())
                  throw std::invalid_argument("--do clean writes the cleaned takes in their own frame: no --robot or --markerset");
              capture::CleaningOptions options;
-             apply_cleaning_args(a.cleaning, options);
+             apply_batch_cleaning(a, options);
              return batch::make_clean_job(options);
          }},
     };

@@ -7,7 +7,7 @@ namespace mimic::cli {
 namespace {
 
 constexpr const char* kGroup = "Cleaning (marker takes)";
-const char* const kFlags[] = {"--fill", "--max-gap", "--cutoff", "--filter-order", "--no-low-pass"};
+const char* const kFlags[] = {"--fill", "--fill-quality", "--max-gap", "--cutoff", "--filter-order", "--no-low-pass"};
 
 }  // namespace
 
@@ -22,6 +22,12 @@ void add_cleaning_options(CLI::App& cmd, CleaningArgs& a) {
                    "gap filling: segments (a marker rebuilt from three measured mates on its segment, found in the "
                    "data; the RTS smoother for the rest), smoother (RTS only), none (gaps stay missing)")
         ->check(CLI::IsMember({"segments", "smoother", "none"}))
+        ->capture_default_str()
+        ->group(kGroup);
+    cmd.add_option("--fill-quality", a.fill_quality,
+                   "segment fill: fast (the mate sets averaged per gap reuse the first one's cross-validated "
+                   "setting) or accurate (each searches its own: under 0.1 mm better, about 2.5 times the time)")
+        ->check(CLI::IsMember({"fast", "accurate"}))
         ->capture_default_str()
         ->group(kGroup);
     cmd.add_option("--max-gap", a.max_gap_s, "longest gap in s the RTS smoother bridges; longer ones stay missing")
@@ -49,6 +55,8 @@ void add_cleaning_options(CLI::App& cmd, CleaningArgs& a) {
 void apply_cleaning_args(const CleaningArgs& a, capture::CleaningOptions& o) {
     o.fill_gaps = a.fill != "none";
     o.rigid_fill = a.fill == "segments";
+    o.rigid = capture::rigid_fill_options(a.fill_quality == "accurate" ? capture::FillQuality::accurate
+                                                                       : capture::FillQuality::fast);
     o.gap_fill.max_gap_s = a.max_gap_s;
     o.low_pass = !a.no_low_pass;
     o.low_pass_filter.cutoff_hz = a.cutoff_hz;

@@ -13,6 +13,7 @@ namespace mimic::cli {
 
 struct CleaningArgs {
     std::string fill = "segments";  // segments (then the smoother), smoother, none
+    std::string fill_quality = "fast";  // the segment fill's preset (capture::FillQuality): fast, accurate
     double max_gap_s = capture::CleaningOptions{}.gap_fill.max_gap_s;
     double cutoff_hz = capture::CleaningOptions{}.low_pass_filter.cutoff_hz;
     int order = capture::CleaningOptions{}.low_pass_filter.order;

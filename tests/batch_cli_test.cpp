@@ -261,7 +261,7 @@ TEST(CliBatch, CleanJobWritesCleanedTakesAndCountsTheFills) {
     ASSERT_EQ(run_command(quoted(cli_path()) + " inspect " + quoted(cleaned.string()), &out), 0) << out;
     EXPECT_NE(out.find("warning    553 samples of 9 markers filled by the file's writer (residual 0)"), std::string::npos) << out;
     const std::string json = slurp((root / "out" / "cmu_02_05" / "cleaning.json").string());
-    EXPECT_NE(json.find("\"options\": \"gaps: segments then RTS up to 1 s; low-pass: zero-phase 6 Hz, order 2 per pass\""),
+    EXPECT_NE(json.find("\"options\": \"gaps: segments (fast) then RTS up to 1 s; low-pass: zero-phase 6 Hz, order 2 per pass\""),
               std::string::npos) << json;
     // --resume keeps takes made with the same flags and redoes them under others.
     const auto before = fs::last_write_time(cleaned);

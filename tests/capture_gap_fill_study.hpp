@@ -30,12 +30,13 @@ inline constexpr std::size_t kStudyGapsPerMarker = 5;
 inline constexpr std::size_t kStudyMarginFrames = 12;  // 0.1 s of data on both sides of every gap
 inline constexpr std::uint64_t kStudySeed = 20261214;
 
-// Rows per gap length: "kalman", "rts", "linear", "spline" on all trials; "rigid" and, for
-// comparison on the same gaps, "rigid-one-set" (the regression bridge of the best-rehearsed mate
-// set alone, not the average over several sets), "rigid-linear" (the local track bridged straight, the rigid fill
-// before the regression bridge) and "rts@rigid" on the trials where three segment mates stay visible;
-// "pipeline" (build_human_take's cleaning: rigid where three mates are measured, then RTS) on all
-// trials.
+// Rows per gap length: "kalman", "rts", "linear", "spline" on all trials; "rigid" (the pipeline's
+// segment fill, FillQuality::fast) and, for comparison on the same gaps, "rigid-accurate"
+// (FillQuality::accurate: the bridges of several mate sets and members averaged), "rigid-one-set"
+// (the accurate bridge of the best-rehearsed mate set alone, no members), "rigid-linear" (the local
+// track bridged straight, the rigid fill before the regression bridge) and "rts@rigid" on the trials
+// where three segment mates stay visible; "pipeline" (build_human_take's cleaning: rigid where three
+// mates are measured, then RTS) on all trials.
 inline std::vector<GapFillStudyRow> run_gap_fill_study(const MarkerTake& take, const capture::SegmentGroups& groups) {
     using namespace capture;
     std::vector<GapFillStudyRow> rows;
@@ -57,9 +58,15 @@ inline std::vector<GapFillStudyRow> run_gap_fill_study(const MarkerTake& take, c
         add("rts", trials, [](MarkerTake& t, std::size_t m) { rts_fill_marker(t, m); });
         add("linear", trials, [](MarkerTake& t, std::size_t m) { linear_fill_marker(t, m); });
         add("spline", trials, [](MarkerTake& t, std::size_t m) { cubic_spline_fill_marker(t, m); });
-        add("rigid", with_mates, [&](MarkerTake& t, std::size_t m) { rigid_segment_fill_marker(t, m, resolved); });
-        RigidSegmentFillOptions one_set;  // the best-rehearsed mate set alone (session 4's fill)
+        const RigidSegmentFillOptions fast = CleaningOptions{}.rigid;
+        add("rigid", with_mates, [&](MarkerTake& t, std::size_t m) { rigid_segment_fill_marker(t, m, resolved, fast); });
+        const RigidSegmentFillOptions accurate = rigid_fill_options(FillQuality::accurate);
+        add("rigid-accurate", with_mates,
+            [&](MarkerTake& t, std::size_t m) { rigid_segment_fill_marker(t, m, resolved, accurate); });
+        RigidSegmentFillOptions one_set = accurate;  // the best-rehearsed mate set alone (session 4's fill)
         one_set.mate_sets = 1;
+        one_set.raw_pose_member = false;
+        one_set.centroid_frame_member = false;
         add("rigid-one-set", with_mates, [&](MarkerTake& t, std::size_t m) { rigid_segment_fill_marker(t, m, resolved, one_set); });
         RigidSegmentFillOptions straight;
         straight.local_fill = LocalFill::linear;
@@ -110,8 +117,10 @@ inline void print_segment_rigidity(const MarkerTake& take, const capture::Segmen
             std::vector<GapTrial> own;
             for (const auto& t : trials)
                 if (t.marker == m.marker && mates_visible_throughout(take, t, resolved, 3)) own.push_back(t);
-            const auto score = score_gap_fill(
-                take, own, [&](MarkerTake& t, std::size_t marker) { rigid_segment_fill_marker(t, marker, resolved); });
+            const RigidSegmentFillOptions pipeline = CleaningOptions{}.rigid;
+            const auto score = score_gap_fill(take, own, [&](MarkerTake& t, std::size_t marker) {
+                rigid_segment_fill_marker(t, marker, resolved, pipeline);
+            });
             std::printf("| %s | %zu | %s | %.2f | %.2f | %.2f | ", group_names[segment.group].c_str(), segment.frames,
                         take.names()[m.marker].c_str(), m.rms_m * 1e3, m.frame_to_frame_m * 1e3,
                         m.leave_one_out_m * 1e3);

@@ -468,6 +468,47 @@ TEST(RigidSegmentFill, AveragedMateSetsStayExactOnARigidBody) {
     EXPECT_LT(max_error(take, truth, 3, 100, 150), 1e-9);
 }
 
+TEST(RigidSegmentFill, FastPresetIsExactOnARigidBodyAndThreadsChangeNothing) {
+    // The same tumbling body, three markers lost at overlapping times: in the fast preset the
+    // raw-pose member (sharing the first set's setting) validates at the floor (10 um) and carries
+    // the fill; the mate sets on the 8 Hz low-passed pose keep a small weight, so the fill is within
+    // a few micrometres (1.6 um measured). Filled on one thread or several, every sample is the
+    // same bit for bit.
+    const std::size_t frames = 400;
+    MarkerTake truth({"A", "B", "C", "D", "E", "F"}, 100.0, frames);
+    const Eigen::Vector3d local[6] = {{0.0, 0.0, 0.0},  {0.1, 0.0, 0.0},    {0.0, 0.12, 0.0},
+                                      {0.03, 0.04, 0.09}, {-0.05, 0.02, 0.04}, {0.06, -0.03, -0.05}};
+    for (std::size_t f = 0; f < frames; ++f) {
+        const double t = double(f) / 100.0;
+        Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+        T.linear() = (Eigen::AngleAxisd(1.2 * t, Eigen::Vector3d::UnitZ()) *
+                      Eigen::AngleAxisd(0.5 * std::sin(2.0 * t), Eigen::Vector3d::UnitY()))
+                         .toRotationMatrix();
+        T.translation() = Eigen::Vector3d(0.4 * t, 0.1 * std::sin(3.0 * t), 1.0);
+        for (std::size_t m = 0; m < 6; ++m) truth.at(f, m) = T * local[m];
+    }
+    MarkerTake gaps = truth;
+    cut(gaps, 1, 60, 100);
+    cut(gaps, 3, 120, 150);
+    cut(gaps, 5, 200, 40);
+    const SegmentGroups groups{{"A", "B", "C", "D", "E", "F"}};
+    const RigidSegmentFillOptions fast = rigid_fill_options(FillQuality::fast);
+    EXPECT_NE(fast, rigid_fill_options(FillQuality::accurate));
+    EXPECT_STREQ(fill_quality_name(fast), "fast");
+    EXPECT_STREQ(fill_quality_name(rigid_fill_options(FillQuality::accurate)), "accurate");
+    MarkerTake one = gaps, several = gaps;
+    EXPECT_EQ(rigid_segment_fill(one, groups, fast, 1).filled, 290u);
+    EXPECT_EQ(rigid_segment_fill(several, groups, fast, 3).filled, 290u);
+    EXPECT_LT(max_error(one, truth, 1, 60, 100), 5e-6);
+    EXPECT_LT(max_error(one, truth, 3, 120, 150), 5e-6);
+    EXPECT_LT(max_error(one, truth, 5, 200, 40), 5e-6);
+    for (std::size_t f = 0; f < frames; ++f)
+        for (std::size_t m = 0; m < 6; ++m) {
+            ASSERT_EQ(Eigen::Vector3d(one.at(f, m)), Eigen::Vector3d(several.at(f, m))) << f << " " << m;
+            ASSERT_EQ(one.filled(f, m), several.filled(f, m)) << f << " " << m;
+        }
+}
+
 TEST(GapFillEvaluation, StudyGapsAreCutOnlyFromMeasuredSamples) {
     // Marker 0 carries the writer's own fill over frames 100-199 (a C3D residual of 0, read as
     // `filled`) and marker 1 is filled over all but 20 frames: the truth there is an interpolation,
@@ -593,6 +634,19 @@ void expect_temporal_targets(const std::vector<mimic::test::GapFillStudyRow>& ro
     }
 }
 
+// The fill target revised in issue 15, for both presets: rigid fill at most 2 mm RMS up to 0.25 s
+// gaps and 2.5 mm at 1 s. And the fast preset's accuracy cost: within 0.12 mm of the accurate one
+// at every length (0.00-0.08 mm measured on both takes).
+void expect_revised_fill_target(const std::vector<mimic::test::GapFillStudyRow>& rows) {
+    for (const char* method : {"rigid", "rigid-accurate"}) {
+        EXPECT_LE(rms(rows, 0.1, method), 2.0e-3) << method;
+        EXPECT_LE(rms(rows, 0.25, method), 2.0e-3) << method;
+        EXPECT_LE(rms(rows, 1.0, method), 2.5e-3) << method;
+    }
+    for (double gap_s : mimic::test::kStudyGapsS)
+        EXPECT_LT(rms(rows, gap_s, "rigid"), rms(rows, gap_s, "rigid-accurate") + 0.12e-3) << gap_s << " s";
+}
+
 }  // namespace
 
 TEST(GapFillStudy, CmuWalk) {
@@ -614,17 +668,20 @@ TEST(GapFillStudy, CmuWalk) {
     // Rigid fill (mates chosen per gap from the data, the pose fitted to their 8 Hz low-passed
     // tracks, the local track bridged by regression on the neighbours with cross-validated edge
     // slopes and relaxing edge offsets, the mates weighted by their distance spread, averaged over
-    // the 4 best-rehearsed mate sets, the raw-pose member and the centroid-frame member): 1.20 /
-    // 1.96 / 2.19 / 2.47 mm at 0.1 / 0.25 / 0.5 / 1 s (the best set alone: 1.23 / 2.06 / 2.36 /
-    // 2.84). The 2 mm target holds up to 0.25 s. The gaps are cut from measured samples only: the
-    // 550 samples the CMU lab filled itself (C3D residual 0) are no truth. The straight local
-    // bridge is beaten from 0.25 s on (2.58 / 3.76 / 6.25 mm), the smoother on the same gaps at
-    // every length, by 37x at 1 s (91.2 mm).
+    // the 4 best-rehearsed mate sets, the raw-pose member and the centroid-frame member). The
+    // default, FillQuality::fast (later members reuse the first set's setting): 1.22 / 1.97 / 2.24
+    // / 2.50 mm at 0.1 / 0.25 / 0.5 / 1 s; accurate (each member searches its own): 1.20 / 1.96 /
+    // 2.19 / 2.47; the best set alone: 1.23 / 2.06 / 2.36 / 2.84. The revised target (2 mm up to
+    // 0.25 s, 2.5 mm at 1 s) holds for both, fast's 1 s with nothing to spare. The gaps are cut
+    // from measured samples only: the 550 samples the CMU lab filled itself (C3D residual 0) are no
+    // truth. The straight local bridge is beaten from 0.25 s on (2.58 / 3.76 / 6.25 mm), the
+    // smoother on the same gaps at every length, by 37x at 1 s (91.2 mm).
     EXPECT_LT(rms(rows, 0.1, "rigid"), 1.3e-3);
-    EXPECT_LT(rms(rows, 0.25, "rigid"), 2.0e-3);  // the target
     EXPECT_LT(rms(rows, 0.5, "rigid"), 2.3e-3);
-    EXPECT_LT(rms(rows, 1.0, "rigid"), 2.6e-3);
+    expect_revised_fill_target(rows);
     for (double gap_s : mimic::test::kStudyGapsS)
+        EXPECT_LT(rms(rows, gap_s, "rigid-accurate"), rms(rows, gap_s, "rigid-one-set")) << gap_s << " s";
+    for (double gap_s : {0.25, 0.5, 1.0})
         EXPECT_LT(rms(rows, gap_s, "rigid"), rms(rows, gap_s, "rigid-one-set")) << gap_s << " s";
     for (double gap_s : {0.25, 0.5, 1.0}) EXPECT_LT(rms(rows, gap_s, "rigid"), 0.9 * rms(rows, gap_s, "rigid-linear"));
     EXPECT_LT(rms(rows, 1.0, "rigid"), 0.7 * rms(rows, 1.0, "rigid-linear"));
@@ -646,16 +703,20 @@ TEST(GapFillStudy, PlugInGaitMovement) {
     EXPECT_EQ(mimic::test::find_row(rows, 0.1, "rts")->score.trials, 195u);
     EXPECT_EQ(mimic::test::find_row(rows, 0.1, "rigid")->score.trials, 105u);
     expect_temporal_targets(rows);
-    // Rigid fill: 0.03 / 0.62 / 1.52 / 2.13 mm at 0.1 / 0.25 / 0.5 / 1 s (the best-rehearsed mate
-    // set alone: 0.05 / 0.67 / 1.74 / 2.35; the straight local bridge: 0.44 / 2.25 / 3.41 / 3.96
-    // mm), where RTS is off by 5 cm on the same gaps at 1 s. The 2 mm target holds up to 0.5 s;
-    // at 1 s the left wrist and the iliac spines, learnt from a 2.7 s take, miss by 4-6 mm.
+    // Rigid fill, fast (the default): 0.03 / 0.63 / 1.60 / 2.22 mm at 0.1 / 0.25 / 0.5 / 1 s;
+    // accurate: 0.03 / 0.62 / 1.52 / 2.13 (the best-rehearsed mate set alone: 0.05 / 0.67 / 1.74 /
+    // 2.35; the straight local bridge: 0.44 / 2.25 / 3.41 / 3.96 mm), where RTS is off by 5 cm on
+    // the same gaps at 1 s. At 1 s the left wrist and the iliac spines, learnt from a 2.7 s take,
+    // miss by 4-6 mm.
     EXPECT_LT(rms(rows, 0.1, "rigid"), 0.1e-3);
     EXPECT_LT(rms(rows, 0.25, "rigid"), 0.75e-3);
-    EXPECT_LT(rms(rows, 0.5, "rigid"), 1.65e-3);  // the target: 2 mm
-    EXPECT_LT(rms(rows, 1.0, "rigid"), 2.25e-3);
-    for (double gap_s : {0.25, 0.5, 1.0})
+    EXPECT_LT(rms(rows, 0.5, "rigid"), 1.7e-3);
+    EXPECT_LT(rms(rows, 1.0, "rigid"), 2.3e-3);
+    expect_revised_fill_target(rows);
+    for (double gap_s : {0.25, 0.5, 1.0}) {
         EXPECT_LT(rms(rows, gap_s, "rigid"), rms(rows, gap_s, "rigid-one-set")) << gap_s << " s";
+        EXPECT_LT(rms(rows, gap_s, "rigid-accurate"), rms(rows, gap_s, "rigid-one-set")) << gap_s << " s";
+    }
     for (double gap_s : mimic::test::kStudyGapsS)
         EXPECT_LT(rms(rows, gap_s, "rigid"), 0.7 * rms(rows, gap_s, "rigid-linear")) << gap_s << " s";
     for (double gap_s : mimic::test::kStudyGapsS) EXPECT_LT(rms(rows, gap_s, "rigid"), rms(rows, gap_s, "rts@rigid"));
@@ -671,13 +732,14 @@ TEST(GapFillStudy, OneLongGapPerMarker) {
     std::vector<GapTrial> with_mates;
     for (const auto& t : plan_gap_trials(take, fully_visible_markers(take), 120, 1, 12, 77))
         if (mates_visible_throughout(take, t, resolved, 3)) with_mates.push_back(t);
+    const RigidSegmentFillOptions pipeline = CleaningOptions{}.rigid;  // the default, FillQuality::fast
     const GapFillScore score = score_gap_fill(
-        take, with_mates, [&](MarkerTake& t, std::size_t m) { rigid_segment_fill_marker(t, m, resolved); });
+        take, with_mates, [&](MarkerTake& t, std::size_t m) { rigid_segment_fill_marker(t, m, resolved, pipeline); });
     std::printf("one 1 s gap per marker: %zu gaps, rigid %.2f mm RMS, max %.1f mm\n", score.trials,
                 score.rms_m * 1e3, score.max_m * 1e3);
     EXPECT_EQ(score.trials, 29u);  // of 40 fully visible markers, 29 keep three profile mates
     EXPECT_EQ(score.unfilled, 0u);
-    EXPECT_LT(score.rms_m, 2.6e-3);  // 2.29 mm (the study: 2.47 mm on its 145 gaps of 1 s)
+    EXPECT_LT(score.rms_m, 2.5e-3);  // 2.27 mm, the default (fast; the study: 2.50 mm on its 145 gaps of 1 s)
 }
 
 TEST(GapFillRobustness, RandomMissingPatternsNeverCorruptMeasuredSamples) {

@@ -112,7 +112,7 @@ TEST(CliClean, RefillsGapsCutFromSynthesizedMarkersAndMarksThem) {
     EXPECT_GT(j["total"]["by_segment"].get<std::size_t>(), j["total"]["by_smoother"].get<std::size_t>());
     EXPECT_EQ(j["markers"].size(), 41u);
     EXPECT_EQ(j["low_passed"], false);
-    EXPECT_EQ(j["options"], "gaps: segments then RTS up to 1 s; low-pass: none");
+    EXPECT_EQ(j["options"], "gaps: segments (fast) then RTS up to 1 s; low-pass: none");
 }
 
 TEST(CliClean, KeepsTheCmuTakeAndItsLabFillsWhereNothingIsMissing) {

@@ -49,6 +49,8 @@ struct LocalTrackRegressionOptions {
     // the study's 1 s gaps gain 0.2 mm on CMU 02_05, 0.5 s ones 0.03 mm; Plug-in Gait is
     // unchanged (docs/capture-cleaning.md).
     std::vector<double> edge_offset_decay_frames = {15.0, 30.0, 60.0, 120.0, 240.0, 480.0};
+
+    bool operator==(const LocalTrackRegressionOptions&) const = default;
 };
 
 // One window of frames: the marker's local track and each neighbour's, 3 x frames, NaN where not

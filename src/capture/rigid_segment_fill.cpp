@@ -1,8 +1,12 @@
 #include "rigid_segment_fill.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <exception>
 #include <limits>
+#include <mutex>
+#include <thread>
 
 #include "butterworth.hpp"
 #include "centroid_frame_bridge.hpp"
@@ -14,6 +18,10 @@
 namespace mimic::capture {
 
 namespace {
+
+// The samples a marker's fill adds, (frame, lab position): collected while the take is only read,
+// written afterwards, so that markers can be filled side by side (rigid_segment_fill's threads).
+using FillSamples = std::vector<std::pair<std::size_t, Eigen::Vector3d>>;
 
 Eigen::Matrix3Xd gather(const MarkerTake& take, std::size_t f, const std::vector<std::size_t>& markers) {
     Eigen::Matrix3Xd p(3, Eigen::Index(markers.size()));
@@ -138,10 +146,13 @@ void mate_poses(const MarkerTake& take, std::size_t marker, const std::vector<st
         // Whether the mates are rigid here is judged by the plain fit, all mates alike: the weighted
         // one leaves a mate it weighs down far off, and a set whose loose mate alone sets the turn
         // about the others' axis must still be refused.
+        // The weighted fit's plain RMS bounds the plain fit's from above (the plain fit minimises
+        // it), so the plain fit is needed only where the weighted one misses the bound: the same
+        // frames are refused, with one SVD per frame instead of two.
         const Eigen::Matrix3Xd points = gather(tracks, i, all);
-        const RigidFit plain = fit_rigid(reference, points);
-        if (!(plain.rms_m <= options.max_fit_rms_m)) continue;
-        const RigidFit fit = weighted ? fit_rigid(reference, points, weights) : plain;
+        const RigidFit fit = weighted ? fit_rigid(reference, points, weights) : fit_rigid(reference, points);
+        const double limit = options.max_fit_rms_m;
+        if (!(fit.rms_m <= limit) && !(weighted && fit_rigid(reference, points).rms_m <= limit)) continue;
         pose[i] = fit.transform;
         ok[i] = 1;
         each(i, f, fit.transform.inverse());
@@ -150,8 +161,9 @@ void mate_poses(const MarkerTake& take, std::size_t marker, const std::vector<st
 
 // Fills frames [first, end) of `marker` (all inside one gap of the marker, every frame with the
 // same measured `mates`) from the marker's track in the mates' frame over [w0, w1).
-std::size_t fill_run(MarkerTake& take, std::size_t marker, const std::vector<std::size_t>& mates, std::size_t first,
-                     std::size_t end, std::size_t w0, std::size_t w1, const RigidSegmentFillOptions& options) {
+void fill_run(const MarkerTake& take, std::size_t marker, const std::vector<std::size_t>& mates, std::size_t first,
+              std::size_t end, std::size_t w0, std::size_t w1, const RigidSegmentFillOptions& options,
+              FillSamples& out) {
     const std::size_t n = w1 - w0;
     // The marker in the mates' frame per window frame; unusable frames keep NaN.
     std::vector<Eigen::Isometry3d> pose;
@@ -163,7 +175,6 @@ std::size_t fill_run(MarkerTake& take, std::size_t marker, const std::vector<std
                });
     // Bridge the local track; what the bridge cannot reach (one side only) holds the nearest sample.
     bridge_local_track(local, options);
-    std::size_t filled = 0;
     for (std::size_t f = first; f < end; ++f) {
         const std::size_t i = f - w0;
         if (!pose_ok[i]) continue;
@@ -177,11 +188,8 @@ std::size_t fill_run(MarkerTake& take, std::size_t marker, const std::vector<std
             if (best == n) continue;
             c = local.at(best, 0);
         }
-        take.at(f, marker) = pose[i] * c;
-        take.mark_filled(f, marker);
-        ++filled;
+        out.emplace_back(f, pose[i] * c);
     }
-    return filled;
 }
 
 // Markers measured throughout [first, end) other than the marker and its mates, nearest to the
@@ -224,14 +232,32 @@ std::vector<std::size_t> regression_neighbours(const MarkerTake& take, std::size
 // The marker over frames [first, end) in the lab, its local track (in the mates' frame) bridged by
 // regression on its neighbours' local tracks over [w0, w1) (local_track_regression.hpp); NaN
 // where not bridged. validation_rms_m: the bridge's error on its pseudo-gaps.
+// The regression options narrowed to the setting `chosen` (members_share_setting): the member's
+// cross-validation then scores that neighbour count and edge setting alone (with relaxing offsets,
+// also the straight blend they extend) and picks only the ridge weight, which depends on how
+// collinear the neighbours are in the member's own frame (sharing it too: 2.51 against 2.49 mm at
+// 1 s on CMU 02_05, the rest alike); its validation error is the member's weight in the average.
+LocalTrackRegressionOptions single_setting(const LocalTrackRegressionOptions& base, const LocalTrackBridge& chosen) {
+    LocalTrackRegressionOptions o = base;
+    o.neighbour_counts = {chosen.neighbours};
+    o.edge_frames = {chosen.edge_frames};
+    o.edge_slope_decay_frames = {chosen.edge_slope_decay_frames};
+    o.edge_offset_decay_frames.clear();
+    if (chosen.edge_offset_decay_frames > 0.0) o.edge_offset_decay_frames = {chosen.edge_offset_decay_frames};
+    return o;
+}
+
+// setting: what the cross-validation chose (or, given `reuse`, that setting again).
 struct LabBridge {
     Eigen::Matrix3Xd lab;
     double validation_rms_m = 0.0;
+    LocalTrackBridge setting;
 };
 
+// reuse: bridge with this setting instead of cross-validating (members_share_setting).
 LabBridge regression_bridge(const MarkerTake& take, std::size_t marker, const std::vector<std::size_t>& mates,
                             std::size_t first, std::size_t end, std::size_t w0, std::size_t w1,
-                            const RigidSegmentFillOptions& options) {
+                            const RigidSegmentFillOptions& options, const LocalTrackBridge* reuse = nullptr) {
     const std::size_t n = w1 - w0;
     const auto neighbours = regression_neighbours(take, marker, mates, first, end, w0, w1, options.max_neighbours);
     LocalTracks tracks;
@@ -247,9 +273,10 @@ LabBridge regression_bridge(const MarkerTake& take, std::size_t marker, const st
                        if (measured(take, f, neighbours[k]))
                            tracks.neighbours[k].col(c) = to_local * Eigen::Vector3d(take.at(f, neighbours[k]));
                });
-    const LocalTrackBridge bridge =
-        bridge_local_track_by_regression(tracks, first - w0, end - w0, options.regression);
     LabBridge out;
+    out.setting = bridge_local_track_by_regression(tracks, first - w0, end - w0,
+                                                   reuse ? single_setting(options.regression, *reuse) : options.regression);
+    const LocalTrackBridge& bridge = out.setting;
     out.validation_rms_m = bridge.validation_rms_m;
     out.lab.setConstant(3, Eigen::Index(end - first), std::numeric_limits<double>::quiet_NaN());
     for (std::size_t f = first; f < end; ++f) {
@@ -259,22 +286,16 @@ LabBridge regression_bridge(const MarkerTake& take, std::size_t marker, const st
     return out;
 }
 
-// Writes the finite columns of `lab` (frames [first, ...)) into the take as filled samples.
-std::size_t write_fill(MarkerTake& take, std::size_t marker, std::size_t first, const Eigen::Matrix3Xd& lab) {
-    std::size_t filled = 0;
-    for (Eigen::Index i = 0; i < lab.cols(); ++i) {
-        if (!lab.col(i).allFinite()) continue;
-        take.at(first + std::size_t(i), marker) = lab.col(i);
-        take.mark_filled(first + std::size_t(i), marker);
-        ++filled;
-    }
-    return filled;
+// The finite columns of `lab` (frames [first, ...)) as filled samples.
+void collect_fill(FillSamples& out, std::size_t first, const Eigen::Matrix3Xd& lab) {
+    for (Eigen::Index i = 0; i < lab.cols(); ++i)
+        if (lab.col(i).allFinite()) out.emplace_back(first + std::size_t(i), lab.col(i));
 }
 
-std::size_t fill_run_by_regression(MarkerTake& take, std::size_t marker, const std::vector<std::size_t>& mates,
-                                   std::size_t first, std::size_t end, std::size_t w0, std::size_t w1,
-                                   const RigidSegmentFillOptions& options) {
-    return write_fill(take, marker, first, regression_bridge(take, marker, mates, first, end, w0, w1, options).lab);
+void fill_run_by_regression(const MarkerTake& take, std::size_t marker, const std::vector<std::size_t>& mates,
+                            std::size_t first, std::size_t end, std::size_t w0, std::size_t w1,
+                            const RigidSegmentFillOptions& options, FillSamples& out) {
+    collect_fill(out, first, regression_bridge(take, marker, mates, first, end, w0, w1, options).lab);
 }
 
 // The bridges of the `mate_sets` best-rehearsed mate sets, averaged per frame with weights
@@ -283,9 +304,9 @@ std::size_t fill_run_by_regression(MarkerTake& take, std::size_t marker, const s
 // picking the one set with the least validation error instead is worse (the pseudo-gaps are few,
 // their errors noisy). Measured in docs/capture-cleaning.md (rigid fill: 3.77 -> 3.52 mm on CMU,
 // 2.42 -> 2.20 mm on Plug-in Gait at 1 s with 8 sets).
-std::size_t fill_by_mate_ensemble(MarkerTake& take, std::size_t marker, const std::vector<MateSetChoice>& sets,
-                                  std::size_t first, std::size_t end, std::size_t w0, std::size_t w1,
-                                  const RigidSegmentFillOptions& options) {
+void fill_by_mate_ensemble(const MarkerTake& take, std::size_t marker, const std::vector<MateSetChoice>& sets,
+                           std::size_t first, std::size_t end, std::size_t w0, std::size_t w1,
+                           const RigidSegmentFillOptions& options, FillSamples& out) {
     const std::size_t count = std::min(sets.size(), std::max<std::size_t>(options.mate_sets, 1));
     const auto len = Eigen::Index(end - first);
     Eigen::Matrix3Xd sum = Eigen::Matrix3Xd::Zero(3, len);
@@ -301,17 +322,22 @@ std::size_t fill_by_mate_ensemble(MarkerTake& take, std::size_t marker, const st
             weight[i] += w;
         }
     };
-    for (std::size_t s = 0; s < count; ++s) {
-        const LabBridge b = regression_bridge(take, marker, sets[s].mates, first, end, w0, w1, options);
+    // members_share_setting: the first bridge's setting and validation error serve every later
+    // member (their own cross-validation is most of a bridge's cost).
+    LocalTrackBridge first_setting;
+    bool have_first = false;
+    auto member = [&](const std::vector<std::size_t>& mates, const RigidSegmentFillOptions& o) {
+        const bool reuse = options.members_share_setting && have_first;
+        const LabBridge b = regression_bridge(take, marker, mates, first, end, w0, w1, o, reuse ? &first_setting : nullptr);
+        if (!have_first) first_setting = b.setting, have_first = true;
         add(b.lab, b.validation_rms_m, false);
         best = std::min(best, b.validation_rms_m);
-    }
+    };
+    for (std::size_t s = 0; s < count; ++s) member(sets[s].mates, options);
     if (options.raw_pose_member && options.pose_cutoff_hz > 0.0 && !sets.empty()) {
         RigidSegmentFillOptions raw = options;
         raw.pose_cutoff_hz = 0.0;
-        const LabBridge b = regression_bridge(take, marker, sets.front().mates, first, end, w0, w1, raw);
-        add(b.lab, b.validation_rms_m, false);
-        best = std::min(best, b.validation_rms_m);
+        member(sets.front().mates, raw);
     }
     // The centroid member covers the mates' frame turning wrong (skin sliding under the mates):
     // where a set rehearses at the floor the mates are rigid with the marker and need no second
@@ -327,10 +353,35 @@ std::size_t fill_by_mate_ensemble(MarkerTake& take, std::size_t marker, const st
     Eigen::Matrix3Xd lab = Eigen::Matrix3Xd::Constant(3, len, std::numeric_limits<double>::quiet_NaN());
     for (Eigen::Index i = 0; i < len; ++i)
         if (weight[i] > 0.0) lab.col(i) = sum.col(i) / weight[i];
-    return write_fill(take, marker, first, lab);
+    collect_fill(out, first, lab);
 }
 
 }  // namespace
+
+// fast, measured on the study (docs/capture-cleaning.md, "Fill quality"; CMU 02_05 and Plug-in
+// Gait, 0.1-1 s gaps): the cost of a bridge is mostly its cross-validation over 9 neighbour counts,
+// 4 ridge weights and 40 edge settings on 16 pseudo-gaps, repeated for each of the 6 members.
+// Here only the first mate set searches the grid (5 neighbour counts and 2 edge-median lengths:
+// each within 0.03 mm of the whole list, alone on one set); the other 3 sets score its setting only (they
+// differ in their frame, not in how the marker moves in it); the raw-pose member is replaced by
+// the rehearsal test (on skin markers it moves the fill by under 0.02 mm); mate sets come from the
+// 5 least spread mates (15 sets rehearsed instead of 70). The centroid member stays: of everything
+// here it is the largest gain per cost (0.1 mm at 1 s on CMU).
+RigidSegmentFillOptions rigid_fill_options(FillQuality quality) {
+    RigidSegmentFillOptions o;
+    if (quality == FillQuality::accurate) return o;
+    o.members_share_setting = true;
+    o.rehearsal_pool = 5;
+    o.regression.neighbour_counts = {0, 2, 4, 8, 16};
+    o.regression.edge_frames = {1, 5};
+    return o;
+}
+
+const char* fill_quality_name(const RigidSegmentFillOptions& options) {
+    if (options == rigid_fill_options(FillQuality::fast)) return "fast";
+    if (options == rigid_fill_options(FillQuality::accurate)) return "accurate";
+    return "custom";
+}
 
 ResolvedSegmentGroups resolve_segment_groups(const MarkerTake& take, const SegmentGroups& groups) {
     ResolvedSegmentGroups out;
@@ -351,8 +402,13 @@ ResolvedSegmentGroups resolve_segment_groups(const MarkerTake& take, const Segme
     return out;
 }
 
-std::size_t rigid_segment_fill_marker(MarkerTake& take, std::size_t marker, const ResolvedSegmentGroups& groups,
-                                      const RigidSegmentFillOptions& options) {
+namespace {
+
+// The fill of one marker, computed from the take's measured samples only (no sample another
+// marker's fill adds is ever read), so markers' fills do not depend on each other or their order.
+FillSamples marker_fill(const MarkerTake& take, std::size_t marker, const ResolvedSegmentGroups& groups,
+                        const RigidSegmentFillOptions& options) {
+    FillSamples out;
     const std::size_t min_mates = std::max<std::size_t>(options.min_mates, 3);
     const std::size_t max_mates = std::max(options.max_mates, min_mates);
     std::vector<std::size_t> candidates = candidate_mates(marker, groups);
@@ -361,7 +417,7 @@ std::size_t rigid_segment_fill_marker(MarkerTake& take, std::size_t marker, cons
         for (std::size_t m = 0; m < take.marker_count(); ++m)
             if (m != marker) candidates.push_back(m);
     }
-    if (candidates.size() < min_mates) return 0;
+    if (candidates.size() < min_mates) return out;
     const std::size_t frames = take.frame_count();
     const std::size_t rank_window = frames_for(options.rank_window_s, take.rate_hz());
     const bool regression = options.local_fill == LocalFill::regression;
@@ -369,7 +425,6 @@ std::size_t rigid_segment_fill_marker(MarkerTake& take, std::size_t marker, cons
         frames_for(regression ? options.train_window_s : options.local_window_s, take.rate_hz()), 1);
     const auto fill = regression ? &fill_run_by_regression : &fill_run;
     const double min_gap_frames = options.min_gap_s * take.rate_hz();
-    std::size_t filled = 0;
     for (const auto& g : find_gaps(take, marker)) {
         if (double(g.count) < min_gap_frames) continue;
         const std::size_t r0 = g.first > rank_window ? g.first - rank_window : 0;
@@ -388,11 +443,14 @@ std::size_t rigid_segment_fill_marker(MarkerTake& take, std::size_t marker, cons
         }
         if (options.choose_by_prediction && pool.size() >= min_mates) {
             const auto sets = rank_mate_sets_by_prediction(take, marker, pool, g.first, g.end(),
-                                                           std::min(g.count, rank_window), min_mates, max_mates);
+                                                           std::min(g.count, rank_window), min_mates, max_mates,
+                                                           std::max(options.rehearsal_pool, min_mates));
             if (!sets.empty()) {
-                filled += regression && options.mate_sets > 1
-                              ? fill_by_mate_ensemble(take, marker, sets, g.first, g.end(), w0, w1, options)
-                              : fill(take, marker, sets.front().mates, g.first, g.end(), w0, w1, options);
+                const bool members = options.mate_sets > 1 || options.raw_pose_member || options.centroid_frame_member;
+                if (regression && members)
+                    fill_by_mate_ensemble(take, marker, sets, g.first, g.end(), w0, w1, options, out);
+                else
+                    fill(take, marker, sets.front().mates, g.first, g.end(), w0, w1, options, out);
                 continue;
             }
         }
@@ -402,20 +460,58 @@ std::size_t rigid_segment_fill_marker(MarkerTake& take, std::size_t marker, cons
             const auto mates = mates_at(take, f, ranked, max_mates);
             std::size_t e = f + 1;
             while (e < g.end() && mates_at(take, e, ranked, max_mates) == mates) ++e;
-            if (mates.size() >= min_mates) filled += fill(take, marker, mates, f, e, w0, w1, options);
+            if (mates.size() >= min_mates) fill(take, marker, mates, f, e, w0, w1, options, out);
             f = e;
         }
     }
-    return filled;
+    return out;
+}
+
+std::size_t write_fill(MarkerTake& take, std::size_t marker, const FillSamples& samples) {
+    for (const auto& [f, p] : samples) {
+        take.at(f, marker) = p;
+        take.mark_filled(f, marker);
+    }
+    return samples.size();
+}
+
+}  // namespace
+
+std::size_t rigid_segment_fill_marker(MarkerTake& take, std::size_t marker, const ResolvedSegmentGroups& groups,
+                                      const RigidSegmentFillOptions& options) {
+    return write_fill(take, marker, marker_fill(take, marker, groups, options));
 }
 
 RigidSegmentFillReport rigid_segment_fill(MarkerTake& take, const SegmentGroups& groups,
-                                          const RigidSegmentFillOptions& options) {
+                                          const RigidSegmentFillOptions& options, std::size_t threads) {
     const ResolvedSegmentGroups resolved = resolve_segment_groups(take, groups);
     RigidSegmentFillReport report;
     report.unknown_markers = resolved.unknown_markers;
-    for (std::size_t m = 0; m < take.marker_count(); ++m)
-        report.filled += rigid_segment_fill_marker(take, m, resolved, options);
+    // Each marker's fill reads the take's measured samples only, so the markers are filled side by
+    // side against the unchanged take and written afterwards: the result is the same for any
+    // number of threads (and the same as one marker after the other).
+    const std::size_t markers = take.marker_count();
+    std::vector<FillSamples> fills(markers);
+    std::atomic<std::size_t> next{0};
+    std::exception_ptr failure;
+    std::mutex failure_lock;
+    auto work = [&] {
+        for (std::size_t m; (m = next.fetch_add(1)) < markers;) {
+            try {
+                fills[m] = marker_fill(take, m, resolved, options);
+            } catch (...) {
+                const std::lock_guard<std::mutex> hold(failure_lock);
+                if (!failure) failure = std::current_exception();
+            }
+        }
+    };
+    if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+    std::vector<std::thread> pool;
+    for (std::size_t t = 1; t < std::min(threads, markers); ++t) pool.emplace_back(work);
+    work();
+    for (auto& t : pool) t.join();
+    if (failure) std::rethrow_exception(failure);
+    for (std::size_t m = 0; m < markers; ++m) report.filled += write_fill(take, m, fills[m]);
     return report;
 }
 

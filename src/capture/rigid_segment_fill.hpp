@@ -23,6 +23,14 @@ namespace mimic::capture {
 
 using SegmentGroups = std::vector<std::vector<std::string>>;
 
+// How much work the fill spends per gap (docs/capture-cleaning.md, "Fill quality"). accurate: the
+// bridges of the 4 best-rehearsed mate sets, a raw-pose and a centroid-frame member averaged, each
+// with its own cross-validation over the whole grid (about 40 ms of CPU per gap); fast, the
+// pipeline's default: the same members, but only the first searches the grid (a smaller one) and
+// the others reuse its setting, for 0.0-0.08 mm on the study (issue 15: cleaning dominated the
+// retargeting of gappy takes).
+enum class FillQuality { fast, accurate };
+
 // How the marker's coordinates in its mates' frame are bridged across the gap (they move slowly:
 // skin sliding over the segment). Linear: between the two nearest samples; spline: the natural
 // cubic spline through the samples of local_window_s on both sides; regression: predicted from
@@ -60,8 +68,9 @@ struct RigidSegmentFillOptions {
     std::size_t max_neighbours = 16;
     LocalTrackRegressionOptions regression;
     // regression: the bridges of this many best-rehearsed mate sets are averaged, weighted by
-    // 1 / (cross-validated error)^2 (1: the best-rehearsed set alone). Each set costs one bridge;
-    // 4 sets gain about two thirds of what 8 do, 16 no more than 8 (docs/capture-cleaning.md).
+    // 1 / (cross-validated error)^2 (1 and no member below: the best-rehearsed set alone). Each set
+    // costs one bridge; 4 sets gain about two thirds of what 8 do, 16 no more than 8
+    // (docs/capture-cleaning.md).
     std::size_t mate_sets = 4;
     double local_cutoff_hz = 6.0;  // smoothed_spline: low-pass of the local track
     // A frame whose mates do not fit the reference pose within this residual means the "segment"
@@ -69,7 +78,7 @@ struct RigidSegmentFillOptions {
     double max_fit_rms_m = 0.05;
     // Gaps shorter than this are left to the temporal fills. 0: every gap.
     double min_gap_s = 0.0;
-    // regression with mate_sets > 1: one more member of the average, the marker bridged relative
+    // regression: one more member of the average, the marker bridged relative
     // to the best-rehearsed set's centroid, regressed on those mates and the neighbours
     // (centroid_frame_bridge.hpp): its errors are not the mates' frame rotation's.
     bool centroid_frame_member = true;
@@ -90,14 +99,30 @@ struct RigidSegmentFillOptions {
     // 0: all mates alike. 0.5 mm: on CMU 02_05 0.01-0.04 mm better at every length, Plug-in Gait
     // within 0.02 mm either way (docs/capture-cleaning.md).
     double mate_weight_floor_m = 0.5e-3;
-    // regression with mate_sets > 1: the best-rehearsed set once more with the pose fitted to the
+    // regression: the best-rehearsed set once more with the pose fitted to the
     // mates as measured (pose_cutoff_hz off), one more member of the average. Where the mates are
     // rigid with the marker (a rigid cluster, synthesized markers) the smoothed pose is the only
     // error left and this member rehearses at the floor, so it carries the fill: 0.5 s gaps in
     // markers synthesized on CMU 01_01 go from 1.14 to 0.33 mm (head, pelvis, thorax below
     // 0.01 mm). On skin markers the smoothed-pose members keep the weight.
     bool raw_pose_member = true;
+    // Members after the first (the other mate sets, the raw-pose member) reuse the neighbour count
+    // and edge setting the first bridge's cross-validation chose and search only the ridge weight
+    // on their pseudo-gaps (which also gives their weight), instead of the whole grid: most of a
+    // bridge's cost is that search. The centroid member, another problem, keeps its own search.
+    bool members_share_setting = false;
+    // The mate sets rehearsed are drawn from this many least-spread mates measured throughout the
+    // gap (every subset of 3..max_mates: 70 sets from 7).
+    std::size_t rehearsal_pool = 7;
+
+    bool operator==(const RigidSegmentFillOptions&) const = default;
 };
+
+// The options of each quality. The members' defaults above are the accurate ones (what the fill
+// was before issue 15); CleaningOptions, and so every command, uses fast unless asked.
+RigidSegmentFillOptions rigid_fill_options(FillQuality quality);
+// Which preset `options` are, if either (describe_cleaning names it).
+const char* fill_quality_name(const RigidSegmentFillOptions& options);
 
 // Segment groups as marker indices into one take.
 struct ResolvedSegmentGroups {
@@ -113,9 +138,10 @@ struct RigidSegmentFillReport {
 
 // Fills the gaps of every marker it can; samples without enough visible mates stay missing.
 // Mates and references are measured samples only (visible and not marked filled), so a marker
-// rebuilt here never serves to rebuild another one.
+// rebuilt here never serves to rebuild another one, and the markers are filled on `threads`
+// threads at once (0: one per hardware thread) with the same result for any count.
 RigidSegmentFillReport rigid_segment_fill(MarkerTake& take, const SegmentGroups& groups,
-                                          const RigidSegmentFillOptions& options = {});
+                                          const RigidSegmentFillOptions& options = {}, std::size_t threads = 1);
 std::size_t rigid_segment_fill_marker(MarkerTake& take, std::size_t marker, const ResolvedSegmentGroups& groups,
                                       const RigidSegmentFillOptions& options = {});
 

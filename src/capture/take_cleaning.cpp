@@ -68,7 +68,7 @@ CleaningReport clean_take(MarkerTake& take, const SegmentGroups& segments, const
         // The mates are found in the data (any marker, by distance spread and rehearsal) unless
         // the options ask for the profile's groups: then a profile without segments has none.
         if (options.rigid_fill && (options.rigid.mates_from_any_marker || !segments.empty())) {
-            rigid_segment_fill(take, segments, options.rigid);
+            rigid_segment_fill(take, segments, options.rigid, options.threads);
             count_new(take, seen, &MarkerCleaning::by_segment, report.markers);
         }
         rts_fill(take, options.gap_fill);
@@ -129,7 +129,10 @@ std::string describe_cleaning(const CleaningOptions& options) {
     std::ostringstream s;
     s << "gaps: ";
     if (!options.fill_gaps) s << "left missing";
-    else s << (options.rigid_fill ? "segments then RTS" : "RTS") << " up to " << options.gap_fill.max_gap_s << " s";
+    else if (!options.rigid_fill) s << "RTS up to " << options.gap_fill.max_gap_s << " s";
+    else
+        s << "segments (" << fill_quality_name(options.rigid) << ") then RTS up to " << options.gap_fill.max_gap_s
+          << " s";
     s << "; low-pass: ";
     if (!options.low_pass) s << "none";
     else {

@@ -26,7 +26,13 @@ struct CleaningOptions {
     // 02_05), 0.16 against 0.49 mm (Plug-in Gait) (docs/capture-cleaning.md; in session 4, before
     // the smoothed pose and the edge blends, the smoother won on Plug-in Gait and the segment
     // started at 0.2 s).
-    RigidSegmentFillOptions rigid;
+    // The fast preset (FillQuality, rigid_segment_fill.hpp); rigid_fill_options(accurate) for the
+    // most accurate fill (`--fill-quality accurate`).
+    RigidSegmentFillOptions rigid = rigid_fill_options(FillQuality::fast);
+    // Markers the segment fill works on at once (0: one per hardware thread). The output is the
+    // same for any count (rigid_segment_fill), so it is not among the options describe_cleaning
+    // names; a batch running takes side by side uses 1.
+    std::size_t threads = 0;
     bool fill_gaps = true;
     RtsGapFillOptions gap_fill;
     bool low_pass = true;
@@ -61,7 +67,7 @@ CleaningReport clean_take(MarkerTake& take, const SegmentGroups& segments, const
 std::string cleaning_report_json(const MarkerTake& take, const CleaningReport& report, const CleaningOptions& options,
                                  const std::string& input, const std::string& output);
 
-// One line for the options that change the output ("gaps: segments then RTS up to 1 s; low-pass:
+// One line for the options that change the output ("gaps: segments (fast) then RTS up to 1 s; low-pass:
 // zero-phase 6 Hz, order 2 per pass"), for notes and for a batch's --resume record.
 std::string describe_cleaning(const CleaningOptions& options);
 
