@@ -326,14 +326,6 @@ private:
     std::vector<Eigen::Matrix4d> gram_;
 };
 
-// The bridge over [first, end) with the setting in `chosen`, the map fitted on every row.
-Eigen::Matrix3Xd bridge_with_setting(const LocalTracks& t, const Problem& p, std::size_t first, std::size_t end,
-                                     const LocalTrackBridge& chosen, std::size_t slope_frames, std::size_t max_edge) {
-    const Eigen::MatrixXd w = solve(p.gram, p.cross, p.rows, chosen.neighbours, chosen.ridge);
-    const EdgeSetting edge{chosen.edge_frames, chosen.edge_slope_decay_frames, chosen.edge_offset_decay_frames};
-    return bridge(t, p, predict_span(p, w, first, end, max_edge), first, end, edge, slope_frames);
-}
-
 // Starts s of pseudo-gaps [s, s + length) whose frames and both edges are rows, spread evenly.
 std::vector<std::size_t> validation_starts(const Problem& p, std::size_t length, std::size_t wanted) {
     const std::size_t n = p.row.size();
@@ -448,7 +440,9 @@ LocalTrackBridge bridge_local_track_by_regression(const LocalTracks& tracks, std
     }
     result.validation_rms_m = scored > 0 ? std::sqrt(best) : 0.0;
     result.validation_gaps = folds.size();
-    result.fill = bridge_with_setting(tracks, p, first, end, result, slope_frames, max_edge);
+    const Eigen::MatrixXd w = solve(p.gram, p.cross, p.rows, result.neighbours, result.ridge);
+    const EdgeSetting chosen{result.edge_frames, result.edge_slope_decay_frames, result.edge_offset_decay_frames};
+    result.fill = bridge(tracks, p, predict_span(p, w, first, end, max_edge), first, end, chosen, slope_frames);
     return result;
 }
 

@@ -274,8 +274,8 @@ LabBridge regression_bridge(const MarkerTake& take, std::size_t marker, const st
                            tracks.neighbours[k].col(c) = to_local * Eigen::Vector3d(take.at(f, neighbours[k]));
                });
     LabBridge out;
-    out.setting = bridge_local_track_by_regression(tracks, first - w0, end - w0,
-                                                   reuse ? single_setting(options.regression, *reuse) : options.regression);
+    const LocalTrackRegressionOptions regression = reuse ? single_setting(options.regression, *reuse) : options.regression;
+    out.setting = bridge_local_track_by_regression(tracks, first - w0, end - w0, regression);
     const LocalTrackBridge& bridge = out.setting;
     out.validation_rms_m = bridge.validation_rms_m;
     out.lab.setConstant(3, Eigen::Index(end - first), std::numeric_limits<double>::quiet_NaN());
@@ -322,22 +322,28 @@ void fill_by_mate_ensemble(const MarkerTake& take, std::size_t marker, const std
             weight[i] += w;
         }
     };
-    // members_share_setting: the first bridge's setting and validation error serve every later
-    // member (their own cross-validation is most of a bridge's cost).
+    // members_share_setting: the first bridge's neighbour count and edge setting serve every later
+    // member (their own search of the grid is most of a bridge's cost).
     LocalTrackBridge first_setting;
     bool have_first = false;
-    auto member = [&](const std::vector<std::size_t>& mates, const RigidSegmentFillOptions& o) {
+    auto member = [&](const std::vector<std::size_t>& mates, const RigidSegmentFillOptions& o, bool only_if_best) {
         const bool reuse = options.members_share_setting && have_first;
-        const LabBridge b = regression_bridge(take, marker, mates, first, end, w0, w1, o, reuse ? &first_setting : nullptr);
+        const LabBridge b =
+            regression_bridge(take, marker, mates, first, end, w0, w1, o, reuse ? &first_setting : nullptr);
         if (!have_first) first_setting = b.setting, have_first = true;
+        if (only_if_best && !(b.validation_rms_m < best)) return;
         add(b.lab, b.validation_rms_m, false);
         best = std::min(best, b.validation_rms_m);
     };
-    for (std::size_t s = 0; s < count; ++s) member(sets[s].mates, options);
+    for (std::size_t s = 0; s < count; ++s) member(sets[s].mates, options, false);
+    // With shared settings the raw-pose member joins only where it validates better than every
+    // mate set: on skin markers the raw pose's jitter makes it the worst member, and averaged in it
+    // costs 0.01-0.02 mm (CMU 02_05 at 1 s: 2.502 against 2.49 mm); where the mates are rigid with
+    // the marker (synthesized takes) it validates best and carries the fill.
     if (options.raw_pose_member && options.pose_cutoff_hz > 0.0 && !sets.empty()) {
         RigidSegmentFillOptions raw = options;
         raw.pose_cutoff_hz = 0.0;
-        member(sets.front().mates, raw);
+        member(sets.front().mates, raw, options.members_share_setting);
     }
     // The centroid member covers the mates' frame turning wrong (skin sliding under the mates):
     // where a set rehearses at the floor the mates are rigid with the marker and need no second

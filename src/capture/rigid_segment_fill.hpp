@@ -106,10 +106,10 @@ struct RigidSegmentFillOptions {
     // markers synthesized on CMU 01_01 go from 1.14 to 0.33 mm (head, pelvis, thorax below
     // 0.01 mm). On skin markers the smoothed-pose members keep the weight.
     bool raw_pose_member = true;
-    // Members after the first (the other mate sets, the raw-pose member) reuse the neighbour count
-    // and edge setting the first bridge's cross-validation chose and search only the ridge weight
-    // on their pseudo-gaps (which also gives their weight), instead of the whole grid: most of a
-    // bridge's cost is that search. The centroid member, another problem, keeps its own search.
+    // Later members (mate sets, raw pose) reuse the neighbour count and edge setting the first
+    // bridge's search chose and search only the ridge on their pseudo-gaps (giving their weight):
+    // most of a bridge's cost is the search. The raw-pose member then joins only where it validates
+    // best. The centroid member, another problem, keeps its own search (rigid_segment_fill.cpp).
     bool members_share_setting = false;
     // The mate sets rehearsed are drawn from this many least-spread mates measured throughout the
     // gap (every subset of 3..max_mates: 70 sets from 7).

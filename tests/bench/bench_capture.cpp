@@ -5,8 +5,9 @@
 //   - offline, per take: RTS fill + zero-phase Butterworth, against copying the take and against
 //     linear interpolation; reported as frames per second (items_per_second).
 //   - offline, per take: the rigid-segment fill of that gap in every marker, the local track
-//     bridged by regression on the neighbours (the default: averaged over 4 mate sets; and the one
-//     best-rehearsed set alone) against the straight bridge.
+//     bridged by regression on the neighbours (the accurate fill: averaged over 4 mate sets and two
+//     members; the one best-rehearsed set alone; the fast fill, the pipeline's default) against the
+//     straight bridge.
 // Input: cmu_02_05.c3d (1854 frames, 41 markers) with a 0.25 s gap cut in every marker, or a
 // synthetic take of the same size when the data is absent.
 #include <algorithm>
@@ -103,11 +104,13 @@ void BM_OfflineRtsZeroPhase(benchmark::State& state) {
 BENCHMARK(BM_OfflineRtsZeroPhase)->Unit(benchmark::kMicrosecond);
 
 // Every marker a candidate mate (the default), so the groups only need to name the markers.
-void rigid_fill_every_gap(benchmark::State& state, mimic::capture::LocalFill bridge, std::size_t mate_sets = 0) {
+void rigid_fill_every_gap(benchmark::State& state, mimic::capture::LocalFill bridge, std::size_t mate_sets = 0,
+                          mimic::capture::FillQuality quality = mimic::capture::FillQuality::accurate) {
     const MarkerTake& take = take_with_gaps();
-    mimic::capture::RigidSegmentFillOptions options;
+    mimic::capture::RigidSegmentFillOptions options = mimic::capture::rigid_fill_options(quality);
     options.local_fill = bridge;
     if (mate_sets > 0) options.mate_sets = mate_sets;
+    if (mate_sets == 1) options.raw_pose_member = options.centroid_frame_member = false;  // the set alone
     std::size_t filled = 0;
     for (auto _ : state) {
         MarkerTake work = take;
@@ -129,10 +132,17 @@ void BM_OfflineRigidRegressionOneSet(benchmark::State& state) {
 }
 BENCHMARK(BM_OfflineRigidRegressionOneSet)->Unit(benchmark::kMillisecond);
 
+// The accurate fill (`--fill-quality accurate`, the default before issue 15).
 void BM_OfflineRigidRegressionBridge(benchmark::State& state) {
     rigid_fill_every_gap(state, mimic::capture::LocalFill::regression);
 }
 BENCHMARK(BM_OfflineRigidRegressionBridge)->Unit(benchmark::kMillisecond);
+
+// The pipeline's default, FillQuality::fast, one thread.
+void BM_OfflineRigidFastFill(benchmark::State& state) {
+    rigid_fill_every_gap(state, mimic::capture::LocalFill::regression, 0, mimic::capture::FillQuality::fast);
+}
+BENCHMARK(BM_OfflineRigidFastFill)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

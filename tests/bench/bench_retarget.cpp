@@ -1,15 +1,20 @@
 // The whole feet-fixed retargeting of one real take (cmu_02_05.c3d, 1854 frames at 120 Hz) on one
 // core: read, clean, calibrate, HN, CoM anticipation, IK per frame, evaluation (ZMP, metrics) and
 // every output file; against the in-run baselines of the human side alone (read + clean + HN), of
-// the FrameSolver's old stopping rule and of session 3's FrameSolver.
+// the FrameSolver's old stopping rule and of session 3's FrameSolver. The same on the walk with
+// gaps cut in most markers (bench::cmu_walk_take_with_gaps, written once as a C3D file): the
+// cleaning's share of a gappy take (issue 15), the fast fill (the default, its markers on a thread
+// per core; and on one thread) against the accurate one in the same run.
 // Counter frames_per_second: take frames over the wall time of one iteration.
 #include <filesystem>
 
 #include <benchmark/benchmark.h>
 
+#include "formats/c3d_writer.hpp"
 #include "formats/capture_file.hpp"
 #include "src/hn/hn_take.hpp"
 #include "src/retarget/retarget_take.hpp"
+#include "tests/bench/cmu_walk_take.hpp"
 #include "tests/test_support.hpp"
 
 namespace {
@@ -21,18 +26,29 @@ const std::string& take() {
     return t;
 }
 
+// The gappy walk as a C3D file (retarget_take reads its input from a file); empty without the data.
+const std::string& gappy_take() {
+    static const std::string t = [] {
+        const MarkerTake* gappy = bench::cmu_walk_take_with_gaps();
+        if (!gappy) return std::string();
+        const std::string path = test::temp_dir("bench_retarget_gappy") + "/cmu_02_05_gappy.c3d";
+        write_c3d(*gappy, path);
+        return path;
+    }();
+    return t;
+}
+
 const retarget::RobotSetup& hrp2() {
     static const retarget::RobotSetup s = retarget::load_robot_setup("hrp2", "", "");
     return s;
 }
 
-void BM_HumanSideOnly(benchmark::State& state) {
-    if (take().empty()) return state.SkipWithError("cmu_02_05.c3d missing");
-    HumanOptions options;
+void human_side(benchmark::State& state, const std::string& input, HumanOptions options) {
+    if (input.empty()) return state.SkipWithError("cmu_02_05.c3d missing");
     options.calibration.target_height_m = hrp2().map.height;
     std::size_t frames = 0;
     for (auto _ : state) {
-        const HumanTake h = build_human_take(read_marker_file(take()), options);
+        const HumanTake h = build_human_take(read_marker_file(input), options);
         frames = h.hn.size();
         benchmark::DoNotOptimize(h.hn.data());
     }
@@ -52,20 +68,24 @@ retarget::RetargetOptions old_stopping_rule() {
     return o;
 }
 
-void whole_retarget(benchmark::State& state, const retarget::RetargetOptions& options) {
-    if (take().empty()) return state.SkipWithError("cmu_02_05.c3d missing");
+void BM_HumanSideOnly(benchmark::State& state) { human_side(state, take(), HumanOptions{}); }
+
+void whole_retarget(benchmark::State& state, const retarget::RetargetOptions& options,
+                    const std::string& input = take()) {
+    if (input.empty()) return state.SkipWithError("cmu_02_05.c3d missing");
     const std::filesystem::path dir = test::temp_dir("bench_retarget");
     retarget::RetargetSummary summary;
     for (auto _ : state) {
-        summary = retarget::retarget_take(take(), hrp2(), options, dir);
+        summary = retarget::retarget_take(input, hrp2(), options, dir);
     }
     state.counters["frames_per_second"] =
         benchmark::Counter(double(summary.frames) * double(state.iterations()), benchmark::Counter::kIsRate);
     state.counters["ik_us_median"] = summary.metrics.ik_us_median;
     state.counters["ik_us_p99"] = summary.metrics.ik_us_p99;
     state.counters["iterations_mean"] = summary.metrics.iterations_mean;
-    state.counters["ik_share"] = summary.metrics.ik_seconds / (summary.metrics.human_seconds + summary.metrics.ik_seconds +
-                                                                 summary.metrics.evaluation_seconds);
+    const double total = summary.metrics.human_seconds + summary.metrics.ik_seconds + summary.metrics.evaluation_seconds;
+    state.counters["human_share"] = summary.metrics.human_seconds / total;
+    state.counters["ik_share"] = summary.metrics.ik_seconds / total;
 }
 
 // Session 3's FrameSolver (the in-run baseline of this session's changes): the thesis's
@@ -82,10 +102,40 @@ void BM_WholeRetargetHrp2(benchmark::State& state) { whole_retarget(state, retar
 void BM_WholeRetargetHrp2Session3(benchmark::State& state) { whole_retarget(state, session3()); }
 void BM_WholeRetargetHrp2OldStoppingRule(benchmark::State& state) { whole_retarget(state, old_stopping_rule()); }
 
+// The gappy walk: the human side alone and the whole retarget, with the default cleaning (the
+// fast segment fill) and with the accurate one (`--fill-quality accurate`, the default before
+// issue 15: the in-run baseline).
+HumanOptions accurate_fill() {
+    HumanOptions o;
+    o.cleaning.rigid = capture::rigid_fill_options(capture::FillQuality::accurate);
+    return o;
+}
+void BM_GappyHumanSideOnly(benchmark::State& state) { human_side(state, gappy_take(), HumanOptions{}); }
+void BM_GappyHumanSideOnlyAccurateFill(benchmark::State& state) { human_side(state, gappy_take(), accurate_fill()); }
+void BM_GappyWholeRetargetHrp2(benchmark::State& state) {
+    whole_retarget(state, retarget::RetargetOptions{}, gappy_take());
+}
+void BM_GappyWholeRetargetHrp2AccurateFill(benchmark::State& state) {
+    retarget::RetargetOptions o;
+    o.human = accurate_fill();
+    whole_retarget(state, o, gappy_take());
+}
+// The default on one thread: what the fast preset alone gains, apart from filling markers side by side.
+void BM_GappyWholeRetargetHrp2OneThread(benchmark::State& state) {
+    retarget::RetargetOptions o;
+    o.human.cleaning.threads = 1;
+    whole_retarget(state, o, gappy_take());
+}
+
 BENCHMARK(BM_HumanSideOnly)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_WholeRetargetHrp2OldStoppingRule)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 BENCHMARK(BM_WholeRetargetHrp2Session3)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);
 BENCHMARK(BM_WholeRetargetHrp2)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);
+BENCHMARK(BM_GappyHumanSideOnlyAccurateFill)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+BENCHMARK(BM_GappyHumanSideOnly)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+BENCHMARK(BM_GappyWholeRetargetHrp2AccurateFill)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+BENCHMARK(BM_GappyWholeRetargetHrp2OneThread)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);
+BENCHMARK(BM_GappyWholeRetargetHrp2)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);
 
 }  // namespace
 
