@@ -26,7 +26,7 @@ void add_cleaning_options(CLI::App& cmd, CleaningArgs& a) {
         ->group(kGroup);
     cmd.add_option("--fill-quality", a.fill_quality,
                    "segment fill: fast (the mate sets averaged per gap reuse the first one's cross-validated "
-                   "setting) or accurate (each searches its own: under 0.1 mm better, about 2.5 times the time)")
+                   "setting) or accurate (each searches its own: up to 0.1 mm better, about 2.5 times the time)")
         ->check(CLI::IsMember({"fast", "accurate"}))
         ->capture_default_str()
         ->group(kGroup);

@@ -636,7 +636,7 @@ void expect_temporal_targets(const std::vector<mimic::test::GapFillStudyRow>& ro
 
 // The fill target revised in issue 15, for both presets: rigid fill at most 2 mm RMS up to 0.25 s
 // gaps and 2.5 mm at 1 s. And the fast preset's accuracy cost: within 0.12 mm of the accurate one
-// at every length (0.00-0.08 mm measured on both takes).
+// at every length (-0.01 to 0.10 mm measured on both takes).
 void expect_revised_fill_target(const std::vector<mimic::test::GapFillStudyRow>& rows) {
     for (const char* method : {"rigid", "rigid-accurate"}) {
         EXPECT_LE(rms(rows, 0.1, method), 2.0e-3) << method;
@@ -669,10 +669,10 @@ TEST(GapFillStudy, CmuWalk) {
     // tracks, the local track bridged by regression on the neighbours with cross-validated edge
     // slopes and relaxing edge offsets, the mates weighted by their distance spread, averaged over
     // the 4 best-rehearsed mate sets, the raw-pose member and the centroid-frame member). The
-    // default, FillQuality::fast (later members reuse the first set's setting): 1.22 / 1.97 / 2.24
-    // / 2.50 mm at 0.1 / 0.25 / 0.5 / 1 s; accurate (each member searches its own): 1.20 / 1.96 /
+    // default, FillQuality::fast (later members reuse the first set's setting): 1.21 / 1.95 / 2.22
+    // / 2.49 mm at 0.1 / 0.25 / 0.5 / 1 s; accurate (each member searches its own): 1.20 / 1.96 /
     // 2.19 / 2.47; the best set alone: 1.23 / 2.06 / 2.36 / 2.84. The revised target (2 mm up to
-    // 0.25 s, 2.5 mm at 1 s) holds for both, fast's 1 s with nothing to spare. The gaps are cut
+    // 0.25 s, 2.5 mm at 1 s) holds for both, fast's 1 s with 0.01 mm to spare. The gaps are cut
     // from measured samples only: the 550 samples the CMU lab filled itself (C3D residual 0) are no
     // truth. The straight local bridge is beaten from 0.25 s on (2.58 / 3.76 / 6.25 mm), the
     // smoother on the same gaps at every length, by 37x at 1 s (91.2 mm).
@@ -703,7 +703,7 @@ TEST(GapFillStudy, PlugInGaitMovement) {
     EXPECT_EQ(mimic::test::find_row(rows, 0.1, "rts")->score.trials, 195u);
     EXPECT_EQ(mimic::test::find_row(rows, 0.1, "rigid")->score.trials, 105u);
     expect_temporal_targets(rows);
-    // Rigid fill, fast (the default): 0.03 / 0.63 / 1.60 / 2.22 mm at 0.1 / 0.25 / 0.5 / 1 s;
+    // Rigid fill, fast (the default): 0.03 / 0.63 / 1.59 / 2.23 mm at 0.1 / 0.25 / 0.5 / 1 s;
     // accurate: 0.03 / 0.62 / 1.52 / 2.13 (the best-rehearsed mate set alone: 0.05 / 0.67 / 1.74 /
     // 2.35; the straight local bridge: 0.44 / 2.25 / 3.41 / 3.96 mm), where RTS is off by 5 cm on
     // the same gaps at 1 s. At 1 s the left wrist and the iliac spines, learnt from a 2.7 s take,
@@ -739,7 +739,7 @@ TEST(GapFillStudy, OneLongGapPerMarker) {
                 score.rms_m * 1e3, score.max_m * 1e3);
     EXPECT_EQ(score.trials, 29u);  // of 40 fully visible markers, 29 keep three profile mates
     EXPECT_EQ(score.unfilled, 0u);
-    EXPECT_LT(score.rms_m, 2.5e-3);  // 2.27 mm, the default (fast; the study: 2.50 mm on its 145 gaps of 1 s)
+    EXPECT_LT(score.rms_m, 2.5e-3);  // 2.26 mm, the default (fast; the study: 2.49 mm on its 145 1 s gaps)
 }
 
 TEST(GapFillRobustness, RandomMissingPatternsNeverCorruptMeasuredSamples) {

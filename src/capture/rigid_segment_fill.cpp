@@ -274,7 +274,8 @@ LabBridge regression_bridge(const MarkerTake& take, std::size_t marker, const st
                            tracks.neighbours[k].col(c) = to_local * Eigen::Vector3d(take.at(f, neighbours[k]));
                });
     LabBridge out;
-    const LocalTrackRegressionOptions regression = reuse ? single_setting(options.regression, *reuse) : options.regression;
+    const LocalTrackRegressionOptions regression =
+        reuse ? single_setting(options.regression, *reuse) : options.regression;
     out.setting = bridge_local_track_by_regression(tracks, first - w0, end - w0, regression);
     const LocalTrackBridge& bridge = out.setting;
     out.validation_rms_m = bridge.validation_rms_m;
@@ -367,12 +368,12 @@ void fill_by_mate_ensemble(const MarkerTake& take, std::size_t marker, const std
 // fast, measured on the study (docs/capture-cleaning.md, "Fill quality"; CMU 02_05 and Plug-in
 // Gait, 0.1-1 s gaps): the cost of a bridge is mostly its cross-validation over 9 neighbour counts,
 // 4 ridge weights and 40 edge settings on 16 pseudo-gaps, repeated for each of the 6 members.
-// Here only the first mate set searches the grid (5 neighbour counts and 2 edge-median lengths:
-// each within 0.03 mm of the whole list, alone on one set); the other 3 sets score its setting only (they
-// differ in their frame, not in how the marker moves in it); the raw-pose member is replaced by
-// the rehearsal test (on skin markers it moves the fill by under 0.02 mm); mate sets come from the
-// 5 least spread mates (15 sets rehearsed instead of 70). The centroid member stays: of everything
-// here it is the largest gain per cost (0.1 mm at 1 s on CMU).
+// Here only the first mate set searches the grid, a smaller one (5 neighbour counts and 2
+// edge-median lengths: each within 0.03 mm of the whole list, alone on one set); the other 3 sets
+// and the raw-pose member search only the ridge with its setting (they differ in their frame, not
+// in how the marker moves in it), the raw-pose member joining only where it validates best; mate
+// sets come from the 5 least spread mates (15 sets rehearsed instead of 70). The centroid member
+// stays: of the members it is the largest gain per cost (0.11 mm at 1 s on CMU over one set).
 RigidSegmentFillOptions rigid_fill_options(FillQuality quality) {
     RigidSegmentFillOptions o;
     if (quality == FillQuality::accurate) return o;

@@ -27,7 +27,7 @@ using SegmentGroups = std::vector<std::vector<std::string>>;
 // bridges of the 4 best-rehearsed mate sets, a raw-pose and a centroid-frame member averaged, each
 // with its own cross-validation over the whole grid (about 40 ms of CPU per gap); fast, the
 // pipeline's default: the same members, but only the first searches the grid (a smaller one) and
-// the others reuse its setting, for 0.0-0.08 mm on the study (issue 15: cleaning dominated the
+// the others reuse its setting, for 0.0-0.10 mm on the study (issue 15: cleaning dominated the
 // retargeting of gappy takes).
 enum class FillQuality { fast, accurate };
 
