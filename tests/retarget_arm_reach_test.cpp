@@ -81,7 +81,12 @@ TEST(ArmReach, CirclesDownFromHalfSittingLeaveTheArmsReach) {
         if (vertical < 0) {
             EXPECT_GT(worst_error, 0.015);     // measured 40.5 mm
             EXPECT_GT(worst_residual, 0.015);  // the arm alone: 40.5 mm too
-            EXPECT_LT(worst_gap, 2e-3);  // measured 1.2 mm: the solver stays near the best the arm alone does
+            // The solver stays near the best the arm alone does from the posture it solved: 8.0 mm
+            // measured since the waist is a heading (1.2 mm when the waist level also held the
+            // pelvis level, session 8): the freed pelvis pitch lets the wrist level lean the trunk
+            // towards the target under the velocity box, a posture from which the arm alone closes
+            // a little more than the solver did in that frame.
+            EXPECT_LT(worst_gap, 1e-2);
         } else {
             EXPECT_LT(worst_error, 1e-3);
             EXPECT_LT(worst_residual, check.tolerance_m);
