@@ -443,9 +443,10 @@ TEST(SegmentMates, RanksEveryMateSetByItsRehearsal) {
     EXPECT_EQ(choose_mates_by_prediction(take, 3, {0, 1, 2, 4}, 100, 150, 50, 3, 4).mates, sets.front().mates);
 }
 
-TEST(RigidSegmentFill, AveragedMateSetsStayExactOnARigidBody) {
-    // Six markers on one tumbling body: the lost one has five mates, so the 4 best-rehearsed sets
-    // of 3-4 all carry it exactly, and so does their weighted average.
+// Six markers on one rigid body, 400 frames at 100 Hz: it spins about z at `spin` rad/s, wobbles
+// about `wobble_axis` by wobble sin(wobble_rate t) and drifts along x and y.
+static MarkerTake tumbling_body(double spin, const Eigen::Vector3d& wobble_axis, double wobble, double wobble_rate,
+                         double drift_x, double sway_y, double sway_rate) {
     const std::size_t frames = 400;
     MarkerTake truth({"A", "B", "C", "D", "E", "F"}, 100.0, frames);
     const Eigen::Vector3d local[6] = {{0.0, 0.0, 0.0},  {0.1, 0.0, 0.0},    {0.0, 0.12, 0.0},
@@ -453,12 +454,19 @@ TEST(RigidSegmentFill, AveragedMateSetsStayExactOnARigidBody) {
     for (std::size_t f = 0; f < frames; ++f) {
         const double t = double(f) / 100.0;
         Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-        T.linear() = (Eigen::AngleAxisd(1.5 * t, Eigen::Vector3d::UnitZ()) *
-                      Eigen::AngleAxisd(0.4 * std::sin(3.0 * t), Eigen::Vector3d::UnitX()))
+        T.linear() = (Eigen::AngleAxisd(spin * t, Eigen::Vector3d::UnitZ()) *
+                      Eigen::AngleAxisd(wobble * std::sin(wobble_rate * t), wobble_axis))
                          .toRotationMatrix();
-        T.translation() = Eigen::Vector3d(0.5 * t, 0.2 * std::sin(2.0 * t), 1.0);
+        T.translation() = Eigen::Vector3d(drift_x * t, sway_y * std::sin(sway_rate * t), 1.0);
         for (std::size_t m = 0; m < 6; ++m) truth.at(f, m) = T * local[m];
     }
+    return truth;
+}
+
+TEST(RigidSegmentFill, AveragedMateSetsStayExactOnARigidBody) {
+    // Six markers on one tumbling body: the lost one has five mates, so the 4 best-rehearsed sets
+    // of 3-4 all carry it exactly, and so does their weighted average.
+    const MarkerTake truth = tumbling_body(1.5, Eigen::Vector3d::UnitX(), 0.4, 3.0, 0.5, 0.2, 2.0);
     MarkerTake take = truth;
     cut(take, 3, 100, 150);
     RigidSegmentFillOptions o;
@@ -474,19 +482,7 @@ TEST(RigidSegmentFill, FastPresetIsExactOnARigidBodyAndThreadsChangeNothing) {
     // the fill; the mate sets on the 8 Hz low-passed pose keep a small weight, so the fill is within
     // a few micrometres (1.6 um measured). Filled on one thread or several, every sample is the
     // same bit for bit.
-    const std::size_t frames = 400;
-    MarkerTake truth({"A", "B", "C", "D", "E", "F"}, 100.0, frames);
-    const Eigen::Vector3d local[6] = {{0.0, 0.0, 0.0},  {0.1, 0.0, 0.0},    {0.0, 0.12, 0.0},
-                                      {0.03, 0.04, 0.09}, {-0.05, 0.02, 0.04}, {0.06, -0.03, -0.05}};
-    for (std::size_t f = 0; f < frames; ++f) {
-        const double t = double(f) / 100.0;
-        Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-        T.linear() = (Eigen::AngleAxisd(1.2 * t, Eigen::Vector3d::UnitZ()) *
-                      Eigen::AngleAxisd(0.5 * std::sin(2.0 * t), Eigen::Vector3d::UnitY()))
-                         .toRotationMatrix();
-        T.translation() = Eigen::Vector3d(0.4 * t, 0.1 * std::sin(3.0 * t), 1.0);
-        for (std::size_t m = 0; m < 6; ++m) truth.at(f, m) = T * local[m];
-    }
+    const MarkerTake truth = tumbling_body(1.2, Eigen::Vector3d::UnitY(), 0.5, 2.0, 0.4, 0.1, 3.0);
     MarkerTake gaps = truth;
     cut(gaps, 1, 60, 100);
     cut(gaps, 3, 120, 150);
@@ -502,7 +498,7 @@ TEST(RigidSegmentFill, FastPresetIsExactOnARigidBodyAndThreadsChangeNothing) {
     EXPECT_LT(max_error(one, truth, 1, 60, 100), 5e-6);
     EXPECT_LT(max_error(one, truth, 3, 120, 150), 5e-6);
     EXPECT_LT(max_error(one, truth, 5, 200, 40), 5e-6);
-    for (std::size_t f = 0; f < frames; ++f)
+    for (std::size_t f = 0; f < truth.frame_count(); ++f)
         for (std::size_t m = 0; m < 6; ++m) {
             ASSERT_EQ(Eigen::Vector3d(one.at(f, m)), Eigen::Vector3d(several.at(f, m))) << f << " " << m;
             ASSERT_EQ(one.filled(f, m), several.filled(f, m)) << f << " " << m;
