@@ -57,6 +57,7 @@ void print_summary(const retarget::RetargetSummary& s, const std::string& dir) {
                   << " frames left out, the feet carrying under 10% of the weight (the ZMP is not defined there)";
     std::cout << '\n';
     std::cout << "  self-collisions: " << eval::describe_self_collisions(m.self_collisions, m.frames) << '\n';
+    std::cout << "  smoothness: " << eval::describe_smoothness(m.smoothness) << '\n';
     std::snprintf(line, sizeof line, "  speed: %.0f frames/s (IK %.1f us/frame median, %.1f p99; %.2f iterations/frame)\n",
                   m.frames_per_second, m.ik_us_median, m.ik_us_p99, m.iterations_mean);
     std::cout << line;

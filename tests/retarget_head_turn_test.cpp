@@ -70,7 +70,7 @@ nlohmann::json retarget_turn(Turn turn, double amplitude_deg, const std::string&
     retarget_take(take, setup, RetargetOptions{}, dir / "out");
     nlohmann::json metrics;
     std::ifstream(dir / "out" / "metrics.json") >> metrics;
-    return metrics["rms"];
+    return metrics;
 }
 
 // The old stack: the waist as a whole vector (every other level the same).
@@ -86,18 +86,27 @@ std::string stack_with_full_waist_vector() {
 
 TEST(RetargetHeadTurn, TurningTheHeadThirtyDegreesComesOutWithinOneDegree) {
     MIMIC_REQUIRE_FILE(trial, test::data_file("mocap/pig_static_trial.c3d"));
-    const nlohmann::json rms = retarget_turn(Turn::yaw, 30.0, "", "yaw");
+    const nlohmann::json metrics = retarget_turn(Turn::yaw, 30.0, "", "yaw");
+    const nlohmann::json& rms = metrics["rms"];
     EXPECT_LT(rms["head_orientation_deg"]["total"].get<double>(), 1.0);  // 0.00 measured
     EXPECT_LT(rms["chest_orientation_deg"]["total"].get<double>(), 0.1);
     EXPECT_LT(rms["waist_orientation_deg"]["total"].get<double>(), 0.1);
     EXPECT_LT(rms["head_position_m"]["total"].get<double>(), 1e-4);
     // Every frame's head target is within the neck's range, and counted so.
     EXPECT_EQ(rms["head_orientation_deg"]["in_range"]["frames"].get<int>(), 1440);
+    // A slow, reachable turn is followed smoothly: nothing chatters, and the tracked points reverse
+    // no more than their targets (src/eval/motion_smoothness.hpp).
+    const nlohmann::json& smooth = metrics["smoothness"];
+    EXPECT_EQ(smooth["chatter_frames"].get<int>(), 0);
+    EXPECT_EQ(smooth["joint_reversals_per_s"].get<double>(), 0.0);
+    EXPECT_LE(smooth["achieved_reversals_per_s"].get<double>(), smooth["target_reversals_per_s"].get<double>());
+    // 1.79 rad/s^2 measured; the head's own turn asks 0.52 rad x (2 pi / 4 s)^2 = 1.3.
+    EXPECT_LT(smooth["acceleration_p95_rad_s2"].get<double>(), 5.0);
 }
 
 TEST(RetargetHeadTurn, NoddingTwentyDegreesComesOutWithinOneDegree) {
     MIMIC_REQUIRE_FILE(trial, test::data_file("mocap/pig_static_trial.c3d"));
-    const nlohmann::json rms = retarget_turn(Turn::pitch, 20.0, "", "pitch");
+    const nlohmann::json rms = retarget_turn(Turn::pitch, 20.0, "", "pitch")["rms"];
     EXPECT_LT(rms["head_orientation_deg"]["total"].get<double>(), 1.0);  // 0.00 measured
     EXPECT_LT(rms["head_position_m"]["total"].get<double>(), 1e-4);
 }
@@ -105,8 +114,8 @@ TEST(RetargetHeadTurn, NoddingTwentyDegreesComesOutWithinOneDegree) {
 TEST(RetargetHeadTurn, AWaistComparedAsAWholeVectorCostsTheHeadItsDirection) {
     MIMIC_REQUIRE_FILE(trial, test::data_file("mocap/pig_static_trial.c3d"));
     const std::string stack = stack_with_full_waist_vector();
-    const nlohmann::json yaw = retarget_turn(Turn::yaw, 30.0, stack, "yaw_full_waist");
-    const nlohmann::json pitch = retarget_turn(Turn::pitch, 20.0, stack, "pitch_full_waist");
+    const nlohmann::json yaw = retarget_turn(Turn::yaw, 30.0, stack, "yaw_full_waist")["rms"];
+    const nlohmann::json pitch = retarget_turn(Turn::pitch, 20.0, stack, "pitch_full_waist")["rms"];
     // 2.31 and 4.66 deg measured: the head's direction is the level that pays for the waist's
     // extra row. Its pitch part carries it (the head yaw itself is followed).
     EXPECT_GT(yaw["head_orientation_deg"]["total"].get<double>(), 1.5);

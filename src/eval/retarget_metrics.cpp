@@ -71,6 +71,19 @@ json metrics_to_json(const RetargetMetrics& m) {
                        {"worst_position_excess", m.violations.worst_position_excess},
                        {"worst_velocity_ratio", m.violations.worst_velocity_ratio},
                        {"frames_at_velocity_limit", m.violations.frames_at_velocity_limit}};
+    const MotionSmoothness& sm = m.smoothness;
+    json worst_joints = json::array();
+    for (std::size_t k = 0; k < sm.joints.size() && k < 5; ++k)
+        worst_joints.push_back({{"joint", sm.joints[k].name},
+                                {"reversals_per_s", sm.duration_s > 0 ? sm.joints[k].reversals / sm.duration_s : 0.0},
+                                {"acceleration_p95_rad_s2", sm.joints[k].acceleration_p95},
+                                {"acceleration_max_rad_s2", sm.joints[k].acceleration_max}});
+    j["smoothness"] = {{"joint_reversals_per_s", sm.joint_reversals_per_s},
+                       {"chatter_frames", sm.chatter_frames},
+                       {"acceleration_p95_rad_s2", sm.acceleration_p95},
+                       {"target_reversals_per_s", sm.target_reversals_per_s},
+                       {"achieved_reversals_per_s", sm.achieved_reversals_per_s},
+                       {"most_reversing_joints", worst_joints}};
     j["zmp"] = {{"inside_support_fraction", m.zmp_inside_fraction()},
                 // null when no frame has a ZMP: 0 would read as "on the edge".
                 {"min_margin_m", m.zmp_frames > 0 ? json(m.zmp_min_margin_m) : json(nullptr)},

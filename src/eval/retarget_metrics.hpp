@@ -11,6 +11,7 @@
 
 #include "src/eval/feet_fixed_check.hpp"
 #include "src/eval/limit_violations.hpp"
+#include "src/eval/motion_smoothness.hpp"
 #include "src/eval/self_collisions.hpp"
 #include "src/eval/tracking_error.hpp"
 
@@ -43,6 +44,7 @@ struct RetargetMetrics {
     double worst_head_deg = 0, worst_chest_deg = 0, worst_waist_deg = 0;
 
     LimitViolations violations;
+    MotionSmoothness smoothness;  // reversals, chatter, accelerations (src/eval/motion_smoothness.hpp)
     int zmp_frames = 0;           // frames where the ZMP is defined (vertical ground force >= 10% of the weight)
     int zmp_unloaded_frames = 0;  // frames where it is not: the motion would lift the feet off (or pull)
     int zmp_inside_frames = 0;

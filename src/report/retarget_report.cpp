@@ -100,6 +100,9 @@ std::string retarget_report_markdown(const eval::RetargetMetrics& m, const retar
           << " frames left out (no ZMP, no margin): the vertical ground force is under 10% of the weight there "
              "(the motion would lift the feet off)";
     o << "\n- self-collisions: " << eval::describe_self_collisions(m.self_collisions, m.frames) << "\n";
+    o << "- smoothness: " << eval::describe_smoothness(m.smoothness)
+      << " (a reversal: a velocity that changes sign between two steps both faster than 5% of the joint's limit, "
+         "or 0.05 m/s for a point; docs/retarget.md)\n";
     o << "- stance: " << m.double_support_frames << " frames double support, " << m.single_support_frames
       << " single support (the robot's feet stay fixed; single support moves the CoM target onto the support "
          "foot)\n";

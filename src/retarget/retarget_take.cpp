@@ -190,10 +190,29 @@ std::string self_collision_unchecked_reason(const RobotSetup& s, const RetargetO
     return "";
 }
 
+// The tracked points as streams (CoM x, y; head, left and right wrist x, y, z), of the targets and
+// of what the robot achieved, and the joints' reversals and accelerations against them.
+eval::MotionSmoothness smoothness(const RobotSetup& s, const Solved& solved, double dt) {
+    const Eigen::Index n = solved.q.cols();
+    Eigen::MatrixXd targets(11, n), achieved(11, n);
+    auto stack = [](const FrameTargets& f, Eigen::Ref<Eigen::VectorXd> out) {
+        out << f.com, f.head_position, f.left_wrist.p, f.right_wrist.p;
+    };
+    for (Eigen::Index i = 0; i < n; ++i) {
+        stack(solved.targets[std::size_t(i)], targets.col(i));
+        stack(solved.robot[std::size_t(i)], achieved.col(i));
+    }
+    const int nj = s.model.num_joints();
+    eval::MotionSmoothness out = eval::measure_smoothness(solved.q.bottomRows(nj), s.v_max, dt, targets, achieved);
+    for (eval::JointSmoothness& j : out.joints) j.name = s.model.joints[std::size_t(j.joint)].name;
+    return out;
+}
+
 void dynamics_metrics(const RobotSetup& s, Solved& solved, double dt, const RetargetOptions& options,
                       eval::RetargetMetrics& m) {
     const int nj = s.model.num_joints();
     m.violations = eval::count_limit_violations(solved.q.bottomRows(nj), s.q_min, s.q_max, s.v_max, dt);
+    m.smoothness = smoothness(s, solved, dt);
     Eigen::MatrixXd v, a;
     eval::differentiate_motion(s.model, solved.q, dt, v, a);
     const std::vector<Eigen::Vector2d> polygon =
