@@ -97,8 +97,8 @@ void add_retarget_command(CLI::App& app) {
                     "joint acceleration bound in rad/s^2 for every joint (default 0: none; see docs/retarget.md)")
         ->check(CLI::Range(0.0, 1e6));
     cmd->add_flag("--avoid-self-collision", a->options.ik.avoid_self_collision,
-                  "keep the robot's links 2 cm apart in the IK (a level below the CoM; costs tracking, see "
-                  "docs/retarget.md)");
+                  "keep the robot's links 2 cm apart in the IK (an inequality level below the CoM and the head "
+                  "position; costs tracking and IK time, see docs/retarget.md)");
     cmd->add_flag("--robot-acceleration-bound", a->options.ik.robot_acceleration_bound,
                   "bound each joint's acceleration by what its motor can give what it swings (effort / inertia at "
                   "the starting posture; metrics.json ik.acceleration_bound; docs/retarget.md)");

@@ -70,5 +70,28 @@ TEST(FrameSolverAllocation, ReachLimitedWristsAllocateNothing) {
     EXPECT_TRUE(scene.q.allFinite());
 }
 
+// Self-collision avoidance (FrameSolverOptions::avoid_self_collision), the wrists' circles moved
+// 0.2 m in towards the chest so that arm and trunk proxies come within the influence distance and
+// the distance rows switch on: still nothing allocated.
+TEST(FrameSolverAllocation, SelfCollisionAvoidanceAllocatesNothing) {
+#if !defined(MIMIC_COUNT_MALLOC)
+    GTEST_SKIP() << "malloc is owned by the sanitizer in this build; run the normal build";
+#endif
+    FrameSolverOptions options;
+    options.avoid_self_collision = true;
+    test::Hrp2WristCircles scene(options);
+    auto move = [&](int k) { scene.place_wrists(k, Eigen::Vector3d(-0.2, 0.0, 0.0)); };
+    for (int k = 0; k < 10; ++k) move(k), scene.solver.solve(scene.targets, scene.dt, scene.q);  // warm-up
+    const long before = g_allocations.load();
+    int frames_with_rows = 0;
+    for (int k = 10; k < 250; ++k) {
+        move(k);
+        frames_with_rows += scene.solver.solve(scene.targets, scene.dt, scene.q).collision_rows > 0;
+    }
+    EXPECT_EQ(g_allocations.load() - before, 0);
+    EXPECT_GT(frames_with_rows, 0);  // the rows did switch on
+    EXPECT_TRUE(scene.q.allFinite());
+}
+
 }  // namespace
 }  // namespace mimic::retarget

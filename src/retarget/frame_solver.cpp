@@ -102,16 +102,30 @@ FrameSolver::FrameSolver(const RobotSetup& setup, const FrameSolverOptions& opti
         ++level;
     }
     if (avoids(setup, options_)) {
-        // The collision level goes right below the first two (the feet, the CoM): every later level
-        // moves down. Above the CoM it moved the CoM 2.3 mm on cmu_02_05 (0.34 below it).
+        // The collision level goes right below the feet, the CoM and the head position: every later
+        // level moves down. Measured on hrp2 cmu_02_05 (docs/retarget.md): above the CoM it moved
+        // the CoM 2.3 mm; right below the CoM the head position was 5.9 mm instead of 1.9; below
+        // the wrists it let them push the arms into the chest (1161 frames colliding).
         collision_level_ = 2;
+        for (const Slot& s : slots_)
+            if (s.task == left_foot_ || s.task == right_foot_ || s.task == com_ || s.task == head_position_)
+                collision_level_ = std::max(collision_level_, s.level + 1);
         for (Slot& s : slots_)
             if (s.level >= collision_level_) ++s.level;
         if (com_level_ >= collision_level_) ++com_level_;
         level_rows_.insert(level_rows_.begin() + collision_level_, options_.collision_rows);
         distance_ = std::make_unique<collision::CollisionDistance>(
-            *setup.self_collision, collision::CollisionDistanceOptions{options_.collision_margin_m + 0.04});
+            *setup.self_collision,
+            collision::CollisionDistanceOptions{std::max(options_.collision_influence_m, options_.collision_margin_m) + 0.01});
         closest_.reserve(distance_->collision_model().links.size() * distance_->collision_model().links.size());
+        collision_bound_ = Eigen::VectorXd::Zero(options_.collision_rows);
+        // A pair that the starting posture already holds closer than the margin (G1's upper arms
+        // by its torso) keeps the distance it starts with, less 5 mm: the rows forbid coming
+        // closer than the robot's own rest geometry, they do not push its arms out of it.
+        pair_margin_.assign(setup.self_collision->tested_pairs().size(), options_.collision_margin_m);
+        update(setup.q_start);
+        for (const collision::PairDistance& p : distance_->compute(data_))
+            pair_margin_[std::size_t(p.pair)] = std::min(options_.collision_margin_m, std::max(0.0, p.distance - 0.005));
     }
 }
 
@@ -194,28 +208,45 @@ double FrameSolver::fill(const Eigen::VectorXd& q) {
     return worst;
 }
 
-// The pairs closer than the margin, the closest first, one row each; unused rows weigh nothing.
+// The pairs within the influence distance, the closest first, one row each, all inactive (weight
+// 0, target 0) until activate_collision_rows() finds the step breaking their bound.
 void FrameSolver::fill_collision_rows() {
     const auto& pairs = distance_->compute(data_);
     closest_.clear();
     for (const auto& p : pairs)
-        if (p.distance < options_.collision_margin_m) closest_.push_back(&p);
+        if (p.distance < options_.collision_influence_m) closest_.push_back(&p);
     std::sort(closest_.begin(), closest_.end(), [](const auto* a, const auto* b) { return a->distance < b->distance; });
     const int rows = options_.collision_rows;
+    collision_pairs_ = std::min(rows, int(closest_.size()));
+    auto jac = problem_.jacobian(collision_level_);
+    problem_.target(collision_level_).setZero();
+    problem_.weights(collision_level_).setZero();
+    for (int r = 0; r < rows; ++r) {
+        if (r < collision_pairs_) {
+            const collision::PairDistance& p = *closest_[std::size_t(r)];
+            collision::CollisionDistance::jacobian_row(setup_->model, data_, p, jac.row(r));
+            collision_bound_[r] = -options_.collision_damper * (p.distance - pair_margin_[std::size_t(p.pair)]);
+        } else {
+            jac.row(r).setZero();
+            collision_bound_[r] = 0.0;
+        }
+    }
+}
+
+int FrameSolver::activate_collision_rows(const Eigen::VectorXd& step) {
     auto jac = problem_.jacobian(collision_level_);
     auto target = problem_.target(collision_level_);
     auto weights = problem_.weights(collision_level_);
-    for (int r = 0; r < rows; ++r) {
-        if (r < int(closest_.size())) {
-            collision::CollisionDistance::jacobian_row(setup_->model, data_, *closest_[std::size_t(r)], jac.row(r));
-            target[r] = options_.collision_margin_m - closest_[std::size_t(r)]->distance;
+    int activated = 0;
+    for (int r = 0; r < collision_pairs_; ++r) {
+        if (weights[r] > 0.0) continue;
+        if (jac.row(r).dot(step) < collision_bound_[r] - 1e-9) {
             weights[r] = 1.0;
-        } else {
-            jac.row(r).setZero();
-            target[r] = 0.0;
-            weights[r] = 0.0;
+            target[r] = collision_bound_[r];
+            ++activated;
         }
     }
+    return activated;
 }
 
 FrameSolveStats FrameSolver::solve(const FrameTargets& targets, double dt, Eigen::VectorXd& q, int max_iterations,
@@ -270,6 +301,14 @@ FrameSolveStats FrameSolver::solve(const FrameTargets& targets, double dt, Eigen
                 if (problem_.step_min()[v] >= 0.0 || problem_.step_max()[v] <= 0.0) problem_.jacobian(com_level_).col(v).setZero();
         }
         solver_.solve(problem_);
+        int active_rows = 0;
+        for (int pass = 0; distance_ && pass < options_.collision_passes; ++pass) {
+            const int activated = activate_collision_rows(solver_.step());
+            if (activated == 0) break;
+            active_rows += activated;
+            solver_.solve(problem_);
+        }
+        stats.collision_rows = std::max(stats.collision_rows, active_rows);
         robot::integrate(setup_->model, q, solver_.step(), q);
         frame_motion_ += solver_.step();
         ++stats.iterations;

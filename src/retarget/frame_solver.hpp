@@ -87,14 +87,21 @@ struct FrameSolverOptions {
     // Self-collision avoidance (issue 15 item 3; off by default, measured in docs/retarget.md): a
     // level right below the first two (the feet and the CoM) keeps every tested link pair of the
     // robot's collision proxies (RobotSetup::self_collision, src/collision/collision_distance.hpp)
-    // at least `collision_margin_m` apart. Each pair closer than the margin gets a row
-    // n^T (J_b - J_a) dq = margin - d (Kanoun, Lamiraux & Wieber 2011's distance rows, taken as
-    // equalities while violated: the solver has no general inequalities), so the levels below
-    // cannot push it further in, and the next iteration pushes it back out. At most
-    // `collision_rows` pairs, the closest first.
+    // apart, as an inequality with a velocity damper (Kanoun, Lamiraux & Wieber 2011; Faverjon &
+    // Tournassoud 1987): a pair d apart, closer than `collision_influence_m`, may close at most the
+    // fraction `collision_damper` of its gap to `collision_margin_m` per iteration,
+    //   n^T (J_b - J_a) dq >= -damper (d - margin),
+    // which also pushes a pair already inside the margin back out. The solver has box bounds only,
+    // so the rows are an active set: each iteration solves without them, and a pair whose
+    // predicted step breaks its bound gets its row as an equality on that bound (the step stops
+    // on it) and the stack is solved again, at most `collision_passes` times. A pair that the
+    // motion takes apart anyway costs nothing. At most `collision_rows` pairs, the closest first.
     bool avoid_self_collision = false;
     double collision_margin_m = 0.02;
+    double collision_influence_m = 0.05;
+    double collision_damper = 0.5;
     int collision_rows = 12;
+    int collision_passes = 3;
 
     double reach_blend_m = 0.02;
 };
@@ -105,6 +112,8 @@ struct FrameSolveStats {
     double max_error = 0.0;  // largest task error after the last iteration's kinematics
     // limit_wrist_reach: the wrist's target was moved at the last iteration (beyond reach - blend).
     bool left_reach_limited = false, right_reach_limited = false;
+    // avoid_self_collision: the most distance rows any iteration of the frame had to activate.
+    int collision_rows = 0;
 };
 
 class FrameSolver {
@@ -178,7 +187,13 @@ private:
     std::unique_ptr<collision::CollisionDistance> distance_;
     int collision_level_ = -1;
     std::vector<const collision::PairDistance*> closest_;
+    Eigen::VectorXd collision_bound_;  // per row: the smallest allowed change of its pair's distance
+    std::vector<double> pair_margin_;  // per tested pair: the margin, or less where the start is closer
+    int collision_pairs_ = 0;          // rows in use
     void fill_collision_rows();
+    // Activates the rows whose pair the last solve's step takes closer than its bound; returns how
+    // many it activated.
+    int activate_collision_rows(const Eigen::VectorXd& step);
 };
 
 }  // namespace mimic::retarget
