@@ -33,12 +33,13 @@ void print_table(std::ostream& out, const MarkerTake& take, const capture::Clean
         out << "no sample is missing\n";
         return;
     }
-    out << std::left << std::setw(int(width)) << "marker" << std::right << "  missing  by segment  by smoother  still missing\n";
+    out << std::left << std::setw(int(width)) << "marker" << std::right
+        << "  missing  impossible  by segment  by smoother  still missing\n";
     for (std::size_t m = 0; m < r.markers.size(); ++m) {
         const capture::MarkerCleaning& c = r.markers[m];
         if (c.missing_before == 0) continue;
         out << std::left << std::setw(int(width)) << take.names()[m] << std::right << ' ' << std::setw(8) << c.missing_before
-            << ' ' << std::setw(11) << c.by_segment << ' ' << std::setw(12) << c.by_smoother << ' ' << std::setw(14)
+            << ' ' << std::setw(11) << c.rejected << ' ' << std::setw(11) << c.by_segment << ' ' << std::setw(12) << c.by_smoother << ' ' << std::setw(14)
             << c.missing_after << '\n';
     }
 }

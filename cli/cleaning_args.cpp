@@ -7,7 +7,8 @@ namespace mimic::cli {
 namespace {
 
 constexpr const char* kGroup = "Cleaning (marker takes)";
-const char* const kFlags[] = {"--fill", "--fill-quality", "--max-gap", "--cutoff", "--filter-order", "--no-low-pass"};
+const char* const kFlags[] = {"--fill", "--fill-quality", "--max-gap", "--cutoff", "--filter-order", "--no-low-pass",
+                              "--max-speed", "--no-sample-check"};
 
 }  // namespace
 
@@ -50,6 +51,17 @@ void add_cleaning_options(CLI::App& cmd, CleaningArgs& a) {
         ->capture_default_str()
         ->group(kGroup);
     cmd.add_flag("--no-low-pass", a.no_low_pass, "keep the samples unfiltered")->group(kGroup);
+    cmd.add_option("--max-speed", a.max_speed_m_s,
+                   "a sample farther from its track's neighbours than this speed in m/s carries a body point is "
+                   "impossible: treated as missing and filled, like a sample far outside the take's capture volume "
+                   "or a non-finite one (50: above the fastest body point in sport; raise it for markers on "
+                   "equipment; docs/capture-cleaning.md)")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str()
+        ->group(kGroup);
+    cmd.add_flag("--no-sample-check", a.no_sample_check,
+                 "do not look for impossible samples: hn and retarget then refuse a take that has one, naming it")
+        ->group(kGroup);
 }
 
 void apply_cleaning_args(const CleaningArgs& a, capture::CleaningOptions& o) {
@@ -61,6 +73,8 @@ void apply_cleaning_args(const CleaningArgs& a, capture::CleaningOptions& o) {
     o.low_pass = !a.no_low_pass;
     o.low_pass_filter.cutoff_hz = a.cutoff_hz;
     o.low_pass_filter.order = a.order;
+    o.samples.enabled = !a.no_sample_check;
+    o.samples.max_speed_m_s = a.max_speed_m_s;
 }
 
 }  // namespace mimic::cli

@@ -18,6 +18,8 @@ struct CleaningArgs {
     double cutoff_hz = capture::CleaningOptions{}.low_pass_filter.cutoff_hz;
     int order = capture::CleaningOptions{}.low_pass_filter.order;
     bool no_low_pass = false;
+    double max_speed_m_s = capture::CleaningOptions{}.samples.max_speed_m_s;
+    bool no_sample_check = false;
     // Whether any was given on the command line (a skeleton take refuses them: nothing to clean).
     bool given(const CLI::App& cmd) const;
 };

@@ -4,7 +4,9 @@
 // points apart; how
 // far each marker strays from its segment's rigid body (the segments of the marker set matched
 // from the labels, or of --markerset: a loose or sliding marker, a poor mate for the rigid fill);
-// for a skeleton take, its joint tree.
+// for a skeleton take, its joint tree. The physically impossible samples (non-finite, outside the
+// take's capture volume, faster than a body moves; src/capture/sample_check.hpp) are counted per
+// marker and listed by frame: cleaning treats them as missing.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -21,6 +23,7 @@
 #include "formats/capture_file.hpp"
 #include "formats/format_error.hpp"
 #include "formats/skeleton_reader.hpp"
+#include "src/capture/sample_check.hpp"
 #include "src/capture/segment_rigidity.hpp"
 #include "src/hn/marker_set.hpp"
 
@@ -140,7 +143,10 @@ void print_segments(const MarkerTake& take, const SegmentReport& r, std::ostream
     out << std::setprecision(6);
 }
 
-nlohmann::json marker_take_json(const MarkerTake& take, const SegmentReport& segments) {
+// At most this many impossible samples are listed (JSON) or named (text); the counts are complete.
+constexpr std::size_t kListedImpossible = 100, kNamedImpossible = 10;
+
+nlohmann::json marker_take_json(const MarkerTake& take, const SegmentReport& segments, const capture::SampleCheck& check) {
     nlohmann::json j = provenance_json(take.provenance);
     j["rate_hz"] = take.rate_hz();
     j["frames"] = take.frame_count();
@@ -155,11 +161,21 @@ nlohmann::json marker_take_json(const MarkerTake& take, const SegmentReport& seg
                            {"missing_fraction", s.missing_fraction},
                            {"missing_frames", s.missing_frames},
                            {"filled_frames", filled_frames(take, m)},
+                           {"impossible_samples", check.per_marker[m]},
                            {"mean_residual_m", std::isfinite(residual) ? nlohmann::json(residual) : nlohmann::json(nullptr)},
                            {"longest_gap_frames", s.longest_gap_frames},
                            {"longest_gap_s", take.rate_hz() > 0 ? double(s.longest_gap_frames) / take.rate_hz() : 0.0}});
     }
     j["markers"] = markers;
+    nlohmann::json impossible = nlohmann::json::array();
+    for (std::size_t i = 0; i < check.samples.size() && i < kListedImpossible; ++i) {
+        const capture::ImpossibleSample& s = check.samples[i];
+        impossible.push_back({{"marker", take.names()[s.marker]},
+                              {"frame", take.first_frame + s.frame},
+                              {"kind", capture::impossible_kind_name(s.kind)},
+                              {"why", capture::describe_impossible(take, s)}});
+    }
+    j["impossible_samples"] = {{"count", check.samples.size()}, {"listed", impossible}};
     nlohmann::json computed = nlohmann::json::array();
     for (std::size_t i = 0; i < take.computed.names.size(); ++i)
         computed.push_back({{"name", take.computed.names[i]}, {"kind", take.computed.kinds[i]}});
@@ -179,7 +195,8 @@ std::string percent(double fraction) {
     return s.str();
 }
 
-void print_marker_take(const MarkerTake& take, const SegmentReport& segments, std::ostream& out) {
+void print_marker_take(const MarkerTake& take, const SegmentReport& segments, const capture::SampleCheck& check,
+                       std::ostream& out) {
     const Provenance& p = take.provenance;
     out << "file       " << p.file << "\n";
     out << "format     " << p.format;
@@ -194,12 +211,13 @@ void print_marker_take(const MarkerTake& take, const SegmentReport& segments, st
     out << "markers    " << take.marker_count() << "\n";
     const bool residuals = take.has_residuals();
     out << "  " << std::left << std::setw(24) << "name" << std::setw(10) << "missing" << std::setw(14) << "longest gap"
-        << (residuals ? "filled in file  mean residual\n" : "filled in file\n");
+        << std::setw(12) << "impossible" << (residuals ? "filled in file  mean residual\n" : "filled in file\n");
     for (std::size_t m = 0; m < take.marker_count(); ++m) {
         const MarkerGapStats s = gap_stats(take, m);
         const double frames = double(std::max<std::size_t>(take.frame_count(), 1));
         out << "  " << std::setw(24) << take.names()[m] << std::setw(10) << percent(s.missing_fraction)
-            << std::setw(14) << (std::to_string(s.longest_gap_frames) + " frames");
+            << std::setw(14) << (std::to_string(s.longest_gap_frames) + " frames") << std::setw(12)
+            << check.per_marker[m];
         if (!residuals) {
             out << percent(double(filled_frames(take, m)) / frames) << "\n";
             continue;
@@ -222,6 +240,13 @@ void print_marker_take(const MarkerTake& take, const SegmentReport& segments, st
         out << "analog     " << take.analog.names.size() << " channels at " << take.analog.rate_hz << " Hz\n";
     if (!take.events.empty()) out << "events     " << take.events.size() << "\n";
     print_segments(take, segments, out);
+    if (!check.samples.empty()) {
+        out << "impossible " << check.samples.size() << " samples no body can make, treated as missing by cleaning:\n";
+        for (std::size_t i = 0; i < check.samples.size() && i < kNamedImpossible; ++i)
+            out << "  " << capture::describe_impossible(take, check.samples[i]) << "\n";
+        if (check.samples.size() > kNamedImpossible)
+            out << "  and " << check.samples.size() - kNamedImpossible << " more (--json lists " << kListedImpossible << ")\n";
+    }
     for (const auto& w : p.warnings) out << "warning    " << w << "\n";
 }
 
@@ -280,9 +305,13 @@ void add_inspect_command(CLI::App& app) {
             else print_skeleton_take(take, out);
         } else {
             const MarkerTake take = read_marker_file(*file);
-            const SegmentReport segments = segment_report(take, *marker_set);
-            if (*json) out << marker_take_json(take, segments).dump(2) << "\n";
-            else print_marker_take(take, segments, out);
+            const capture::SampleCheck check = capture::check_samples(take);
+            // Rigidity as cleaning will see the take: without the impossible samples.
+            MarkerTake possible = take;
+            capture::reject_samples(possible, check);
+            const SegmentReport segments = segment_report(possible, *marker_set);
+            if (*json) out << marker_take_json(take, segments, check).dump(2) << "\n";
+            else print_marker_take(take, segments, check, out);
         }
         std::cout << out.str();
     });

@@ -17,6 +17,8 @@
 #include "c3d_labels.hpp"
 #include "c3d_parameters.hpp"
 #include "format_error.hpp"
+#include "text_cells.hpp"
+#include "trc_header.hpp"
 
 namespace mimic {
 
@@ -158,16 +160,18 @@ FrameCount frame_count(const Parameters& params, std::uint16_t header_first, std
     return fc;
 }
 
-double units_to_metres(const std::string& units, std::vector<std::string>& warnings) {
-    std::string u;
-    for (char c : units) u += char(std::tolower(static_cast<unsigned char>(c)));
-    if (u == "mm" || u.empty()) return 0.001;
-    if (u == "cm") return 0.01;
-    if (u == "dm") return 0.1;
-    if (u == "m") return 1.0;
-    if (u == "in" || u == "inch") return 0.0254;
-    warnings.push_back("unknown POINT:UNITS '" + units + "'; assumed mm");
-    return 0.001;
+// POINT:UNITS as metres per unit. An unknown unit is refused, naming it: read as millimetres, a
+// file in another unit would come out scaled by a factor nobody chose (a "km" take 10^6 times too
+// small). Empty: the C3D default, millimetres (C3D User Guide, POINT:UNITS).
+double units_to_metres(const std::string& units, const std::string& name) {
+    if (units.empty()) return 0.001;
+    if (const auto factor = trc::metres_per_unit(units)) return *factor;
+    for (const char* dm : {"dm", "decimeter", "decimeters", "decimetre", "decimetres"})
+        if (text::iequals(units, dm)) return 0.1;
+    for (const char* in : {"in", "inch", "inches"})
+        if (text::iequals(units, in)) return 0.0254;
+    throw FormatError(name, "POINT:UNITS " + text::quoted(units) +
+                                " is not a length unit mimic knows (mm, cm, dm, m, in): refused rather than guessed");
 }
 
 // Decodes a sample's residual word (C3D User Guide, "3D point data"): negative means the point
@@ -363,7 +367,7 @@ MarkerTake read_c3d_bytes(std::span<const std::uint8_t> bytes, const std::string
     if (marker_names.empty()) warnings.push_back("no markers: all " + std::to_string(points) + " points are computed or unlabelled");
 
     const std::string units = params.text("POINT", "UNITS");
-    const double to_metres = units_to_metres(units, warnings);
+    const double to_metres = units_to_metres(units, name);
 
     MarkerTake take(marker_names, rate, frames);
     take.descriptions = std::move(marker_descriptions);
@@ -380,6 +384,7 @@ MarkerTake read_c3d_bytes(std::span<const std::uint8_t> bytes, const std::string
     }
 
     std::size_t non_finite = 0, cortex = 0;
+    std::vector<MarkerTake::SampleRef> non_finite_samples;
     double* positions = take.positions().data();
     const std::size_t marker_count = marker_names.size();
     // Per marker sample: residual word 0; per marker: some sample carries a positive residual.
@@ -410,12 +415,17 @@ MarkerTake read_c3d_bytes(std::span<const std::uint8_t> bytes, const std::string
                 if (residual == 0.0) zero_residual[sample] = 1;
                 else has_residuals[marker_of[i]] = 1;
             }
-            if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z)) { ++non_finite; continue; }
+            if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z)) {
+                ++non_finite;
+                if (marker) non_finite_samples.push_back({f, marker_of[i]});
+                continue;
+            }
             if (x == cortex_missing || y == cortex_missing || z == cortex_missing) { ++cortex; continue; }
             out[0] = x * factor[i], out[1] = y * factor[i], out[2] = z * factor[i];
             if (!std::isfinite(out[0]) || !std::isfinite(out[1]) || !std::isfinite(out[2])) {
                 out[0] = out[1] = out[2] = nan;
                 ++non_finite;
+                if (marker) non_finite_samples.push_back({f, marker_of[i]});
                 continue;
             }
             if (marker && residual != 0.0) {
@@ -431,6 +441,7 @@ MarkerTake read_c3d_bytes(std::span<const std::uint8_t> bytes, const std::string
     if (cortex > 0) warnings.push_back(std::to_string(cortex) + " samples with Cortex's 9999999 marked missing");
     mark_producer_fills(zero_residual, has_residuals, take, warnings);
     take.residuals = std::move(residuals);
+    take.non_finite = std::move(non_finite_samples);
     take.camera_masks = std::move(camera_masks);
     take.computed = std::move(computed);
 

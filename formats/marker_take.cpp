@@ -35,6 +35,7 @@ void MarkerTake::truncate_frames(std::size_t count) {
     filled_.resize(frames_ * names_.size());
     if (!residuals.empty()) residuals.resize(frames_ * names_.size());
     if (!camera_masks.empty()) camera_masks.resize(frames_ * names_.size());
+    std::erase_if(non_finite, [&](const SampleRef& r) { return r.frame >= frames_; });
 }
 
 MarkerGapStats gap_stats(const MarkerTake& take, std::size_t marker) {

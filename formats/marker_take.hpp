@@ -97,6 +97,15 @@ public:
     AnalogChannels analog;
     std::vector<MarkerEvent> events;
 
+    // Samples the file stored with a non-finite coordinate (NaN, infinity; a C3D real, a TRC cell
+    // "NaN" or "inf"): read as missing, listed here so that cleaning and `mimic inspect` can say
+    // which samples the file itself got wrong (src/capture/sample_check.hpp). By frame, then marker.
+    struct SampleRef {
+        std::size_t frame = 0;
+        std::size_t marker = 0;
+    };
+    std::vector<SampleRef> non_finite;
+
     // C3D point residuals as the file stored them, per sample, frame-major like the fill flags
     // (frame f, marker m at f * marker_count() + m): the residual in metres (the residual word's
     // low byte times |POINT:SCALE|, C3D User Guide "3D point residuals") and the camera

@@ -9,6 +9,8 @@
 // writer was interrupted). A marker with only some coordinates present is missing as a whole.
 #include "trc_reader.hpp"
 
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -82,27 +84,46 @@ private:
             fail(line, "time " + text::quoted(cells_[1]) + " is not a number");
     }
 
+    // A sample whose cells are all empty or NaN is missing (OpenSim writes NaN for a missing
+    // marker). One holding a non-finite number, an infinity, or NaN beside numbers, is a damaged
+    // sample: missing too, and listed in MarkerTake::non_finite so that cleaning and `mimic
+    // inspect` name it (src/capture/sample_check.hpp).
     void read_positions(std::size_t line, std::size_t frame, std::size_t cell_count) {
         const std::size_t markers = header_.names.size();
         double* row = take_.positions().data() + frame * markers * 3;
         for (std::size_t m = 0; m < markers; ++m) {
             double xyz[3];
-            int present = 0;
+            int present = 0, nan_cells = 0, infinite = 0;
             for (std::size_t a = 0; a < 3; ++a) {
                 const std::size_t c = 2 + 3 * m + a;
                 if (c >= cell_count) break;
-                const auto kind = text::parse_number(cells_[c], xyz[a]);
+                auto kind = text::parse_number(cells_[c], xyz[a]);
+                if (kind == text::NumberKind::invalid && is_infinite(cells_[c])) {
+                    ++infinite;
+                    continue;
+                }
                 if (kind == text::NumberKind::invalid)
                     fail(line, "value " + text::quoted(cells_[c]) + " of marker " + text::quoted(header_.names[m]) +
                                    " is not a number");
                 present += kind == text::NumberKind::value;
+                nan_cells += kind == text::NumberKind::missing && !cells_[c].empty();
             }
-            if (present == 3) {
+            if (infinite > 0 || (nan_cells > 0 && present > 0)) {
+                take_.non_finite.push_back({frame, m});  // the row is NaN-initialised: missing
+            } else if (present == 3) {
                 for (std::size_t a = 0; a < 3; ++a) row[3 * m + a] = xyz[a] * header_.to_metres;
             } else if (present > 0) {
                 ++partial_samples_;  // the row is NaN-initialised: the marker stays missing
             }
         }
+    }
+
+    // "inf", "-Infinity", or a number too large for a double ("1e999").
+    static bool is_infinite(std::string_view cell) {
+        const std::string s(cell);
+        char* end = nullptr;
+        const double v = std::strtod(s.c_str(), &end);
+        return !s.empty() && end == s.c_str() + s.size() && std::isinf(v);
     }
 
     const trc::Header& header_;
@@ -147,6 +168,9 @@ void add_summary_warnings(const trc::Header& header, const RowReader& rows, Mark
     if (rows.partial_samples())
         take.provenance.warnings.push_back(std::to_string(rows.partial_samples()) +
                                            " samples had only some of x, y, z; read as missing");
+    if (!take.non_finite.empty())
+        take.provenance.warnings.push_back(std::to_string(take.non_finite.size()) +
+                                           " samples with a non-finite coordinate (infinity, or NaN beside numbers); read as missing");
     if (rows.renumbered_line())
         take.provenance.warnings.push_back("line " + std::to_string(rows.renumbered_line()) +
                                            ": frame numbers are not consecutive; frames are read in file order");

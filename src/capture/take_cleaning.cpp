@@ -55,6 +55,10 @@ CleaningReport clean_take(MarkerTake& take, const SegmentGroups& segments, const
     check_options(take, options);
     CleaningReport report;
     report.markers.resize(take.marker_count());
+    report.samples = check_samples(take, options.samples);
+    reject_samples(take, report.samples);
+    for (std::size_t m = 0; m < take.marker_count(); ++m) report.markers[m].rejected = report.samples.per_marker[m];
+    if (!report.samples.samples.empty()) report.notes.push_back("cleaning: " + impossible_summary(take, report.samples));
     std::vector<std::uint8_t> seen(take.frame_count() * take.marker_count(), 0);
     for (std::size_t f = 0; f < take.frame_count(); ++f)
         for (std::size_t m = 0; m < take.marker_count(); ++m) {
@@ -78,6 +82,7 @@ CleaningReport clean_take(MarkerTake& take, const SegmentGroups& segments, const
         MarkerCleaning& c = report.markers[m];
         c.missing_after = c.missing_before - c.by_segment - c.by_smoother;
         report.total.missing_before += c.missing_before;
+        report.total.rejected += c.rejected;
         report.total.by_segment += c.by_segment;
         report.total.by_smoother += c.by_smoother;
         report.total.missing_after += c.missing_after;
@@ -105,6 +110,7 @@ std::string cleaning_report_json(const MarkerTake& take, const CleaningReport& r
                                  const std::string& input, const std::string& output) {
     auto counts = [](const MarkerCleaning& c) {
         return nlohmann::ordered_json{{"missing_before", c.missing_before},
+                                      {"rejected", c.rejected},
                                       {"by_segment", c.by_segment},
                                       {"by_smoother", c.by_smoother},
                                       {"missing_after", c.missing_after}};
@@ -119,6 +125,15 @@ std::string cleaning_report_json(const MarkerTake& take, const CleaningReport& r
     j["markers"] = nlohmann::ordered_json::object();
     for (std::size_t m = 0; m < r.markers.size() && m < take.marker_count(); ++m)
         j["markers"][take.names()[m]] = counts(r.markers[m]);
+    // The rejected samples themselves, by frame (the file's numbering), at most 100 of them.
+    j["rejected_samples"] = nlohmann::ordered_json::array();
+    for (std::size_t i = 0; i < r.samples.samples.size() && i < 100; ++i) {
+        const ImpossibleSample& s = r.samples.samples[i];
+        j["rejected_samples"].push_back({{"marker", take.names()[s.marker]},
+                                         {"frame", take.first_frame + s.frame},
+                                         {"kind", impossible_kind_name(s.kind)},
+                                         {"why", describe_impossible(take, s)}});
+    }
     j["low_passed"] = r.low_passed;
     j["notes"] = r.notes;
     j["reader_warnings"] = take.provenance.warnings;
@@ -140,6 +155,12 @@ std::string describe_cleaning(const CleaningOptions& options) {
           << " per pass";
         if (options.low_pass_filter.correct_cutoff_for_two_passes) s << ", cutoff corrected for two passes";
     }
+    // The sample check is named only when it differs from the default, so that the line of a
+    // default run (and a batch's --resume record of it) reads as before the check existed.
+    const SampleCheckOptions d;
+    if (options.samples.enabled != d.enabled || options.samples.max_speed_m_s != d.max_speed_m_s ||
+        options.samples.volume_margin_m != d.volume_margin_m)
+        s << "; " << describe_sample_check(options.samples);
     return s.str();
 }
 

@@ -16,10 +16,14 @@
 #include "src/capture/butterworth.hpp"
 #include "src/capture/rigid_segment_fill.hpp"
 #include "src/capture/rts_gap_fill.hpp"
+#include "src/capture/sample_check.hpp"
 
 namespace mimic::capture {
 
 struct CleaningOptions {
+    // Physically impossible samples (sample_check.hpp) are found first and treated as missing, so
+    // the fills below replace them like any other gap.
+    SampleCheckOptions samples;
     bool rigid_fill = true;          // with fill_gaps only
     // Every gap where three mates are measured, the short ones too: on the study's 0.1 s gaps the
     // pipeline is 1.19 mm with it against 1.57 mm when the smoother takes gaps under 0.2 s (CMU
@@ -41,7 +45,8 @@ struct CleaningOptions {
 
 // What cleaning did to one marker, in samples.
 struct MarkerCleaning {
-    std::size_t missing_before = 0;
+    std::size_t missing_before = 0;  // missing in the file, plus the rejected samples
+    std::size_t rejected = 0;        // impossible samples (sample_check.hpp) treated as missing
     std::size_t by_segment = 0;      // rebuilt from the segment mates
     std::size_t by_smoother = 0;     // bridged by the RTS smoother
     std::size_t missing_after = 0;   // gaps longer than gap_fill.max_gap_s, or at the take's ends
@@ -50,6 +55,7 @@ struct MarkerCleaning {
 struct CleaningReport {
     std::vector<MarkerCleaning> markers;  // one per marker of the take, in its order
     MarkerCleaning total;
+    SampleCheck samples;                  // what the sample check found, before any fill
     bool low_passed = false;
     std::vector<std::string> notes;       // one line per step, for summaries and reports
 };
@@ -63,7 +69,8 @@ CleaningReport clean_take(MarkerTake& take, const SegmentGroups& segments, const
 
 // The report as JSON text (what `mimic clean --json` and `mimic batch --do clean` write): input,
 // output, frames, rate, the options (describe_cleaning), the totals and per-marker counts in the
-// take's order, whether it was low-passed, the notes and the reader's warnings.
+// take's order (rejected: the impossible samples), the first rejected samples by marker and frame,
+// whether it was low-passed, the notes and the reader's warnings.
 std::string cleaning_report_json(const MarkerTake& take, const CleaningReport& report, const CleaningOptions& options,
                                  const std::string& input, const std::string& output);
 

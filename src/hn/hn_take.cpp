@@ -15,19 +15,51 @@ std::string percent(double f) {
     return buf;
 }
 
+// Per label: some sample is measured (visible, not a fill of the file's writer) and possible.
+MeasuredLabels measured_labels(const MarkerTake& take, const capture::SampleCheck& check) {
+    std::vector<std::size_t> measured(take.marker_count(), 0);
+    for (std::size_t f = 0; f < take.frame_count(); ++f)
+        for (std::size_t m = 0; m < take.marker_count(); ++m) measured[m] += take.visible(f, m) && !take.filled(f, m);
+    for (const auto& s : check.samples)
+        if (take.visible(s.frame, s.marker) && !take.filled(s.frame, s.marker)) --measured[s.marker];
+    MeasuredLabels out(take.marker_count());
+    for (std::size_t m = 0; m < take.marker_count(); ++m) out[m] = measured[m] > 0;
+    return out;
+}
+
+std::string unmeasured_note(const MarkerSetMatch& match) {
+    std::string s;
+    for (const auto& m : match.unmeasured) s += " " + m;
+    return s.empty() ? s : "; labelled but never measured, so not used:" + s;
+}
+
 }  // namespace
 
 HumanTake build_human_take(MarkerTake take, const HumanOptions& options) {
     const std::string file = take.provenance.file;
     HumanTake h;
+    // The impossible samples, found before the marker set is bound (a label whose every sample is
+    // impossible is never measured) and before calibration sees them. With the check off, the
+    // detection still runs: such a sample would reach the calibration and the HN model as if
+    // measured, so the take is refused, naming it.
+    capture::SampleCheckOptions detection = options.cleaning.samples;
+    detection.enabled = true;
+    const capture::SampleCheck check = capture::check_samples(take, detection);
+    if (!options.cleaning.samples.enabled && !check.samples.empty())
+        throw FormatError(file, capture::describe_impossible(take, check.samples.front()) + " (" +
+                                    std::to_string(check.samples.size()) +
+                                    " impossible samples in all); the sample check is off (--no-sample-check): "
+                                    "turn it on to treat them as missing and fill them");
+    const MeasuredLabels measured = measured_labels(take, check);
     MarkerSetProfile profile;
     if (options.profile || !options.marker_set.empty()) {
         profile = options.profile ? *options.profile : find_marker_set(options.marker_set);
-        const auto ranked = rank_marker_sets(take.names(), {profile});
+        const auto ranked = rank_marker_sets(take.names(), {profile}, measured);
         h.marker_set_match = ranked.front().score();
-        h.notes.push_back("marker set " + profile.name + " (as asked): " + percent(h.marker_set_match) + " of its markers present");
+        h.notes.push_back("marker set " + profile.name + " (as asked): " + percent(h.marker_set_match) +
+                          " of its markers present and measured" + unmeasured_note(ranked.front()));
     } else {
-        const auto ranked = rank_marker_sets(take.names(), builtin_marker_sets());
+        const auto ranked = rank_marker_sets(take.names(), builtin_marker_sets(), measured);
         if (ranked.empty() || ranked.front().score() < 0.5) {
             std::string msg = "no built-in marker set matches the labels (";
             for (std::size_t i = 0; i < ranked.size(); ++i)
@@ -36,7 +68,7 @@ HumanTake build_human_take(MarkerTake take, const HumanOptions& options) {
             if (!ranked.empty()) {
                 // Say what the closest profile would need, element by element.
                 try {
-                    resolve_marker_set(*ranked.front().profile, take.names(), file);
+                    resolve_marker_set(*ranked.front().profile, take.names(), file, measured);
                 } catch (const FormatError& e) {
                     msg += ". Closest, " + e.problem();
                 }
@@ -50,11 +82,11 @@ HumanTake build_human_take(MarkerTake take, const HumanOptions& options) {
         if (!ranked.front().missing.empty()) {
             note += " (missing:";
             for (const auto& m : ranked.front().missing) note += " " + m;
-            note += ")";
+            note += unmeasured_note(ranked.front()) + ")";
         }
         h.notes.push_back(note);
     }
-    h.marker_set = resolve_marker_set(profile, take.names(), file);
+    h.marker_set = resolve_marker_set(profile, take.names(), file, measured);
     for (const auto& n : h.marker_set.notes) h.notes.push_back(n);
 
     capture::SegmentGroups groups;

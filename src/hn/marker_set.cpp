@@ -212,8 +212,12 @@ MarkerSetProfile find_marker_set(const std::string& name_or_path) {
 }
 
 std::vector<MarkerSetMatch> rank_marker_sets(const std::vector<std::string>& labels,
-                                             const std::vector<MarkerSetProfile>& profiles) {
-    const std::set<std::string> have(labels.begin(), labels.end());
+                                             const std::vector<MarkerSetProfile>& profiles, const MeasuredLabels& measured) {
+    std::set<std::string> have, unmeasured;
+    for (std::size_t i = 0; i < labels.size(); ++i) {
+        if (i < measured.size() && !measured[i]) unmeasured.insert(labels[i]);
+        else have.insert(labels[i]);
+    }
     std::vector<MarkerSetMatch> out;
     for (const auto& p : profiles) {
         std::set<std::string> wanted;
@@ -222,8 +226,12 @@ std::vector<MarkerSetMatch> rank_marker_sets(const std::vector<std::string>& lab
         m.profile = &p;
         m.total = wanted.size();
         for (const auto& w : wanted) {
-            if (have.count(w)) ++m.found;
-            else m.missing.push_back(w);
+            if (have.count(w)) {
+                ++m.found;
+                continue;
+            }
+            m.missing.push_back(w);
+            if (unmeasured.count(w)) m.unmeasured.push_back(w);
         }
         out.push_back(std::move(m));
     }
@@ -240,13 +248,21 @@ int ResolvedMarkerSet::landmark_index(std::string_view landmark) const {
 }
 
 ResolvedMarkerSet resolve_marker_set(const MarkerSetProfile& profile, const std::vector<std::string>& labels,
-                                     const std::string& file) {
+                                     const std::string& file, const MeasuredLabels& measured) {
     ResolvedMarkerSet r;
     r.profile = profile;
-    auto index_of = [&](const std::string& name) {
+    auto label_of = [&](const std::string& name) {
         auto it = std::find(labels.begin(), labels.end(), name);
         return it == labels.end() ? -1 : int(it - labels.begin());
     };
+    auto never_measured = [&](int i) { return i >= 0 && std::size_t(i) < measured.size() && !measured[std::size_t(i)]; };
+    // A label that is never measured is as good as absent: a landmark bound to it would be missing
+    // on every frame.
+    auto index_of = [&](const std::string& name) {
+        const int i = label_of(name);
+        return never_measured(i) ? -1 : i;
+    };
+
     for (const auto& l : profile.landmarks) {
         std::vector<int> chosen;
         for (std::size_t a = 0; a < l.alternatives.size() && chosen.empty(); ++a) {
@@ -259,9 +275,18 @@ ResolvedMarkerSet resolve_marker_set(const MarkerSetProfile& profile, const std:
             if (idx.size() == l.alternatives[a].size()) {
                 chosen = idx;
                 if (a > 0) {
-                    std::string used;
+                    std::string used, unmeasured;
                     for (const auto& m : l.alternatives[a]) used += (used.empty() ? "" : "+") + m;
-                    r.notes.push_back("landmark " + l.name + ": using " + used + " (first choice missing)");
+                    std::vector<std::string> passed;  // never-measured labels of the alternatives before
+                    for (std::size_t b = 0; b < a; ++b)
+                        for (const auto& m : l.alternatives[b])
+                            if (never_measured(label_of(m)) && std::find(passed.begin(), passed.end(), m) == passed.end())
+                                passed.push_back(m);
+                    for (const auto& m : passed) unmeasured += (unmeasured.empty() ? "" : " ") + m;
+                    r.notes.push_back("landmark " + l.name + ": using " + used +
+                                      (unmeasured.empty() ? " (first choice missing)"
+                                                          : " (first choice missing: " + unmeasured +
+                                                                " labelled but never measured)"));
                 }
             }
         }
@@ -287,7 +312,8 @@ ResolvedMarkerSet resolve_marker_set(const MarkerSetProfile& profile, const std:
             for (const auto& alt : profile.landmarks[std::size_t(li)].alternatives) {
                 std::string lacking;
                 for (const auto& m : alt)
-                    if (index_of(m) < 0) lacking += (lacking.empty() ? "" : " ") + m;
+                    if (index_of(m) < 0)
+                        lacking += (lacking.empty() ? "" : " ") + m + (never_measured(label_of(m)) ? " (never measured)" : "");
                 need += (need.empty() ? "" : " or ") + std::string("[missing ") + lacking + "]";
             }
             missing_here += " " + rule.landmarks[k] + " " + need + ";";

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -74,13 +75,20 @@ struct MarkerSetMatch {
     const MarkerSetProfile* profile = nullptr;
     std::size_t found = 0;  // distinct markers of the profile's first alternatives present
     std::size_t total = 0;
-    std::vector<std::string> missing;
+    std::vector<std::string> missing;     // not among the labels, or labelled but never measured
+    std::vector<std::string> unmeasured;  // of `missing`, those labelled but never measured
     double score() const { return total ? double(found) / double(total) : 0.0; }
 };
 
-// All profiles ranked by how many of their markers the labels contain, best first.
+// Per label of a take, whether it holds at least one measured sample (visible, not filled by the
+// file's writer) that is not impossible (src/capture/sample_check.hpp): a label that is never
+// measured counts as missing when a marker set is chosen and bound. Empty: every label measured.
+using MeasuredLabels = std::vector<std::uint8_t>;
+
+// All profiles ranked by how many of their markers the labels contain (and measure), best first.
 std::vector<MarkerSetMatch> rank_marker_sets(const std::vector<std::string>& labels,
-                                             const std::vector<MarkerSetProfile>& profiles);
+                                             const std::vector<MarkerSetProfile>& profiles,
+                                             const MeasuredLabels& measured = {});
 
 // A profile bound to the marker indices of one take.
 struct ResolvedMarkerSet {
@@ -99,9 +107,10 @@ struct ResolvedMarkerSet {
     int landmark_index(std::string_view landmark) const;
 };
 
-// Binds the profile to the labels. Throws FormatError(file, ...) listing, for every HN element
-// that cannot be built, the landmarks it needs and the markers that are missing.
+// Binds the profile to the labels; an alternative holding a label that is never measured is passed
+// over, and the notes say so. Throws FormatError(file, ...) listing, for every HN element that
+// cannot be built, the landmarks it needs and the markers that are missing or never measured.
 ResolvedMarkerSet resolve_marker_set(const MarkerSetProfile& profile, const std::vector<std::string>& labels,
-                                     const std::string& file);
+                                     const std::string& file, const MeasuredLabels& measured = {});
 
 }  // namespace mimic
