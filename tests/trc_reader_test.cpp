@@ -382,7 +382,16 @@ TEST(TrcReader, BrokenInputIsOneLineFormatError) {
     expect_error(replace_all(good, "\tmm\n", "\tfeet\n"), "line 3: unknown Units 'feet'");
     expect_error(replace_all(good, "\tmm\n", "\t\n"), "line 3: no Units");
     expect_error(replace_all(good, "2\t0.01", "nan\t0.01"), "line 8: frame number 'nan'");
-    expect_error(replace_all(good, "0.01\t4", "0.01\tinf"), "line 8: value 'inf' of marker 'A' is not a number");
+    {
+        // An infinity is a damaged sample, not a broken file: missing, and listed for cleaning
+        // and inspect (src/capture/sample_check.hpp).
+        const MarkerTake inf = parse_trc(replace_all(good, "0.01\t4", "0.01\tinf"), "inf.trc");
+        ASSERT_EQ(inf.non_finite.size(), 1u);
+        EXPECT_EQ(inf.non_finite[0].marker, 0u);
+        EXPECT_EQ(inf.non_finite[0].frame, 1u);
+        EXPECT_FALSE(inf.visible(1, 0));
+        EXPECT_TRUE(inf.visible(0, 0));
+    }
     expect_error(replace_all(good, "0.01\t4", "0.01\t4,5"), "line 8: value '4,5'");
     expect_error(replace_all(good, "\tA\t", "\t\t"), "line 4: no marker names");
     expect_error(replace_all(good, "Frame#", "Bogus#"), "line 4: expected 'Frame#'");

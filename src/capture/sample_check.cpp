@@ -51,53 +51,68 @@ double outside_by(const CaptureVolume& v, const Eigen::Vector3d& p) {
     return big > 0.0 ? big * (d / big).norm() : 0.0;
 }
 
-double median_of(std::vector<double>& values) {
-    const std::size_t n = values.size();
-    std::nth_element(values.begin(), values.begin() + std::ptrdiff_t(n / 2), values.end());
-    const double upper = values[n / 2];
-    if (n % 2) return upper;
-    return 0.5 * (upper + *std::max_element(values.begin(), values.begin() + std::ptrdiff_t(n / 2)));
-}
-
-// Per marker, each sample against the per-axis median of its track's neighbours (`speed_neighbours`
-// visible samples on each side, the sample itself included). A real sample is never flagged while
-// more than half of its window is real: every real neighbour lies, on each axis, within
-// max_speed x (time to it) of the sample, so their median does too. A lone spike, or a short run
-// of them, is far from the median that the real neighbours set.
+// Per marker, the track (its visible samples not already flagged) is cut into runs wherever two
+// consecutive samples lie farther apart, on some axis, than a body point travels between them
+// (max_speed x the time between them, plus the tolerance): within a run every step is possible.
+// A run longer than max_spike_s is the marker's real track. A short run between two such runs
+// that join up (the step from the one to the other is possible over the time between them) is a
+// glitch: its samples jumped off the track and back. So are short runs before the first long run
+// or after the last one. Two long runs that do not join (the marker relabelled mid-take, say)
+// leave what lies between them alone: nothing says which side is right.
 void check_speed(const MarkerTake& take, const SampleCheckOptions& o, const std::vector<std::uint8_t>& flagged,
                  std::vector<ImpossibleSample>& out) {
     const double dt = take.rate_hz() > 0.0 ? 1.0 / take.rate_hz() : 0.0;
     if (!(dt > 0.0) || !(o.max_speed_m_s > 0.0)) return;
-    const std::size_t h = o.speed_neighbours;
-    std::vector<std::size_t> track;
-    std::vector<double> axis;
+    const std::size_t longest_spike = std::max<std::size_t>(1, std::size_t(o.max_spike_s * take.rate_hz()));
+    std::vector<std::size_t> track, run_start;
     for (std::size_t m = 0; m < take.marker_count(); ++m) {
         track.clear();
         for (std::size_t f = 0; f < take.frame_count(); ++f)
             if (take.visible(f, m) && !flagged[f * take.marker_count() + m]) track.push_back(f);
-        if (track.size() < 3) continue;  // nothing to compare a sample with
-        for (std::size_t i = 0; i < track.size(); ++i) {
-            const std::size_t lo = i >= h ? i - h : 0, hi = std::min(track.size() - 1, i + h);
-            const double window_s = double(std::max(track[i] - track[lo], track[hi] - track[i])) * dt;
-            const double allowed = o.max_speed_m_s * window_s + o.speed_tolerance_m;
-            const Eigen::Vector3d p = take.at(track[i], m);
-            double worst = 0.0;
-            for (int a = 0; a < 3; ++a) {
-                axis.clear();
-                for (std::size_t j = lo; j <= hi; ++j) axis.push_back(take.at(track[j], m)[a]);
-                worst = std::max(worst, std::abs(p[a] - median_of(axis)));
-            }
-            if (worst > allowed || std::isnan(worst)) {
+        if (track.size() < 2) continue;
+        // The largest per-axis step from sample a to sample b of the track, and what a body allows.
+        auto step = [&](std::size_t a, std::size_t b) {
+            return (take.at(track[b], m) - take.at(track[a], m)).cwiseAbs().maxCoeff();
+        };
+        auto allowed = [&](std::size_t a, std::size_t b) {
+            return o.max_speed_m_s * double(track[b] - track[a]) * dt + o.speed_tolerance_m;
+        };
+        run_start.assign(1, 0);
+        for (std::size_t k = 1; k < track.size(); ++k)
+            if (!(step(k - 1, k) <= allowed(k - 1, k))) run_start.push_back(k);
+        if (run_start.size() == 1) continue;  // one run: every step possible
+        run_start.push_back(track.size());
+        const std::size_t runs = run_start.size() - 1;
+        auto is_long = [&](std::size_t r) { return run_start[r + 1] - run_start[r] > longest_spike; };
+        // Flags run r, which jumped off the track from sample `from` (a neighbour on a long run).
+        auto flag = [&](std::size_t r, std::size_t from) {
+            const std::size_t entry = from < run_start[r] ? run_start[r] : run_start[r + 1] - 1;
+            const std::size_t a = std::min(from, entry), b = std::max(from, entry);
+            for (std::size_t k = run_start[r]; k < run_start[r + 1]; ++k) {
                 ImpossibleSample s;
-                s.frame = track[i];
+                s.frame = track[k];
                 s.marker = m;
                 s.kind = ImpossibleKind::too_fast;
-                s.excess_m = worst - allowed;
-                s.allowed_m = allowed;
-                s.window_s = window_s;
+                s.allowed_m = allowed(a, b);
+                s.excess_m = step(a, b) - s.allowed_m;
+                s.window_s = double(track[b] - track[a]) * dt;
                 out.push_back(s);
             }
+        };
+        std::size_t previous_long = runs;  // none yet
+        for (std::size_t r = 0; r < runs; ++r) {
+            if (!is_long(r)) continue;
+            if (previous_long == runs) {
+                for (std::size_t q = 0; q < r; ++q) flag(q, run_start[r]);  // before the first long run
+            } else if (r > previous_long + 1) {
+                const std::size_t a = run_start[previous_long + 1] - 1, b = run_start[r];
+                if (step(a, b) <= allowed(a, b))
+                    for (std::size_t q = previous_long + 1; q < r; ++q) flag(q, a);
+            }
+            previous_long = r;
         }
+        if (previous_long != runs)
+            for (std::size_t q = previous_long + 1; q < runs; ++q) flag(q, run_start[previous_long + 1] - 1);
     }
 }
 
@@ -175,7 +190,7 @@ std::string describe_impossible(const MarkerTake& take, const ImpossibleSample& 
         case ImpossibleKind::too_fast: {
             char ms[32];
             std::snprintf(ms, sizeof ms, "%.0f ms", s.window_s * 1000.0);
-            out << distance(s.excess_m + s.allowed_m) << " from its track's neighbours within " << ms
+            out << "a jump of " << distance(s.excess_m + s.allowed_m) << " off its track in " << ms
                 << ", more than a body moves (" << distance(s.allowed_m) << ")";
             break;
         }

@@ -4,8 +4,8 @@
 //     readers already read such a sample as missing, this names it);
 //   - outside the capture volume: farther from where the take's samples lie than any lab's volume
 //     or a body's reach allows; the volume is measured on the take itself (robust quantiles);
-//   - too fast: farther from its own track's neighbours than a body point can travel in the time
-//     between them.
+//   - too fast: a short run of samples that jumped off the marker's own track and back, farther
+//     than a body point can travel in the time between them.
 // The cleaning stage (take_cleaning.hpp) treats them as missing, counts them per marker and fills
 // them like any other gap; `mimic inspect` lists them without changing the take.
 #pragma once
@@ -28,10 +28,12 @@ struct SampleCheckOptions {
     // a kick's foot reaches 15-25 m/s, a punch's fist 10-15 m/s. Equipment (a club head, a racket)
     // is faster: raise it (`--max-speed`) for markers on equipment.
     double max_speed_m_s = 50.0;
-    // The track's neighbours a sample is compared with: this many visible samples on each side.
-    std::size_t speed_neighbours = 4;
-    // Added to the distance a body could travel: marker jitter and a reconstruction that jumps
-    // between camera pairs, at most a few millimetres in practice.
+    // Longest glitch: a run of samples off the track and back, at most this long, is impossible
+    // when the track before and after it join up. Longer runs are left alone (the capture volume
+    // still applies): a capture glitch (a ghost marker, a swap) lasts a few frames.
+    double max_spike_s = 0.1;
+    // Added to the distance a body could travel between two samples: marker jitter and a
+    // reconstruction that jumps between camera pairs, a few millimetres in practice.
     double speed_tolerance_m = 0.02;
     // The capture volume: per axis, the band between these quantiles of every visible sample of
     // the take (98 % of them), widened on each side by the band's own width plus the margin. The
@@ -49,10 +51,10 @@ struct ImpossibleSample {
     std::size_t frame = 0;   // index in the take (0-based); the file's frame number is first_frame + frame
     std::size_t marker = 0;
     ImpossibleKind kind = ImpossibleKind::non_finite;
-    double excess_m = 0.0;   // outside: distance beyond the volume; too fast: distance beyond what
-                             // max_speed_m_s allows (plus the tolerance); non-finite: 0
-    double allowed_m = 0.0;  // too fast: the distance a body could have travelled
-    double window_s = 0.0;   // too fast: the time to the farthest neighbour compared
+    double excess_m = 0.0;   // outside: distance beyond the volume; too fast: the jump (largest
+                             // axis) onto the glitch beyond what max_speed_m_s allows; non-finite: 0
+    double allowed_m = 0.0;  // too fast: the distance a body could have travelled in that time
+    double window_s = 0.0;   // too fast: the time of the jump
 };
 
 struct CaptureVolume {
