@@ -196,6 +196,12 @@ TEST(C3dBadInput, NonFiniteSamplesBecomeMissing) {
     EXPECT_TRUE(t.visible(1, 0));
     EXPECT_EQ(gap_stats(t, 0).missing_frames + gap_stats(t, 1).missing_frames + gap_stats(t, 2).missing_frames, 3u);
     EXPECT_TRUE(has_warning(t, "2 samples with non-finite coordinates marked missing"));
+    // Listed for cleaning and inspect (a NaN residual is the file's own "missing", not listed).
+    ASSERT_EQ(t.non_finite.size(), 2u);
+    EXPECT_EQ(t.non_finite[0].frame, 0u);
+    EXPECT_EQ(t.non_finite[0].marker, 0u);
+    EXPECT_EQ(t.non_finite[1].frame, 2u);
+    EXPECT_EQ(t.non_finite[1].marker, 1u);
     EXPECT_EQ(t.at(1, 2), Eigen::Vector3d(double(float(100.0)) * 0.001, double(float(400.0)) * 0.001, double(float(1500.0)) * 0.001));
 }
 

@@ -139,7 +139,7 @@ TEST(CliClean, KeepsTheCmuTakeAndItsLabFillsWhereNothingIsMissing) {
     ASSERT_EQ(run_command(mimic_cmd("clean " + quoted(path) + " -o " + quoted(cleaned)), &out), 0) << out;
     EXPECT_NE(out.find("550 samples of 8 markers filled by the file's writer"), std::string::npos) << out;
     EXPECT_NE(out.find("cleaning: 3 missing samples filled (3 from rigid segments, 0 by the RTS smoother"), std::string::npos) << out;
-    EXPECT_NE(out.find("RSHN             3           3            0              0\n"), std::string::npos) << out;
+    EXPECT_NE(out.find("RSHN             3           0           3            0              0\n"), std::string::npos) << out;
     EXPECT_NE(out.find("trc cannot mark the filled samples"), std::string::npos) << out;
     const mimic::MarkerTake trc = mimic::read_marker_file(cleaned);
     EXPECT_EQ(trc.frame_count(), 1854u);

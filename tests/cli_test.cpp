@@ -39,9 +39,9 @@ TEST(CliInspect, SaysWhichSamplesTheFileItselfFilled) {
     MIMIC_REQUIRE_FILE(path, mimic::test::data_file("mocap/cmu_02_05.c3d"));
     std::string out;
     ASSERT_EQ(run_command(quoted(cli_path()) + " inspect " + quoted(path), &out), 0) << out;
-    EXPECT_NE(out.find("  name                    missing   longest gap   filled in file  mean residual\n"), std::string::npos)
+    EXPECT_NE(out.find("  name                    missing   longest gap   impossible  filled in file  mean residual\n"), std::string::npos)
         << out;
-    EXPECT_NE(out.find("  LFRM                    0.0%      0 frames      7.6%            9.58 mm\n"), std::string::npos) << out;
+    EXPECT_NE(out.find("  LFRM                    0.0%      0 frames      0           7.6%            9.58 mm\n"), std::string::npos) << out;
     EXPECT_NE(out.find("warning    550 samples of 8 markers filled by the file's writer (residual 0)"), std::string::npos) << out;
     ASSERT_EQ(run_command(quoted(cli_path()) + " inspect --json " + quoted(path) + " 2>/dev/null", &out), 0) << out;
     const auto j = nlohmann::json::parse(out);
