@@ -5,6 +5,7 @@
 // flagged on the five shared takes or on Debian's CMU BVH takes through synth-markers; a label
 // that is never measured is not bound; a C3D in "km" is refused.
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -144,7 +145,11 @@ TEST(SampleCheck, NothingFlaggedOnTheSharedTakes) {
         SCOPED_TRACE(name);
         MIMIC_REQUIRE_FILE(path, test::data_file(std::string("mocap/") + name));
         const MarkerTake take = read_marker_file(path);
+        const auto start = std::chrono::steady_clock::now();
         EXPECT_EQ(capture::check_samples(take).samples.size(), 0u);
+        const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        std::cout << name << ": " << take.frame_count() << " frames x " << take.marker_count() << " markers checked in "
+                  << ms << " ms\n";
         // Headroom, printed for docs/capture-cleaning.md: the fastest step between consecutive
         // samples of any track (largest axis, m/s; the speed check cuts nothing below 50), and
         // the lowest margin (m) of the volume at which the take still passes (10 by default).

@@ -12,7 +12,8 @@ BatchJob make_clean_job(const capture::CleaningOptions& options) {
     BatchJob job;
     job.name = "clean";
     job.config = capture::describe_cleaning(options);
-    job.columns = {"missing_samples", "filled_by_segment", "filled_by_smoother", "still_missing"};
+    // impossible_samples: of missing_samples, those the sample check rejected (sample_check.hpp).
+    job.columns = {"missing_samples", "filled_by_segment", "filled_by_smoother", "still_missing", "impossible_samples"};
     job.accepts = [](const std::filesystem::path& f) { return has_marker_extension(f.string()); };
     job.run = [options](const std::string& input, const std::filesystem::path& folder) {
         MarkerTake take = read_marker_file(input);
@@ -28,7 +29,7 @@ BatchJob make_clean_job(const capture::CleaningOptions& options) {
         o.message = warnings;
         const capture::MarkerCleaning& t = report.total;
         o.values = {std::to_string(t.missing_before), std::to_string(t.by_segment), std::to_string(t.by_smoother),
-                    std::to_string(t.missing_after)};
+                    std::to_string(t.missing_after), std::to_string(t.rejected)};
         return o;
     };
     return job;
