@@ -251,11 +251,13 @@ TEST(CliBatch, CleanJobWritesCleanedTakesAndCountsTheFills) {
     ASSERT_EQ(run_command(base, &out), 0) << out;
     auto rows = split_lines(slurp((root / "out" / "summary.csv").string()));
     ASSERT_EQ(rows.size(), 3u);
-    EXPECT_NE(rows[0].find(",message,missing_samples,filled_by_segment,filled_by_smoother,still_missing"), std::string::npos)
+    EXPECT_NE(rows[0].find(",message,missing_samples,filled_by_segment,filled_by_smoother,still_missing,impossible_samples"),
+              std::string::npos)
         << rows[0];
-    // RSHN's three missing frames at the start of CMU 02_05 come from its segment.
-    EXPECT_EQ(rows[1].substr(rows[1].size() - 8), ",3,3,0,0") << rows[1];
-    EXPECT_EQ(rows[2].substr(rows[2].size() - 8), ",0,0,0,0") << rows[2];
+    // RSHN's three missing frames at the start of CMU 02_05 come from its segment; no sample of
+    // either take is impossible.
+    EXPECT_EQ(rows[1].substr(rows[1].size() - 10), ",3,3,0,0,0") << rows[1];
+    EXPECT_EQ(rows[2].substr(rows[2].size() - 10), ",0,0,0,0,0") << rows[2];
     const fs::path cleaned = root / "out" / "cmu_02_05" / "cleaned.c3d";
     ASSERT_TRUE(fs::exists(cleaned));
     ASSERT_EQ(run_command(quoted(cli_path()) + " inspect " + quoted(cleaned.string()), &out), 0) << out;
