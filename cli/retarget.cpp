@@ -115,6 +115,11 @@ void add_retarget_command(CLI::App& app) {
         const retarget::RetargetSummary summary = retarget::retarget_take(a->take, setup, a->options, dir.staging());
         dir.commit();
         if (!claim.note.empty()) std::cerr << "mimic retarget: " << claim.note << '\n';
+        // Samples the cleaning rejected as impossible change what was retargeted: say so here,
+        // not only in report.md (capture::impossible_summary writes the note).
+        for (const std::string& n : summary.notes)
+            if (n.rfind("cleaning: ", 0) == 0 && n.find(" treated as missing") != std::string::npos)
+                std::cerr << "mimic retarget: " << n << '\n';
         print_summary(summary, a->output);
     });
 }

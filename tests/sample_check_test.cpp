@@ -53,14 +53,14 @@ std::size_t impossible_total(const nlohmann::json& j) {
 }
 
 struct Retargeted {
+    std::string text;  // stdout and stderr
     nlohmann::json metrics;
     std::vector<std::vector<double>> head;  // targets.csv head_x, head_y, head_z per frame
 };
 
 Retargeted retarget(const std::string& take, const std::string& out) {
-    std::string text;
-    EXPECT_EQ(run_command(mimic_cli("retarget " + quoted(take) + " --robot hrp2 -o " + quoted(out)), &text), 0) << text;
     Retargeted r;
+    EXPECT_EQ(run_command(mimic_cli("retarget " + quoted(take) + " --robot hrp2 -o " + quoted(out)), &r.text), 0) << r.text;
     std::ifstream(out + "/metrics.json") >> r.metrics;
     std::ifstream csv(out + "/targets.csv");
     std::string line;
@@ -260,6 +260,10 @@ TEST(SampleCheck, TenKilometreSampleInARealC3dIsNamedAndFilled) {
     EXPECT_NEAR(head_rms_m(b), head_rms_m(a), 1e-5);
     EXPECT_LT(b.metrics["worst"]["head_position_m"].get<double>(), 1e-4);
     EXPECT_LT(worst_head_target_gap_m(a, b), 1e-5);
+    EXPECT_NE(b.text.find("mimic retarget: cleaning: 1 impossible sample treated as missing (1 outside the volume): LFHD, "
+                          "frame 251 (2.083 s): 9.99 km outside the take's capture volume\n"),
+              std::string::npos) << b.text;
+    EXPECT_EQ(a.text.find("impossible"), std::string::npos) << a.text;
 }
 
 // The OpenSim walk with Top.Head x = 1e308 mm at data row 75 (file frame 76). Today's main: exit 2,
