@@ -186,6 +186,7 @@ TEST(SampleCheck, NothingFlaggedOnDebianCmuBvhTakes) {
             EXPECT_LT(fastest, 25.0);
         }
     }
+    fs::remove_all(dir);
 }
 
 // The detector on tracks whose truth is known: motion near the bound passes, spikes do not.
@@ -264,6 +265,7 @@ TEST(SampleCheck, TenKilometreSampleInARealC3dIsNamedAndFilled) {
                           "frame 251 (2.083 s): 9.99 km outside the take's capture volume\n"),
               std::string::npos) << b.text;
     EXPECT_EQ(a.text.find("impossible"), std::string::npos) << a.text;
+    fs::remove_all(dir);
 }
 
 // The OpenSim walk with Top.Head x = 1e308 mm at data row 75 (file frame 76). Today's main: exit 2,
@@ -294,6 +296,7 @@ TEST(SampleCheck, HugeTrcValueIsNamedAndFilled) {
     EXPECT_NE(text.find("huge.trc: Top.Head, frame 76 (1.250 s): 1e+305 m outside the take's capture volume"),
               std::string::npos) << text;
     EXPECT_FALSE(fs::exists(dir + "/hn.csv"));
+    fs::remove_all(dir);
 }
 
 // R.Acromium x = NaN at data row 40 (file frame 41), its y and z numbers. Today's main: read as
@@ -311,6 +314,7 @@ TEST(SampleCheck, NanBesideNumbersInTrcIsNamed) {
     const Retargeted a = retarget(dir + "/clean.trc", dir + "/out_clean"), b = retarget(dir + "/nan.trc", dir + "/out_nan");
     EXPECT_LT(worst_head_target_gap_m(a, b), 1e-4);
     EXPECT_NEAR(head_rms_m(b), head_rms_m(a), 3e-3);
+    fs::remove_all(dir);
 }
 
 // CLAV labelled but never measured (every sample missing) in the Plug-in Gait standing trial.
@@ -345,6 +349,7 @@ TEST(SampleCheck, NeverMeasuredLabelIsNotBound) {
     }
     EXPECT_EQ(frames, 498u);
     EXPECT_EQ(valid, 498u);
+    fs::remove_all(dir);
 }
 
 // POINT:UNITS "km" (the writer's "mm" patched in place). Today's main: a warning, "assumed mm".
@@ -368,6 +373,7 @@ TEST(SampleCheck, UnknownC3dUnitsAreRefused) {
     EXPECT_EQ(run_command(mimic_cli("retarget " + quoted(km) + " --robot hrp2 -o " + quoted(dir + "/out")), &text), 2);
     EXPECT_NE(text.find("POINT:UNITS 'km'"), std::string::npos) << text;
     EXPECT_FALSE(fs::exists(dir + "/out"));
+    fs::remove_all(dir);
 }
 
 }  // namespace
