@@ -81,6 +81,7 @@ const std::vector<JobEntry>& job_entries() {
              options.human.marker_set = a.marker_set;
              apply_batch_cleaning(a, options.human.cleaning);
              auto setup = std::make_shared<const retarget::RobotSetup>(retarget::load_robot_setup(a.robot, a.map, a.stack));
+             std::cout << retarget::describe_map_guess(*setup) << std::flush;
              return batch::make_retarget_job(std::move(setup), options);
          }},
         {"hn", [](const BatchArgs& a) {

@@ -111,6 +111,7 @@ void add_retarget_command(CLI::App& app) {
         a->options.align_head = !a->raw_head;
         apply_cleaning_args(a->cleaning, a->options.human.cleaning);
         const retarget::RobotSetup setup = retarget::load_robot_setup(a->robot, a->map, a->stack);
+        std::cout << retarget::describe_map_guess(setup) << std::flush;
         StagedDirectory dir(a->output);
         const retarget::RetargetSummary summary = retarget::retarget_take(a->take, setup, a->options, dir.staging());
         dir.commit();

@@ -1,7 +1,9 @@
-// mimic robot inspect ROBOT [--map FILE] [--json]: what a humanoid model holds (DoF, joints and
-// limits, mass, height), the robot map that binds it to the HN model (built-in, given, or guessed
-// from link names), and anything suspicious.
+// mimic robot inspect ROBOT [--map FILE] [--json] [--frames]: what a humanoid model holds (DoF,
+// joints and limits, mass, height), the robot map that binds it to the HN model (built-in, given,
+// or guessed from link names and geometry, resolve_robot), anything suspicious, and with --frames
+// every link's frame at the reference posture.
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
@@ -20,7 +22,7 @@
 #include "src/robot/center_of_mass.hpp"
 #include "src/robot/robot_data.hpp"
 #include "src/robot/robot_map.hpp"
-#include "src/robot/robot_map_guess.hpp"
+#include "src/retarget/robot_resolution.hpp"
 #include "src/robot/robot_model.hpp"
 #include "src/robot/urdf_validity.hpp"
 
@@ -37,49 +39,39 @@ struct Inspection {
     std::string urdf_path;
     RobotMap map;
     std::string map_origin;  // "built-in", "given" or "guessed from link names"
-    std::vector<std::string> map_matches;
+    std::vector<std::string> map_matches;  // a guessed map: the name guess, then the geometry's
+    std::vector<std::string> map_fit;
     std::vector<std::string> suspicious;
     double origin_extent_z = 0.0;  // top link origin minus lowest link origin at q = 0
     Eigen::Vector3d com = Eigen::Vector3d::Zero();
+    // Every link at the reference posture (the map's posture, base at the origin): what a map's
+    // offsets and axes are written in.
+    struct LinkFrame {
+        std::string name, body;
+        SE3 pose;
+    };
+    std::vector<LinkFrame> frames;
 };
 
 Inspection inspect_robot(const std::string& robot, const std::string& map_file) {
     Inspection in;
-    std::string builtin_map;
-    in.urdf_path = robot;
-    if (!std::filesystem::exists(robot)) {
-        builtin_map = builtin_robot_map_path(robot);
-        if (!std::filesystem::exists(builtin_map))
-            throw FormatError(robot, "not a URDF file nor a built-in robot (built-in: hrp2)");
-        in.urdf_path = robot_map_urdf_path(read_robot_map(builtin_map));
-        // g1 and h1: maps written for Unitree's files, which the repository does not hold.
-        if (!std::filesystem::exists(in.urdf_path))
-            throw FormatError(robot, "only the map is built in: the robot's URDF " +
-                                         std::filesystem::path(in.urdf_path).filename().string() +
-                                         " is not shipped with mimic; give that file (it gets the " + robot +
-                                         " map from its name)");
-    }
+    const retarget::RobotSource source = retarget::locate_robot(robot);
+    in.urdf_path = source.urdf;
     // A broken file is refused like everywhere else, but with every problem listed, not only the
     // first: the user fixes them in one pass.
-    if (const std::vector<std::string> problems = urdf_file_problems(in.urdf_path); !problems.empty()) {
-        for (const std::string& p : problems) std::cerr << "mimic: error: " << FormatError(in.urdf_path, p).what() << "\n";
-        throw ExitStatus{2};
+    if (!source.builtin_urdf) {
+        if (const std::vector<std::string> problems = urdf_file_problems(in.urdf_path); !problems.empty()) {
+            for (const std::string& p : problems) std::cerr << "mimic: error: " << FormatError(in.urdf_path, p).what() << "\n";
+            throw ExitStatus{2};
+        }
     }
-    UrdfOptions options;
-    options.package_paths.push_back(std::filesystem::path(in.urdf_path).parent_path().parent_path().string());
-    in.model = load_urdf_file(in.urdf_path, options);
-    const UrdfSummary summary = read_urdf_summary(in.urdf_path);
-
-    const std::string chosen_map = !map_file.empty() ? map_file : builtin_map;
-    if (!chosen_map.empty()) {
-        in.map = load_robot_map(chosen_map, summary);
-        in.map_origin = map_file.empty() ? "built-in " + chosen_map : "given " + chosen_map;
-    } else {
-        RobotMapGuess guess = guess_robot_map(summary);
-        in.map = guess.map;
-        in.map_matches = guess.matches;
-        in.map_origin = "guessed from link names";
-    }
+    retarget::ResolvedRobot r = retarget::resolve_robot(robot, map_file);
+    in.model = std::move(r.model);
+    in.map = std::move(r.map);
+    in.map_origin = r.map_origin;
+    in.map_matches = std::move(r.name_matches);
+    in.map_fit = std::move(r.guess_lines);
+    const UrdfSummary& summary = r.summary;
 
     // A link on a fixed joint (sole, wrist or IMU frame) normally has no inertia: not suspicious.
     for (const auto& w : in.model.warnings) {
@@ -98,16 +90,29 @@ Inspection inspect_robot(const std::string& robot, const std::string& map_file) 
         if (b.name.empty()) in.suspicious.push_back("a body without a name");
 
     RobotData data(in.model);
-    const Eigen::VectorXd q = neutral_configuration(in.model);
+    Eigen::VectorXd q = neutral_configuration(in.model);
     forward_kinematics(in.model, data, q);
     double lo = INFINITY, hi = -INFINITY;
     for (const auto& f : data.oMf) lo = std::min(lo, f.p.z()), hi = std::max(hi, f.p.z());
     in.origin_extent_z = hi - lo;
     in.com = center_of_mass(in.model, data);
+    for (const auto& [name, angle] : in.map.posture) q[in.model.joints[std::size_t(in.model.joint_index(name))].iq] = angle;
+    forward_kinematics(in.model, data, q);
+    for (std::size_t f = 0; f < in.model.frames.size(); ++f) {
+        const Frame& fr = in.model.frames[f];
+        in.frames.push_back({fr.name, in.model.bodies[std::size_t(fr.body)].name, data.oMf[f]});
+    }
+    std::sort(in.frames.begin(), in.frames.end(), [](const auto& a, const auto& b) { return a.name < b.name; });
     return in;
 }
 
-nlohmann::json to_json(const Inspection& in) {
+std::string vec(const Eigen::Vector3d& v) {
+    char b[80];
+    std::snprintf(b, sizeof b, "[%6.3f %6.3f %6.3f]", v.x() + 0.0, v.y() + 0.0, v.z() + 0.0);
+    return b;
+}
+
+nlohmann::json to_json(const Inspection& in, bool frames) {
     nlohmann::json j;
     j["robot"] = in.model.name;
     j["urdf"] = in.urdf_path;
@@ -130,12 +135,21 @@ nlohmann::json to_json(const Inspection& in) {
                 {"right_wrist", in.map.right_wrist.link},
                 {"left_foot", in.map.left_foot.link},
                 {"right_foot", in.map.right_foot.link},
-                {"matches", in.map_matches}};
+                {"matches", in.map_matches},
+                {"fit", in.map_fit}};
+    if (frames) {
+        nlohmann::json f = nlohmann::json::array();
+        auto arr = [](const Eigen::Vector3d& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); };
+        for (const auto& fr : in.frames)
+            f.push_back({{"name", fr.name}, {"body", fr.body}, {"origin", arr(fr.pose.p)}, {"x", arr(fr.pose.R.col(0))},
+                         {"y", arr(fr.pose.R.col(1))}, {"z", arr(fr.pose.R.col(2))}});
+        j["frames"] = f;
+    }
     j["suspicious"] = in.suspicious;
     return j;
 }
 
-void print(const Inspection& in, std::ostream& out) {
+void print(const Inspection& in, bool frames, std::ostream& out) {
     out << "robot      " << in.model.name << "  (" << in.urdf_path << ")\n";
     out << "dof        " << in.model.num_joints() << " actuated joints + 6 floating base (nq " << in.model.nq
         << ", nv " << in.model.nv << ")\n";
@@ -156,6 +170,17 @@ void print(const Inspection& in, std::ostream& out) {
     out << "  wrists " << in.map.left_wrist.link << " / " << in.map.right_wrist.link << ", feet "
         << in.map.left_foot.link << " / " << in.map.right_foot.link << "\n";
     for (const auto& m : in.map_matches) out << "  " << m << "\n";
+    for (const auto& m : in.map_fit) out << "  " << m << "\n";
+    if (frames) {
+        out << "frames     every link at the reference posture (the map's posture, base at the origin), world axes:\n"
+               "           origin (m), then where the link's x, y and z axes point; [on the moving link]\n";
+        for (const auto& f : in.frames) {
+            out << "  " << std::left << std::setw(28) << f.name << std::right << " " << vec(f.pose.p) << "  x "
+                << vec(f.pose.R.col(0)) << " y " << vec(f.pose.R.col(1)) << " z " << vec(f.pose.R.col(2));
+            if (f.body != f.name) out << "  [on " << f.body << "]";
+            out << "\n";
+        }
+    }
     if (in.suspicious.empty()) out << "suspicious nothing\n";
     for (const auto& s : in.suspicious) out << "suspicious " << s << "\n";
 }
@@ -168,18 +193,21 @@ void add_robot_command(CLI::App& app) {
     auto* cmd = robot->add_subcommand("inspect", "Describe a robot: DoF, joints and limits, mass, map, problems");
     struct Args {
         std::string robot, map;
-        bool json = false;
+        bool json = false, frames = false;
     };
     auto a = std::make_shared<Args>();
     cmd->add_option("ROBOT", a->robot, "built-in robot name (hrp2) or a URDF file")->required();
-    cmd->add_option("--map", a->map, "robot map JSON (default: the built-in one, or a guess from link names)");
+    cmd->add_option("--map", a->map, "robot map JSON (default: the built-in one, or a guess from link names and geometry)");
     cmd->add_flag("--json", a->json, "print one JSON object");
+    cmd->add_flag("--frames", a->frames,
+                  "also list every link's origin and axes at the reference posture (what a map's offsets and "
+                  "directions are written in)");
     cmd->footer("Example: mimic robot inspect hrp2\n         mimic robot inspect g1.urdf --map g1.map.json --json");
     cmd->callback([a] {
         const Inspection in = inspect_robot(a->robot, a->map);
         std::ostringstream out;
-        if (a->json) out << to_json(in).dump(2) << "\n";
-        else print(in, out);
+        if (a->json) out << to_json(in, a->frames).dump(2) << "\n";
+        else print(in, a->frames, out);
         std::cout << out.str();
     });
 }

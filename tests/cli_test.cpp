@@ -163,7 +163,7 @@ TEST(CliHn, RefusesAnFbxSkeletonThatIsNotAHumanoid) {
     std::filesystem::remove_all(dir);
 }
 
-TEST(CliRobotInspect, BuiltInHrp2AndAGuessedG1) {
+TEST(CliRobotInspect, BuiltInHrp2AndG1ByItsFileName) {
     std::string out;
     ASSERT_EQ(run_command(quoted(cli_path()) + " robot inspect hrp2 --json 2>/dev/null", &out), 0) << out;
     const auto j = nlohmann::json::parse(out);
@@ -177,7 +177,9 @@ TEST(CliRobotInspect, BuiltInHrp2AndAGuessedG1) {
     ASSERT_EQ(run_command(quoted(cli_path()) + " robot inspect --json " + quoted(g1) + " 2>/dev/null", &out), 0) << out;
     const auto g = nlohmann::json::parse(out);
     EXPECT_EQ(g["dof"], 29);
-    EXPECT_EQ(g["map"]["origin"], "guessed from link names");
+    // The file name is the one the built-in g1 map was written for: inspect resolves the robot as
+    // retarget does (resolve_robot) and shows that map, not a guess.
+    EXPECT_EQ(g["map"]["origin"], "built-in samples/robots/g1.map.json");
     EXPECT_EQ(g["map"]["head"], "head_link");
     EXPECT_EQ(g["map"]["left_foot"], "left_ankle_roll_link");
 

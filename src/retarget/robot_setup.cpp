@@ -6,33 +6,20 @@
 #include <numbers>
 #include <tuple>
 
+#include <Eigen/Geometry>
+
 #include "formats/format_error.hpp"
-#include "src/core/embedded_samples.hpp"
 #include "src/robot/configuration.hpp"
 #include "src/robot/joint_acceleration_limits.hpp"
 #include "src/robot/forward_kinematics.hpp"
 #include "src/robot/robot_data.hpp"
-#include "src/robot/robot_map_guess.hpp"
-#include "src/robot/urdf_summary.hpp"
+#include "src/retarget/robot_resolution.hpp"
 
 namespace mimic::retarget {
 
 namespace {
 
 namespace fs = std::filesystem;
-
-// The built-in map whose "urdf" has the file name of `urdf_path` (so a user's copy of the G1 URDF
-// gets the G1 map); empty when none.
-std::string builtin_map_for_urdf(const std::string& urdf_path) {
-    const std::string name = fs::path(urdf_path).filename().string();
-    for (const auto& p : embedded_samples_in("robots/")) {
-        if (!p.ends_with(".map.json")) continue;
-        const std::string robot = fs::path(p).filename().string();
-        const RobotMap map = builtin_robot_map(robot.substr(0, robot.size() - 9));
-        if (!map.urdf.empty() && fs::path(map.urdf).filename().string() == name) return map.robot;
-    }
-    return {};
-}
 
 // The sole frame of a foot at the current placements: the map's sole frame, or the foot link
 // translated by the sole offset.
@@ -162,40 +149,14 @@ void set_limb_reach(const robot::RobotModel& model, const robot::RobotData& data
 }
 
 void load_model_and_map(RobotSetup& s, const std::string& robot, const std::string& map_file) {
-    std::string map_name;  // built-in map to use when no file is given
-    UrdfSummary summary;
-    if (!fs::exists(robot)) {
-        std::string_view text;
-        const RobotMap builtin = builtin_robot_map(robot);  // FormatError for an unknown name
-        s.urdf = "samples/robots/" + builtin.urdf;
-        if (!embedded_sample("robots/" + builtin.urdf, text))
-            throw FormatError(robot, "only the map is built in: the robot's URDF " + builtin.urdf +
-                                         " is not shipped with mimic; give that file as --robot (it gets the " + robot +
-                                         " map from its name)");
-        s.model = robot::load_urdf_string(std::string(text), s.urdf);
-        summary = parse_urdf_summary(std::string(text), s.urdf);
-        map_name = robot;
-    } else {
-        robot::UrdfOptions options;
-        options.package_paths.push_back(fs::path(robot).parent_path().parent_path().string());
-        s.urdf = robot;
-        s.model = robot::load_urdf_file(robot, options);
-        summary = read_urdf_summary(robot);
-        if (map_file.empty()) map_name = builtin_map_for_urdf(robot);
-    }
-    if (!map_file.empty()) {
-        s.map = load_robot_map(map_file, summary);
-        s.map_origin = "given " + map_file;
-    } else if (!map_name.empty()) {
-        s.map = builtin_robot_map(map_name);
-        check_robot_map(s.map, summary);
-        s.map_origin = "built-in samples/robots/" + map_name + ".map.json";
-    } else {
-        RobotMapGuess guess = guess_robot_map(summary);
-        s.map = guess.map;
-        s.map_origin = "guessed from link names";
-        s.notes.push_back("robot map guessed from the URDF link names: check it with `mimic robot inspect`");
-    }
+    ResolvedRobot r = resolve_robot(robot, map_file);
+    s.model = std::move(r.model);
+    s.map = std::move(r.map);
+    s.urdf = r.source.urdf;
+    s.map_origin = r.map_origin;
+    s.map_guessed = r.guessed;
+    s.map_guess = std::move(r.guess_lines);
+    if (r.guessed) s.notes.push_back("robot map guessed from the URDF's link names and geometry: check it with `mimic robot inspect --frames`");
 }
 
 void place_start_posture(RobotSetup& s) {
@@ -204,6 +165,21 @@ void place_start_posture(RobotSetup& s) {
     for (const auto& [name, angle] : s.map.posture) s.q_start[m.joints[std::size_t(m.joint_index(name))].iq] = angle;
     robot::RobotData data(m);
     robot::forward_kinematics(m, data, s.q_start);
+    // Face the floor frame's x: the waist's forward direction, made horizontal, turned onto +x by a
+    // yaw of the base. A robot drawn with x forward turns by nothing; one whose root frame looks
+    // sideways would otherwise stand across the performer's feet, which the feet-fixed stack holds.
+    const Eigen::Vector3d facing = data.oMf[std::size_t(s.waist_frame)].R * s.map.waist.forward;
+    const double yaw = std::atan2(facing.y(), facing.x());
+    if (std::hypot(facing.x(), facing.y()) > 1e-6 && std::abs(yaw) > 1e-9) {
+        const Eigen::Quaterniond turn(Eigen::AngleAxisd(-yaw, Eigen::Vector3d::UnitZ()));
+        const Eigen::Quaterniond base(s.q_start[3], s.q_start[4], s.q_start[5], s.q_start[6]);
+        const Eigen::Quaterniond turned = (turn * base).normalized();
+        s.q_start.head<3>() = turn * Eigen::Vector3d(s.q_start.head<3>());
+        s.q_start.segment<4>(3) << turned.w(), turned.x(), turned.y(), turned.z();
+        robot::forward_kinematics(m, data, s.q_start);
+        s.notes.push_back("the robot's waist faces " + std::to_string(yaw * 180.0 / std::numbers::pi) +
+                          " deg from x at its starting posture: the base turned to face x");
+    }
     const robot::SE3 left = sole_pose(m, data, s.map.left_foot);
     const robot::SE3 right = sole_pose(m, data, s.map.right_foot);
     const Eigen::Vector3d mid = 0.5 * (left.p + right.p);
@@ -247,6 +223,15 @@ void place_start_posture(RobotSetup& s) {
 }
 
 }  // namespace
+
+std::string describe_map_guess(const RobotSetup& setup) {
+    if (!setup.map_guessed) return {};
+    std::string out = "robot map guessed from " + setup.urdf +
+                      "'s link names and geometry (check it: mimic robot inspect " + setup.robot +
+                      " --frames; give your own with --map, docs/robot-map.md):\n";
+    for (const auto& line : setup.map_guess) out += "  " + line + "\n";
+    return out;
+}
 
 RobotSetup load_robot_setup(const std::string& robot, const std::string& map_file, const std::string& stack_file) {
     RobotSetup s;

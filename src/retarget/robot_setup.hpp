@@ -42,6 +42,10 @@ struct RobotSetup {
     std::string urdf;         // the URDF read (built-in: "samples/robots/hrp2.urdf")
     std::string map_origin;   // "built-in samples/robots/hrp2.map.json", "given FILE", "guessed ..."
     std::vector<std::string> notes;
+    // A guessed map (docs/robot-map.md): true, and one short line per element of what the guess
+    // chose and corrected, for `retarget` and `batch` to print.
+    bool map_guessed = false;
+    std::vector<std::string> map_guess;
 
     // The map's posture with the base placed so that the soles' midpoint is at the floor origin
     // (under the performer's feet centre, the origin of the floor frame) and the soles on z = 0.
@@ -72,11 +76,15 @@ struct RobotSetup {
     std::shared_ptr<const collision::SelfCollisionChecker> self_collision;
 };
 
-// robot: a built-in name ("hrp2") or a URDF path. map_file empty: the built-in map of that robot,
-// or for a URDF the built-in map written for a file of the same name (g1_29dof_rev_1_0.urdf), or a
-// map guessed from the link names. stack_file empty: the built-in "feet_fixed" stack.
+// robot: a built-in name ("hrp2") or a URDF path; the map as resolve_robot (robot_resolution.hpp)
+// chooses it: map_file, the built-in one, or a guess from the link names and the geometry. stack_file empty: the built-in "feet_fixed" stack.
 // Throws FormatError naming the file and what is wrong (unknown robot, a map link or posture joint
 // missing from the URDF, a bad stack).
+// For a guessed map: "robot map guessed from ROBOT's link names and geometry (...)" and the guess, one
+// indented line per element, each line ending in a newline; empty for a given or built-in map.
+// What `retarget` and `batch` print before they run, so a guess never passes unnoticed.
+std::string describe_map_guess(const RobotSetup& setup);
+
 RobotSetup load_robot_setup(const std::string& robot, const std::string& map_file, const std::string& stack_file);
 
 }  // namespace mimic::retarget

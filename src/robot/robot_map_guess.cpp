@@ -179,6 +179,7 @@ private:
             found(guess, "head", head.link->name, "word '" + head.word + "'");
         } else if (chest.link != nullptr) {
             guess.map.head.link = chest.link->name;
+            guess.head_on_chest = true;
             found(guess, "head", chest.link->name,
                   "no head or neck link: the head rides on the chest link; give an offset");
         } else {
@@ -196,6 +197,7 @@ private:
             found(guess, element, p.link->name, "word '" + p.word + "'");
         } else if (const Pick a = pick(links_, arm_words, side, false, deeper); a.link != nullptr) {
             wrist.link = a.link->name;
+            (side == Side::left ? guess.left_wrist_at_arm_end : guess.right_wrist_at_arm_end) = true;
             found(guess, element, a.link->name,
                   "no wrist, hand or palm link: the end of the arm chain; give an offset");
         } else {

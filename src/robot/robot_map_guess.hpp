@@ -13,7 +13,8 @@
 // joints from the root; between links at the same depth the body wins over a frame fixed to it.
 // Finger, sensor and camera links are never chosen. A link named like "sole" on a side becomes
 // that foot's sole frame. Offsets, directions, sole size, height, step limits and posture are not
-// guessed (they stay at their defaults or zero): complete them by hand.
+// guessed from names (they stay at their defaults or zero): fit_map_to_geometry
+// (src/retarget/robot_map_fit.hpp) sets them from the robot's geometry.
 #pragma once
 
 #include <string>
@@ -27,6 +28,11 @@ namespace mimic {
 struct RobotMapGuess {
     RobotMap map;                  // links (and sole frames) filled in; the rest as documented above
     std::vector<std::string> matches;  // one line per element: "head: 'head_link' (word 'head')"
+    // Which elements came from a fallback rather than their own word: the head on the chest link,
+    // a wrist at the end of the arm chain (an arm without a hand). Their points need an offset,
+    // which fit_map_to_geometry (src/retarget/robot_map_fit.hpp) finds from the geometry.
+    bool head_on_chest = false;
+    bool left_wrist_at_arm_end = false, right_wrist_at_arm_end = false;
 };
 
 // FormatError "URDF: cannot guess the robot map: no link for 'left_wrist' (...)" naming every
