@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.hpp"
+#include "formats/atomic_file.hpp"
 #include "formats/format_error.hpp"
 #include "src/robot/configuration.hpp"
 #include "src/robot/forward_kinematics.hpp"
@@ -193,12 +194,16 @@ void add_robot_command(CLI::App& app) {
     auto* cmd = robot->add_subcommand("inspect", "Describe a robot: DoF, joints and limits, mass, map, problems");
     struct Args {
         std::string robot, map;
+        std::string write_map;
         bool json = false, frames = false;
     };
     auto a = std::make_shared<Args>();
     cmd->add_option("ROBOT", a->robot, "built-in robot name (hrp2) or a URDF file")->required();
     cmd->add_option("--map", a->map, "robot map JSON (default: the built-in one, or a guess from link names and geometry)");
     cmd->add_flag("--json", a->json, "print one JSON object");
+    cmd->add_option("--write-map", a->write_map,
+                    "write the map (the guess, when no map is given or built in) to this JSON file, to edit and pass "
+                    "as --map (docs/robot-map.md)");
     cmd->add_flag("--frames", a->frames,
                   "also list every link's origin and axes at the reference posture (what a map's offsets and "
                   "directions are written in)");
@@ -209,6 +214,10 @@ void add_robot_command(CLI::App& app) {
         if (a->json) out << to_json(in, a->frames).dump(2) << "\n";
         else print(in, a->frames, out);
         std::cout << out.str();
+        if (!a->write_map.empty()) {
+            const std::string text = robot_map_to_json(in.map).dump(2) + "\n";
+            write_file_atomically(a->write_map, [&text](std::ostream& o) { o << text; });
+        }
     });
 }
 

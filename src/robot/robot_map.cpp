@@ -9,6 +9,8 @@
 #include <numbers>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 #include "formats/format_error.hpp"
 #include "src/core/embedded_samples.hpp"
 #include "src/core/json_fields.hpp"
@@ -203,6 +205,43 @@ RobotMap parse_map_document(const nlohmann::json& document, const std::string& p
 }
 
 }  // namespace
+
+nlohmann::json robot_map_to_json(const RobotMap& map) {
+    using nlohmann::json;
+    auto v3 = [](const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); };
+    auto body = [&](const BodyElement& e) {
+        return json{{"link", e.link}, {"offset", v3(e.offset)}, {"forward", v3(e.forward)}};
+    };
+    auto wrist = [&](const WristElement& e) {
+        return json{{"link", e.link}, {"offset", v3(e.offset)}, {"forearm", v3(e.forearm)}, {"arm_normal", v3(e.arm_normal)}};
+    };
+    auto foot = [&](const FootElement& e) {
+        json sole{{"length", e.sole.length}, {"width", e.sole.width},
+                  {"center", json::array({e.sole.center.x(), e.sole.center.y()})}};
+        if (e.sole.frame.empty()) sole["offset"] = v3(e.sole.offset);
+        else sole["frame"] = e.sole.frame;
+        return json{{"link", e.link}, {"sole", sole}};
+    };
+    json posture = json::object();
+    for (const auto& [joint, angle] : map.posture) posture[joint] = angle;
+    json out{{"robot", map.robot},
+             {"height", map.height},
+             {"head", body(map.head)},
+             {"chest", body(map.chest)},
+             {"waist", body(map.waist)},
+             {"left_wrist", wrist(map.left_wrist)},
+             {"right_wrist", wrist(map.right_wrist)},
+             {"left_foot", foot(map.left_foot)},
+             {"right_foot", foot(map.right_foot)},
+             {"step_limits",
+              {{"max_length", map.step_limits.max_length},
+               {"max_width", map.step_limits.max_width},
+               {"min_width", map.step_limits.min_width},
+               {"max_height", map.step_limits.max_height}}},
+             {"posture", posture}};
+    if (!map.urdf.empty()) out["urdf"] = std::filesystem::path(map.urdf).filename().string();
+    return out;
+}
 
 RobotMap read_robot_map(const std::string& path) {
     return parse_robot_map(read_json_file(path), path);

@@ -86,6 +86,10 @@ void check_robot_map(const RobotMap& map, const UrdfSummary& urdf);
 // read_robot_map + check_robot_map.
 RobotMap load_robot_map(const std::string& path, const UrdfSummary& urdf);
 
+// The map as a map file holds it (docs/robot-map.md), the posture inline: parse_robot_map reads it
+// back to the same map. `mimic robot inspect --write-map` saves a guess this way for editing.
+nlohmann::json robot_map_to_json(const RobotMap& map);
+
 // The URDF path named by the map, resolved against the map's folder; empty when the map names none.
 std::string robot_map_urdf_path(const RobotMap& map);
 // samples/robots/<name>.map.json of the source tree (built-in robots: hrp2, g1, h1).

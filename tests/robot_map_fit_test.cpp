@@ -1,0 +1,356 @@
+// Guessed robot maps (guess_robot_map + fit_map_to_geometry, through resolve_robot): on Unitree's
+// G1 and H1 with their built-in maps set aside (the URDFs copied under another file name), the
+// guess finds what the hand-written maps say and retargets the standing trial and cmu_02_05
+// within twice the built-in map's RMS figures; on modified URDFs (a wrist frame turned 90 deg
+// about z, a frame whose axes fit no arm direction, the whole robot turned so that x is not
+// forward) the geometry corrects what the names alone would get wrong.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <numbers>
+#include <regex>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include <Eigen/Geometry>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "src/retarget/retarget_take.hpp"
+#include "src/retarget/robot_resolution.hpp"
+#include "src/retarget/robot_setup.hpp"
+#include "src/robot/configuration.hpp"
+#include "src/robot/forward_kinematics.hpp"
+#include "src/robot/robot_data.hpp"
+#include "src/robot/robot_map.hpp"
+#include "test_support.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using mimic::RobotMap;
+using mimic::retarget::ResolvedRobot;
+
+std::string g1_urdf() { return mimic::test::data_file("robots/unitree_g1/g1_29dof_rev_1_0.urdf"); }
+std::string h1_urdf() { return mimic::test::data_file("robots/unitree_h1/h1_description/urdf/h1.urdf"); }
+
+// The URDF `source` rewritten by `edit`, under a name no built-in map was written for, beside links
+// to its meshes so that collision and visual geometry resolve as for the original: G1 names meshes
+// relative to its folder (meshes/), H1 as package://h1_description/meshes.
+std::string copy_urdf(const std::string& source, const std::string& tag,
+                      const std::function<std::string(std::string)>& edit = {}) {
+    const fs::path src(source);
+    const fs::path dir = mimic::test::temp_dir("robot-map-fit-" + tag);
+    fs::path urdf_dir = dir;
+    if (src.parent_path().filename() == "urdf") {  // h1_description/urdf/h1.urdf
+        const fs::path package = src.parent_path().parent_path();
+        urdf_dir = dir / package.filename() / "urdf";
+        fs::create_directories(urdf_dir);
+        fs::create_directory_symlink(fs::absolute(package / "meshes"), dir / package.filename() / "meshes");
+    } else {
+        fs::create_directory_symlink(fs::absolute(src.parent_path() / "meshes"), dir / "meshes");
+    }
+    std::string xml = mimic::test::slurp(source);
+    if (edit) xml = edit(xml);
+    const fs::path out = urdf_dir / ("guessed_" + tag + ".urdf");
+    std::ofstream(out) << xml;
+    return out.string();
+}
+
+// A fixed child frame `name` of link `parent` at xyz, turned by rpy, inserted before </robot>.
+std::string add_frame(std::string xml, const std::string& name, const std::string& parent, const std::string& xyz,
+                      const std::string& rpy) {
+    const std::string text = "  <link name=\"" + name + "\"/>\n  <joint name=\"" + name + "_joint\" type=\"fixed\">\n" +
+                             "    <origin xyz=\"" + xyz + "\" rpy=\"" + rpy + "\"/>\n    <parent link=\"" + parent +
+                             "\"/>\n    <child link=\"" + name + "\"/>\n  </joint>\n";
+    xml.insert(xml.rfind("</robot>"), text);
+    return xml;
+}
+
+Eigen::Vector3d parse3(const std::string& s) {
+    Eigen::Vector3d v;
+    std::sscanf(s.c_str(), "%lf %lf %lf", &v.x(), &v.y(), &v.z());
+    return v;
+}
+
+// Every <origin> in `block` turned by R (about the link's origin), and one added where a joint has
+// none (URDF's default is the identity).
+std::string turn_origins(std::string block, const Eigen::Matrix3d& R, bool is_joint) {
+    if (is_joint && block.find("<origin") == std::string::npos)
+        block.insert(block.find('>') + 1, "\n    <origin xyz=\"0 0 0\" rpy=\"0 0 0\"/>");
+    const std::regex origin(R"re(<origin\s+xyz="([^"]*)"\s+rpy="([^"]*)"\s*/>)re");
+    std::string out;
+    auto it = std::sregex_iterator(block.begin(), block.end(), origin);
+    std::size_t last = 0;
+    for (; it != std::sregex_iterator(); ++it) {
+        const Eigen::Vector3d xyz = R * parse3((*it)[1].str());
+        const Eigen::Vector3d rpy = parse3((*it)[2].str());
+        const Eigen::Matrix3d M = R * (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
+                                       Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
+                                       Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
+                                          .toRotationMatrix();
+        const Eigen::Vector3d ypr = M.eulerAngles(2, 1, 0);
+        char text[256];
+        std::snprintf(text, sizeof text, "<origin xyz=\"%.9g %.9g %.9g\" rpy=\"%.9g %.9g %.9g\"/>", xyz.x(), xyz.y(),
+                      xyz.z(), ypr.z(), ypr.y(), ypr.x());
+        out += block.substr(last, std::size_t(it->position()) - last) + text;
+        last = std::size_t(it->position() + it->length());
+    }
+    return out + block.substr(last);
+}
+
+// The robot turned inside its root link: the root's own shapes and inertia and every joint leaving
+// it turned by `yaw` about z. The robot is the same; its root frame's x no longer points forward.
+std::string turn_inside_root(const std::string& xml, const std::string& root, double yaw) {
+    const Eigen::Matrix3d R = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    std::string out;
+    std::size_t at = 0;
+    const std::regex block(R"re(<link name="([^"]*)">[\s\S]*?</link>|<joint [^>]*>[\s\S]*?</joint>)re");
+    for (auto it = std::sregex_iterator(xml.begin(), xml.end(), block); it != std::sregex_iterator(); ++it) {
+        std::string b = it->str();
+        const bool joint = b.rfind("<joint", 0) == 0;
+        if ((!joint && (*it)[1].str() == root) || (joint && b.find("<parent link=\"" + root + "\"/>") != std::string::npos))
+            b = turn_origins(b, R, joint);
+        out += xml.substr(at, std::size_t(it->position()) - at) + b;
+        at = std::size_t(it->position() + it->length());
+    }
+    return out + xml.substr(at);
+}
+
+// The world direction of a map direction, at q = 0.
+Eigen::Vector3d world(const mimic::robot::RobotModel& model, const std::string& link, const Eigen::Vector3d& d) {
+    mimic::robot::RobotData data(model);
+    mimic::robot::forward_kinematics(model, data, mimic::robot::neutral_configuration(model));
+    return data.oMf[std::size_t(model.frame_index(link))].R * d;
+}
+
+bool has_line(const std::vector<std::string>& lines, const std::string& part) {
+    return std::any_of(lines.begin(), lines.end(), [&](const auto& l) { return l.find(part) != std::string::npos; });
+}
+
+double posture_angle(const RobotMap& map, const std::string& joint) {
+    for (const auto& [name, angle] : map.posture)
+        if (name == joint) return angle;
+    return 0.0;
+}
+
+// The guess against the hand-written map: the same links, the same axes, points within a few cm.
+void expect_like_builtin(const ResolvedRobot& r, const RobotMap& b) {
+    ASSERT_TRUE(r.guessed) << r.map_origin;
+    const RobotMap& g = r.map;
+    for (const auto& [ge, be, name] : {std::tuple{&g.head, &b.head, "head"}, std::tuple{&g.chest, &b.chest, "chest"},
+                                       std::tuple{&g.waist, &b.waist, "waist"}}) {
+        EXPECT_EQ(ge->link, be->link) << name;
+        EXPECT_TRUE(ge->forward.isApprox(be->forward, 1e-9)) << name << ": " << ge->forward.transpose();
+        EXPECT_LT((ge->offset - be->offset).norm(), 0.03) << name << ": " << ge->offset.transpose();
+    }
+    for (const auto& [gw, bw, name] : {std::tuple{&g.left_wrist, &b.left_wrist, "left_wrist"},
+                                       std::tuple{&g.right_wrist, &b.right_wrist, "right_wrist"}}) {
+        EXPECT_EQ(gw->link, bw->link) << name;
+        EXPECT_TRUE(gw->forearm.isApprox(bw->forearm, 1e-9)) << name << ": " << gw->forearm.transpose();
+        EXPECT_TRUE(gw->arm_normal.isApprox(bw->arm_normal, 1e-9)) << name << ": " << gw->arm_normal.transpose();
+        EXPECT_LT((gw->offset - bw->offset).norm(), 0.02) << name << ": " << gw->offset.transpose();
+    }
+    for (const auto& [gf, bf, name] : {std::tuple{&g.left_foot, &b.left_foot, "left_foot"},
+                                       std::tuple{&g.right_foot, &b.right_foot, "right_foot"}}) {
+        EXPECT_EQ(gf->link, bf->link) << name;
+        EXPECT_LT((gf->sole.offset - bf->sole.offset).norm(), 0.01) << name << ": " << gf->sole.offset.transpose();
+        EXPECT_NEAR(gf->sole.length, bf->sole.length, 0.025) << name;
+        EXPECT_NEAR(gf->sole.width, bf->sole.width, 0.015) << name;
+        EXPECT_LT((gf->sole.center - bf->sole.center).norm(), 0.01) << name;
+    }
+    EXPECT_NEAR(g.height, b.height, 0.03 * b.height);
+    for (const char* side : {"left", "right"}) {
+        const std::string knee = std::string(side) + "_knee_joint", elbow = std::string(side) + "_elbow_joint";
+        EXPECT_NEAR(posture_angle(g, knee), posture_angle(b, knee), 0.1) << knee;
+        EXPECT_NEAR(posture_angle(g, elbow), posture_angle(b, elbow), 0.2) << elbow;
+    }
+}
+
+TEST(RobotMapFit, G1GuessIsTheHandWrittenMap) {
+    MIMIC_REQUIRE_FILE(urdf, g1_urdf());
+    const ResolvedRobot r = mimic::retarget::resolve_robot(copy_urdf(urdf, "g1"), "");
+    expect_like_builtin(r, mimic::builtin_robot_map("g1"));
+    EXPECT_TRUE(has_line(r.guess_lines, "corrected: left_wrist.forearm [0, 0, -1] -> [1, 0, 0]"));
+    EXPECT_TRUE(has_line(r.guess_lines, "corrected: left_wrist.arm_normal [0, 1, 0] -> [0, -1, 0]"));
+}
+
+TEST(RobotMapFit, H1GuessIsTheHandWrittenMap) {
+    MIMIC_REQUIRE_FILE(urdf, h1_urdf());
+    const ResolvedRobot r = mimic::retarget::resolve_robot(copy_urdf(urdf, "h1"), "");
+    expect_like_builtin(r, mimic::builtin_robot_map("h1"));
+    EXPECT_TRUE(has_line(r.guess_lines, "corrected: right_wrist.offset [0, 0, 0] -> [0.216, 0, 0]"));
+}
+
+// The figures compared, each an RMS over the take.
+struct Figures {
+    double com_m, head_m, left_wrist_m, right_wrist_m, head_deg;
+};
+
+Figures retarget_figures(const std::string& robot, const std::string& map, const std::string& take, const std::string& tag) {
+    const auto setup = mimic::retarget::load_robot_setup(robot, map, "");
+    const std::string out = mimic::test::temp_dir("robot-map-fit-run-" + tag);
+    const auto s = mimic::retarget::retarget_take(take, setup, {}, out);
+    const auto& m = s.metrics;
+    // metrics.json holds the same figures: check one so the test measures what a user reads.
+    const auto j = nlohmann::json::parse(mimic::test::slurp(out + "/metrics.json"));
+    EXPECT_NEAR(j["rms"]["head_position_m"]["total"].get<double>(), m.head_position.norm.rms(), 1e-9);
+    fs::remove_all(out);
+    return {m.com.norm.rms(), m.head_position.norm.rms(), m.left_wrist.position.norm.rms(),
+            m.right_wrist.position.norm.rms(), m.head.angle_deg.rms()};
+}
+
+// The map file `map` with the knees bent by `d` more (hips and ankles taking half each, the sole
+// staying flat), written beside `dir`.
+std::string knees_bent(const RobotMap& map, double d, const std::string& tag) {
+    nlohmann::json j = mimic::robot_map_to_json(map);
+    j.erase("urdf");
+    for (auto& [joint, angle] : j["posture"].items()) {
+        if (joint.find("knee") != std::string::npos) angle = angle.get<double>() + d;
+        if (joint.find("hip_pitch") != std::string::npos || joint.find("ankle_pitch") != std::string::npos ||
+            joint.ends_with("ankle_joint"))
+            angle = angle.get<double>() - d / 2;
+    }
+    const std::string path = mimic::test::temp_dir("robot-map-fit-map-" + tag) + "/map.json";
+    std::ofstream(path) << j.dump(2);
+    return path;
+}
+
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+}
+
+// A map's figures on a take. On the standing trial one run. On cmu_02_05 (fast arm swings, 60% of
+// the frames above 1 m/s at the hands) the feet-fixed IK is chaotic in its starting posture: the
+// built-in G1 map gives the right wrist 23 mm, and 84 to 139 mm with its knees 0.01 or 0.02 rad
+// more or less bent (the chest turns away for a few hundred frames on another branch). There the
+// figure is the median over the five starting postures d = 0, +-0.01, +-0.02 rad, for both maps.
+Figures figures(const std::string& robot, const RobotMap& map, const std::string& take, bool spread, const std::string& tag) {
+    std::vector<Figures> runs;
+    for (const double d : spread ? std::vector<double>{0.0, -0.01, 0.01, -0.02, 0.02} : std::vector<double>{0.0}) {
+        const std::string t = tag + (d < 0 ? "m" : "p") + std::to_string(int(std::round(std::abs(d) * 100)));
+        runs.push_back(retarget_figures(robot, knees_bent(map, d, t), take, t));
+    }
+    auto med = [&](double Figures::*f) {
+        std::vector<double> v;
+        for (const auto& r : runs) v.push_back(r.*f);
+        return median(v);
+    };
+    return {med(&Figures::com_m), med(&Figures::head_m), med(&Figures::left_wrist_m), med(&Figures::right_wrist_m),
+            med(&Figures::head_deg)};
+}
+
+// Twice the built-in figure, or the built-in figure plus 2 mm / 2 deg where it is about zero (the
+// G1 tracks the standing trial to 0.00 mm: twice zero would refuse any other map).
+void expect_within_twice(const Figures& guess, const Figures& builtin, const std::string& what) {
+    std::printf("%-22s guess vs built-in: CoM %.2f / %.2f mm, head %.2f / %.2f mm, %.1f / %.1f deg, wrists %.1f / %.1f and "
+                "%.1f / %.1f mm\n",
+                what.c_str(), 1e3 * guess.com_m, 1e3 * builtin.com_m, 1e3 * guess.head_m, 1e3 * builtin.head_m,
+                guess.head_deg, builtin.head_deg, 1e3 * guess.left_wrist_m, 1e3 * builtin.left_wrist_m,
+                1e3 * guess.right_wrist_m, 1e3 * builtin.right_wrist_m);
+    auto bound = [](double b, double floor) { return std::max(2.0 * b, b + floor); };
+    EXPECT_LE(guess.com_m, bound(builtin.com_m, 0.002)) << what;
+    EXPECT_LE(guess.head_m, bound(builtin.head_m, 0.002)) << what;
+    EXPECT_LE(guess.left_wrist_m, bound(builtin.left_wrist_m, 0.002)) << what;
+    EXPECT_LE(guess.right_wrist_m, bound(builtin.right_wrist_m, 0.002)) << what;
+    EXPECT_LE(guess.head_deg, bound(builtin.head_deg, 2.0)) << what;
+}
+
+void check_robot(const std::string& urdf, const std::string& name) {
+    const std::string copy = copy_urdf(urdf, name + "-run");
+    const RobotMap guess = mimic::retarget::resolve_robot(copy, "").map;
+    const RobotMap builtin = mimic::builtin_robot_map(name);
+    for (const auto& [take, spread] : {std::pair{"pig_static_trial.c3d", false}, std::pair{"cmu_02_05.c3d", true}}) {
+        const std::string file = mimic::test::data_file(std::string("mocap/") + take);
+        if (file.empty()) GTEST_SKIP() << "test data missing: mocap/" << take << " under ../shared/data";
+        const Figures b = figures(urdf, builtin, file, spread, name + "-b");
+        const Figures g = figures(copy, guess, file, spread, name + "-g");
+        expect_within_twice(g, b, name + " " + take);
+    }
+}
+
+TEST(RobotMapFit, G1GuessRetargetsWithinTwiceTheBuiltInMap) {
+    MIMIC_REQUIRE_FILE(urdf, g1_urdf());
+    check_robot(urdf, "g1");
+}
+
+TEST(RobotMapFit, H1GuessRetargetsWithinTwiceTheBuiltInMap) {
+    MIMIC_REQUIRE_FILE(urdf, h1_urdf());
+    check_robot(urdf, "h1");
+}
+
+// Talos's case: the names pick a force-torque frame at the wrist turned 90 deg about z. H1 with
+// such a frame (named like Talos's, at the built-in map's wrist point): the guess takes it, and
+// its axes, set from the arm, point where the built-in map's do.
+TEST(RobotMapFit, WristFrameTurnedAboutZGetsAxesFromTheArm) {
+    MIMIC_REQUIRE_FILE(urdf, h1_urdf());
+    const std::string copy = copy_urdf(urdf, "h1-ft", [](std::string xml) {
+        xml = add_frame(xml, "wrist_left_ft_link", "left_elbow_link", "0.22 0 -0.018", "0 0 1.5707963267948966");
+        return add_frame(xml, "wrist_right_ft_link", "right_elbow_link", "0.22 0 -0.018", "0 0 1.5707963267948966");
+    });
+    const ResolvedRobot r = mimic::retarget::resolve_robot(copy, "");
+    const RobotMap builtin = mimic::builtin_robot_map("h1");
+    for (const auto& [gw, bw] : {std::pair{&r.map.left_wrist, &builtin.left_wrist}, std::pair{&r.map.right_wrist, &builtin.right_wrist}}) {
+        EXPECT_EQ(gw->link.substr(gw->link.size() - 7), "ft_link");
+        EXPECT_LT((world(r.model, gw->link, gw->forearm) - world(r.model, bw->link, bw->forearm)).norm(), 1e-6);
+        EXPECT_LT((world(r.model, gw->link, gw->arm_normal) - world(r.model, bw->link, bw->arm_normal)).norm(), 1e-6);
+        EXPECT_LT(gw->offset.norm(), 1e-9);
+    }
+    // In the turned frame the forearm is -y, not the name guess's -z nor the built-in +x.
+    EXPECT_TRUE(r.map.left_wrist.forearm.isApprox(Eigen::Vector3d(0, -1, 0), 1e-9)) << r.map.left_wrist.forearm.transpose();
+    EXPECT_TRUE(has_line(r.guess_lines, "corrected: left_wrist.forearm [0, 0, -1] -> [0, -1, 0]"));
+    // And it retargets the standing trial within twice the built-in map's figures.
+    MIMIC_REQUIRE_FILE(take, mimic::test::data_file("mocap/pig_static_trial.c3d"));
+    const Figures turned = retarget_figures(copy, "", take, "h1-ft");
+    const Figures plain = retarget_figures(urdf, "", take, "h1-builtin");
+    expect_within_twice(turned, plain, "h1 ft frames static");
+}
+
+// A frame on the wrist's body whose axes fit no arm direction (turned 30 deg about the forearm)
+// loses to the body's own frame, which the guess then reports as corrected.
+TEST(RobotMapFit, PicksTheFrameWhoseAxesFitTheArm) {
+    MIMIC_REQUIRE_FILE(urdf, h1_urdf());
+    const std::string copy = copy_urdf(urdf, "h1-tilted", [](std::string xml) {
+        xml = add_frame(xml, "left_wrist_ft_link", "left_elbow_link", "0.22 0 0", "0.5236 0 0");
+        return add_frame(xml, "right_wrist_ft_link", "right_elbow_link", "0.22 0 0", "0.5236 0 0");
+    });
+    const ResolvedRobot r = mimic::retarget::resolve_robot(copy, "");
+    EXPECT_EQ(r.map.left_wrist.link, "left_elbow_link");
+    EXPECT_EQ(r.map.right_wrist.link, "right_elbow_link");
+    EXPECT_TRUE(r.map.left_wrist.forearm.isApprox(Eigen::Vector3d(1, 0, 0), 1e-9));
+    EXPECT_TRUE(r.map.left_wrist.arm_normal.isApprox(Eigen::Vector3d(0, -1, 0), 1e-9));
+    // The wrist point stays where the names put it, now given in the body's frame.
+    EXPECT_LT((r.map.left_wrist.offset - Eigen::Vector3d(0.22, 0, 0)).norm(), 1e-6);
+    EXPECT_TRUE(has_line(r.guess_lines, "corrected: left_wrist.link 'left_wrist_ft_link' -> 'left_elbow_link'"));
+}
+
+// The whole G1 turned inside its pelvis by 90 deg about z: the pelvis frame's x points to the
+// robot's right. The guess finds forward from the feet and the head, gives the waist's forward in
+// the pelvis frame, the setup turns the base to face the performer, and the standing trial
+// retargets as on the plain G1.
+TEST(RobotMapFit, RobotTurnedSoThatXIsNotForward) {
+    MIMIC_REQUIRE_FILE(urdf, g1_urdf());
+    const std::string copy =
+        copy_urdf(urdf, "g1-turned", [](const std::string& xml) { return turn_inside_root(xml, "pelvis", std::numbers::pi / 2); });
+    const ResolvedRobot r = mimic::retarget::resolve_robot(copy, "");
+    // Turned by +90 deg, the robot faces the pelvis frame's +y; every other link keeps its x forward.
+    EXPECT_TRUE(r.map.waist.forward.isApprox(Eigen::Vector3d(0, 1, 0), 1e-9)) << r.map.waist.forward.transpose();
+    EXPECT_TRUE(r.map.chest.forward.isApprox(Eigen::Vector3d(1, 0, 0), 1e-9)) << r.map.chest.forward.transpose();
+    EXPECT_TRUE(has_line(r.guess_lines, "corrected: waist.forward [1, 0, 0] -> [0, 1, 0]"));
+    expect_like_builtin(r, [] {
+        RobotMap b = mimic::builtin_robot_map("g1");
+        b.waist.forward = Eigen::Vector3d(0, 1, 0);
+        return b;
+    }());
+    MIMIC_REQUIRE_FILE(take, mimic::test::data_file("mocap/pig_static_trial.c3d"));
+    const Figures turned = retarget_figures(copy, "", take, "g1-turned");
+    const Figures builtin = retarget_figures(urdf, "", take, "g1-builtin");
+    expect_within_twice(turned, builtin, "g1 turned static");
+}
+
+}  // namespace
