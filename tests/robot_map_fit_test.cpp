@@ -353,4 +353,64 @@ TEST(RobotMapFit, RobotTurnedSoThatXIsNotForward) {
     expect_within_twice(turned, builtin, "g1 turned static");
 }
 
+// HRP-2 copied under another name (no data folder needed): the guess finds its sole frames and
+// their size from the collision boxes, and its straight arms' axes, as the built-in map has them.
+TEST(RobotMapFit, Hrp2CopyGetsItsSolesAndWristAxes) {
+    const std::string dir = mimic::test::temp_dir("robot-map-fit-hrp2");
+    const std::string copy = dir + "/my_hrp2.urdf";
+    fs::copy_file(mimic::test::source_dir() + "/samples/robots/hrp2.urdf", copy);
+    const ResolvedRobot r = mimic::retarget::resolve_robot(copy, "");
+    const RobotMap b = mimic::builtin_robot_map("hrp2");
+    ASSERT_TRUE(r.guessed);
+    EXPECT_EQ(r.map.left_foot.sole.frame, "LLEG_SOLE");
+    EXPECT_NEAR(r.map.left_foot.sole.length, b.left_foot.sole.length, 0.005);
+    EXPECT_NEAR(r.map.left_foot.sole.width, b.left_foot.sole.width, 0.005);
+    EXPECT_LT((r.map.right_foot.sole.center - b.right_foot.sole.center).norm(), 0.005);
+    EXPECT_NEAR(r.map.height, b.height, 0.02);
+    for (const auto* w : {&r.map.left_wrist, &r.map.right_wrist}) {
+        EXPECT_TRUE(w->forearm.isApprox(b.left_wrist.forearm, 1e-9)) << w->forearm.transpose();
+        EXPECT_TRUE(w->arm_normal.isApprox(b.left_wrist.arm_normal, 1e-9)) << w->arm_normal.transpose();
+    }
+    // What inspect --write-map saves reads back as the same map.
+    const std::string saved = dir + "/guess.map.json";
+    std::ofstream(saved) << mimic::robot_map_to_json(r.map).dump(2);
+    const RobotMap back = mimic::load_robot_map(saved, r.summary);
+    EXPECT_EQ(back.left_wrist.link, r.map.left_wrist.link);
+    EXPECT_TRUE(back.head.offset.isApprox(r.map.head.offset, 1e-12));
+    EXPECT_EQ(back.posture, r.map.posture);
+    fs::remove_all(dir);
+}
+
+// `retarget` and `batch` say on stdout that the map was guessed, with one line per element;
+// `robot inspect --frames` lists every link's origin and axes.
+TEST(RobotMapFit, CommandsSayTheMapWasGuessed) {
+    MIMIC_REQUIRE_FILE(urdf, g1_urdf());
+    MIMIC_REQUIRE_FILE(take, mimic::test::data_file("mocap/pig_static_trial.c3d"));
+    using mimic::test::quoted;
+    const std::string copy = copy_urdf(urdf, "g1-cli");
+    const std::string dir = mimic::test::temp_dir("robot-map-fit-cli");
+    std::string out;
+    ASSERT_EQ(mimic::test::run_command(quoted(mimic::test::cli_path()) + " retarget " + quoted(take) + " --robot " +
+                                           quoted(copy) + " -o " + quoted(dir + "/one") + " 2>/dev/null",
+                                       &out),
+              0)
+        << out;
+    EXPECT_EQ(out.rfind("robot map guessed from ", 0), 0u) << out;
+    for (const char* element : {"  head: 'head_link'", "  chest: 'torso_link'", "  waist: 'pelvis'",
+                                "  left_wrist: 'left_wrist_yaw_link'", "  right_foot: 'right_ankle_roll_link'"})
+        EXPECT_NE(out.find(element), std::string::npos) << element << "\n" << out;
+    ASSERT_EQ(mimic::test::run_command(quoted(mimic::test::cli_path()) + " batch " + quoted(take) + " --robot " +
+                                           quoted(copy) + " --jobs 1 -o " + quoted(dir + "/batch") + " 2>/dev/null",
+                                       &out),
+              0)
+        << out;
+    EXPECT_EQ(out.rfind("robot map guessed from ", 0), 0u) << out;
+    EXPECT_NE(out.find("  left_wrist: 'left_wrist_yaw_link'"), std::string::npos) << out;
+    ASSERT_EQ(mimic::test::run_command(quoted(mimic::test::cli_path()) + " robot inspect " + quoted(copy) + " --frames", &out), 0)
+        << out;
+    const std::regex frame_line(R"re(\n  left_rubber_hand +\[ *[-0-9.]+ +[-0-9.]+ +[-0-9.]+\]  x \[.*\] y \[.*\] z \[.*\]  \[on left_wrist_yaw_link\])re");
+    EXPECT_TRUE(std::regex_search(out, frame_line)) << out;
+    fs::remove_all(dir);
+}
+
 }  // namespace

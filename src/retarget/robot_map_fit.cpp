@@ -417,14 +417,16 @@ private:
                     break;
                 }
             }
-            // Without an elbow by name: the arm's joint furthest from the shoulder-wrist line.
+            // Without an elbow by name: the arm's joint furthest from the shoulder-wrist line, when
+            // it is off that line; an arm straight at q = 0 (HRP-2's) keeps e = s, the forearm
+            // then along the whole arm.
             if (!named) {
                 const Vector3d line = (w - s).normalized();
-                double best = -1;
+                double best = 0.02 * (w - s).norm();
                 for (const int b : arm) {
                     const Vector3d d = data_.oMi[std::size_t(b)].p - s;
                     const double off = (d - d.dot(line) * line).norm();
-                    if (off > best) best = off, e = data_.oMi[std::size_t(b)].p;
+                    if (off > best && (data_.oMi[std::size_t(b)].p - w).norm() > 0.02) best = off, e = data_.oMi[std::size_t(b)].p;
                 }
             }
         }
