@@ -103,10 +103,11 @@ std::string turn_origins(std::string block, const Eigen::Matrix3d& R, bool is_jo
     return out + block.substr(last);
 }
 
+Eigen::Matrix3d yaw(double angle) { return Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()).toRotationMatrix(); }
+
 // The robot turned inside its root link: the root's own shapes and inertia and every joint leaving
 // it turned by `yaw` about z. The robot is the same; its root frame's x no longer points forward.
-std::string turn_inside_root(const std::string& xml, const std::string& root, double yaw) {
-    const Eigen::Matrix3d R = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+std::string turn_inside_root(const std::string& xml, const std::string& root, const Eigen::Matrix3d& R) {
     std::string out;
     std::size_t at = 0;
     const std::regex block(R"re(<link name="([^"]*)">[\s\S]*?</link>|<joint [^>]*>[\s\S]*?</joint>)re");
@@ -119,6 +120,40 @@ std::string turn_inside_root(const std::string& xml, const std::string& root, do
         at = std::size_t(it->position() + it->length());
     }
     return out + xml.substr(at);
+}
+
+// Link `link`'s frame turned by R (its parent joint's origin turned by R on the right), with its
+// shapes, inertia and child joints turned back inside it and the joint axis expressed in the new
+// frame: the robot is the same, the link's x and y point elsewhere.
+std::string turn_link_frame(const std::string& xml, const std::string& link, const Eigen::Matrix3d& R) {
+    std::string out = turn_inside_root(xml, link, R.transpose());
+    // One joint's block only: no </joint> between its start and the child.
+    const std::regex joint("<joint [^>]*>(?:(?!</joint>)[\\s\\S])*<child link=\"" + link + "\"/>[\\s\\S]*?</joint>");
+    std::smatch m;
+    if (!std::regex_search(out, m, joint)) return out;
+    std::string block = m.str();
+    char text[256];
+    const std::regex origin(R"re(<origin\s+xyz="([^"]*)"\s+rpy="([^"]*)"\s*/>)re");
+    std::smatch o;
+    if (std::regex_search(block, o, origin)) {
+        const Eigen::Vector3d xyz = parse3(o[1].str()), rpy = parse3(o[2].str());
+        const Eigen::Matrix3d M = (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
+                                   Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
+                                   Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
+                                      .toRotationMatrix() * R;
+        const Eigen::Vector3d ypr = M.eulerAngles(2, 1, 0);
+        std::snprintf(text, sizeof text, "<origin xyz=\"%.9g %.9g %.9g\" rpy=\"%.9g %.9g %.9g\"/>", xyz.x(), xyz.y(),
+                      xyz.z(), ypr.z(), ypr.y(), ypr.x());
+        block.replace(std::size_t(o.position()), std::size_t(o.length()), text);
+    }
+    const std::regex axis(R"re(<axis xyz="([^"]*)"\s*/>)re");
+    std::smatch a;
+    if (std::regex_search(block, a, axis)) {
+        const Eigen::Vector3d v = R.transpose() * parse3(a[1].str());
+        std::snprintf(text, sizeof text, "<axis xyz=\"%.9g %.9g %.9g\"/>", v.x(), v.y(), v.z());
+        block.replace(std::size_t(a.position()), std::size_t(a.length()), text);
+    }
+    return out.replace(std::size_t(m.position()), std::size_t(m.length()), block);
 }
 
 // The world direction of a map direction, at q = 0.
@@ -336,7 +371,7 @@ TEST(RobotMapFit, PicksTheFrameWhoseAxesFitTheArm) {
 TEST(RobotMapFit, RobotTurnedSoThatXIsNotForward) {
     MIMIC_REQUIRE_FILE(urdf, g1_urdf());
     const std::string copy =
-        copy_urdf(urdf, "g1-turned", [](const std::string& xml) { return turn_inside_root(xml, "pelvis", std::numbers::pi / 2); });
+        copy_urdf(urdf, "g1-turned", [](const std::string& xml) { return turn_inside_root(xml, "pelvis", yaw(std::numbers::pi / 2)); });
     const ResolvedRobot r = mimic::retarget::resolve_robot(copy, "");
     // Turned by +90 deg, the robot faces the pelvis frame's +y; every other link keeps its x forward.
     EXPECT_TRUE(r.map.waist.forward.isApprox(Eigen::Vector3d(0, 1, 0), 1e-9)) << r.map.waist.forward.transpose();
@@ -411,6 +446,31 @@ TEST(RobotMapFit, CommandsSayTheMapWasGuessed) {
     const std::regex frame_line(R"re(\n  left_rubber_hand +\[ *[-0-9.]+ +[-0-9.]+ +[-0-9.]+\]  x \[.*\] y \[.*\] z \[.*\]  \[on left_wrist_yaw_link\])re");
     EXPECT_TRUE(std::regex_search(out, frame_line)) << out;
     fs::remove_all(dir);
+}
+
+// G1's ankle roll links (the feet) with their frames turned 90 deg about z: the foot link's x now
+// points to the robot's side. The sole rectangle, measured in the link's own x and y, is the same
+// on the floor, the toes check does not complain, and the standing trial retargets as before.
+TEST(RobotMapFit, FootFramesTurnedAboutZKeepTheirSole) {
+    MIMIC_REQUIRE_FILE(urdf, g1_urdf());
+    const std::string copy = copy_urdf(urdf, "g1-feet", [](std::string xml) {
+        xml = turn_link_frame(xml, "left_ankle_roll_link", yaw(std::numbers::pi / 2));
+        return turn_link_frame(xml, "right_ankle_roll_link", yaw(std::numbers::pi / 2));
+    });
+    const ResolvedRobot r = mimic::retarget::resolve_robot(copy, "");
+    const RobotMap b = mimic::builtin_robot_map("g1");
+    for (const auto* foot : {&r.map.left_foot, &r.map.right_foot}) {
+        // The length (0.17 m heel to toe) now lies along the link's y.
+        EXPECT_NEAR(foot->sole.width, b.left_foot.sole.length, 0.025);
+        EXPECT_NEAR(foot->sole.length, b.left_foot.sole.width, 0.015);
+        EXPECT_NEAR(world(r.model, foot->link, Eigen::Vector3d(foot->sole.center.x(), foot->sole.center.y(), 0)).x(),
+                    b.left_foot.sole.center.x(), 0.01);
+    }
+    EXPECT_FALSE(has_line(r.guess_lines, "toes point")) << r.guess_lines.size();
+    MIMIC_REQUIRE_FILE(take, mimic::test::data_file("mocap/pig_static_trial.c3d"));
+    const Figures turned = retarget_figures(copy, "", take, "g1-feet");
+    const Figures builtin = retarget_figures(urdf, "", take, "g1-feet-builtin");
+    expect_within_twice(turned, builtin, "g1 feet turned static");
 }
 
 }  // namespace
