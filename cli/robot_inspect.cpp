@@ -39,7 +39,7 @@ struct Inspection {
     RobotModel model;
     std::string urdf_path;
     RobotMap map;
-    std::string map_origin;  // "built-in", "given" or "guessed from link names"
+    std::string map_origin;  // resolve_robot's: "built-in ...", "given FILE" or "guessed ..."
     std::vector<std::string> map_matches;  // a guessed map: the name guess, then the geometry's
     std::vector<std::string> map_fit;
     std::vector<std::string> suspicious;
