@@ -33,14 +33,15 @@ constexpr double kHeadShare = 0.13;               // of the height: a human head
 
 std::string vec(const Vector3d& v) {
     char b[96];
-    // + 0.0 turns -0 into 0, which reads better in a message.
-    std::snprintf(b, sizeof b, "[%.3g, %.3g, %.3g]", v.x() + 0.0, v.y() + 0.0, v.z() + 0.0);
+    auto clean = [](double x) { return std::abs(x) < 5e-4 ? 0.0 : x; };
+    std::snprintf(b, sizeof b, "[%.3g, %.3g, %.3g]", clean(v.x()), clean(v.y()), clean(v.z()));
     return b;
 }
 
 std::string num(double v, const char* format = "%.3g") {
     char b[32];
-    std::snprintf(b, sizeof b, format, v + 0.0);
+    // Below half a millimetre (or milliradian) is rounding noise: "0", not "-0.000" or "3e-18".
+    std::snprintf(b, sizeof b, format, std::abs(v) < 5e-4 ? 0.0 : v);
     return b;
 }
 
@@ -217,8 +218,8 @@ private:
         if (left_.norm() < 0.02) fail("the feet are at the same place: no left direction");
         left_.normalize();
         forward_ = left_.cross(up_);
-        fit_.lines.push_back("robot frame at q = 0 (world): forward " + vec(forward_) + ", left " + vec(left_) +
-                             ", up " + vec(up_) + " (up: feet to head, left: right foot to left foot)");
+        fit_.lines.push_back("robot frame at q = 0: forward " + vec(forward_) + ", left " + vec(left_) + ", up " +
+                             vec(up_) + " (feet to head, right foot to left)");
     }
 
     // The leg's joints from the waist down to the foot body, topmost first.
@@ -356,8 +357,8 @@ private:
         double top = H.p.dot(up_);
         for (const auto& p : pts) top = std::max(top, p.dot(up_));
         map_.height = std::clamp(top - sole, 0.3, 4.0);
-        fit_.lines.push_back("height: " + num(map_.height, "%.3f") + " m (sole to the top of '" + m_.bodies[std::size_t(body)].name +
-                             "'" + (pts.empty() ? "'s origin" : "'s geometry") + ")");
+        fit_.lines.push_back("height: " + num(map_.height, "%.3f") + " m (sole to the top of the " +
+                             (pts.empty() ? "origin" : "geometry") + " of '" + m_.bodies[std::size_t(body)].name + "')");
         if (pts.empty()) return;
         // The head's centre: the middle of what lies in the top eighth of the height, in the robot's
         // own axes (a box around a skull, not around a torso below it).
