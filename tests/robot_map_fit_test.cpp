@@ -473,4 +473,24 @@ TEST(RobotMapFit, FootFramesTurnedAboutZKeepTheirSole) {
     expect_within_twice(turned, builtin, "g1 feet turned static");
 }
 
+// G1's wrist links themselves turned 90 deg about z (the joint into them and everything on them
+// compensated): the forearm and arm-normal axes found in the turned frames point where the
+// built-in map's point in the original ones.
+TEST(RobotMapFit, WristLinksTurnedAboutZGetTheirAxesFromTheArm) {
+    MIMIC_REQUIRE_FILE(urdf, g1_urdf());
+    const std::string copy = copy_urdf(urdf, "g1-wrists", [](std::string xml) {
+        xml = turn_link_frame(xml, "left_wrist_yaw_link", yaw(std::numbers::pi / 2));
+        return turn_link_frame(xml, "right_wrist_yaw_link", yaw(std::numbers::pi / 2));
+    });
+    const ResolvedRobot r = mimic::retarget::resolve_robot(copy, "");
+    const ResolvedRobot plain = mimic::retarget::resolve_robot(urdf, "");  // the built-in map
+    for (const auto& [gw, bw] : {std::pair{&r.map.left_wrist, &plain.map.left_wrist},
+                                 std::pair{&r.map.right_wrist, &plain.map.right_wrist}}) {
+        EXPECT_LT((world(r.model, gw->link, gw->forearm) - world(plain.model, bw->link, bw->forearm)).norm(), 1e-6);
+        EXPECT_LT((world(r.model, gw->link, gw->arm_normal) - world(plain.model, bw->link, bw->arm_normal)).norm(), 1e-6);
+    }
+    // The turned frame's y is the forearm now (the built-in x turned by -90 deg).
+    EXPECT_TRUE(r.map.left_wrist.forearm.isApprox(Eigen::Vector3d(0, -1, 0), 1e-9)) << r.map.left_wrist.forearm.transpose();
+}
+
 }  // namespace
