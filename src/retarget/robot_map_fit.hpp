@@ -21,6 +21,8 @@
 //                       the toes' direction (heel to toe) is checked against forward;
 //   posture             knees bent 0.45 rad with the hip and ankle pitch joints keeping the sole
 //                       flat and the ankle under the hip, when each leg has three pitch joints;
+//                       an elbow bent more than 45 deg at q = 0 (G1, H1: 90) opened to 30 deg, a
+//                       performer's hanging arm;
 //   step limits         from the leg length (0.42 of it for a step, 0.15 for a lift) and the
 //                       distance between the feet (0.6 to 1.6 times it), as G1's and H1's maps.
 //
