@@ -3,12 +3,13 @@
 // or guessed from link names and geometry, resolve_robot), anything suspicious, and with --frames
 // every link's frame at the reference posture.
 #include <algorithm>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <numbers>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -33,7 +34,7 @@ using namespace mimic::robot;  // RobotModel, RobotData, kinematics
 
 namespace {
 
-constexpr double kDeg = 180.0 / M_PI;
+constexpr double kDeg = 180.0 / std::numbers::pi;
 
 struct Inspection {
     RobotModel model;

@@ -7,6 +7,7 @@
 #include "formats/atomic_file.hpp"
 #include "formats/format_error.hpp"
 #include "formats/text_cells.hpp"
+#include "formats/text_file.hpp"
 
 namespace mimic {
 
@@ -43,11 +44,7 @@ void write_motion_csv(const RobotMotion& m, const std::string& path) {
 }
 
 RobotMotion read_motion_csv(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw FormatError(path, "cannot read the file");
-    std::ostringstream text;
-    text << in.rdbuf();
-    return parse_motion_csv(text.str(), path);
+    return parse_motion_csv(read_text_file(path, "motion CSV"), path);
 }
 
 RobotMotion parse_motion_csv(std::string_view text, const std::string& path) {

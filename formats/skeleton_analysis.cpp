@@ -4,13 +4,14 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <vector>
 
 namespace mimic {
 namespace {
 
 constexpr double kAdultHeightM = 1.7;
-constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
+constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 
 // Lower-case name without separators and namespace prefix ("mixamorig:Left_Hand" -> "lefthand").
 std::string plain_name(const std::string& name) {

@@ -20,6 +20,7 @@
 
 #include "format_error.hpp"
 #include "text_cells.hpp"
+#include "text_file.hpp"
 #include "trc_header.hpp"
 
 namespace mimic {
@@ -213,14 +214,7 @@ MarkerTake parse_trc(std::string_view text, const std::string& name) {
 }
 
 MarkerTake read_trc(const std::string& path) {
-    std::error_code ec;
-    if (std::filesystem::is_directory(path, ec)) throw FormatError(path, "is a directory, not a TRC file");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw FormatError(path, "cannot open for reading");
-    std::ostringstream buffer;
-    buffer << in.rdbuf();
-    if (in.bad()) throw FormatError(path, "read error");
-    return parse_trc(buffer.str(), path);
+    return parse_trc(read_text_file(path, "TRC file"), path);
 }
 
 }  // namespace mimic

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <numbers>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -18,7 +19,7 @@ namespace mimic::collision {
 namespace {
 
 using V = Eigen::Vector3d;
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = std::numbers::pi;
 
 ConvexShape shape(ShapeKind kind, const V& centre, const Eigen::Matrix3d& R = Eigen::Matrix3d::Identity()) {
     ConvexShape s;

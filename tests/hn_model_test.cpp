@@ -1,6 +1,7 @@
 // The human side on real takes: marker-set choice, floor calibration and the HN model.
 #include <cmath>
 #include <filesystem>
+#include <numbers>
 
 #include <gtest/gtest.h>
 
@@ -24,7 +25,7 @@ const TakeCase kTakes[] = {{"mocap/cmu_02_05.c3d", "cmu41"},
                            {"mocap/opensim_subject01_walk1.trc", "opensim_tutorial"}};
 
 double angle_deg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-    return std::atan2(a.cross(b).norm(), a.dot(b)) * 180.0 / M_PI;
+    return std::atan2(a.cross(b).norm(), a.dot(b)) * 180.0 / std::numbers::pi;
 }
 
 // Applies p -> R p + t to every visible sample (a rigid move of the whole lab).
@@ -101,7 +102,7 @@ TEST_P(HnOnRealTakes, RigidlyMovedAndYUpCopiesGiveTheSameModel) {
     // A yaw of 37 degrees and a shift; then the same take written Y-up: (x, y, z) -> (x, z, -y).
     const bool z_up = reference.calibration.up_axis == "+z";
     const Eigen::Vector3d up = z_up ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitY();
-    const Eigen::Matrix3d yaw = Eigen::AngleAxisd(37.0 * M_PI / 180.0, up).toRotationMatrix();
+    const Eigen::Matrix3d yaw = Eigen::AngleAxisd(37.0 * std::numbers::pi / 180.0, up).toRotationMatrix();
     Eigen::Matrix3d z_to_y;
     z_to_y << 1, 0, 0, 0, 0, 1, 0, -1, 0;
     for (const Eigen::Matrix3d& R : {Eigen::Matrix3d(yaw), Eigen::Matrix3d(z_up ? z_to_y : z_to_y.transpose())}) {

@@ -3,6 +3,7 @@
 // does not allocate per frame.
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <stdexcept>
 
 #include <gtest/gtest.h>
@@ -108,7 +109,7 @@ TEST(OnlineHumanPipeline, FollowsTheOfflineModelWithinTheFilterLag) {
         ++n;
     }
     ASSERT_GT(n, 1700u);
-    const double hand_rms = std::sqrt(hand_sq / double(n)), head_mean_deg = head_angle / double(n) * 180.0 / M_PI;
+    const double hand_rms = std::sqrt(hand_sq / double(n)), head_mean_deg = head_angle / double(n) * 180.0 / std::numbers::pi;
     std::printf("online vs offline: right hand %.1f mm RMS, head forward %.2f deg mean\n", hand_rms * 1e3, head_mean_deg);
     // The causal 6 Hz low-pass lags by about 37 ms: at walking speed (1.4 m/s) the hands trail the
     // offline (zero-phase) model by 59 mm RMS; the head direction, which changes slowly, by 1.1 deg.

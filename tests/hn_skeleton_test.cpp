@@ -1,6 +1,7 @@
 // The HN model of a skeleton take from its joint centres, on Debian's BVH takes (CMU 01_01 and
 // 01_03, and Boxing_Toes, whose joints are named differently and are mapped by the guess).
 #include <cmath>
+#include <numbers>
 
 #include <gtest/gtest.h>
 
@@ -29,7 +30,7 @@ bool has_note(const HumanTake& h, const std::string& text) {
 }
 
 double angle_deg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-    return std::atan2(a.cross(b).norm(), a.dot(b)) * 180.0 / M_PI;
+    return std::atan2(a.cross(b).norm(), a.dot(b)) * 180.0 / std::numbers::pi;
 }
 
 // The whole take moved rigidly: the root's motion is composed with p -> R p + t.
@@ -118,8 +119,8 @@ TEST_P(SkeletonHn, RotatedAndZUpCopiesGiveTheSameModel) {
     MIMIC_REQUIRE_FILE(path, test::debian_bvh(GetParam().file));
     const SkeletonTake take = read_skeleton(path);
     const HumanTake reference = skeleton_human_take(take);
-    const Eigen::Matrix3d yaw = Eigen::AngleAxisd(37.0 * M_PI / 180.0, Eigen::Vector3d::UnitY()).toRotationMatrix();
-    const Eigen::Matrix3d y_to_z = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
+    const Eigen::Matrix3d yaw = Eigen::AngleAxisd(37.0 * std::numbers::pi / 180.0, Eigen::Vector3d::UnitY()).toRotationMatrix();
+    const Eigen::Matrix3d y_to_z = Eigen::AngleAxisd(std::numbers::pi / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
     for (const Eigen::Matrix3d& R : {yaw, Eigen::Matrix3d(y_to_z * yaw)}) {
         const HumanTake copy = skeleton_human_take(moved(take, R, Eigen::Vector3d(1.25, -3.5, 0.75)));
         ASSERT_EQ(copy.hn.size(), reference.hn.size());

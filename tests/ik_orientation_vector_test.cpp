@@ -142,7 +142,7 @@ TEST(DirectionParts, YawAndPitchAddUpToTheAngle) {
         rms.add(t, v);
     }
     // Near vertical: the robot looks 1 deg from straight down, the target 1 deg the other way.
-    const double d = M_PI / 180.0;
+    const double d = std::numbers::pi / 180.0;
     const Eigen::Vector3d down_a(std::sin(d), 0, -std::cos(d)), down_b(-std::sin(d), 0, -std::cos(d));
     const auto near = mimic::eval::direction_parts(down_b, down_a);
     EXPECT_NEAR(near.angle, 2 * d, 1e-12);
@@ -155,7 +155,7 @@ TEST(DirectionParts, YawAndPitchAddUpToTheAngle) {
     EXPECT_NEAR(lower.yaw, 0.0, 1e-12);
     // A heading compares the horizontal directions only.
     const auto heading = mimic::eval::direction_parts(Eigen::Vector3d(1, 1, 0.8), Eigen::Vector3d(1, 0, -0.5), true);
-    EXPECT_NEAR(heading.angle, M_PI / 4, 1e-12);
-    EXPECT_NEAR(heading.yaw, M_PI / 4, 1e-12);
+    EXPECT_NEAR(heading.angle, std::numbers::pi / 4, 1e-12);
+    EXPECT_NEAR(heading.yaw, std::numbers::pi / 4, 1e-12);
     EXPECT_EQ(heading.pitch, 0.0);
 }

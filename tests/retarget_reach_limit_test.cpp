@@ -2,6 +2,7 @@
 // the saturation itself, and on the built-in HRP-2 a wrist target out of the arm's reach, which
 // without the limit bends the trunk for the centimetres the arm cannot close.
 #include <cmath>
+#include <numbers>
 
 #include <gtest/gtest.h>
 
@@ -13,7 +14,7 @@
 namespace mimic::retarget {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = std::numbers::pi;
 
 double angle_deg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
     return std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0)) * 180.0 / kPi;

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <functional>
 #include <map>
+#include <numbers>
 #include <random>
 #include <string>
 #include <vector>
@@ -113,8 +114,8 @@ Eigen::VectorXd random_configuration(const RobotModel& m, std::mt19937& rng) {
     Eigen::Vector4d quat(n(rng), n(rng), n(rng), n(rng));
     q.segment<4>(3) = quat.normalized();
     for (const Joint& j : m.joints) {
-        const double lo = std::isfinite(j.lower) ? j.lower : -M_PI;
-        const double hi = std::isfinite(j.upper) ? j.upper : M_PI;
+        const double lo = std::isfinite(j.lower) ? j.lower : -std::numbers::pi;
+        const double hi = std::isfinite(j.upper) ? j.upper : std::numbers::pi;
         q[j.iq] = lo + (hi - lo) * 0.5 * (u(rng) + 1.0);
     }
     return q;

@@ -343,7 +343,7 @@ TEST_F(BadRobotMap, NumberBeyondDoubleIsRefused) {
 }
 
 TEST_F(BadRobotMap, MissingFile) {
-    EXPECT_EQ(load_error("/nonexistent/x.map.json"), "/nonexistent/x.map.json: cannot read the file");
+    EXPECT_EQ(load_error("/nonexistent/x.map.json"), "/nonexistent/x.map.json: cannot open the file for reading");
 }
 
 TEST(UrdfSummary, RefusesANonUrdf) {

@@ -2,6 +2,7 @@
 // whose proxies are the URDF's own boxes and cylinders: both load the same URDF with their own
 // loaders, only the pairs mimic tests are enabled in DART, and 1000 random postures are compared.
 #include <cstdio>
+#include <numbers>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -22,7 +23,7 @@ Eigen::VectorXd random_posture(const robot::RobotModel& model, const Eigen::Vect
     Eigen::VectorXd q = reference;
     const double s = std::uniform_real_distribution<double>(0.0, 1.0)(rng);
     for (const robot::Joint& j : model.joints) {
-        const double lo = std::isfinite(j.lower) ? j.lower : -3.14159, hi = std::isfinite(j.upper) ? j.upper : 3.14159;
+        const double lo = std::isfinite(j.lower) ? j.lower : -std::numbers::pi, hi = std::isfinite(j.upper) ? j.upper : std::numbers::pi;
         const double r = std::uniform_real_distribution<double>(lo, hi)(rng);
         q[j.iq] = reference[j.iq] + s * (r - reference[j.iq]);
     }

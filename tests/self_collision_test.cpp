@@ -2,10 +2,11 @@
 // cylinders, spheres) and H1; the narrow phase on pairs whose depth is known in closed form.
 #include "src/collision/self_collision.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
-#include <algorithm>
 #include <map>
+#include <numbers>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -23,7 +24,7 @@ namespace {
 
 const char* kG1 = "robots/unitree_g1/g1_29dof_rev_1_0.urdf";
 const char* kH1 = "robots/unitree_h1/h1_description/urdf/h1.urdf";
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = std::numbers::pi;
 
 std::string hrp2_path() { return test::source_dir() + "/samples/robots/hrp2.urdf"; }
 

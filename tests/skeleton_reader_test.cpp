@@ -6,6 +6,7 @@
 #include <fstream>
 #include <functional>
 #include <iterator>
+#include <numbers>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -21,7 +22,7 @@
 namespace mimic {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = std::numbers::pi;
 constexpr double kCmu = (1.0 / 0.45) * 2.54 / 100.0;
 
 // ---- An independent minimal BVH parse (not the reader's scanner, not assimp) -------------------

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 
 #include <gtest/gtest.h>
 
@@ -19,7 +20,7 @@ using namespace mimic;
 namespace {
 
 double angle_deg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-    return std::atan2(a.cross(b).norm(), a.dot(b)) * 180.0 / M_PI;
+    return std::atan2(a.cross(b).norm(), a.dot(b)) * 180.0 / std::numbers::pi;
 }
 
 struct Cmu {
@@ -169,7 +170,7 @@ MarkersAgainstJoints compare_markers_with_joints(const Cmu& c, const MarkerPlace
                 const Eigen::Vector3d W = joints.markers.at(f, std::size_t(wri[side]));
                 const double h = (E - S).cross((W - S).normalized()).norm();
                 if (h < 0.10) continue;
-                const double bound = std::atan(0.035 / h) * 180.0 / M_PI;
+                const double bound = std::atan(0.035 / h) * 180.0 / std::numbers::pi;
                 r.worst_excess = std::max(r.worst_excess, angle_deg(a, b) - bound);
                 ++r.arm_frames;
             }

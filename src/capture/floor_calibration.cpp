@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <sstream>
 
 #include "formats/format_error.hpp"
@@ -130,7 +131,7 @@ FloorCalibration calibrate_floor(const MarkerTake& take, const ResolvedMarkerSet
     int axis = 2;
     for (int a = 0; a < 3; ++a)
         if (std::abs(rise[a]) > std::abs(rise[axis])) axis = a;
-    const double tilt_deg = std::acos(std::clamp(std::abs(rise[axis]) / rise.norm(), 0.0, 1.0)) * 180.0 / M_PI;
+    const double tilt_deg = std::acos(std::clamp(std::abs(rise[axis]) / rise.norm(), 0.0, 1.0)) * 180.0 / std::numbers::pi;
     if (axis == 0 || rise[axis] < 0 || tilt_deg > 30.0) {
         std::ostringstream s;
         s << "calibration: the performer is not upright in frames " << c.stand_begin << "-" << c.stand_end
@@ -152,7 +153,7 @@ FloorCalibration calibrate_floor(const MarkerTake& take, const ResolvedMarkerSet
     forward_hint.normalize();
     // Feet side by side (standing): y along the feet, as in the thesis. Feet one before the other
     // (the take starts walking): y from the foot directions instead.
-    c.feet_line_used = y.norm() > 0.05 && std::abs(y.normalized().dot(forward_hint)) < std::sin(30.0 * M_PI / 180.0);
+    c.feet_line_used = y.norm() > 0.05 && std::abs(y.normalized().dot(forward_hint)) < std::sin(30.0 * std::numbers::pi / 180.0);
     if (c.feet_line_used) {
         y.normalize();
         if (y.cross(up).dot(forward_hint) < 0) {

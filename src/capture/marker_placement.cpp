@@ -1,9 +1,11 @@
 #include "marker_placement.hpp"
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "formats/format_error.hpp"
+#include "formats/text_file.hpp"
 #include "src/core/embedded_samples.hpp"
 #include "src/core/json_fields.hpp"
 
@@ -89,11 +91,10 @@ MarkerPlacement find_marker_placement(const std::string& name_or_path) {
         if (j.is_object() && j.contains("name") && j["name"] == name_or_path)
             return parse_marker_placement(text, "built-in " + path);
     }
-    std::ifstream in(name_or_path, std::ios::binary);
-    if (!in) throw FormatError(name_or_path, "no such marker set (built-in: cmu41, plug_in_gait; or a profile JSON with 'placement')");
-    std::stringstream text;
-    text << in.rdbuf();
-    return parse_marker_placement(text.str(), name_or_path);
+    std::error_code ec;
+    if (!std::filesystem::exists(name_or_path, ec))
+        throw FormatError(name_or_path, "no such marker set (built-in: cmu41, plug_in_gait; or a profile JSON with 'placement')");
+    return parse_marker_placement(read_text_file(name_or_path, "marker-set profile"), name_or_path);
 }
 
 std::vector<BoundMarker> bind_placement(const MarkerPlacement& placement, const SkeletonTake& take,

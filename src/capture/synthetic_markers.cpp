@@ -1,6 +1,7 @@
 #include "synthetic_markers.hpp"
 
 #include <cmath>
+#include <numbers>
 #include <random>
 #include <sstream>
 
@@ -22,7 +23,7 @@ public:
             has_spare_ = false;
             return spare_;
         }
-        const double r = std::sqrt(-2.0 * std::log(uniform())), a = 2.0 * M_PI * uniform();
+        const double r = std::sqrt(-2.0 * std::log(uniform())), a = 2.0 * std::numbers::pi * uniform();
         spare_ = r * std::sin(a);
         has_spare_ = true;
         return r * std::cos(a);

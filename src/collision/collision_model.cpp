@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <exception>
+#include <numbers>
 
 #include <Eigen/Geometry>
 
@@ -46,7 +47,7 @@ bool make_shape(const robot::RobotModel& model, const Geometry& g, LinkShape& ou
         const std::vector<Eigen::Vector3d> vertices = load_mesh_vertices(g.path, g.scale);
         const CapsuleFit fit = fit_capsule(vertices);
         const BoxFit plate = fit_box(vertices);
-        constexpr double kPi = 3.14159265358979323846;
+        constexpr double kPi = std::numbers::pi;
         const double capsule_volume = kPi * fit.radius * fit.radius * (2.0 * fit.half_length + 4.0 / 3.0 * fit.radius);
         if (plate.is_plate() && 8.0 * plate.half_extents.prod() < capsule_volume) {
             // A capsule around a plate stands out of it by nearly the plate's half width: the G1's

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <limits>
+#include <numbers>
 
 namespace mimic::collision {
 namespace {
@@ -161,7 +162,7 @@ bool blow_up_segment(const MinkowskiDifference& support_ab, Simplex& s) {
     const V e1 = ab.cross(V::Unit(k)).normalized();
     const V e2 = ab.normalized().cross(e1);
     for (int step = 0; step < 6; ++step) {
-        const double angle = step * (3.14159265358979323846 / 3.0);
+        const double angle = step * (std::numbers::pi / 3.0);
         const V dir = std::cos(angle) * e1 + std::sin(angle) * e2;
         const Vertex c = support_ab(dir);
         const V n = ab.cross(c.w - a);

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "formats/format_error.hpp"
+#include "formats/text_file.hpp"
 
 namespace mimic {
 
@@ -31,11 +32,7 @@ std::string strip_exception_id(const std::string& message) {
 }  // namespace
 
 nlohmann::json read_json_file(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw FormatError(path, "cannot read the file");
-    std::ostringstream text;
-    text << in.rdbuf();
-    return parse_json_text(text.str(), path);
+    return parse_json_text(read_text_file(path), path);
 }
 
 nlohmann::json parse_json_text(const std::string& text, const std::string& file) {

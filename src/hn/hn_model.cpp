@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <string>
 
 #include "src/hn/landmarks.hpp"
@@ -27,8 +28,8 @@ double smoothstep(double t) {
 
 HnBuilder::HnBuilder(const ResolvedMarkerSet& set, const HnOptions& options)
     : set_(&set),
-      straight_sin_(std::sin(options.straight_arm_deg * M_PI / 180.0)),
-      bent_sin_(std::sin(std::max(options.bent_arm_deg, options.straight_arm_deg + 1e-3) * M_PI / 180.0)),
+      straight_sin_(std::sin(options.straight_arm_deg * std::numbers::pi / 180.0)),
+      bent_sin_(std::sin(std::max(options.bent_arm_deg, options.straight_arm_deg + 1e-3) * std::numbers::pi / 180.0)),
       landmark_(set.landmark_markers.size(), Eigen::Vector3d::Zero()),
       seen_(set.landmark_markers.size(), 0) {
     neutral_.fill(Eigen::Vector3d::UnitX());
@@ -54,7 +55,7 @@ void HnBuilder::calibrate_neutral(const MarkerTake& calibrated, std::size_t begi
 }
 
 double HnBuilder::neutral_offset_deg(HnElement e) const {
-    return std::acos(std::clamp(neutral_[std::size_t(e)].x(), -1.0, 1.0)) * 180.0 / M_PI;
+    return std::acos(std::clamp(neutral_[std::size_t(e)].x(), -1.0, 1.0)) * 180.0 / std::numbers::pi;
 }
 
 void HnBuilder::reset() {

@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cctype>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "formats/format_error.hpp"
+#include "formats/text_file.hpp"
 #include "src/core/embedded_samples.hpp"
 #include "src/core/json_fields.hpp"
 
@@ -115,11 +117,10 @@ SkeletonMap from_profile(const SkeletonTake& take, const SkeletonProfile& p, std
 }
 
 SkeletonProfile load_profile_file(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw FormatError(path, "cannot open skeleton profile (or no built-in skeleton map of that name)");
-    std::stringstream text;
-    text << in.rdbuf();
-    return parse_skeleton_profile(text.str(), path);
+    std::error_code ec;
+    if (!std::filesystem::exists(path, ec))
+        throw FormatError(path, "no such skeleton profile (nor a built-in skeleton map of that name)");
+    return parse_skeleton_profile(read_text_file(path, "skeleton profile"), path);
 }
 
 }  // namespace

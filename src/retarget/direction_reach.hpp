@@ -11,6 +11,7 @@
 // where the solution already meets the target. No allocation after construction.
 #pragma once
 
+#include <numbers>
 #include <vector>
 
 #include <Eigen/Core>
@@ -29,7 +30,7 @@ public:
     // range, the rest of the robot at q; `data` holds the placements of q.
     double residual(const robot::RobotData& data, const Eigen::VectorXd& q, const Eigen::Vector3d& target);
 
-    double tolerance_rad = 0.5 * 3.14159265358979323846 / 180.0;  // in range: within half a degree
+    double tolerance_rad = 0.5 * std::numbers::pi / 180.0;  // in range: within half a degree
     int max_iterations = 30;
 
 private:

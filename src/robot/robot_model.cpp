@@ -18,6 +18,7 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include "formats/format_error.hpp"
+#include "formats/text_file.hpp"
 #include "src/robot/urdf_joint_order.hpp"
 #include "src/robot/urdf_validity.hpp"
 
@@ -122,12 +123,7 @@ std::vector<std::string> problems_of(const ParsedUrdf& parsed) {
 }
 
 std::string read_urdf_text(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw FormatError(path, "cannot open URDF file");
-    std::ostringstream text;
-    text << in.rdbuf();
-    if (in.bad()) throw FormatError(path, "cannot read URDF file");
-    return text.str();
+    return read_text_file(path, "URDF file");
 }
 
 class TreeBuilder {

@@ -8,6 +8,7 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include "formats/format_error.hpp"
+#include "formats/text_file.hpp"
 
 namespace mimic {
 
@@ -96,11 +97,7 @@ UrdfSummary summarize_urdf(const urdf::ModelInterface& model, const std::string&
 }
 
 UrdfSummary read_urdf_summary(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw FormatError(path, "cannot read the file");
-    std::ostringstream text;
-    text << in.rdbuf();
-    return parse_urdf_summary(text.str(), path);
+    return parse_urdf_summary(read_text_file(path, "URDF file"), path);
 }
 
 UrdfSummary parse_urdf_summary(const std::string& xml, const std::string& file) {
