@@ -78,12 +78,13 @@ SegmentReport segment_report(const MarkerTake& take, const std::string& marker_s
         profile = find_marker_set(marker_set);
         r.note = "as asked";
     } else {
-        const auto ranked = rank_marker_sets(take.names(), builtin_marker_sets());
-        if (ranked.empty() || ranked.front().score() < 0.5) {
-            r.note = "no built-in marker set matches the labels; give one with --markerset FILE";
+        const auto best = best_fitting_marker_set(take.names(), builtin_marker_sets());
+        if (!best) {
+            r.note = "no built-in marker set fits the labels; 'mimic markerset guess' writes a profile from them, "
+                     "then --markerset FILE";
             return r;
         }
-        profile = *ranked.front().profile;
+        profile = *best->profile;
         r.note = "chosen from the labels";
     }
     r.marker_set = profile.name;

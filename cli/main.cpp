@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
     mimic::cli::add_retarget_command(app);
     mimic::cli::add_validate_character_command(app);
     mimic::cli::add_batch_command(app);
+    mimic::cli::add_markerset_command(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "formats/format_error.hpp"
+#include "src/hn/markerset_guess.hpp"
 
 namespace mimic {
 
@@ -17,6 +18,21 @@ std::string percent(double f) {
 
 }  // namespace
 
+std::string no_fitting_marker_set_message(const MarkerTake& take) {
+    const auto ranked = rank_marker_sets(take.names(), builtin_marker_sets());
+    std::string msg = "no built-in marker set fits the labels (";
+    for (std::size_t i = 0; i < ranked.size(); ++i)
+        msg += (i ? ", " : "") + ranked[i].profile->name + " " + percent(ranked[i].score());
+    msg += ")";
+    // What the labels themselves can give: the guess is the profile a lab would start from.
+    const MarkerSetGuess guess = guess_marker_set(take);
+    if (guess.gaps.empty())
+        msg += "; 'mimic markerset guess' builds every HN element from them";
+    else
+        msg += "; guessed from the labels, " + guess.gaps.describe();
+    return msg + ". " + kMarkerSetAdvice;
+}
+
 HumanTake build_human_take(MarkerTake take, const HumanOptions& options) {
     const std::string file = take.provenance.file;
     HumanTake h;
@@ -27,29 +43,15 @@ HumanTake build_human_take(MarkerTake take, const HumanOptions& options) {
         h.marker_set_match = ranked.front().score();
         h.notes.push_back("marker set " + profile.name + " (as asked): " + percent(h.marker_set_match) + " of its markers present");
     } else {
-        const auto ranked = rank_marker_sets(take.names(), builtin_marker_sets());
-        if (ranked.empty() || ranked.front().score() < 0.5) {
-            std::string msg = "no built-in marker set matches the labels (";
-            for (std::size_t i = 0; i < ranked.size(); ++i)
-                msg += (i ? ", " : "") + ranked[i].profile->name + " " + percent(ranked[i].score());
-            msg += "); give one with --markerset FILE";
-            if (!ranked.empty()) {
-                // Say what the closest profile would need, element by element.
-                try {
-                    resolve_marker_set(*ranked.front().profile, take.names(), file);
-                } catch (const FormatError& e) {
-                    msg += ". Closest, " + e.problem();
-                }
-            }
-            throw FormatError(file, msg);
-        }
-        profile = *ranked.front().profile;
-        h.marker_set_match = ranked.front().score();
-        std::string note = "marker set " + profile.name + " chosen from the labels: " + std::to_string(ranked.front().found) +
-                           " of " + std::to_string(ranked.front().total) + " markers";
-        if (!ranked.front().missing.empty()) {
+        const auto best = best_fitting_marker_set(take.names(), builtin_marker_sets());
+        if (!best) throw FormatError(file, no_fitting_marker_set_message(take));
+        profile = *best->profile;
+        h.marker_set_match = best->score();
+        std::string note = "marker set " + profile.name + " chosen from the labels: " + std::to_string(best->found) +
+                           " of " + std::to_string(best->total) + " markers";
+        if (!best->missing.empty()) {
             note += " (missing:";
-            for (const auto& m : ranked.front().missing) note += " " + m;
+            for (const auto& m : best->missing) note += " " + m;
             note += ")";
         }
         h.notes.push_back(note);

@@ -37,6 +37,11 @@ struct HumanTake {
     std::vector<std::string> notes;  // what was chosen or assumed, for the summary and the report
 };
 
+// Why a take is refused when no built-in marker set reaches kMarkerSetMinMatch: the sets' shares,
+// what a guess from the labels (markerset_guess.hpp) could not build, and where to go (a few lines,
+// each missing landmark named once).
+std::string no_fitting_marker_set_message(const MarkerTake& take);
+
 // Throws FormatError naming the take's file when the marker set does not fit (listing what each HN
 // element needs), or the calibration fails.
 HumanTake build_human_take(MarkerTake take, const HumanOptions& options = {});

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <initializer_list>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -41,8 +42,32 @@ std::array<std::string, 2> landmark_pair(const json& j, const std::string& sourc
     return {landmark_name(j[0], source, key), landmark_name(j[1], source, key)};
 }
 
+// A profile is edited by hand: a misspelt key ("segmnets", "orthogonal") would otherwise be
+// ignored silently and the profile would do something else than its author reads in it. Keys
+// ending in "_notes" (and "notes") are comments.
+void allow_only(const json& j, const std::string& source, const std::string& key,
+                std::initializer_list<std::string_view> allowed) {
+    for (const auto& item : j.items()) {
+        const std::string& k = item.key();
+        if (k == "notes" || (k.size() > 6 && k.compare(k.size() - 6, 6, "_notes") == 0)) continue;
+        if (std::find(allowed.begin(), allowed.end(), k) != allowed.end()) continue;
+        std::string list;
+        for (const auto a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+        throw FormatError(source, "key '" + (key.empty() ? k : key + "." + k) + "': unknown key, expected one of: " +
+                                      list + " (or a comment: notes, *_notes)");
+    }
+}
+
 HnRule parse_rule(const json& j, const std::string& source, const std::string& key) {
     if (!j.is_object()) bad_key(source, key, "an object such as {\"position\": \"head_centre\"}");
+    allow_only(j, source, key, {"position", "ground_position", "direction", "orthogonal_to", "ground", "cross",
+                                "arm_normal", "neutral"});
+    int kinds = 0;
+    for (const char* k : {"position", "ground_position", "direction", "cross", "arm_normal"}) kinds += j.contains(k);
+    if (kinds > 1) bad_key(source, key, "one rule kind (position, ground_position, direction, cross or arm_normal), not " +
+                                            std::to_string(kinds));
+    if (!j.contains("direction") && (j.contains("orthogonal_to") || j.contains("ground")))
+        bad_key(source, key, "orthogonal_to and ground only with a direction");
     HnRule r;
     if (j.contains("position")) {
         r.kind = HnRuleKind::position;
@@ -122,10 +147,12 @@ const LandmarkDef* MarkerSetProfile::find_landmark(std::string_view landmark) co
 MarkerSetProfile parse_marker_set(std::string_view json_text, const std::string& source) {
     const json j = parse_json(json_text, source);
     if (!j.is_object()) throw FormatError(source, "expected a JSON object with name, landmarks and elements");
+    allow_only(j, source, "", {"name", "title", "head_top_offset_m", "landmarks", "elements", "segments", "placement"});
     MarkerSetProfile p;
     p.source = source;
     if (!j.contains("name") || !j["name"].is_string()) bad_key(source, "name", "a string");
     p.name = j["name"].get<std::string>();
+    if (j.contains("title") && !j["title"].is_string()) bad_key(source, "title", "a string");
     p.title = j.value("title", p.name);
     if (j.contains("head_top_offset_m")) {
         if (!j["head_top_offset_m"].is_number()) bad_key(source, "head_top_offset_m", "a number of metres");
@@ -233,6 +260,51 @@ std::vector<MarkerSetMatch> rank_marker_sets(const std::vector<std::string>& lab
     return out;
 }
 
+std::string MarkerSetGaps::describe() const {
+    std::string elems;
+    for (const HnElement e : elements) elems += (elems.empty() ? "" : ", ") + std::string(hn_element_name(e));
+    std::string lms;
+    for (const auto& l : landmarks) lms += (lms.empty() ? "" : "; ") + l;
+    return std::to_string(elements.size()) + " of " + std::to_string(kHnElementCount) + " HN elements cannot be built (" +
+           elems + "): landmarks not found: " + lms;
+}
+
+MarkerSetGaps marker_set_gaps(const MarkerSetProfile& profile, const std::vector<std::string>& labels) {
+    const std::set<std::string> have(labels.begin(), labels.end());
+    auto found = [&](const LandmarkDef& l) {
+        for (const auto& alt : l.alternatives)
+            if (std::all_of(alt.begin(), alt.end(), [&](const std::string& m) { return have.count(m) > 0; })) return true;
+        return false;
+    };
+    MarkerSetGaps gaps;
+    std::set<std::string> named;
+    for (std::size_t e = 0; e < kHnElementCount; ++e) {
+        bool missing = false;
+        for (const auto& name : profile.rules[e].landmarks) {
+            if (name.empty()) continue;
+            const LandmarkDef* l = profile.find_landmark(name);
+            if (l && found(*l)) continue;
+            missing = true;
+            if (!l || !named.insert(name).second) continue;
+            // Each landmark once, with what its first choice lacks: the markers a lab would add or
+            // rename (the fallbacks are in the profile for whoever wants them).
+            std::string lacking;
+            for (const auto& m : l->alternatives.front())
+                if (!have.count(m)) lacking += (lacking.empty() ? "" : " ") + m;
+            gaps.landmarks.push_back(name + " (" + lacking + ")");
+        }
+        if (missing) gaps.elements.push_back(HnElement(e));
+    }
+    return gaps;
+}
+
+std::optional<MarkerSetMatch> best_fitting_marker_set(const std::vector<std::string>& labels,
+                                                      const std::vector<MarkerSetProfile>& profiles) {
+    auto ranked = rank_marker_sets(labels, profiles);
+    if (ranked.empty() || ranked.front().score() < kMarkerSetMinMatch) return std::nullopt;
+    return ranked.front();
+}
+
 int ResolvedMarkerSet::landmark_index(std::string_view landmark) const {
     for (std::size_t i = 0; i < profile.landmarks.size(); ++i)
         if (profile.landmarks[i].name == landmark) return int(i);
@@ -268,7 +340,6 @@ ResolvedMarkerSet resolve_marker_set(const MarkerSetProfile& profile, const std:
         r.landmark_markers.push_back(std::move(chosen));
     }
 
-    std::string problems;
     for (std::size_t e = 0; e < kHnElementCount; ++e) {
         const HnRule& rule = profile.rules[e];
         auto& out = r.rules[e];
@@ -276,27 +347,13 @@ ResolvedMarkerSet resolve_marker_set(const MarkerSetProfile& profile, const std:
         out.orthogonal = rule.orthogonal;
         out.ground = rule.ground;
         out.neutral = rule.neutral;
-        std::string missing_here;
-        for (std::size_t k = 0; k < 4; ++k) {
-            if (rule.landmarks[k].empty()) continue;
-            const int li = r.landmark_index(rule.landmarks[k]);
-            out.landmark[k] = li;
-            if (li >= 0 && !r.landmark_markers[std::size_t(li)].empty()) continue;
-            // Say which markers each alternative would need and which of them the take lacks.
-            std::string need;
-            for (const auto& alt : profile.landmarks[std::size_t(li)].alternatives) {
-                std::string lacking;
-                for (const auto& m : alt)
-                    if (index_of(m) < 0) lacking += (lacking.empty() ? "" : " ") + m;
-                need += (need.empty() ? "" : " or ") + std::string("[missing ") + lacking + "]";
-            }
-            missing_here += " " + rule.landmarks[k] + " " + need + ";";
-        }
-        if (!missing_here.empty())
-            problems += " " + std::string(hn_element_name(HnElement(e))) + " needs" + missing_here;
+        for (std::size_t k = 0; k < 4; ++k)
+            if (!rule.landmarks[k].empty()) out.landmark[k] = r.landmark_index(rule.landmarks[k]);
     }
-    if (!problems.empty())
-        throw FormatError(file, "marker set '" + profile.name + "' cannot build the HN model:" + problems);
+    const MarkerSetGaps gaps = marker_set_gaps(profile, labels);
+    if (!gaps.empty())
+        throw FormatError(file, "marker set '" + profile.name + "' cannot build the HN model: " + gaps.describe() + ". " +
+                                    kMarkerSetAdvice);
     return r;
 }
 

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -82,6 +83,31 @@ struct MarkerSetMatch {
 std::vector<MarkerSetMatch> rank_marker_sets(const std::vector<std::string>& labels,
                                              const std::vector<MarkerSetProfile>& profiles);
 
+// The share of a profile's first-choice markers the labels must hold for the profile to be chosen
+// without being asked for: below it the take is not of that set (a few shared names such as C7 or
+// STRN do not make two sets alike).
+inline constexpr double kMarkerSetMinMatch = 0.5;
+// The best of `profiles` when it reaches kMarkerSetMinMatch (the rule `hn`, `retarget`, `batch` and
+// `inspect` share), else nothing.
+std::optional<MarkerSetMatch> best_fitting_marker_set(const std::vector<std::string>& labels,
+                                                      const std::vector<MarkerSetProfile>& profiles);
+
+// What keeps a profile from building the HN model on these labels: the elements, and each landmark
+// they need that no alternative of it finds, once, with the markers its first choice lacks.
+struct MarkerSetGaps {
+    std::vector<HnElement> elements;
+    std::vector<std::string> landmarks;  // "head_back (LBHD RBHD)"
+    bool empty() const { return elements.empty(); }
+    // "3 of 15 HN elements cannot be built (head_position, ...): landmarks not found: ..."
+    std::string describe() const;
+};
+MarkerSetGaps marker_set_gaps(const MarkerSetProfile& profile, const std::vector<std::string>& labels);
+
+// Where a refusal points a user whose labels no profile fits.
+inline constexpr const char* kMarkerSetAdvice =
+    "Write a profile from the labels with 'mimic markerset guess TAKE -o lab.json', check it, and pass "
+    "--markerset lab.json (format: docs/hn-model.md, \"Marker-set profiles\")";
+
 // A profile bound to the marker indices of one take.
 struct ResolvedMarkerSet {
     MarkerSetProfile profile;
@@ -99,8 +125,8 @@ struct ResolvedMarkerSet {
     int landmark_index(std::string_view landmark) const;
 };
 
-// Binds the profile to the labels. Throws FormatError(file, ...) listing, for every HN element
-// that cannot be built, the landmarks it needs and the markers that are missing.
+// Binds the profile to the labels. Throws FormatError(file, ...) naming the HN elements that
+// cannot be built and each missing landmark once (marker_set_gaps), and where to go from there.
 ResolvedMarkerSet resolve_marker_set(const MarkerSetProfile& profile, const std::vector<std::string>& labels,
                                      const std::string& file);
 
