@@ -18,18 +18,20 @@ std::string percent(double f) {
 
 }  // namespace
 
-std::string no_fitting_marker_set_message(const MarkerTake& take) {
+std::string no_fitting_marker_set_message(const MarkerTake& take, const MarkerSetGuess& guess) {
     const auto ranked = rank_marker_sets(take.names(), builtin_marker_sets());
-    std::string msg = "no built-in marker set fits the labels (";
+    std::string msg = "no built-in marker set builds the HN model from the labels (share of each set's markers: ";
     for (std::size_t i = 0; i < ranked.size(); ++i)
         msg += (i ? ", " : "") + ranked[i].profile->name + " " + percent(ranked[i].score());
     msg += ")";
-    // What the labels themselves can give: the guess is the profile a lab would start from.
-    const MarkerSetGuess guess = guess_marker_set(take);
-    if (guess.gaps.empty())
-        msg += "; 'mimic markerset guess' builds every HN element from them";
-    else
+    if (!guess.gaps.empty()) {
         msg += "; guessed from the labels, " + guess.gaps.describe();
+    } else {
+        std::string failed;
+        for (const auto& c : guess.checks)
+            if (c.compare(0, 8, "FAILED: ") == 0) failed += (failed.empty() ? "" : "; ") + c.substr(8);
+        msg += "; a guess from the labels fails its standing-frame check (" + failed + ")";
+    }
     return msg + ". " + kMarkerSetAdvice;
 }
 
@@ -44,17 +46,29 @@ HumanTake build_human_take(MarkerTake take, const HumanOptions& options) {
         h.notes.push_back("marker set " + profile.name + " (as asked): " + percent(h.marker_set_match) + " of its markers present");
     } else {
         const auto best = best_fitting_marker_set(take.names(), builtin_marker_sets());
-        if (!best) throw FormatError(file, no_fitting_marker_set_message(take));
-        profile = *best->profile;
-        h.marker_set_match = best->score();
-        std::string note = "marker set " + profile.name + " chosen from the labels: " + std::to_string(best->found) +
-                           " of " + std::to_string(best->total) + " markers";
-        if (!best->missing.empty()) {
-            note += " (missing:";
-            for (const auto& m : best->missing) note += " " + m;
-            note += ")";
+        if (best && marker_set_gaps(*best->profile, take.names()).empty()) {
+            profile = *best->profile;
+            h.marker_set_match = best->score();
+            std::string note = "marker set " + profile.name + " chosen from the labels: " + std::to_string(best->found) +
+                               " of " + std::to_string(best->total) + " markers";
+            if (!best->missing.empty()) {
+                note += " (missing:";
+                for (const auto& m : best->missing) note += " " + m;
+                note += ")";
+            }
+            h.notes.push_back(note);
+        } else {
+            // No built-in set builds the model from these labels: a guess from them does when it
+            // passes its standing-frame checks; otherwise the refusal says what is missing.
+            const MarkerSetGuess guess = guess_marker_set(take);
+            if (!guess.gaps.empty() || !guess.checks_passed) throw FormatError(file, no_fitting_marker_set_message(take, guess));
+            profile = guess.profile;
+            h.marker_set_match = 1.0;
+            h.notes.push_back("marker set guessed from the labels (no built-in set fits them): " +
+                              std::to_string(guess.placed.size()) + " of " + std::to_string(take.marker_count()) +
+                              " labels placed; 'mimic markerset guess " + file + " -o lab.json' writes it to check");
+            for (const auto& c : guess.corrections) h.notes.push_back("marker set guess: " + c);
         }
-        h.notes.push_back(note);
     }
     h.marker_set = resolve_marker_set(profile, take.names(), file);
     for (const auto& n : h.marker_set.notes) h.notes.push_back(n);

@@ -13,6 +13,7 @@
 #include "src/hn/hn_frame.hpp"
 #include "src/hn/hn_model.hpp"
 #include "src/hn/marker_set.hpp"
+#include "src/hn/markerset_guess.hpp"
 
 namespace mimic {
 
@@ -37,13 +38,16 @@ struct HumanTake {
     std::vector<std::string> notes;  // what was chosen or assumed, for the summary and the report
 };
 
-// Why a take is refused when no built-in marker set reaches kMarkerSetMinMatch: the sets' shares,
-// what a guess from the labels (markerset_guess.hpp) could not build, and where to go (a few lines,
-// each missing landmark named once).
-std::string no_fitting_marker_set_message(const MarkerTake& take);
+// Why a take is refused when no built-in marker set builds its HN model and the guess from its
+// labels (`guess`, markerset_guess.hpp) does not either: the sets' shares, what the guess could not
+// build or which standing-frame check it failed, and where to go (a few lines, each missing
+// landmark named once).
+std::string no_fitting_marker_set_message(const MarkerTake& take, const MarkerSetGuess& guess);
 
-// Throws FormatError naming the take's file when the marker set does not fit (listing what each HN
-// element needs), or the calibration fails.
+// The marker set: options.profile or options.marker_set when given; else the built-in set the
+// labels fit (kMarkerSetMinMatch) when it builds every HN element; else the guess from the labels
+// when it does and passes its standing-frame checks (said in the notes). Throws FormatError naming
+// the take's file when none does (no_fitting_marker_set_message), or the calibration fails.
 HumanTake build_human_take(MarkerTake take, const HumanOptions& options = {});
 
 }  // namespace mimic

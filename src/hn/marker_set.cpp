@@ -289,9 +289,14 @@ MarkerSetGaps marker_set_gaps(const MarkerSetProfile& profile, const std::vector
             // Each landmark once, with what its first choice lacks: the markers a lab would add or
             // rename (the fallbacks are in the profile for whoever wants them).
             std::string lacking;
-            for (const auto& m : l->alternatives.front())
-                if (!have.count(m)) lacking += (lacking.empty() ? "" : " ") + m;
-            gaps.landmarks.push_back(name + " (" + lacking + ")");
+            bool placeholder = false;
+            for (const auto& m : l->alternatives.front()) {
+                if (have.count(m)) continue;
+                // A guessed profile's "?LFHD": no label was read as that marker.
+                placeholder = placeholder || m.front() == '?';
+                lacking += (lacking.empty() ? "" : " ") + (m.front() == '?' ? m.substr(1) : m);
+            }
+            gaps.landmarks.push_back(name + (placeholder ? " (no marker like " : " (") + lacking + ")");
         }
         if (missing) gaps.elements.push_back(HnElement(e));
     }
