@@ -104,6 +104,7 @@ constexpr Pattern kPatterns[] = {
     {"kneeout", P::knee_lateral, P::none}, {"kneelat", P::knee_lateral, P::none},
     {"lfc", P::knee_lateral, P::none}, {"lknee", P::knee_lateral, P::none}, {"mfc", P::knee_medial, P::none},
     {"kneein", P::knee_medial, P::none}, {"kneemed", P::knee_medial, P::none}, {"mknee", P::knee_medial, P::none},
+    {"mkne", P::knee_medial, P::none}, {"kne2", P::knee_medial, P::none},
     {"tib", P::shank, P::none}, {"shn", P::shank, P::none}, {"shank", P::shank, P::none},
     {"shin", P::shank, P::none}, {"shankupper", P::shank, P::none}, {"shankfront", P::shank, P::none},
     {"shankrear", P::shank, P::none}, {"tb", P::shank, P::none}, {"ank", P::ankle_lateral, P::none},

@@ -1,0 +1,391 @@
+// mimic markerset guess (src/hn/markerset_guess.hpp): the shared takes, and relabelled copies of
+// them written with the project's writers, guess the landmarks and rules of their built-in
+// profiles; a 53-marker set (front/back shoulders, inner/outer elbows and wrists, HEL heels,
+// MT1/MT5) made from the CMU take retargets through its guessed profile as the built-in cmu41
+// profile does on the original.
+#include <cctype>
+#include <cmath>
+#include <functional>
+#include <map>
+#include <set>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "formats/c3d_writer.hpp"
+#include "formats/capture_file.hpp"
+#include "formats/format_error.hpp"
+#include "formats/marker_writers.hpp"
+#include "src/hn/hn_take.hpp"
+#include "src/hn/markerset_guess.hpp"
+#include "src/hn/take_subjects.hpp"
+#include "test_support.hpp"
+
+using namespace mimic;
+using mimic::test::quoted;
+
+namespace {
+
+using Rename = std::function<std::string(const std::string&)>;
+
+// A copy of `take` with every label renamed (positions and fill flags kept).
+MarkerTake relabelled(const MarkerTake& take, const Rename& rename) {
+    std::vector<std::string> names;
+    for (const auto& n : take.names()) names.push_back(rename(n));
+    MarkerTake out(names, take.rate_hz(), take.frame_count());
+    out.provenance = take.provenance;
+    out.first_frame = take.first_frame;
+    out.positions() = take.positions();
+    return out;
+}
+
+// Each landmark the profile's rules use -> the labels it resolves to on `labels`.
+std::map<std::string, std::set<std::string>> used_landmarks(const MarkerSetProfile& p, const std::vector<std::string>& labels,
+                                                            const Rename& rename) {
+    const ResolvedMarkerSet r = resolve_marker_set(p, labels, "take");
+    std::map<std::string, std::set<std::string>> out;
+    for (const auto& rule : p.rules)
+        for (const auto& name : rule.landmarks) {
+            if (name.empty()) continue;
+            std::set<std::string> markers;
+            for (int m : r.landmark_markers[std::size_t(r.landmark_index(name))]) markers.insert(rename(labels[std::size_t(m)]));
+            out[name] = markers;
+        }
+    return out;
+}
+
+// The guess on `copy` (the take relabelled by `rename`) resolves every landmark of `builtin` to
+// the renamed markers of the built-in's, with the same rules.
+void expect_same_landmarks(const MarkerSetProfile& builtin, const MarkerTake& original, const MarkerTake& copy,
+                           const Rename& rename) {
+    const MarkerSetGuess g = guess_marker_set(copy);
+    ASSERT_TRUE(g.gaps.empty()) << g.gaps.describe();
+    EXPECT_TRUE(g.checks_passed);
+    EXPECT_EQ(used_landmarks(g.profile, copy.names(), [](const std::string& s) { return s; }),
+              used_landmarks(builtin, original.names(), rename));
+    for (std::size_t e = 0; e < kHnElementCount; ++e) {
+        EXPECT_EQ(int(g.profile.rules[e].kind), int(builtin.rules[e].kind)) << hn_element_name(HnElement(e));
+        EXPECT_EQ(g.profile.rules[e].landmarks, builtin.rules[e].landmarks) << hn_element_name(HnElement(e));
+        EXPECT_EQ(g.profile.rules[e].neutral, builtin.rules[e].neutral) << hn_element_name(HnElement(e));
+    }
+    EXPECT_EQ(g.profile.head_top_offset_m, builtin.head_top_offset_m);
+}
+
+struct TakeCase {
+    const char* file;
+    const char* builtin;
+};
+const TakeCase kTakes[] = {{"mocap/cmu_02_05.c3d", "cmu41"},
+                           {"mocap/pig_movement_trial.c3d", "plug_in_gait"},
+                           {"mocap/pig_static_trial.c3d", "plug_in_gait"},
+                           {"mocap/opensim_subject01_walk1.trc", "opensim_tutorial"}};
+
+bool opensim_style(const std::string& label) { return label.find('.') != std::string::npos || label == "Sternum"; }
+
+// The side and the code of a Plug-in Gait / CMU label ("LFHD" -> 'L', "FHD"); side 0 for the
+// trunk's C7, T10, CLAV, STRN.
+std::pair<char, std::string> split_code(const std::string& label) {
+    static const std::set<std::string> unsided{"C7", "T10", "CLAV", "STRN", "SACR"};
+    if (unsided.count(label) || label.size() < 3) return {0, label};
+    return {label[0], label.substr(1)};
+}
+
+// Long names as labs write them with an underscore after the side: L_FrontHead, L_Shoulder,
+// L_WristRadial, L_ASIS, L_Heel (Plug-in Gait's places, spelled out).
+std::string underscore_long(const std::string& label) {
+    static const std::map<std::string, std::string> longs{
+        {"FHD", "FrontHead"}, {"BHD", "BackHead"}, {"SHO", "Shoulder"}, {"UPA", "UpperArm"}, {"ELB", "Elbow"},
+        {"FRM", "Forearm"}, {"WRA", "WristRadial"}, {"WRB", "WristUlnar"}, {"FIN", "Hand"}, {"ASI", "ASIS"},
+        {"PSI", "PSIS"}, {"FWT", "FrontWaist"}, {"BWT", "BackWaist"}, {"THI", "Thigh"}, {"KNE", "Knee"},
+        {"TIB", "Shank"}, {"SHN", "Shin"}, {"ANK", "Ankle"}, {"HEE", "Heel"}, {"TOE", "Toe"}, {"MT5", "MT5"},
+        {"BAK", "Back"}, {"BAC", "Back"}, {"C7", "C7"}, {"T10", "T10"}, {"CLAV", "Clavicle"}, {"STRN", "Sternum"}};
+    const auto [side, code] = split_code(label);
+    const std::string name = longs.at(code);
+    return side ? std::string(1, side) + "_" + name : name;
+}
+
+// Qualisys' and Motive's template style: the side glued in front (LShoulderTop, LElbowOut,
+// LWristOut/LWristIn, LHeelBack, LToeTip, LForefootOut) or inside (WaistLFront, HeadFrontL,
+// BackR), spine and sternum by their ISB landmarks (SpineTop, IJ, PX).
+std::string qualisys_style(const std::string& label) {
+    static const std::map<std::string, std::string> glued{
+        {"SHO", "ShoulderTop"}, {"UPA", "Arm"}, {"ELB", "ElbowOut"}, {"FRM", "Forearm"}, {"WRA", "WristOut"},
+        {"WRB", "WristIn"}, {"FIN", "HandOut"}, {"THI", "Thigh"}, {"KNE", "KneeOut"}, {"TIB", "Shin"},
+        {"SHN", "Shin"}, {"ANK", "AnkleOut"}, {"HEE", "HeelBack"}, {"TOE", "ToeTip"}, {"MT5", "ForefootOut"}};
+    const auto [side, code] = split_code(label);
+    if (!side) {
+        static const std::map<std::string, std::string> trunk{{"C7", "SpineTop"}, {"T10", "T10"}, {"CLAV", "IJ"},
+                                                              {"STRN", "PX"}};
+        return trunk.at(code);
+    }
+    const std::string s(1, side);
+    if (code == "ASI" || code == "FWT") return "Waist" + s + "Front";
+    if (code == "PSI" || code == "BWT") return "Waist" + s + "Back";
+    if (code == "FHD") return "HeadFront" + s;
+    if (code == "BHD") return "HeadBack" + s;
+    if (code == "BAK" || code == "BAC") return "Back" + s;
+    return s + glued.at(code);
+}
+
+std::string lower(std::string s) {
+    for (auto& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
+    return s;
+}
+
+// OpenCap's style: lower-case side, a separator, the code, "_study" ("r.ASIS_study").
+std::string separated(const std::string& label) {
+    if (opensim_style(label)) {
+        std::string s = label;
+        for (auto& c : s)
+            if (c == '.') c = '_';
+        return s + "_study";
+    }
+    const auto [side, code] = split_code(label);
+    return side ? std::string(1, char(std::tolower(side))) + "." + code + "_study" : code + "_study";
+}
+
+// Left and right exchanged on every label (a lab that labels sides from the cameras' view).
+std::string mirrored(const std::string& label) {
+    auto swap = [](char c) { return c == 'L' ? 'R' : c == 'R' ? 'L' : c; };
+    if (opensim_style(label)) {
+        if (label.size() > 2 && label[1] == '.') return std::string(1, swap(label[0])) + label.substr(1);
+        return label;
+    }
+    const auto [side, code] = split_code(label);
+    return side ? std::string(1, swap(side)) + code : code;
+}
+
+}  // namespace
+
+class GuessOnSharedTakes : public ::testing::TestWithParam<TakeCase> {};
+
+TEST_P(GuessOnSharedTakes, GuessesTheBuiltInProfilesLandmarks) {
+    MIMIC_REQUIRE_FILE(path, test::data_file(GetParam().file));
+    const MarkerTake take = read_marker_file(path);
+    const MarkerSetProfile builtin = find_marker_set(GetParam().builtin);
+    expect_same_landmarks(builtin, take, take, [](const std::string& s) { return s; });
+    const MarkerSetGuess g = guess_marker_set(take);
+    EXPECT_EQ(g.placed.size(), take.marker_count());
+    EXPECT_TRUE(g.unplaced.empty());
+    EXPECT_TRUE(g.corrections.empty());
+    // The rigid groups are the built-in's where it has them.
+    for (const auto& seg : builtin.segments) {
+        bool found = false;
+        for (const auto& mine : g.profile.segments)
+            if (mine.name == seg.name) {
+                found = true;
+                std::vector<std::string> theirs;
+                for (const auto& m : seg.markers)
+                    if (take.find(m) >= 0) theirs.push_back(m);
+                EXPECT_EQ(std::set<std::string>(mine.markers.begin(), mine.markers.end()),
+                          std::set<std::string>(theirs.begin(), theirs.end()))
+                    << seg.name;
+            }
+        EXPECT_TRUE(found || seg.markers.size() < 2) << seg.name;
+    }
+}
+
+TEST_P(GuessOnSharedTakes, RelabelledCopiesGuessTheSameLandmarks) {
+    MIMIC_REQUIRE_FILE(path, test::data_file(GetParam().file));
+    const MarkerTake take = read_marker_file(path);
+    const MarkerSetProfile builtin = find_marker_set(GetParam().builtin);
+    const bool opensim = std::string(GetParam().builtin) == "opensim_tutorial";
+    const std::string dir = test::temp_dir("markerset_guess");
+    struct Scheme {
+        const char* name;
+        Rename rename;
+        bool c3d;
+    };
+    std::vector<Scheme> schemes = {
+        {"subject_prefix", [](const std::string& s) { return "Lab07_subject:" + s; }, false},
+        {"lower_case", lower, true},
+        {"separators", separated, false},
+        {"mirrored", mirrored, true},
+    };
+    if (!opensim) {
+        schemes.push_back({"underscore_long", underscore_long, true});
+        schemes.push_back({"qualisys_style", qualisys_style, false});
+    }
+    for (const auto& scheme : schemes) {
+        SCOPED_TRACE(scheme.name);
+        // Through the writers and back, as a lab's file would come.
+        const std::string file = dir + "/" + scheme.name + (scheme.c3d ? ".c3d" : ".trc");
+        if (scheme.c3d) write_c3d(relabelled(take, scheme.rename), file);
+        else write_trc(relabelled(take, scheme.rename), file);
+        const MarkerTake copy = read_marker_file(file);
+        ASSERT_EQ(copy.marker_count(), take.marker_count());
+        EXPECT_EQ(copy.names()[0], scheme.rename(take.names()[0]));
+        expect_same_landmarks(builtin, take, copy, scheme.rename);
+        const MarkerSetGuess g = guess_marker_set(copy);
+        EXPECT_EQ(g.placed.size(), take.marker_count());
+        EXPECT_EQ(g.corrections.size(), std::string(scheme.name) == "mirrored" ? 1u : 0u);
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Takes, GuessOnSharedTakes, ::testing::ValuesIn(kTakes));
+
+TEST(MarkerLabels, ReadSideAndPartWhateverTheSpelling) {
+    struct Case {
+        const char* label;
+        char side;
+        MarkerPart part;
+    };
+    const Case cases[] = {{"Subject:LASI", 'L', MarkerPart::asis},     {"r.ASIS_study", 'R', MarkerPart::asis},
+                          {"WaistLFront", 'L', MarkerPart::asis},      {"L.Wrist.Med", 'L', MarkerPart::wrist_ulnar},
+                          {"Top.Head", 0, MarkerPart::head_top},       {"LeftShoulder", 'L', MarkerPart::shoulder},
+                          {"leftshoulder", 'L', MarkerPart::shoulder}, {"R_Shoulder", 'R', MarkerPart::shoulder},
+                          {"LFSH", 'L', MarkerPart::shoulder_front},   {"RBSH", 'R', MarkerPart::shoulder_back},
+                          {"LIEL", 'L', MarkerPart::elbow_medial},     {"ROEL", 'R', MarkerPart::elbow_lateral},
+                          {"LEPI", 'L', MarkerPart::elbow_lateral},    {"LIWR", 'L', MarkerPart::wrist_ulnar},
+                          {"ROWR", 'R', MarkerPart::wrist_radial},     {"LRSTY", 'L', MarkerPart::wrist_radial},
+                          {"RUSTY", 'R', MarkerPart::wrist_ulnar},     {"LHEL", 'L', MarkerPart::heel},
+                          {"rhee", 'R', MarkerPart::heel},             {"LMT1", 'L', MarkerPart::mt1},
+                          {"r_5meta_study", 'R', MarkerPart::mt5},     {"LFWT", 'L', MarkerPart::asis},
+                          {"RBWT", 'R', MarkerPart::psis},             {"LFHD", 'L', MarkerPart::head_front},
+                          {"RBHD", 'R', MarkerPart::head_back},        {"C7", 0, MarkerPart::c7},
+                          {"V.Sacral", 0, MarkerPart::sacrum},         {"LTH3", 'L', MarkerPart::thigh},
+                          {"L_ACR", 'L', MarkerPart::shoulder},        {"LAJC", 0, MarkerPart::none}};
+    for (const auto& c : cases) {
+        const LabelReading r = read_marker_label(c.label);
+        EXPECT_EQ(r.side, c.side) << c.label;
+        EXPECT_EQ(marker_part_name(r.part), std::string(marker_part_name(c.part))) << c.label;
+    }
+}
+
+// A 53-marker full-body set as two labs use it, made from the CMU take: front and back shoulder
+// markers 4 cm either side of SHO along the thorax's C7 -> CLAV axis (their midpoint is SHO),
+// outer/inner elbow markers 3 cm either side of ELB along the wrist bar, wrists OWR/IWR (WRA/WRB
+// renamed), ASIS/PSIS for the waist markers, TIB for SHN, HEL heels, MT1 mirrored from MT5 about the toe
+// marker, medial knee and ankle markers 9 and 7 cm from the lateral ones across the shank's
+// plane, a second thigh marker 5 cm down the thigh. None of its labels is cmu41's for the
+// shoulders, elbows, wrists, waist or heels.
+MarkerTake fifty_three_markers(const MarkerTake& cmu) {
+    const std::size_t frames = cmu.frame_count();
+    struct Def {
+        std::string name;
+        std::function<std::optional<Eigen::Vector3d>(std::size_t)> at;
+    };
+    auto p = [&](const char* n) {
+        const int m = cmu.find(n);
+        return [&cmu, m](std::size_t f) -> std::optional<Eigen::Vector3d> {
+            if (m < 0 || !cmu.visible(f, std::size_t(m))) return std::nullopt;
+            return Eigen::Vector3d(cmu.at(f, std::size_t(m)));
+        };
+    };
+    std::vector<Def> defs;
+    auto copy = [&](const std::string& name, const char* from) { defs.push_back({name, p(from)}); };
+    for (const char* n : {"LFHD", "RFHD", "LBHD", "RBHD", "C7", "T10", "CLAV", "STRN", "LUPA", "RUPA", "LFRM", "RFRM",
+                          "LFIN", "RFIN", "LTHI", "RTHI", "LKNE", "RKNE", "LANK", "RANK", "LTOE", "RTOE", "LMT5", "RMT5"})
+        copy(n, n);
+    copy("RBAK", "RBAC");
+    for (const char* s : {"L", "R"}) {
+        const std::string S = s;
+        auto sho = p((S + "SHO").c_str()), c7 = p("C7"), clav = p("CLAV");
+        for (double sign : {1.0, -1.0})
+            defs.push_back({S + (sign > 0 ? "FSH" : "BSH"), [=](std::size_t f) -> std::optional<Eigen::Vector3d> {
+                                const auto a = sho(f), b = c7(f), c = clav(f);
+                                if (!a || !b || !c) return std::nullopt;
+                                return *a + sign * 0.04 * (*c - *b).normalized();
+                            }});
+        auto elb = p((S + "ELB").c_str()), wra = p((S + "WRA").c_str()), wrb = p((S + "WRB").c_str());
+        for (double sign : {1.0, -1.0})
+            defs.push_back({S + (sign > 0 ? "OEL" : "IEL"), [=](std::size_t f) -> std::optional<Eigen::Vector3d> {
+                                const auto a = elb(f), b = wra(f), c = wrb(f);
+                                if (!a || !b || !c) return std::nullopt;
+                                return *a + sign * 0.03 * (*b - *c).normalized();
+                            }});
+        copy(S + "OWR", (S + "WRA").c_str());
+        copy(S + "IWR", (S + "WRB").c_str());
+        copy(S + "ASI", (S + "FWT").c_str());
+        copy(S + "PSI", (S + "BWT").c_str());
+        copy(S + "HEL", (S + "HEE").c_str());
+        copy(S + "TIB", (S + "SHN").c_str());
+        auto toe = p((S + "TOE").c_str()), mt5 = p((S + "MT5").c_str());
+        defs.push_back({S + "MT1", [=](std::size_t f) -> std::optional<Eigen::Vector3d> {
+                            const auto a = toe(f), b = mt5(f);
+                            if (!a || !b) return std::nullopt;
+                            return 2.0 * *a - *b;
+                        }});
+        auto kne = p((S + "KNE").c_str()), shn = p((S + "SHN").c_str()), ank = p((S + "ANK").c_str());
+        auto across = [=](std::size_t f, double d, bool at_knee) -> std::optional<Eigen::Vector3d> {
+            const auto k = kne(f), s2 = shn(f), a = ank(f);
+            if (!k || !s2 || !a) return std::nullopt;
+            const Eigen::Vector3d n = (*s2 - *k).cross(*a - *k).normalized();
+            return (at_knee ? *k : *a) + d * n;
+        };
+        defs.push_back({S + "MKNE", [=](std::size_t f) { return across(f, 0.09, true); }});
+        defs.push_back({S + "MMAL", [=](std::size_t f) { return across(f, 0.07, false); }});
+        auto thi = p((S + "THI").c_str());
+        defs.push_back({S + "TH2", [=](std::size_t f) -> std::optional<Eigen::Vector3d> {
+                            const auto t = thi(f), k = kne(f);
+                            if (!t || !k) return std::nullopt;
+                            return *t + 0.05 * (*k - *t).normalized();
+                        }});
+    }
+    std::vector<std::string> names;
+    for (const auto& d : defs) names.push_back(d.name);
+    MarkerTake out(names, cmu.rate_hz(), frames);
+    out.provenance = cmu.provenance;
+    for (std::size_t f = 0; f < frames; ++f)
+        for (std::size_t m = 0; m < defs.size(); ++m)
+            if (const auto v = defs[m].at(f)) out.at(f, m) = *v;
+    return out;
+}
+
+TEST(FiftyThreeMarkers, TheGuessRetargetsAsTheBuiltInProfileDoes) {
+    MIMIC_REQUIRE_FILE(path, test::data_file("mocap/cmu_02_05.c3d"));
+    const MarkerTake set53 = fifty_three_markers(read_marker_file(path));
+    ASSERT_EQ(set53.marker_count(), 53u);
+    const std::string dir = test::temp_dir("markerset_guess_53");
+    const std::string take = dir + "/lab53.c3d";
+    write_c3d(set53, take);
+    const std::string cli = quoted(test::cli_path());
+
+    // The guess places every label and builds every element.
+    std::string out;
+    ASSERT_EQ(test::run_command(cli + " markerset guess " + quoted(take) + " -o " + quoted(dir + "/lab53.json"), &out), 0)
+        << out;
+    EXPECT_NE(out.find("placed     53 of 53 labels"), std::string::npos) << out;
+    EXPECT_NE(out.find("left_elbow      LOEL LIEL  |  LOEL  |  LIEL"), std::string::npos) << out;
+    EXPECT_NE(out.find("shoulder_left   LFSH LBSH"), std::string::npos) << out;
+    EXPECT_NE(out.find("left_toe        LTOE  |  LMT1 LMT5"), std::string::npos) << out;
+    EXPECT_NE(out.find("result     the profile builds all 15 HN elements"), std::string::npos) << out;
+
+    ASSERT_EQ(test::run_command(cli + " hn " + quoted(take) + " --markerset " + quoted(dir + "/lab53.json") + " -o " +
+                                    quoted(dir + "/hn.csv"),
+                                &out),
+              0)
+        << out;
+    ASSERT_EQ(test::run_command(cli + " retarget " + quoted(take) + " --robot hrp2 --markerset " +
+                                    quoted(dir + "/lab53.json") + " -o " + quoted(dir + "/guessed"),
+                                &out),
+              0)
+        << out;
+    ASSERT_EQ(test::run_command(cli + " retarget " + quoted(path) + " --robot hrp2 -o " + quoted(dir + "/builtin"), &out), 0)
+        << out;
+    const auto guessed = nlohmann::json::parse(test::slurp(dir + "/guessed/metrics.json"))["rms"];
+    const auto builtin = nlohmann::json::parse(test::slurp(dir + "/builtin/metrics.json"))["rms"];
+    auto total = [](const nlohmann::json& rms, const char* key) { return rms[key]["total"].get<double>(); };
+    auto reachable = [](const nlohmann::json& rms, const char* key) { return rms[key]["reachable"]["total"].get<double>(); };
+    // Measured, guessed / built-in (RMS): CoM 0.34 / 0.32 mm, head 2.6 / 1.9 mm, wrists where the
+    // arm reaches 11.0 / 16.0 and 23.5 / 22.6 mm (right wrist overall 58.0 / 50.2 mm: its 328
+    // frames beyond the arm), head 52.8 / 52.6 deg, chest 11.8 / 12.7 deg, waist 18.8 / 19.8 deg.
+    // They differ through the feet: MT1 joins the foot point and the toe is TOE alone (MT5 and MT1
+    // cancel), so the floor frame moves by a few millimetres.
+    EXPECT_NEAR(total(guessed, "com_xy_m"), total(builtin, "com_xy_m"), 0.5e-3);
+    EXPECT_NEAR(total(guessed, "head_position_m"), total(builtin, "head_position_m"), 2e-3);
+    for (const char* key : {"left_wrist_position_m", "right_wrist_position_m"}) {
+        SCOPED_TRACE(key);
+        EXPECT_NEAR(reachable(guessed, key), reachable(builtin, key), 6e-3);
+        EXPECT_NEAR(total(guessed, key), total(builtin, key), 10e-3);
+    }
+    for (const char* key : {"head_orientation_deg", "chest_orientation_deg", "waist_orientation_deg"}) {
+        SCOPED_TRACE(key);
+        EXPECT_NEAR(total(guessed, key), total(builtin, key), 1.5);
+    }
+
+    // Without --markerset the built-in sets do not build it and the guess is used, said so.
+    ASSERT_EQ(test::run_command(cli + " hn " + quoted(take) + " -o " + quoted(dir + "/hn_auto.csv"), &out), 0) << out;
+    EXPECT_NE(out.find("marker set guessed from the labels"), std::string::npos) << out;
+    EXPECT_EQ(test::slurp(dir + "/hn_auto.csv"), test::slurp(dir + "/hn.csv"));
+}
