@@ -97,7 +97,11 @@ SegmentReport segment_report(const MarkerTake& take, const std::string& marker_s
         groups.push_back(s.markers);
         r.names.push_back(s.name);
     }
-    r.rigidity = capture::segment_rigidity(take, capture::resolve_segment_groups(take, groups), 3);
+    const capture::ResolvedSegmentGroups resolved = capture::resolve_segment_groups(take, groups);
+    r.rigidity = capture::segment_rigidity(take, resolved, 3);
+    // segment_rigidity numbers the groups as resolved; the names are the profile's, which may
+    // hold groups the take has fewer than two markers of.
+    for (auto& segment : r.rigidity) segment.group = resolved.source[segment.group];
     if (r.rigidity.empty()) r.note = "no segment of " + profile.name + " has three markers measured together";
     return r;
 }

@@ -92,7 +92,7 @@ TEST(CentroidFrameBridge, FollowsAMarkerStillRelativeToTheMatesCentre) {
 
 TEST(CentroidFrameBridge, CarriesTheRigidFillWhereTheMatesFrameTurnsWrong) {
     const MarkerTake truth = wobbling_plate();
-    const ResolvedSegmentGroups groups{{{kMarker, kA, kB, kC}}, {}};
+    const ResolvedSegmentGroups groups{{{kMarker, kA, kB, kC}}, {0}, {}};
     RigidSegmentFillOptions with;
     with.mates_from_any_marker = false;  // the plate's three markers are the mates
     RigidSegmentFillOptions without = with;

@@ -389,3 +389,40 @@ TEST(FiftyThreeMarkers, TheGuessRetargetsAsTheBuiltInProfileDoes) {
     EXPECT_NE(out.find("marker set guessed from the labels"), std::string::npos) << out;
     EXPECT_EQ(test::slurp(dir + "/hn_auto.csv"), test::slurp(dir + "/hn.csv"));
 }
+
+// mimic inspect named the rigidity groups by their position among the groups the take has two
+// markers of, not among the profile's: with cmu41 on the 53-marker set (no SHO, ELB, WRA/WRB,
+// FWT/BWT, HEE, SHN) the groups were printed under the names of others (the case:
+// "left_forearm LKNE LSHN LANK").
+TEST(FiftyThreeMarkers, InspectNamesEachSegmentAfterItsOwnMarkers) {
+    MIMIC_REQUIRE_FILE(path, test::data_file("mocap/cmu_02_05.c3d"));
+    const std::string dir = test::temp_dir("markerset_inspect");
+    const std::string take = dir + "/lab53.c3d";
+    MarkerTake set53 = fifty_three_markers(read_marker_file(path));
+    write_c3d(set53, take);
+    std::string out;
+    ASSERT_EQ(test::run_command(quoted(test::cli_path()) + " inspect --json --markerset cmu41 " + quoted(take) +
+                                    " 2>/dev/null",
+                                &out),
+              0)
+        << out;
+    const MarkerSetProfile cmu41 = find_marker_set("cmu41");
+    const auto groups = nlohmann::json::parse(out)["segments"]["groups"];
+    ASSERT_FALSE(groups.empty());
+    std::set<std::string> seen;
+    for (const auto& g : groups) {
+        const std::string name = g["name"];
+        seen.insert(name);
+        const SegmentDef* def = nullptr;
+        for (const auto& s : cmu41.segments)
+            if (s.name == name) def = &s;
+        ASSERT_NE(def, nullptr) << name;
+        for (const auto& m : g["markers"])
+            EXPECT_TRUE(std::find(def->markers.begin(), def->markers.end(), m["name"].get<std::string>()) != def->markers.end())
+                << name << " printed with " << m["name"];
+    }
+    EXPECT_TRUE(seen.count("left_foot")) << out;  // LANK LTOE LMT5 (its LHEE is LHEL here)
+    ASSERT_EQ(test::run_command(quoted(test::cli_path()) + " inspect --markerset cmu41 " + quoted(take), &out), 0) << out;
+    EXPECT_EQ(out.find("left_forearm"), std::string::npos) << out;  // the take has one of its markers only (LFRM)
+    EXPECT_NE(out.find("  left_foot "), std::string::npos) << out;
+}

@@ -392,7 +392,8 @@ const char* fill_quality_name(const RigidSegmentFillOptions& options) {
 
 ResolvedSegmentGroups resolve_segment_groups(const MarkerTake& take, const SegmentGroups& groups) {
     ResolvedSegmentGroups out;
-    for (const auto& names : groups) {
+    for (std::size_t g = 0; g < groups.size(); ++g) {
+        const auto& names = groups[g];
         std::vector<std::size_t> group;
         for (const auto& name : names) {
             const int i = take.find(name);
@@ -404,7 +405,10 @@ ResolvedSegmentGroups resolve_segment_groups(const MarkerTake& take, const Segme
             }
             group.push_back(std::size_t(i));
         }
-        if (group.size() >= 2) out.groups.push_back(std::move(group));
+        if (group.size() >= 2) {
+            out.groups.push_back(std::move(group));
+            out.source.push_back(g);
+        }
     }
     return out;
 }

@@ -127,6 +127,9 @@ const char* fill_quality_name(const RigidSegmentFillOptions& options);
 // Segment groups as marker indices into one take.
 struct ResolvedSegmentGroups {
     std::vector<std::vector<std::size_t>> groups;
+    // Per group, its index in the SegmentGroups given: groups with fewer than two markers in the
+    // take are left out, so a group's position here is not its position there.
+    std::vector<std::size_t> source;
     std::vector<std::string> unknown_markers;  // group names absent from the take
 };
 ResolvedSegmentGroups resolve_segment_groups(const MarkerTake& take, const SegmentGroups& groups);

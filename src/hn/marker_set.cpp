@@ -265,8 +265,11 @@ std::string MarkerSetGaps::describe() const {
     for (const HnElement e : elements) elems += (elems.empty() ? "" : ", ") + std::string(hn_element_name(e));
     std::string lms;
     for (const auto& l : landmarks) lms += (lms.empty() ? "" : "; ") + l;
-    return std::to_string(elements.size()) + " of " + std::to_string(kHnElementCount) + " HN elements cannot be built (" +
-           elems + "): landmarks not found: " + lms;
+    const std::string which = elements.size() == kHnElementCount
+                                  ? "none of the " + std::to_string(kHnElementCount) + " HN elements can be built"
+                                  : std::to_string(elements.size()) + " of " + std::to_string(kHnElementCount) +
+                                        " HN elements cannot be built (" + elems + ")";
+    return which + ": landmarks not found: " + lms;
 }
 
 MarkerSetGaps marker_set_gaps(const MarkerSetProfile& profile, const std::vector<std::string>& labels) {
