@@ -4,6 +4,7 @@
 // MT1/MT5) made from the CMU take retargets through its guessed profile as the built-in cmu41
 // profile does on the original.
 #include <cctype>
+#include <filesystem>
 #include <cmath>
 #include <functional>
 #include <map>
@@ -425,4 +426,63 @@ TEST(FiftyThreeMarkers, InspectNamesEachSegmentAfterItsOwnMarkers) {
     ASSERT_EQ(test::run_command(quoted(test::cli_path()) + " inspect --markerset cmu41 " + quoted(take), &out), 0) << out;
     EXPECT_EQ(out.find("left_forearm"), std::string::npos) << out;  // the take has one of its markers only (LFRM)
     EXPECT_NE(out.find("  left_foot "), std::string::npos) << out;
+}
+
+TEST(StrictProfiles, AnUnknownKeyIsAnErrorNamingIt) {
+    auto message = [](const std::string& text) {
+        try {
+            parse_marker_set(text, "lab.json");
+        } catch (const FormatError& e) {
+            return std::string(e.what());
+        }
+        return std::string("no error");
+    };
+    const std::string landmarks = R"("landmarks": {"a": [["A"]]})";
+    EXPECT_NE(message(R"({"name": "x", "segmnets": {}, )" + landmarks + "}").find("lab.json: key 'segmnets': unknown key"),
+              std::string::npos);
+    EXPECT_NE(message(R"({"name": "x", )" + landmarks + R"(, "elements": {"com": {"position": "a", "orthogonal": true}}})")
+                  .find("key 'elements.com.orthogonal': unknown key"),
+              std::string::npos);
+    EXPECT_NE(message(R"({"name": "x", )" + landmarks + R"(, "elements": {"com": {"position": "a", "ground_position": "a"}}})")
+                  .find("key 'elements.com': expected one rule kind"),
+              std::string::npos);
+    EXPECT_NE(message(R"({"name": "x", )" + landmarks + R"(, "elements": {"com": {"position": "a", "ground": true}}})")
+                  .find("orthogonal_to and ground only with a direction"),
+              std::string::npos);
+    // Comments pass: "notes" and any "*_notes" (the built-in sets use segments_notes, placement_notes).
+    const MarkerSetGuess g = [] {
+        MarkerTake t({"LFHD"}, 100.0, 1);
+        return guess_marker_set(t);
+    }();
+    auto j = nlohmann::json::parse(g.profile_json);
+    j["notes"] = "ours";
+    j["segments_notes"] = "why";
+    EXPECT_NO_THROW(parse_marker_set(j.dump(), "lab.json"));
+    EXPECT_EQ(builtin_marker_sets().size(), 3u);  // and the built-in sets are strict-clean
+}
+
+TEST(MarkerSetRefusal, NamesEachMissingLandmarkOnceAndPointsToTheGuess) {
+    MIMIC_REQUIRE_FILE(path, test::data_file("mocap/opensim_subject01_walk1.trc"));
+    const std::string cli = quoted(test::cli_path());
+    const std::string dir = test::temp_dir("markerset_refusal");
+    std::string out;
+    // A profile that fits nothing of the take: 2047 characters before, every landmark once now.
+    ASSERT_EQ(test::run_command(cli + " hn " + quoted(path) + " --markerset cmu41 -o " + quoted(dir + "/hn.csv"), &out), 2);
+    EXPECT_LT(out.size(), 1200u) << out;
+    for (const char* l : {"head_centre (", "left_wrist (", "left_heel ("}) {
+        const auto first = out.find(l);
+        EXPECT_NE(first, std::string::npos) << l;
+        EXPECT_EQ(out.find(l, first + 1), std::string::npos) << l << " named twice: " << out;
+    }
+    EXPECT_NE(out.find("none of the 15 HN elements can be built"), std::string::npos) << out;
+    EXPECT_NE(out.find("mimic markerset guess"), std::string::npos) << out;
+    EXPECT_NE(out.find("docs/hn-model.md"), std::string::npos) << out;
+
+    // No built-in set and no guess builds the model: what the guess lacks, in a few lines.
+    MIMIC_REQUIRE_FILE(legs, test::data_file("mocap/opensim_blanks_for_missing.trc"));
+    ASSERT_EQ(test::run_command(cli + " hn " + quoted(legs) + " -o " + quoted(dir + "/hn.csv"), &out), 2);
+    EXPECT_LT(out.size(), 1000u) << out;
+    EXPECT_NE(out.find("guessed from the labels, 9 of 15 HN elements cannot be built"), std::string::npos) << out;
+    EXPECT_NE(out.find("shoulder_left (no marker like LSHO)"), std::string::npos) << out;
+    EXPECT_FALSE(std::filesystem::exists(dir + "/hn.csv"));
 }
