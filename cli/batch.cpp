@@ -53,7 +53,7 @@ std::string self_collision_totals(const batch::BatchJob& job, const std::vector<
 
 struct BatchArgs {
     std::vector<std::string> inputs;
-    std::string output, job = "retarget", robot, map, stack, marker_set, shard;
+    std::string output, job = "retarget", robot, map, stack, marker_set, subject, shard;
     unsigned jobs = 0;
     bool resume = false, quiet = false, overwrite = false;
     CleaningArgs cleaning;
@@ -79,6 +79,7 @@ const std::vector<JobEntry>& job_entries() {
              if (a.robot.empty()) throw std::invalid_argument("--do retarget needs --robot (hrp2 or a URDF file)");
              retarget::RetargetOptions options;
              options.human.marker_set = a.marker_set;
+             options.human.subject = a.subject;
              apply_batch_cleaning(a, options.human.cleaning);
              auto setup = std::make_shared<const retarget::RobotSetup>(retarget::load_robot_setup(a.robot, a.map, a.stack));
              return batch::make_retarget_job(std::move(setup), options);
@@ -86,13 +87,14 @@ const std::vector<JobEntry>& job_entries() {
         {"hn", [](const BatchArgs& a) {
              HumanOptions options;
              options.marker_set = a.marker_set;
+             options.subject = a.subject;
              apply_batch_cleaning(a, options.cleaning);
              if (!a.robot.empty()) options.calibration.target_height_m = batch::robot_height_for_hn(a.robot);
              return batch::make_hn_job(options);
          }},
         {"clean", [](const BatchArgs& a) {
-             if (!a.robot.empty() || !a.marker_set.empty())
-                 throw std::invalid_argument("--do clean writes the cleaned takes in their own frame: no --robot or --markerset");
+             if (!a.robot.empty() || !a.marker_set.empty() || !a.subject.empty())
+                 throw std::invalid_argument("--do clean writes the cleaned takes in their own frame: no --robot, --markerset or --subject");
              capture::CleaningOptions options;
              apply_batch_cleaning(a, options);
              return batch::make_clean_job(options);
@@ -175,7 +177,9 @@ void add_batch_command(CLI::App& app) {
                     "its height");
     cmd->add_option("--map", a->map, "retarget: robot map JSON (default: built-in, or guessed from the URDF)");
     cmd->add_option("--stack", a->stack, "retarget: task stack, built-in feet_fixed (the default), head_first, thesis_8_levels or character, or a JSON file");
-    cmd->add_option("--markerset", a->marker_set, "marker set for every take: " + kMarkerSetHelp + "; default: chosen per take");
+    cmd->add_option("--markerset", a->marker_set, "marker set for every take: " + kMarkerSetHelp +
+                                                      "; default: a markerset.json beside the take, else chosen per take");
+    cmd->add_option("--subject", a->subject, kSubjectHelp + "; a markerset.NAME.json beside the take is then used first");
     cmd->add_option("-j,--jobs", a->jobs, "worker threads (default: the machine's hardware threads)")
         ->check(CLI::Range(1u, 4096u));
     cmd->add_option("--shard", a->shard, "I/N: do only takes k with k mod N == I (0-based; for job arrays)");

@@ -25,6 +25,11 @@ inline const std::string kMarkerSetHelp =
     "\"Marker-set profiles\"; samples/markersets/cmu41.json is one; 'mimic markerset guess TAKE -o FILE' writes "
     "one from a take's labels)";
 
+// --subject's help, the same on every command that reads markers.
+inline const std::string kSubjectHelp =
+    "the subject to use in a take of several (labels prefixed NAME:, as Vicon writes them; mimic inspect lists "
+    "them)";
+
 // Thrown by a command that finished but must exit with a status other than 0 (batch: 3 when some
 // takes failed); main returns `status` without printing anything.
 struct ExitStatus {

@@ -20,7 +20,7 @@ namespace mimic::cli {
 void add_hn_command(CLI::App& app) {
     auto* cmd = app.add_subcommand("hn", "Compute the Humanoid Normalized model of a marker or skeleton take");
     struct Args {
-        std::string file, output, marker_set;
+        std::string file, output, marker_set, subject;
         double height = 0.0;
         CleaningArgs cleaning;
     };
@@ -29,6 +29,7 @@ void add_hn_command(CLI::App& app) {
     cmd->add_option("-o,--output", a->output, "output file: .csv or .json")->required();
     cmd->add_option("--markerset", a->marker_set,
                     "marker set: " + kMarkerSetHelp + "; default: chosen from the labels");
+    cmd->add_option("--subject", a->subject, kSubjectHelp);
     cmd->add_option("--height", a->height, "scale positions to this height in metres (e.g. 1.539 for HRP-2); "
                                            "default: the performer's own size")
         ->check(CLI::Range(0.0, 5.0));
@@ -40,7 +41,8 @@ void add_hn_command(CLI::App& app) {
         if (!json && !csv) throw FormatError(a->output, "output must end in .csv or .json");
         HumanTake human;
         if (detect_capture_kind(a->file) == CaptureKind::skeleton) {
-            if (!a->marker_set.empty()) throw FormatError(a->file, "--markerset is for marker takes; this is a skeleton take");
+            if (!a->marker_set.empty() || !a->subject.empty())
+                throw FormatError(a->file, "--markerset and --subject are for marker takes; this is a skeleton take");
             if (a->cleaning.given(*cmd))
                 throw FormatError(a->file, "the cleaning options are for marker takes; a skeleton take's joint centres "
                                            "have no gaps and no marker noise to clean");
@@ -50,6 +52,7 @@ void add_hn_command(CLI::App& app) {
         } else {
             HumanOptions options;
             options.marker_set = a->marker_set;
+            options.subject = a->subject;
             options.calibration.target_height_m = a->height;
             apply_cleaning_args(a->cleaning, options.cleaning);
             human = build_human_take(read_marker_file(a->file), options);

@@ -1,10 +1,10 @@
-// mimic inspect FILE [--json] [--markerset NAME|FILE]: what a capture file holds: format,
+// mimic inspect FILE [--json] [--markerset NAME|FILE] [--subject NAME]: what a capture file holds: format,
 // processor, rate, frames, duration, units; every marker with its missing fraction, longest gap,
 // the samples the file itself says were filled (C3D residual 0) and its mean residual; computed
 // points apart; how
 // far each marker strays from its segment's rigid body (the segments of the marker set matched
 // from the labels, or of --markerset: a loose or sliding marker, a poor mate for the rigid fill);
-// for a skeleton take, its joint tree.
+// for a skeleton take, its joint tree. The subjects of a take of several performers are listed.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -23,6 +23,7 @@
 #include "formats/skeleton_reader.hpp"
 #include "src/capture/segment_rigidity.hpp"
 #include "src/hn/marker_set.hpp"
+#include "src/hn/take_subjects.hpp"
 
 namespace mimic::cli {
 
@@ -152,6 +153,7 @@ nlohmann::json marker_take_json(const MarkerTake& take, const SegmentReport& seg
     j["first_frame"] = take.first_frame;
     j["duration_s"] = take.duration_s();
     if (!take.subject.empty()) j["subject"] = take.subject;
+    j["subjects"] = take_subjects(take);
     nlohmann::json markers = nlohmann::json::array();
     for (std::size_t m = 0; m < take.marker_count(); ++m) {
         const MarkerGapStats s = gap_stats(take, m);
@@ -196,6 +198,11 @@ void print_marker_take(const MarkerTake& take, const SegmentReport& segments, st
     out.unsetf(std::ios::floatfield);
     out << "units      " << p.source_units << " (x" << p.to_metres << " to metres)\n";
     if (!take.subject.empty()) out << "subject    " << take.subject << "\n";
+    if (const auto subjects = take_subjects(take); subjects.size() > 1) {
+        out << "subjects   " << subjects.size() << ":";
+        for (const auto& s : subjects) out << " " << s;
+        out << " (labels prefixed NAME:; pick one with --subject NAME)\n";
+    }
     out << "markers    " << take.marker_count() << "\n";
     const bool residuals = take.has_residuals();
     out << "  " << std::left << std::setw(24) << "name" << std::setw(10) << "missing" << std::setw(14) << "longest gap"
@@ -271,12 +278,14 @@ void add_inspect_command(CLI::App& app) {
     auto json = std::make_shared<bool>(false);
     cmd->add_option("FILE", *file, "capture file: C3D, TRC, or a skeleton take (BVH, FBX)")->required();
     auto marker_set = std::make_shared<std::string>();
+    auto subject = std::make_shared<std::string>();
+    cmd->add_option("--subject", *subject, "inspect this subject's markers only: " + kSubjectHelp);
     cmd->add_flag("--json", *json, "print one JSON object instead of text");
     cmd->add_option("--markerset", *marker_set,
                     "marker set whose segments are checked for rigidity: " + kMarkerSetHelp +
                     "; default: the one the labels match");
     cmd->footer("Example: mimic inspect take.c3d --json > take.json");
-    cmd->callback([file, json, marker_set] {
+    cmd->callback([file, json, marker_set, subject] {
         // Build the whole answer before printing anything, so an error leaves no partial output.
         std::ostringstream out;
         if (detect_capture_kind(*file) == CaptureKind::skeleton) {
@@ -284,7 +293,8 @@ void add_inspect_command(CLI::App& app) {
             if (*json) out << skeleton_take_json(take).dump(2) << "\n";
             else print_skeleton_take(take, out);
         } else {
-            const MarkerTake take = read_marker_file(*file);
+            MarkerTake take = read_marker_file(*file);
+            if (!subject->empty()) take = select_subject(std::move(take), *subject);
             const SegmentReport segments = segment_report(take, *marker_set);
             if (*json) out << marker_take_json(take, segments).dump(2) << "\n";
             else print_marker_take(take, segments, out);

@@ -86,6 +86,7 @@ void add_retarget_command(CLI::App& app) {
         ->required();
     cmd->add_flag("--overwrite", a->overwrite, "replace the output folder even when it holds files mimic did not write");
     cmd->add_option("--markerset", a->options.human.marker_set, "marker set: " + kMarkerSetHelp + "; default: chosen from the labels");
+    cmd->add_option("--subject", a->options.human.subject, kSubjectHelp);
     cmd->add_option("--alpha", a->options.com.alpha, "CoM anticipation alpha, double support (thesis: 0.12)")
         ->check(CLI::Range(0.0, 10.0));
     cmd->add_option("--beta", a->options.com.beta, "CoM anticipation beta in s, single support (thesis: 0.01)")

@@ -7,6 +7,7 @@
 
 #include "formats/capture_file.hpp"
 #include "formats/format_error.hpp"
+#include "src/batch/folder_profile.hpp"
 #include "src/hn/hn_io.hpp"
 #include "src/robot/robot_map.hpp"
 
@@ -28,14 +29,15 @@ BatchJob make_hn_job(const HumanOptions& options) {
     char height[64];
     std::snprintf(height, sizeof height, "%.6g m", options.calibration.target_height_m);
     job.config = std::string("height ") + (options.calibration.target_height_m > 0 ? height : "of the performer") +
-                 ", marker set " + (options.marker_set.empty() ? "chosen per take" : options.marker_set) + ", " +
+                 ", marker set " + (options.marker_set.empty() ? "chosen per take (markerset.json beside it first)" : options.marker_set) +
+                 (options.subject.empty() ? "" : ", subject " + options.subject) + ", " +
                  capture::describe_cleaning(options.cleaning);
     job.columns = {"marker_set", "marker_set_match", "performer_height_m", "scale"};
     job.accepts = [](const std::filesystem::path& f) { return has_marker_extension(f.string()); };
     job.run = [options](const std::string& input, const std::filesystem::path& folder) {
         MarkerTake take = read_marker_file(input);
         const std::string warnings = joined_warnings(take);
-        const HumanTake human = build_human_take(std::move(take), options);
+        const HumanTake human = build_human_take(std::move(take), options_for_take(options, input));
         write_hn_csv(human.hn, human.markers.rate_hz(), (folder / "hn.csv").string());
         write_hn_json(human.hn, human.markers.rate_hz(), (folder / "hn.json").string(), human.notes);
         TakeOutcome o;

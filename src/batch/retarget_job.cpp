@@ -4,6 +4,7 @@
 #include <utility>
 
 #include "formats/capture_file.hpp"
+#include "src/batch/folder_profile.hpp"
 
 namespace mimic::batch {
 
@@ -34,7 +35,8 @@ BatchJob make_retarget_job(std::shared_ptr<const retarget::RobotSetup> setup, co
     std::snprintf(alpha_beta, sizeof alpha_beta, ", alpha %.6g, beta %.6g, iterations %d", options.com.alpha,
                   options.com.beta, options.ik.max_iterations);
     job.config = "robot " + setup->robot + " (" + setup->map_origin + "), stack " + setup->stack.name +
-                 ", marker set " + (options.human.marker_set.empty() ? "chosen per take" : options.human.marker_set) +
+                 ", marker set " + (options.human.marker_set.empty() ? "chosen per take (markerset.json beside it first)" : options.human.marker_set) +
+                 (options.human.subject.empty() ? "" : ", subject " + options.human.subject) +
                  alpha_beta + ", " + capture::describe_cleaning(options.human.cleaning);
     job.columns = {"head_rms_m",         "com_rms_m",         "left_wrist_rms_m", "right_wrist_rms_m",
                    "chest_rms_deg",      "waist_rms_deg",     "head_rms_deg",     "joint_position_violations",
@@ -42,7 +44,9 @@ BatchJob make_retarget_job(std::shared_ptr<const retarget::RobotSetup> setup, co
                    "feet_fixed_suitable", "feet_fixed_issues"};
     job.accepts = [](const std::filesystem::path& f) { return has_marker_extension(f.string()); };
     job.run = [setup, options](const std::string& input, const std::filesystem::path& folder) {
-        const retarget::RetargetSummary s = retarget::retarget_take(input, *setup, options, folder);
+        retarget::RetargetOptions take_options = options;
+        take_options.human = options_for_take(options.human, input);
+        const retarget::RetargetSummary s = retarget::retarget_take(input, *setup, take_options, folder);
         const eval::RetargetMetrics& m = s.metrics;
         TakeOutcome o;
         o.frames = std::size_t(s.frames);

@@ -5,6 +5,7 @@
 
 #include "formats/format_error.hpp"
 #include "src/hn/markerset_guess.hpp"
+#include "src/hn/take_subjects.hpp"
 
 namespace mimic {
 
@@ -37,7 +38,9 @@ std::string no_fitting_marker_set_message(const MarkerTake& take, const MarkerSe
 
 HumanTake build_human_take(MarkerTake take, const HumanOptions& options) {
     const std::string file = take.provenance.file;
+    take = select_subject(std::move(take), options.subject);
     HumanTake h;
+    if (!options.subject.empty()) h.notes.push_back("subject " + options.subject);
     MarkerSetProfile profile;
     if (options.profile || !options.marker_set.empty()) {
         profile = options.profile ? *options.profile : find_marker_set(options.marker_set);

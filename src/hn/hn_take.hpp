@@ -22,6 +22,7 @@ namespace mimic {
 using CleaningOptions = capture::CleaningOptions;
 
 struct HumanOptions {
+    std::string subject;             // the subject of a take of several (labels "NAME:..."; take_subjects.hpp)
     std::string marker_set;          // built-in name or profile file; empty: chosen from the labels
     std::optional<MarkerSetProfile> profile;  // a profile already loaded; wins over marker_set
     CleaningOptions cleaning;
