@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <cmath>
 #include <functional>
+#include <fstream>
 #include <map>
 #include <set>
 
@@ -485,4 +486,82 @@ TEST(MarkerSetRefusal, NamesEachMissingLandmarkOnceAndPointsToTheGuess) {
     EXPECT_NE(out.find("guessed from the labels, 9 of 15 HN elements cannot be built"), std::string::npos) << out;
     EXPECT_NE(out.find("shoulder_left (no marker like LSHO)"), std::string::npos) << out;
     EXPECT_FALSE(std::filesystem::exists(dir + "/hn.csv"));
+}
+
+namespace {
+
+// Two performers in one C3D, as Vicon writes them: every label prefixed by its subject.
+MarkerTake two_subjects(const MarkerTake& take, const Eigen::Vector3d& anna_offset) {
+    std::vector<std::string> names;
+    for (const char* s : {"Anna:", "Ben:"})
+        for (const auto& n : take.names()) names.push_back(s + n);
+    MarkerTake out(names, take.rate_hz(), take.frame_count());
+    out.provenance = take.provenance;
+    const std::size_t n = take.marker_count();
+    for (std::size_t f = 0; f < take.frame_count(); ++f)
+        for (std::size_t m = 0; m < n; ++m)
+            if (take.visible(f, m)) {
+                out.at(f, m) = take.at(f, m) + anna_offset;
+                out.at(f, n + m) = take.at(f, m);
+            }
+    return out;
+}
+
+}  // namespace
+
+TEST(TwoSubjects, InspectListsThemAndSubjectPicksOne) {
+    MIMIC_REQUIRE_FILE(path, test::data_file("mocap/pig_static_trial.c3d"));
+    const MarkerTake take = read_marker_file(path);
+    const std::string dir = test::temp_dir("markerset_subjects");
+    write_c3d(two_subjects(take, Eigen::Vector3d(2.0, 0.5, 0.0)), dir + "/pair.c3d");
+    MarkerTake ben = relabelled(take, [](const std::string& s) { return s; });
+    write_c3d(ben, dir + "/ben.c3d");
+    const std::string cli = quoted(test::cli_path());
+    std::string out;
+
+    ASSERT_EQ(test::run_command(cli + " inspect --json " + quoted(dir + "/pair.c3d") + " 2>/dev/null", &out), 0) << out;
+    EXPECT_EQ(nlohmann::json::parse(out)["subjects"], nlohmann::json::array({"Anna", "Ben"}));
+    ASSERT_EQ(test::run_command(cli + " inspect " + quoted(dir + "/pair.c3d"), &out), 0) << out;
+    EXPECT_NE(out.find("subjects   2: Anna Ben (labels prefixed NAME:; pick one with --subject NAME)"), std::string::npos) << out;
+
+    ASSERT_EQ(test::run_command(cli + " hn " + quoted(dir + "/pair.c3d") + " -o " + quoted(dir + "/x.csv"), &out), 2) << out;
+    EXPECT_NE(out.find("the labels are of 2 subjects (Anna, Ben): choose one with --subject NAME"), std::string::npos) << out;
+    ASSERT_EQ(test::run_command(cli + " hn " + quoted(dir + "/pair.c3d") + " --subject Carl -o " + quoted(dir + "/x.csv"), &out), 2);
+    EXPECT_NE(out.find("--subject Carl: no such subject in the labels (subjects: Anna, Ben)"), std::string::npos) << out;
+
+    // Ben's model from the pair is the model of Ben alone; Anna's is the same performer 2 m away,
+    // and the floor frame puts both at the origin.
+    for (const char* s : {"Ben", "Anna"})
+        ASSERT_EQ(test::run_command(cli + " hn " + quoted(dir + "/pair.c3d") + " --subject " + s + " -o " +
+                                        quoted(dir + "/" + s + ".csv"),
+                                    &out),
+                  0)
+            << out;
+    ASSERT_EQ(test::run_command(cli + " hn " + quoted(dir + "/ben.c3d") + " -o " + quoted(dir + "/alone.csv"), &out), 0) << out;
+    EXPECT_EQ(test::slurp(dir + "/Ben.csv"), test::slurp(dir + "/alone.csv"));
+    EXPECT_FALSE(test::slurp(dir + "/Anna.csv").empty());
+    ASSERT_EQ(test::run_command(cli + " markerset guess " + quoted(dir + "/pair.c3d") + " --subject Anna", &out), 0) << out;
+    EXPECT_NE(out.find("placed     39 of 39 labels"), std::string::npos) << out;
+}
+
+// batch: a markerset.json beside the takes of a folder is their profile.
+TEST(BatchFolderProfile, TakesUseTheProfileBesideThem) {
+    MIMIC_REQUIRE_FILE(path, test::data_file("mocap/cmu_02_05.c3d"));
+    const std::string dir = test::temp_dir("markerset_batch");
+    std::filesystem::create_directories(dir + "/lab");
+    write_c3d(fifty_three_markers(read_marker_file(path)), dir + "/lab/lab53.c3d");
+    auto profile = nlohmann::json::parse(guess_marker_set(read_marker_file(dir + "/lab/lab53.c3d")).profile_json);
+    profile["name"] = "lab53_profile";
+    {
+        std::ofstream f(dir + "/lab/markerset.json");
+        f << profile.dump(2);
+    }
+    std::string out;
+    ASSERT_EQ(test::run_command(quoted(test::cli_path()) + " batch --do hn " + quoted(dir + "/lab") + " -o " +
+                                    quoted(dir + "/out") + " --quiet",
+                                &out),
+              0)
+        << out;
+    const std::string summary = test::slurp(dir + "/out/summary.csv");
+    EXPECT_NE(summary.find(",lab53_profile,1.0000,"), std::string::npos) << summary;
 }
