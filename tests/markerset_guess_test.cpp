@@ -224,7 +224,13 @@ TEST_P(GuessOnSharedTakes, RelabelledCopiesGuessTheSameLandmarks) {
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(Takes, GuessOnSharedTakes, ::testing::ValuesIn(kTakes));
+INSTANTIATE_TEST_SUITE_P(Takes, GuessOnSharedTakes, ::testing::ValuesIn(kTakes),
+                         [](const ::testing::TestParamInfo<TakeCase>& param) {
+                             std::string name = std::filesystem::path(param.param.file).stem().string();
+                             for (auto& c : name)
+                                 if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                             return name;
+                         });
 
 TEST(MarkerLabels, ReadSideAndPartWhateverTheSpelling) {
     struct Case {

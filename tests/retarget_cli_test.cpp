@@ -131,7 +131,8 @@ TEST(RetargetCli, TakeWithoutArmMarkersExits2AndLeavesNoFolder) {
     std::string text;
     EXPECT_EQ(run_command(quoted(cli_path()) + " retarget " + quoted(take) + " --robot hrp2 -o " + quoted(out.string()), &text), 2);
     EXPECT_NE(text.find("opensim_blanks_for_missing.trc: "), std::string::npos) << text;
-    EXPECT_NE(text.find("left_hand needs left_wrist"), std::string::npos) << text;
+    EXPECT_NE(text.find("cannot be built (head_position, head_forward, chest_normal, left_hand,"), std::string::npos) << text;
+    EXPECT_NE(text.find("left_wrist (no marker like LWRA LWRB)"), std::string::npos) << text;
     EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1) << text;
     EXPECT_TRUE(fs::is_empty(parent)) << "left something in " << parent;
 }

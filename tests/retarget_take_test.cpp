@@ -278,8 +278,9 @@ TEST(RetargetTake, NoArmMarkersIsRefusedNamingThem) {
     } catch (const FormatError& e) {
         const std::string what = e.what();
         EXPECT_EQ(what.find(take + ": "), 0u) << what;
-        EXPECT_NE(what.find("left_hand needs left_wrist"), std::string::npos) << what;
-        EXPECT_NE(what.find("right_arm_normal needs shoulder_right"), std::string::npos) << what;
+        EXPECT_NE(what.find("left_hand, left_arm_normal, left_forearm, right_hand, right_arm_normal"), std::string::npos) << what;
+        EXPECT_NE(what.find("left_wrist (no marker like LWRA LWRB)"), std::string::npos) << what;
+        EXPECT_NE(what.find("shoulder_right (no marker like RSHO)"), std::string::npos) << what;
     }
     EXPECT_TRUE(fs::is_empty(dir));
 }
