@@ -170,6 +170,15 @@ TEST_P(GuessOnSharedTakes, GuessesTheBuiltInProfilesLandmarks) {
     EXPECT_EQ(g.placed.size(), take.marker_count());
     EXPECT_TRUE(g.unplaced.empty());
     EXPECT_TRUE(g.corrections.empty());
+    // The same HN model, frame by frame and bit for bit.
+    HumanOptions with_guess;
+    with_guess.profile = g.profile;
+    const HumanTake a = build_human_take(take, with_guess), b = build_human_take(take);
+    ASSERT_EQ(a.hn.size(), b.hn.size());
+    for (std::size_t f = 0; f < a.hn.size(); ++f) {
+        ASSERT_EQ(a.hn[f].valid, b.hn[f].valid) << f;
+        for (std::size_t e = 0; e < kHnElementCount; ++e) ASSERT_EQ(a.hn[f].value[e], b.hn[f].value[e]) << f << " " << e;
+    }
     // The rigid groups are the built-in's where it has them.
     for (const auto& seg : builtin.segments) {
         bool found = false;
