@@ -2,8 +2,8 @@
 // a take's labels (src/hn/markerset_guess.hpp). Prints which labels it placed, each landmark's
 // markers, the labels it could not place, the standing-frame checks and the HN elements the
 // profile cannot build; writes the profile for the user to read, edit and pass with --markerset.
-// Exit 0 when the profile builds every HN element, 2 when it does not (the profile is written
-// all the same, with '?' placeholders where markers were not found).
+// Exit 0 when the profile builds every HN element and the checks pass, 2 otherwise (the profile is
+// written all the same, with '?' placeholders where markers were not found).
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -49,6 +49,7 @@ void print_guess(const MarkerSetGuess& g, std::size_t labels, std::ostream& out)
     for (const auto& c : g.corrections) out << "corrected  " << c << "\n";
     if (g.gaps.empty()) out << "result     the profile builds all " << kHnElementCount << " HN elements\n";
     else out << "result     " << g.gaps.describe() << "\n";
+    if (!g.checks_passed) out << "result     a standing-frame check failed (above): read the labels it names\n";
 }
 
 }  // namespace
@@ -87,7 +88,7 @@ void add_markerset_command(CLI::App& app) {
             out << "written    " << a->output << " (check it, then --markerset " << a->output << ")\n";
         }
         std::cout << out.str();
-        if (!g.gaps.empty()) throw ExitStatus{2};
+        if (!g.gaps.empty() || !g.checks_passed) throw ExitStatus{2};
     });
 }
 

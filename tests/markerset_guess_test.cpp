@@ -233,6 +233,20 @@ TEST_P(GuessOnSharedTakes, RelabelledCopiesGuessTheSameLandmarks) {
     }
 }
 
+TEST(GuessChecks, HeadMarkersAtTheFeetFailTheStandingFrameCheck) {
+    MIMIC_REQUIRE_FILE(path, test::data_file("mocap/pig_static_trial.c3d"));
+    // The labels of the front head markers and the toes exchanged: a head marker sits at the floor.
+    const MarkerTake take = relabelled(read_marker_file(path), [](const std::string& s) {
+        return s == "LFHD" ? std::string("LTOE") : s == "LTOE" ? std::string("LFHD") : s;
+    });
+    const MarkerSetGuess g = guess_marker_set(take);
+    EXPECT_FALSE(g.checks_passed);
+    bool named = false;
+    for (const auto& c : g.checks)
+        named = named || (c.find("FAILED: head on top: head markers LFHD") == 0 && c.find("are not above LTOE") != std::string::npos);
+    EXPECT_TRUE(named) << testing::PrintToString(g.checks);
+}
+
 INSTANTIATE_TEST_SUITE_P(Takes, GuessOnSharedTakes, ::testing::ValuesIn(kTakes),
                          [](const ::testing::TestParamInfo<TakeCase>& param) {
                              std::string name = std::filesystem::path(param.param.file).stem().string();
@@ -261,7 +275,19 @@ TEST(MarkerLabels, ReadSideAndPartWhateverTheSpelling) {
                           {"RBWT", 'R', MarkerPart::psis},             {"LFHD", 'L', MarkerPart::head_front},
                           {"RBHD", 'R', MarkerPart::head_back},        {"C7", 0, MarkerPart::c7},
                           {"V.Sacral", 0, MarkerPart::sacrum},         {"LTH3", 'L', MarkerPart::thigh},
-                          {"L_ACR", 'L', MarkerPart::shoulder},        {"LAJC", 0, MarkerPart::none}};
+                          {"L_ACR", 'L', MarkerPart::shoulder},        {"LAJC", 0, MarkerPart::none},
+                          // OpenCap's video markers
+                          {"r_calc_study", 'R', MarkerPart::heel},     {"L_lwrist_study", 'L', MarkerPart::wrist_radial},
+                          {"r_mwrist_study", 'R', MarkerPart::wrist_ulnar}, {"r_melbow_study", 'R', MarkerPart::elbow_medial},
+                          {"L_sh2_study", 'L', MarkerPart::shank},     {"r_thigh1_study", 'R', MarkerPart::thigh},
+                          {"C7_study", 0, MarkerPart::c7},             {"L.PSIS_study", 'L', MarkerPart::psis},
+                          // Qualisys' sports and animation templates
+                          {"HeadL", 'L', MarkerPart::head_side},       {"HeadTop", 0, MarkerPart::head_top},
+                          {"HeadFront", 0, MarkerPart::head_front_middle}, {"SpineTop", 0, MarkerPart::c7},
+                          {"Chest", 0, MarkerPart::sternum},           {"LShoulderBack", 'L', MarkerPart::shoulder_back},
+                          {"RElbowOut", 'R', MarkerPart::elbow_lateral}, {"LWristIn", 'L', MarkerPart::wrist_ulnar},
+                          {"WaistRBack", 'R', MarkerPart::psis},       {"LForefootIn", 'L', MarkerPart::mt1},
+                          {"RHeelBack", 'R', MarkerPart::heel},        {"LKneeOut", 'L', MarkerPart::knee_lateral}};
     for (const auto& c : cases) {
         const LabelReading r = read_marker_label(c.label);
         EXPECT_EQ(r.side, c.side) << c.label;

@@ -105,7 +105,7 @@ constexpr Pattern kPatterns[] = {
     {"lfc", P::knee_lateral, P::none}, {"lknee", P::knee_lateral, P::none}, {"mfc", P::knee_medial, P::none},
     {"kneein", P::knee_medial, P::none}, {"kneemed", P::knee_medial, P::none}, {"mknee", P::knee_medial, P::none},
     {"mkne", P::knee_medial, P::none}, {"kne2", P::knee_medial, P::none},
-    {"tib", P::shank, P::none}, {"shn", P::shank, P::none}, {"shank", P::shank, P::none},
+    {"tib", P::shank, P::none}, {"shn", P::shank, P::none}, {"sh", P::shank, P::none}, {"shank", P::shank, P::none},
     {"shin", P::shank, P::none}, {"shankupper", P::shank, P::none}, {"shankfront", P::shank, P::none},
     {"shankrear", P::shank, P::none}, {"tb", P::shank, P::none}, {"ank", P::ankle_lateral, P::none},
     {"ankle", P::ankle_lateral, P::none}, {"ankleout", P::ankle_lateral, P::none},
