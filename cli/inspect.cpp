@@ -22,6 +22,7 @@
 #include "formats/format_error.hpp"
 #include "formats/skeleton_reader.hpp"
 #include "src/capture/segment_rigidity.hpp"
+#include "src/hn/hn_take.hpp"
 #include "src/hn/marker_set.hpp"
 #include "src/hn/take_subjects.hpp"
 
@@ -63,8 +64,8 @@ double mean_residual(const MarkerTake& take, std::size_t m) {
     return n ? sum / double(n) : std::numeric_limits<double>::quiet_NaN();
 }
 
-// The take's segments, from --markerset or the built-in marker set its labels match best (at least
-// half of its markers, as `mimic hn` asks), and how rigid each is (capture/segment_rigidity.hpp).
+// The take's segments, from --markerset or the marker set `mimic hn` would choose
+// (choose_marker_set), and how rigid each is (capture/segment_rigidity.hpp).
 struct SegmentReport {
     std::string marker_set;  // empty: none
     std::string note;        // why there is no report, or how the marker set was chosen
@@ -78,15 +79,20 @@ SegmentReport segment_report(const MarkerTake& take, const std::string& marker_s
     if (!marker_set.empty()) {
         profile = find_marker_set(marker_set);
         r.note = "as asked";
+    } else if (take_subjects(take).size() > 1) {
+        r.note = "the labels are of several subjects: --subject NAME checks one subject's segments";
+        return r;
     } else {
-        const auto best = best_fitting_marker_set(take.names(), builtin_marker_sets());
-        if (!best) {
-            r.note = "no built-in marker set fits the labels; 'mimic markerset guess' writes a profile from them, "
-                     "then --markerset FILE";
+        // The set `hn` would use, by the same rule.
+        try {
+            MarkerSetChoice choice = choose_marker_set(take);
+            profile = std::move(choice.profile);
+            r.note = choice.guessed ? "guessed from the labels, as mimic markerset guess does" : "chosen from the labels";
+        } catch (const FormatError&) {
+            r.note = "no built-in marker set fits the labels and no guess from them builds the HN model; "
+                     "'mimic markerset guess' shows what it lacks";
             return r;
         }
-        profile = *best->profile;
-        r.note = "chosen from the labels";
     }
     r.marker_set = profile.name;
     if (profile.segments.empty()) {

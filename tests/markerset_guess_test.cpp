@@ -468,6 +468,12 @@ TEST(FiftyThreeMarkers, InspectNamesEachSegmentAfterItsOwnMarkers) {
     ASSERT_EQ(test::run_command(quoted(test::cli_path()) + " inspect --markerset cmu41 " + quoted(take), &out), 0) << out;
     EXPECT_EQ(out.find("left_forearm"), std::string::npos) << out;  // the take has one of its markers only (LFRM)
     EXPECT_NE(out.find("  left_foot "), std::string::npos) << out;
+    // Without --markerset, the set hn would use: the guess, and its segments.
+    ASSERT_EQ(test::run_command(quoted(test::cli_path()) + " inspect " + quoted(take), &out), 0) << out;
+    EXPECT_NE(out.find("segments   marker set guessed (guessed from the labels, as mimic markerset guess does)"),
+              std::string::npos)
+        << out;
+    EXPECT_NE(out.find("  left_forearm "), std::string::npos) << out;  // LOEL LIEL LFRM LOWR LIWR
 }
 
 TEST(StrictProfiles, AnUnknownKeyIsAnErrorNamingIt) {
@@ -564,6 +570,9 @@ TEST(TwoSubjects, InspectListsThemAndSubjectPicksOne) {
     EXPECT_EQ(nlohmann::json::parse(out)["subjects"], nlohmann::json::array({"Anna", "Ben"}));
     ASSERT_EQ(test::run_command(cli + " inspect " + quoted(dir + "/pair.c3d"), &out), 0) << out;
     EXPECT_NE(out.find("subjects   2: Anna Ben (labels prefixed NAME:; pick one with --subject NAME)"), std::string::npos) << out;
+    EXPECT_NE(out.find("segments   the labels are of several subjects"), std::string::npos) << out;
+    ASSERT_EQ(test::run_command(cli + " inspect --subject Ben " + quoted(dir + "/pair.c3d"), &out), 0) << out;
+    EXPECT_NE(out.find("segments   marker set plug_in_gait (chosen from the labels)"), std::string::npos) << out;
 
     ASSERT_EQ(test::run_command(cli + " hn " + quoted(dir + "/pair.c3d") + " -o " + quoted(dir + "/x.csv"), &out), 2) << out;
     EXPECT_NE(out.find("the labels are of 2 subjects (Anna, Ben): choose one with --subject NAME"), std::string::npos) << out;

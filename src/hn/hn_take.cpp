@@ -36,6 +36,37 @@ std::string no_fitting_marker_set_message(const MarkerTake& take, const MarkerSe
     return msg + ". " + kMarkerSetAdvice;
 }
 
+MarkerSetChoice choose_marker_set(const MarkerTake& take) {
+    MarkerSetChoice c;
+    const auto best = best_fitting_marker_set(take.names(), builtin_marker_sets());
+    if (best && marker_set_gaps(*best->profile, take.names()).empty()) {
+        c.profile = *best->profile;
+        c.match = best->score();
+        std::string note = "marker set " + c.profile.name + " chosen from the labels: " + std::to_string(best->found) +
+                           " of " + std::to_string(best->total) + " markers";
+        if (!best->missing.empty()) {
+            note += " (missing:";
+            for (const auto& m : best->missing) note += " " + m;
+            note += ")";
+        }
+        c.notes.push_back(note);
+        return c;
+    }
+    // No built-in set builds the model from these labels: a guess from them does when it passes
+    // its standing-frame checks; otherwise the refusal says what is missing.
+    const std::string& file = take.provenance.file;
+    MarkerSetGuess guess = guess_marker_set(take);
+    if (!guess.gaps.empty() || !guess.checks_passed) throw FormatError(file, no_fitting_marker_set_message(take, guess));
+    c.profile = std::move(guess.profile);
+    c.match = 1.0;
+    c.guessed = true;
+    c.notes.push_back("marker set guessed from the labels (no built-in set fits them): " + std::to_string(guess.placed.size()) +
+                      " of " + std::to_string(take.marker_count()) + " labels placed; 'mimic markerset guess " + file +
+                      " -o lab.json' writes it to check");
+    for (const auto& n : guess.corrections) c.notes.push_back("marker set guess: " + n);
+    return c;
+}
+
 HumanTake build_human_take(MarkerTake take, const HumanOptions& options) {
     const std::string file = take.provenance.file;
     take = select_subject(std::move(take), options.subject);
@@ -48,30 +79,10 @@ HumanTake build_human_take(MarkerTake take, const HumanOptions& options) {
         h.marker_set_match = ranked.front().score();
         h.notes.push_back("marker set " + profile.name + " (as asked): " + percent(h.marker_set_match) + " of its markers present");
     } else {
-        const auto best = best_fitting_marker_set(take.names(), builtin_marker_sets());
-        if (best && marker_set_gaps(*best->profile, take.names()).empty()) {
-            profile = *best->profile;
-            h.marker_set_match = best->score();
-            std::string note = "marker set " + profile.name + " chosen from the labels: " + std::to_string(best->found) +
-                               " of " + std::to_string(best->total) + " markers";
-            if (!best->missing.empty()) {
-                note += " (missing:";
-                for (const auto& m : best->missing) note += " " + m;
-                note += ")";
-            }
-            h.notes.push_back(note);
-        } else {
-            // No built-in set builds the model from these labels: a guess from them does when it
-            // passes its standing-frame checks; otherwise the refusal says what is missing.
-            const MarkerSetGuess guess = guess_marker_set(take);
-            if (!guess.gaps.empty() || !guess.checks_passed) throw FormatError(file, no_fitting_marker_set_message(take, guess));
-            profile = guess.profile;
-            h.marker_set_match = 1.0;
-            h.notes.push_back("marker set guessed from the labels (no built-in set fits them): " +
-                              std::to_string(guess.placed.size()) + " of " + std::to_string(take.marker_count()) +
-                              " labels placed; 'mimic markerset guess " + file + " -o lab.json' writes it to check");
-            for (const auto& c : guess.corrections) h.notes.push_back("marker set guess: " + c);
-        }
+        MarkerSetChoice choice = choose_marker_set(take);
+        profile = std::move(choice.profile);
+        h.marker_set_match = choice.match;
+        for (auto& n : choice.notes) h.notes.push_back(std::move(n));
     }
     h.marker_set = resolve_marker_set(profile, take.names(), file);
     for (const auto& n : h.marker_set.notes) h.notes.push_back(n);

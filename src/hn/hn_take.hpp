@@ -45,10 +45,21 @@ struct HumanTake {
 // landmark named once).
 std::string no_fitting_marker_set_message(const MarkerTake& take, const MarkerSetGuess& guess);
 
-// The marker set: options.profile or options.marker_set when given; else the built-in set the
-// labels fit (kMarkerSetMinMatch) when it builds every HN element; else the guess from the labels
-// when it does and passes its standing-frame checks (said in the notes). Throws FormatError naming
-// the take's file when none does (no_fitting_marker_set_message), or the calibration fails.
+// The marker set of a take when none is asked for, the one rule of `hn`, `retarget`, `batch` and
+// `inspect`: the built-in set the labels fit (kMarkerSetMinMatch) when it builds every HN
+// element; else the guess from the labels when it does and passes its standing-frame checks.
+// Throws FormatError(file, no_fitting_marker_set_message(...)) when neither does.
+struct MarkerSetChoice {
+    MarkerSetProfile profile;
+    double match = 0.0;              // share of the profile's markers present (1 for a guess)
+    bool guessed = false;
+    std::vector<std::string> notes;  // how it was chosen
+};
+MarkerSetChoice choose_marker_set(const MarkerTake& take);
+
+// The marker set: options.profile or options.marker_set when given, else choose_marker_set (said
+// in the notes). Throws FormatError naming the take's file when no marker set builds the model,
+// or the calibration fails.
 HumanTake build_human_take(MarkerTake take, const HumanOptions& options = {});
 
 }  // namespace mimic
