@@ -420,7 +420,9 @@ private:
         double highest_else = -1e300;
         std::string which;
         for (const auto& g : out_.placed) {
-            if (g.part <= P::head_back_middle) continue;  // the head's own parts come first in MarkerPart
+            // The head's own parts come first in MarkerPart; the arms may be raised (the wrists'
+            // own check says so).
+            if (g.part <= P::head_back_middle || (g.part >= P::upper_arm && g.part <= P::hand)) continue;
             if (auto p = position(g.label, f); p && p->dot(up_) > highest_else) highest_else = p->dot(up_), which = g.label;
         }
         std::string low;
