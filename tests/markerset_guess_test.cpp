@@ -615,3 +615,54 @@ TEST(BatchFolderProfile, TakesUseTheProfileBesideThem) {
     const std::string summary = test::slurp(dir + "/out/summary.csv");
     EXPECT_NE(summary.find(",lab53_profile,1.0000,"), std::string::npos) << summary;
 }
+
+// Qualisys' animation head: HeadFront, HeadL, HeadR and HeadTop instead of a four-marker band
+// (made from Plug-in Gait's: the front pair's midpoint, each side pair's midpoint, the band's
+// centre 10 cm up), the other labels in Qualisys' style. No built-in set fits; the guess builds the
+// head's forward from the side markers' midpoint to HeadFront, across HeadR -> HeadL. Made this way
+// the side markers' midpoint is the band's centre, on the back-to-front line, so the direction is
+// the built-in profile's exactly: what is tested is that the guess finds this rule.
+TEST(QualisysHead, TheGuessBuildsTheHeadFromFrontSideAndTopMarkers) {
+    MIMIC_REQUIRE_FILE(path, test::data_file("mocap/pig_static_trial.c3d"));
+    const MarkerTake pig = read_marker_file(path);
+    std::vector<std::string> names;
+    for (const auto& n : pig.names())
+        if (n.find("HD") == std::string::npos) names.push_back(qualisys_style(n));
+    for (const char* n : {"HeadFront", "HeadL", "HeadR", "HeadTop"}) names.push_back(n);
+    MarkerTake q(names, pig.rate_hz(), pig.frame_count());
+    q.provenance = pig.provenance;
+    const int lf = pig.find("LFHD"), rf = pig.find("RFHD"), lb = pig.find("LBHD"), rb = pig.find("RBHD");
+    for (std::size_t f = 0; f < pig.frame_count(); ++f) {
+        std::size_t k = 0;
+        for (std::size_t m = 0; m < pig.marker_count(); ++m)
+            if (pig.names()[m].find("HD") == std::string::npos) {
+                if (pig.visible(f, m)) q.at(f, k) = pig.at(f, m);
+                ++k;
+            }
+        const auto at = [&](int m) { return Eigen::Vector3d(pig.at(f, std::size_t(m))); };
+        if (!(pig.visible(f, std::size_t(lf)) && pig.visible(f, std::size_t(rf)) && pig.visible(f, std::size_t(lb)) &&
+              pig.visible(f, std::size_t(rb))))
+            continue;
+        q.at(f, k) = 0.5 * (at(lf) + at(rf));
+        q.at(f, k + 1) = 0.5 * (at(lf) + at(lb));
+        q.at(f, k + 2) = 0.5 * (at(rf) + at(rb));
+        q.at(f, k + 3) = 0.25 * (at(lf) + at(rf) + at(lb) + at(rb)) + Eigen::Vector3d(0, 0, 0.10);
+    }
+    const MarkerSetGuess g = guess_marker_set(q);
+    ASSERT_TRUE(g.gaps.empty()) << g.gaps.describe();
+    EXPECT_TRUE(g.checks_passed) << testing::PrintToString(g.checks);
+    EXPECT_EQ(g.profile.head_top_offset_m, 0.0);  // a top-of-head marker: the height is its own
+    const HumanTake guessed = build_human_take(q), builtin = build_human_take(pig);
+    EXPECT_NE(guessed.notes[0].find("marker set guessed from the labels"), std::string::npos) << guessed.notes[0];
+    ASSERT_EQ(guessed.hn.size(), builtin.hn.size());
+    double sum = 0.0;
+    std::size_t n = 0;
+    for (std::size_t f = 0; f < guessed.hn.size(); ++f) {
+        if (!guessed.hn[f].is_valid(HnElement::head_forward) || !builtin.hn[f].is_valid(HnElement::head_forward)) continue;
+        const Eigen::Vector3d a = guessed.hn[f][HnElement::head_forward], b = builtin.hn[f][HnElement::head_forward];
+        const double deg = std::atan2(a.cross(b).norm(), a.dot(b)) * 180.0 / M_PI;
+        sum += deg * deg, ++n;
+    }
+    ASSERT_GT(n, guessed.hn.size() / 2);
+    EXPECT_LT(std::sqrt(sum / double(n)), 1e-3);  // measured: below 1e-4 deg on all 498 frames
+}
