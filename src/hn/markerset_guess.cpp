@@ -29,11 +29,6 @@ struct PartTable {
         const auto it = labels.find({p, side});
         return it == labels.end() ? none : it->second;
     }
-    // The one label of a single-marker part, or "" (a second one is left out by the caller).
-    std::string one(P p, char side = 0) const {
-        const Labels& l = of(p, side);
-        return l.empty() ? std::string() : l.front();
-    }
 };
 
 Labels join(std::initializer_list<Labels> parts) {
