@@ -288,6 +288,9 @@ TEST(MarkerLabels, ReadSideAndPartWhateverTheSpelling) {
                           {"RElbowOut", 'R', MarkerPart::elbow_lateral}, {"LWristIn", 'L', MarkerPart::wrist_ulnar},
                           {"WaistRBack", 'R', MarkerPart::psis},       {"LForefootIn", 'L', MarkerPart::mt1},
                           {"RHeelBack", 'R', MarkerPart::heel},        {"LKneeOut", 'L', MarkerPart::knee_lateral}};
+    // Labels that are no marker name at all read as nothing, without a fault.
+    for (const char* odd : {"", ":", "L", "R_", "Subject:", "____", "L1", "123", "Left", "a:b:c", "LR"})
+        EXPECT_EQ(read_marker_label(odd).part, MarkerPart::none) << odd;
     for (const auto& c : cases) {
         const LabelReading r = read_marker_label(c.label);
         EXPECT_EQ(r.side, c.side) << c.label;
