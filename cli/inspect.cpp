@@ -1,4 +1,4 @@
-// mimic inspect FILE [--json] [--markerset NAME|FILE]: what a capture file holds: format,
+// mimic inspect FILE [--json] [--markerset NAME|FILE] [--subject NAME]: what a capture file holds: format,
 // processor, rate, frames, duration, units; every marker with its missing fraction, longest gap,
 // the samples the file itself says were filled (C3D residual 0) and its mean residual; computed
 // points apart; how
@@ -6,7 +6,8 @@
 // from the labels, or of --markerset: a loose or sliding marker, a poor mate for the rigid fill);
 // for a skeleton take, its joint tree. The physically impossible samples (non-finite, outside the
 // take's capture volume, faster than a body moves; src/capture/sample_check.hpp) are counted per
-// marker and listed by frame: cleaning treats them as missing.
+// marker and listed by frame: cleaning treats them as missing. The subjects of a take of several
+// performers are listed.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -25,7 +26,9 @@
 #include "formats/skeleton_reader.hpp"
 #include "src/capture/sample_check.hpp"
 #include "src/capture/segment_rigidity.hpp"
+#include "src/hn/hn_take.hpp"
 #include "src/hn/marker_set.hpp"
+#include "src/hn/take_subjects.hpp"
 
 namespace mimic::cli {
 
@@ -65,8 +68,8 @@ double mean_residual(const MarkerTake& take, std::size_t m) {
     return n ? sum / double(n) : std::numeric_limits<double>::quiet_NaN();
 }
 
-// The take's segments, from --markerset or the built-in marker set its labels match best (at least
-// half of its markers, as `mimic hn` asks), and how rigid each is (capture/segment_rigidity.hpp).
+// The take's segments, from --markerset or the marker set `mimic hn` would choose
+// (choose_marker_set), and how rigid each is (capture/segment_rigidity.hpp).
 struct SegmentReport {
     std::string marker_set;  // empty: none
     std::string note;        // why there is no report, or how the marker set was chosen
@@ -80,14 +83,20 @@ SegmentReport segment_report(const MarkerTake& take, const std::string& marker_s
     if (!marker_set.empty()) {
         profile = find_marker_set(marker_set);
         r.note = "as asked";
+    } else if (take_subjects(take).size() > 1) {
+        r.note = "the labels are of several subjects: --subject NAME checks one subject's segments";
+        return r;
     } else {
-        const auto ranked = rank_marker_sets(take.names(), builtin_marker_sets());
-        if (ranked.empty() || ranked.front().score() < 0.5) {
-            r.note = "no built-in marker set matches the labels; give one with --markerset FILE";
+        // The set `hn` would use, by the same rule.
+        try {
+            MarkerSetChoice choice = choose_marker_set(take);
+            profile = std::move(choice.profile);
+            r.note = choice.guessed ? "guessed from the labels, as mimic markerset guess does" : "chosen from the labels";
+        } catch (const FormatError&) {
+            r.note = "no built-in marker set fits the labels and no guess from them builds the HN model; "
+                     "'mimic markerset guess' shows what it lacks";
             return r;
         }
-        profile = *ranked.front().profile;
-        r.note = "chosen from the labels";
     }
     r.marker_set = profile.name;
     if (profile.segments.empty()) {
@@ -99,7 +108,11 @@ SegmentReport segment_report(const MarkerTake& take, const std::string& marker_s
         groups.push_back(s.markers);
         r.names.push_back(s.name);
     }
-    r.rigidity = capture::segment_rigidity(take, capture::resolve_segment_groups(take, groups), 3);
+    const capture::ResolvedSegmentGroups resolved = capture::resolve_segment_groups(take, groups);
+    r.rigidity = capture::segment_rigidity(take, resolved, 3);
+    // segment_rigidity numbers the groups as resolved; the names are the profile's, which may
+    // hold groups the take has fewer than two markers of.
+    for (auto& segment : r.rigidity) segment.group = resolved.source[segment.group];
     if (r.rigidity.empty()) r.note = "no segment of " + profile.name + " has three markers measured together";
     return r;
 }
@@ -153,6 +166,7 @@ nlohmann::json marker_take_json(const MarkerTake& take, const SegmentReport& seg
     j["first_frame"] = take.first_frame;
     j["duration_s"] = take.duration_s();
     if (!take.subject.empty()) j["subject"] = take.subject;
+    j["subjects"] = take_subjects(take);
     nlohmann::json markers = nlohmann::json::array();
     for (std::size_t m = 0; m < take.marker_count(); ++m) {
         const MarkerGapStats s = gap_stats(take, m);
@@ -208,6 +222,11 @@ void print_marker_take(const MarkerTake& take, const SegmentReport& segments, co
     out.unsetf(std::ios::floatfield);
     out << "units      " << p.source_units << " (x" << p.to_metres << " to metres)\n";
     if (!take.subject.empty()) out << "subject    " << take.subject << "\n";
+    if (const auto subjects = take_subjects(take); subjects.size() > 1) {
+        out << "subjects   " << subjects.size() << ":";
+        for (const auto& s : subjects) out << " " << s;
+        out << " (labels prefixed NAME:; pick one with --subject NAME)\n";
+    }
     out << "markers    " << take.marker_count() << "\n";
     const bool residuals = take.has_residuals();
     out << "  " << std::left << std::setw(24) << "name" << std::setw(10) << "missing" << std::setw(14) << "longest gap"
@@ -291,12 +310,14 @@ void add_inspect_command(CLI::App& app) {
     auto json = std::make_shared<bool>(false);
     cmd->add_option("FILE", *file, "capture file: C3D, TRC, or a skeleton take (BVH, FBX)")->required();
     auto marker_set = std::make_shared<std::string>();
+    auto subject = std::make_shared<std::string>();
+    cmd->add_option("--subject", *subject, "inspect this subject's markers only: " + kSubjectHelp);
     cmd->add_flag("--json", *json, "print one JSON object instead of text");
     cmd->add_option("--markerset", *marker_set,
                     "marker set whose segments are checked for rigidity: " + kMarkerSetHelp +
                     "; default: the one the labels match");
     cmd->footer("Example: mimic inspect take.c3d --json > take.json");
-    cmd->callback([file, json, marker_set] {
+    cmd->callback([file, json, marker_set, subject] {
         // Build the whole answer before printing anything, so an error leaves no partial output.
         std::ostringstream out;
         if (detect_capture_kind(*file) == CaptureKind::skeleton) {
@@ -304,7 +325,8 @@ void add_inspect_command(CLI::App& app) {
             if (*json) out << skeleton_take_json(take).dump(2) << "\n";
             else print_skeleton_take(take, out);
         } else {
-            const MarkerTake take = read_marker_file(*file);
+            MarkerTake take = read_marker_file(*file);
+            if (!subject->empty()) take = select_subject(std::move(take), *subject);
             const capture::SampleCheck check = capture::check_samples(take);
             // Rigidity as cleaning will see the take: without the impossible samples.
             MarkerTake possible = take;

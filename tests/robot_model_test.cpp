@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "formats/format_error.hpp"
+#include "formats/text_file.hpp"
 #include "src/robot/configuration.hpp"
 #include "src/robot/urdf_joint_order.hpp"
 #include "tests/test_support.hpp"
@@ -20,12 +21,7 @@ namespace {
 const char* kG1 = "robots/unitree_g1/g1_29dof_rev_1_0.urdf";
 const char* kH1 = "robots/unitree_h1/h1_description/urdf/h1.urdf";
 
-std::string read_text(const std::string& path) {
-    std::ifstream in(path);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
+std::string read_text(const std::string& path) { return mimic::read_text_file(path); }
 
 // Sum of every <mass value="..."/> in the URDF text (outside comments). A plain scan: g++ 12's
 // std::regex trips -Wmaybe-uninitialized in the sanitizer build.

@@ -4,6 +4,8 @@
 #include <sstream>
 
 #include "formats/format_error.hpp"
+#include "src/hn/markerset_guess.hpp"
+#include "src/hn/take_subjects.hpp"
 
 namespace mimic {
 
@@ -35,8 +37,58 @@ std::string unmeasured_note(const MarkerSetMatch& match) {
 
 }  // namespace
 
+std::string no_fitting_marker_set_message(const MarkerTake& take, const MarkerSetGuess& guess,
+                                          const MeasuredLabels& measured) {
+    const auto ranked = rank_marker_sets(take.names(), builtin_marker_sets(), measured);
+    std::string msg = "no built-in marker set builds the HN model from the labels (share of each set's markers: ";
+    for (std::size_t i = 0; i < ranked.size(); ++i)
+        msg += (i ? ", " : "") + ranked[i].profile->name + " " + percent(ranked[i].score());
+    msg += ")";
+    if (!guess.gaps.empty()) {
+        msg += "; guessed from the labels, " + guess.gaps.describe();
+    } else {
+        std::string failed;
+        for (const auto& c : guess.checks)
+            if (c.compare(0, 8, "FAILED: ") == 0) failed += (failed.empty() ? "" : "; ") + c.substr(8);
+        msg += "; a guess from the labels fails its standing-frame check (" + failed + ")";
+    }
+    return msg + ". " + kMarkerSetAdvice;
+}
+
+MarkerSetChoice choose_marker_set(const MarkerTake& take, const MeasuredLabels& measured) {
+    MarkerSetChoice c;
+    const auto best = best_fitting_marker_set(take.names(), builtin_marker_sets(), measured);
+    if (best && marker_set_gaps(*best->profile, take.names(), measured).empty()) {
+        c.profile = *best->profile;
+        c.match = best->score();
+        std::string note = "marker set " + c.profile.name + " chosen from the labels: " + std::to_string(best->found) +
+                           " of " + std::to_string(best->total) + " markers";
+        if (!best->missing.empty()) {
+            note += " (missing:";
+            for (const auto& m : best->missing) note += " " + m;
+            note += unmeasured_note(*best) + ")";
+        }
+        c.notes.push_back(note);
+        return c;
+    }
+    // No built-in set builds the model from these labels: a guess from them does when it passes
+    // its standing-frame checks; otherwise the refusal says what is missing.
+    const std::string& file = take.provenance.file;
+    MarkerSetGuess guess = guess_marker_set(take);
+    if (!guess.gaps.empty() || !guess.checks_passed) throw FormatError(file, no_fitting_marker_set_message(take, guess, measured));
+    c.profile = std::move(guess.profile);
+    c.match = 1.0;
+    c.guessed = true;
+    c.notes.push_back("marker set guessed from the labels (no built-in set fits them): " + std::to_string(guess.placed.size()) +
+                      " of " + std::to_string(take.marker_count()) + " labels placed; 'mimic markerset guess " + file +
+                      " -o lab.json' writes it to check");
+    for (const auto& n : guess.corrections) c.notes.push_back("marker set guess: " + n);
+    return c;
+}
+
 HumanTake build_human_take(MarkerTake take, const HumanOptions& options) {
     const std::string file = take.provenance.file;
+    take = select_subject(std::move(take), options.subject);
     HumanTake h;
     // The impossible samples, found before the marker set is bound (a label whose every sample is
     // impossible is never measured) and before calibration sees them. With the check off, the
@@ -51,6 +103,7 @@ HumanTake build_human_take(MarkerTake take, const HumanOptions& options) {
                                     " impossible samples in all); the sample check is off (--no-sample-check): "
                                     "turn it on to treat them as missing and fill them");
     const MeasuredLabels measured = measured_labels(take, check);
+    if (!options.subject.empty()) h.notes.push_back("subject " + options.subject);
     MarkerSetProfile profile;
     if (options.profile || !options.marker_set.empty()) {
         profile = options.profile ? *options.profile : find_marker_set(options.marker_set);
@@ -59,32 +112,10 @@ HumanTake build_human_take(MarkerTake take, const HumanOptions& options) {
         h.notes.push_back("marker set " + profile.name + " (as asked): " + percent(h.marker_set_match) +
                           " of its markers present and measured" + unmeasured_note(ranked.front()));
     } else {
-        const auto ranked = rank_marker_sets(take.names(), builtin_marker_sets(), measured);
-        if (ranked.empty() || ranked.front().score() < 0.5) {
-            std::string msg = "no built-in marker set matches the labels (";
-            for (std::size_t i = 0; i < ranked.size(); ++i)
-                msg += (i ? ", " : "") + ranked[i].profile->name + " " + percent(ranked[i].score());
-            msg += "); give one with --markerset FILE";
-            if (!ranked.empty()) {
-                // Say what the closest profile would need, element by element.
-                try {
-                    resolve_marker_set(*ranked.front().profile, take.names(), file, measured);
-                } catch (const FormatError& e) {
-                    msg += ". Closest, " + e.problem();
-                }
-            }
-            throw FormatError(file, msg);
-        }
-        profile = *ranked.front().profile;
-        h.marker_set_match = ranked.front().score();
-        std::string note = "marker set " + profile.name + " chosen from the labels: " + std::to_string(ranked.front().found) +
-                           " of " + std::to_string(ranked.front().total) + " markers";
-        if (!ranked.front().missing.empty()) {
-            note += " (missing:";
-            for (const auto& m : ranked.front().missing) note += " " + m;
-            note += unmeasured_note(ranked.front()) + ")";
-        }
-        h.notes.push_back(note);
+        MarkerSetChoice choice = choose_marker_set(take, measured);
+        profile = std::move(choice.profile);
+        h.marker_set_match = choice.match;
+        for (auto& n : choice.notes) h.notes.push_back(std::move(n));
     }
     h.marker_set = resolve_marker_set(profile, take.names(), file, measured);
     for (const auto& n : h.marker_set.notes) h.notes.push_back(n);

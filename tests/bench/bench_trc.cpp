@@ -10,6 +10,7 @@
 #include <sstream>
 #include <string>
 
+#include "formats/text_file.hpp"
 #include "formats/trc_reader.hpp"
 #include "tests/test_support.hpp"
 
@@ -18,10 +19,7 @@ namespace {
 const std::string& walk_text() {
     static const std::string text = [] {
         const std::string path = mimic::test::data_file("mocap/opensim_subject01_walk1.trc");
-        std::ifstream in(path, std::ios::binary);
-        std::ostringstream s;
-        s << in.rdbuf();
-        return s.str();
+        return mimic::read_text_file(path);
     }();
     return text;
 }
