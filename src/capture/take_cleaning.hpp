@@ -27,9 +27,9 @@ struct CleaningOptions {
     bool rigid_fill = true;          // with fill_gaps only
     // Every gap where three mates are measured, the short ones too: on the study's 0.1 s gaps the
     // pipeline is 1.19 mm with it against 1.57 mm when the smoother takes gaps under 0.2 s (CMU
-    // 02_05), 0.16 against 0.49 mm (Plug-in Gait) (docs/capture-cleaning.md; in session 4, before
-    // the smoothed pose and the edge blends, the smoother won on Plug-in Gait and the segment
-    // started at 0.2 s).
+    // 02_05), 0.16 against 0.49 mm (Plug-in Gait) (docs/capture-cleaning.md). Without the
+    // smoothed pose and the edge blends of rigid_segment_fill.hpp the smoother is the better one on
+    // Plug-in Gait's short gaps.
     // The fast preset (FillQuality, rigid_segment_fill.hpp); rigid_fill_options(accurate) for the
     // most accurate fill (`--fill-quality accurate`).
     RigidSegmentFillOptions rigid = rigid_fill_options(FillQuality::fast);

@@ -256,7 +256,7 @@ ValidationResult validate_character(const std::string& skeleton_take, const Vali
     // branch, src/ik/tasks.hpp), as in the experiment of its chapter 3 that this reproduces. The
     // robot pipeline's angle error (src/retarget/direction_task.hpp) gives, on the proportioned
     // Boxing_Toes (800 frames, ranges + 90 deg), chest / head 0.36 / 0.62 instead of 0.20 / 0.135
-    // (merged tree, session 4); on 01_01 both forms are within the target.
+    // (the merged tree); on 01_01 both forms are within the target.
     retarget_options.ik.cross_product_directions = true;
     retarget_options.ik.limit_wrist_reach = options.limit_wrist_reach;
     HumanOptions& human = retarget_options.human;

@@ -3,7 +3,7 @@
 // Every level computes J x (m x n) and its step Z y (n x r), and the solve ends with J x for
 // each level: 24 products of 2 to 36 rows per solve on the thesis stack. Eigen's general
 // matrix-vector kernel sets up blocking for each call, which at these sizes cost more than the
-// arithmetic (9 % of the solve in perf, session 5). Here: 8, 4 or 2 rows at a time in SIMD
+// arithmetic (9 % of the solve in perf). Here: 8, 4 or 2 rows at a time in SIMD
 // pairs, then a last odd row.
 #include <Eigen/Core>
 

@@ -5,7 +5,7 @@
 // products held in registers: Z's block is read twice and written once. Column operations
 // (w_j += y_cj z_c over whole columns) instead stream every column of Z through memory once per
 // reflector, and at these sizes (n = 36, r <= 24, k <= 6 on the thesis stack) the loads and
-// stores, not the multiplications, set the cost: this was 35 % of the solve (perf, session 5).
+// stores, not the multiplications, set the cost: that form measured 35 % of the solve in perf.
 // Fixed k and B (template) let the compiler keep the accumulators in registers; larger k (the
 // 12-row wrists and the posture of the retarget pipeline) take the column form.
 #include <Eigen/Core>

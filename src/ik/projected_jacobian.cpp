@@ -4,9 +4,9 @@
 // moved columns are gathered once, transposed and padded to an even row count, so that rows
 // (c, c + 1) of J are one SIMD pair; each column b of Z is then read once per pair of columns b
 // with every row's partial sum in registers. The dot-product form it replaces (one reduction per
-// entry of A, 144 of them for a wrist on HRP-2) was 16 % of the solve after the WY update was
-// blocked (perf, session 5). The sum runs in the order of v, then the weight multiplies it, as
-// before, so only the rounding of the additions moved.
+// entry of A, 144 of them for a wrist on HRP-2) measured 16 % of the solve in perf once the WY
+// update was blocked. The sum runs in the order of v and then the weight multiplies it, so the
+// result differs from the dot-product form by the rounding of the additions only.
 #include <Eigen/Core>
 
 #include "src/ik/simd_pair.hpp"

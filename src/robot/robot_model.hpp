@@ -15,8 +15,10 @@
 // Bodies. Actuated 1-DoF joints (revolute, continuous, prismatic) each start a body; fixed joints are
 // merged into their parent body (inertia summed) but every URDF link stays an addressable Frame
 // (hands, soles, IMU, toes). Body 0 is the base; bodies are numbered depth first with children in
-// urdfdom's order (sorted by joint name), so parent[i] < i, and joint j moves body j + 1 with
-// q index 7 + j and v index 6 + j. The same order as kdl_parser's q_nr.
+// the order the file writes their joints (src/robot/urdf_joint_order.hpp), so parent[i] < i, and
+// joint j moves body j + 1 with q index 7 + j and v index 6 + j. A file written depth first
+// (HRP-2's, Unitree's) gets q in its own joint order. kdl_parser numbers its q_nr in urdfdom's
+// order instead (children sorted by name): compare by joint name, not by index.
 #pragma once
 
 #include <string>
