@@ -116,6 +116,31 @@ TEST(UrdfValidity, BrokenCopiesOfTheG1AreRefusedNamingJointAndValues) {
 
 // Several problems at once: the loader names the first and counts the rest; robot inspect lists
 // them all (it said "zero-width range", exit 0, before); retarget and batch write nothing.
+// Joints that do not form a tree are named before urdfdom parses the file (on a cycle it refuses
+// the file but leaks what it built, which the sanitizer build's leak check reports).
+TEST(UrdfValidity, JointsThatDoNotFormATreeAreRefusedNamed) {
+    const std::string hrp2 = slurp(hrp2_path());
+    const char* const joint = "name=\"RLEG_JOINT0\"";
+    const std::string cycle = write_copy("urdf_cycle", "hrp2_cycle.urdf",
+                                         mutate(hrp2, joint, "<parent link=\"WAIST\"/>", "<parent link=\"RLEG_LINK5\"/>"));
+    const std::string cycle_error = load_error(cycle);
+    EXPECT_NE(cycle_error.find(" form a cycle: a URDF is a tree"), std::string::npos) << cycle_error;
+    EXPECT_NE(cycle_error.find("RLEG_JOINT0"), std::string::npos) << cycle_error;
+    EXPECT_NE(cycle_error.find("RLEG_JOINT5"), std::string::npos) << cycle_error;
+    const std::string twice = write_copy("urdf_two_parents", "hrp2_two_parents.urdf",
+                                         mutate(hrp2, "name=\"LLEG_JOINT0\"", "<child link=\"LLEG_LINK0\"/>",
+                                                "<child link=\"RLEG_LINK0\"/>"));
+    EXPECT_EQ(load_error(twice), twice + ": link 'RLEG_LINK0' is the child of two joints, 'RLEG_JOINT0' and "
+                                         "'LLEG_JOINT0': a URDF is a tree");
+    const std::string self = write_copy("urdf_self_joint", "hrp2_self.urdf",
+                                        mutate(hrp2, joint, "<parent link=\"WAIST\"/>", "<parent link=\"RLEG_LINK0\"/>"));
+    EXPECT_EQ(load_error(self), self + ": joint 'RLEG_JOINT0' has link 'RLEG_LINK0' as both its parent and its child");
+    // robot inspect says the same, exit 2.
+    std::string out;
+    EXPECT_EQ(run_command(quoted(cli_path()) + " robot inspect " + quoted(cycle), &out), 2) << out;
+    EXPECT_NE(out.find("mimic: error: " + cycle + ": joints "), std::string::npos) << out;
+}
+
 TEST(UrdfValidity, EveryProblemListedAndNoCommandWritesOutput) {
     const std::string text = slurp(hrp2_path());
     std::string broken = mutate(text, "name=\"RLEG_JOINT3\"", "lower=\"0.000000\" upper=\"2.617994\"",

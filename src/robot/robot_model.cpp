@@ -96,6 +96,7 @@ std::size_t first_invalid_utf8(const std::string& text) {
 ParsedUrdf parse_urdf(const std::string& xml, const std::string& source) {
     if (const std::size_t bad = first_invalid_utf8(xml); bad != std::string::npos)
         throw FormatError(source, "not UTF-8 text (byte " + std::to_string(bad) + ")");
+    if (const std::string tree = joint_tree_problem(xml); !tree.empty()) throw FormatError(source, tree);
     // console_bridge's handler is process-global: serialize parses that swap it.
     static std::mutex parse_mutex;
     const std::lock_guard<std::mutex> lock(parse_mutex);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <map>
 
 namespace mimic::robot {
 namespace {
@@ -36,10 +37,10 @@ bool attribute(std::string_view tag, std::string_view key, std::string_view& val
     return false;
 }
 
-}  // namespace
-
-std::vector<std::string> joint_names_in_file_order(std::string_view xml) {
-    std::vector<std::string> names;
+// Calls `on_tag(tag)` for every tag of the markup (the text between '<' and '>'), skipping
+// comments, CDATA sections and processing instructions.
+template <class OnTag>
+void for_each_tag(std::string_view xml, OnTag&& on_tag) {
     std::size_t at = 0;
     while ((at = xml.find('<', at)) != std::string_view::npos) {
         const std::string_view rest = xml.substr(at);
@@ -58,17 +59,72 @@ std::vector<std::string> joint_names_in_file_order(std::string_view xml) {
         if (skip) continue;
         const std::size_t tag_end = xml.find('>', at);
         if (tag_end == std::string_view::npos) break;
-        const std::string_view tag = xml.substr(at + 1, tag_end - at - 1);
+        on_tag(xml.substr(at + 1, tag_end - at - 1));
         at = tag_end + 1;
-        constexpr std::string_view kJoint = "joint";
-        if (tag.substr(0, kJoint.size()) != kJoint || tag.size() == kJoint.size() || !is_space(tag[kJoint.size()]))
-            continue;
-        const std::string_view attrs = tag.substr(kJoint.size());
-        std::string_view name, type;
-        if (!attribute(attrs, "name", name) || !attribute(attrs, "type", type)) continue;
-        if (std::find(names.begin(), names.end(), name) == names.end()) names.emplace_back(name);
     }
+}
+
+// The attributes of an element tag named `element` ("joint attrs..."), or false.
+bool element_attributes(std::string_view tag, std::string_view element, std::string_view& attrs) {
+    if (tag.substr(0, element.size()) != element || tag.size() == element.size() || !is_space(tag[element.size()]))
+        return false;
+    attrs = tag.substr(element.size());
+    return true;
+}
+
+}  // namespace
+
+std::vector<std::string> joint_names_in_file_order(std::string_view xml) {
+    std::vector<std::string> names;
+    for (const UrdfJointLinks& j : joint_links_in_file_order(xml))
+        if (std::find(names.begin(), names.end(), j.name) == names.end()) names.push_back(j.name);
     return names;
+}
+
+std::vector<UrdfJointLinks> joint_links_in_file_order(std::string_view xml) {
+    std::vector<UrdfJointLinks> joints;
+    bool inside = false;  // between a joint definition's start tag and its </joint>
+    for_each_tag(xml, [&](std::string_view tag) {
+        std::string_view attrs, value;
+        if (inside) {
+            if (tag.substr(0, 6) == "/joint") inside = false;
+            else if (element_attributes(tag, "parent", attrs) && attribute(attrs, "link", value)) joints.back().parent = value;
+            else if (element_attributes(tag, "child", attrs) && attribute(attrs, "link", value)) joints.back().child = value;
+            return;
+        }
+        std::string_view name, type;
+        if (!element_attributes(tag, "joint", attrs) || !attribute(attrs, "name", name) || !attribute(attrs, "type", type))
+            return;
+        joints.push_back({std::string(name), {}, {}});
+        inside = tag.empty() || tag.back() != '/';
+    });
+    return joints;
+}
+
+std::string joint_tree_problem(std::string_view xml) {
+    const std::vector<UrdfJointLinks> joints = joint_links_in_file_order(xml);
+    std::map<std::string, const UrdfJointLinks*> parent_joint;  // child link -> the joint that carries it
+    for (const UrdfJointLinks& j : joints) {
+        if (j.parent.empty() || j.child.empty()) continue;  // urdfdom's own message names it
+        if (j.parent == j.child) return "joint '" + j.name + "' has link '" + j.child + "' as both its parent and its child";
+        const auto [it, inserted] = parent_joint.emplace(j.child, &j);
+        if (!inserted)
+            return "link '" + j.child + "' is the child of two joints, '" + it->second->name + "' and '" + j.name +
+                   "': a URDF is a tree";
+    }
+    // Walk up from every link; a walk longer than the number of joints has met a cycle.
+    for (const auto& [link, first] : parent_joint) {
+        std::string path = first->name;
+        std::string at = first->parent;
+        for (std::size_t steps = 0; steps <= joints.size(); ++steps) {
+            const auto up = parent_joint.find(at);
+            if (up == parent_joint.end()) break;
+            if (up->first == link) return "joints " + path + " form a cycle: a URDF is a tree";
+            path += " -> " + up->second->name;
+            at = up->second->parent;
+        }
+    }
+    return "";
 }
 
 }  // namespace mimic::robot

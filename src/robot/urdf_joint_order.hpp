@@ -15,4 +15,15 @@ namespace mimic::robot {
 /// A light scan, not a parser: urdfdom has already validated the text.
 std::vector<std::string> joint_names_in_file_order(std::string_view xml);
 
+/// Each joint definition's name with the links of its <parent> and <child>, in file order.
+struct UrdfJointLinks {
+    std::string name, parent, child;
+};
+std::vector<UrdfJointLinks> joint_links_in_file_order(std::string_view xml);
+
+/// What keeps the joints from forming a tree, before urdfdom sees the file (on a cycle urdfdom
+/// refuses the file but leaks what it built): a joint whose parent is its child, a link that is the
+/// child of two joints, or a cycle of joints, named. "" when none.
+std::string joint_tree_problem(std::string_view xml);
+
 }  // namespace mimic::robot

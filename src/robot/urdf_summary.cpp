@@ -9,6 +9,7 @@
 
 #include "formats/format_error.hpp"
 #include "formats/text_file.hpp"
+#include "src/robot/urdf_joint_order.hpp"
 
 namespace mimic {
 
@@ -101,6 +102,7 @@ UrdfSummary read_urdf_summary(const std::string& path) {
 }
 
 UrdfSummary parse_urdf_summary(const std::string& xml, const std::string& file) {
+    if (const std::string tree = robot::joint_tree_problem(xml); !tree.empty()) throw FormatError(file, tree);
     const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml);
     if (!model) throw FormatError(file, "not a valid URDF (urdfdom refused it)");
     return summarize_urdf(*model, file);
