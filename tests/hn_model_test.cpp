@@ -121,10 +121,7 @@ TEST_P(HnOnRealTakes, RigidlyMovedAndYUpCopiesGiveTheSameModel) {
 
 INSTANTIATE_TEST_SUITE_P(SharedTakes, HnOnRealTakes, ::testing::ValuesIn(kTakes),
                          [](const ::testing::TestParamInfo<TakeCase>& param_info) {
-                             std::string n = std::filesystem::path(param_info.param.file).stem().string();
-                             for (char& ch : n)
-                                 if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
-                             return n;
+                             return test::test_name_of_file(param_info.param.file);
                          });
 
 TEST(HnCleaning, FillsTheShortGapsOfCmuAndMarksThem) {

@@ -250,10 +250,7 @@ TEST(GuessChecks, HeadMarkersAtTheFeetFailTheStandingFrameCheck) {
 
 INSTANTIATE_TEST_SUITE_P(Takes, GuessOnSharedTakes, ::testing::ValuesIn(kTakes),
                          [](const ::testing::TestParamInfo<TakeCase>& param) {
-                             std::string name = std::filesystem::path(param.param.file).stem().string();
-                             for (auto& c : name)
-                                 if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-                             return name;
+                             return test::test_name_of_file(param.param.file);
                          });
 
 TEST(MarkerLabels, ReadSideAndPartWhateverTheSpelling) {

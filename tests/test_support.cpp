@@ -1,6 +1,7 @@
 #include "test_support.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <array>
 #include <cstdio>
 #include <cstdlib>
@@ -46,6 +47,13 @@ std::string slurp(const std::string& path) {
 }
 
 std::string quoted(const std::string& text) { return "'" + text + "'"; }
+
+std::string test_name_of_file(const std::string& path) {
+    std::string name = std::filesystem::path(path).stem().string();
+    for (char& c : name)
+        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+    return name;
+}
 
 std::vector<std::string> folder_entries(const std::string& dir) {
     std::vector<std::string> names;

@@ -27,6 +27,9 @@ std::string slurp(const std::string& path);
 int run_command(const std::string& command, std::string* output = nullptr);
 // `text` in single quotes, for a shell command line (the test paths hold no quote).
 std::string quoted(const std::string& text);
+// A GoogleTest parameter name from a file path: its stem, with every character that is not a
+// letter or a digit turned into '_'.
+std::string test_name_of_file(const std::string& path);
 // The names in a folder, sorted.
 std::vector<std::string> folder_entries(const std::string& dir);
 
