@@ -11,7 +11,6 @@
 #include <fstream>
 #include <functional>
 #include <numbers>
-#include <regex>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -72,9 +71,47 @@ std::string add_frame(std::string xml, const std::string& name, const std::strin
 }
 
 Eigen::Vector3d parse3(const std::string& s) {
-    Eigen::Vector3d v;
+    Eigen::Vector3d v = Eigen::Vector3d::Zero();  // an absent attribute is URDF's default, 0 0 0
     std::sscanf(s.c_str(), "%lf %lf %lf", &v.x(), &v.y(), &v.z());
     return v;
+}
+
+// A plain scan of URDF text, not std::regex (which trips false -Wmaybe-uninitialized warnings of
+// g++ 12 in the sanitizer build). A tag [begin, end) starting at `begin` with '<'.
+struct Tag {
+    std::size_t begin = std::string::npos, end = std::string::npos;
+    bool found() const { return begin != std::string::npos; }
+};
+
+Tag find_tag(const std::string& text, const std::string& opening, std::size_t from = 0) {
+    Tag t;
+    t.begin = text.find(opening, from);
+    if (t.begin == std::string::npos) return t;
+    t.end = text.find('>', t.begin);
+    t.end = t.end == std::string::npos ? text.size() : t.end + 1;
+    return t;
+}
+
+// The value of attribute `key` in a tag's text ("" when absent).
+std::string attribute(const std::string& tag, const std::string& key) {
+    const std::size_t at = tag.find(" " + key + "=\"");
+    if (at == std::string::npos) return "";
+    const std::size_t begin = at + key.size() + 3;
+    return tag.substr(begin, tag.find('"', begin) - begin);
+}
+
+Eigen::Matrix3d rpy_matrix(const Eigen::Vector3d& rpy) {
+    return (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
+            Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
+        .toRotationMatrix();
+}
+
+std::string origin_text(const Eigen::Vector3d& xyz, const Eigen::Matrix3d& M) {
+    const Eigen::Vector3d ypr = M.eulerAngles(2, 1, 0);
+    char text[256];
+    std::snprintf(text, sizeof text, "<origin xyz=\"%.9g %.9g %.9g\" rpy=\"%.9g %.9g %.9g\"/>", xyz.x(), xyz.y(),
+                  xyz.z(), ypr.z(), ypr.y(), ypr.x());
+    return text;
 }
 
 // Every <origin> in `block` turned by R (about the link's origin), and one added where a joint has
@@ -82,42 +119,55 @@ Eigen::Vector3d parse3(const std::string& s) {
 std::string turn_origins(std::string block, const Eigen::Matrix3d& R, bool is_joint) {
     if (is_joint && block.find("<origin") == std::string::npos)
         block.insert(block.find('>') + 1, "\n    <origin xyz=\"0 0 0\" rpy=\"0 0 0\"/>");
-    const std::regex origin(R"re(<origin\s+xyz="([^"]*)"\s+rpy="([^"]*)"\s*/>)re");
     std::string out;
-    auto it = std::sregex_iterator(block.begin(), block.end(), origin);
     std::size_t last = 0;
-    for (; it != std::sregex_iterator(); ++it) {
-        const Eigen::Vector3d xyz = R * parse3((*it)[1].str());
-        const Eigen::Vector3d rpy = parse3((*it)[2].str());
-        const Eigen::Matrix3d M = R * (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
-                                       Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
-                                       Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
-                                          .toRotationMatrix();
-        const Eigen::Vector3d ypr = M.eulerAngles(2, 1, 0);
-        char text[256];
-        std::snprintf(text, sizeof text, "<origin xyz=\"%.9g %.9g %.9g\" rpy=\"%.9g %.9g %.9g\"/>", xyz.x(), xyz.y(),
-                      xyz.z(), ypr.z(), ypr.y(), ypr.x());
-        out += block.substr(last, std::size_t(it->position()) - last) + text;
-        last = std::size_t(it->position() + it->length());
+    for (Tag t = find_tag(block, "<origin"); t.found(); t = find_tag(block, "<origin", t.end)) {
+        const std::string tag = block.substr(t.begin, t.end - t.begin);
+        const Eigen::Vector3d xyz = R * parse3(attribute(tag, "xyz"));
+        const Eigen::Matrix3d M = R * rpy_matrix(parse3(attribute(tag, "rpy")));
+        out += block.substr(last, t.begin - last) + origin_text(xyz, M);
+        last = t.end;
     }
     return out + block.substr(last);
 }
 
 Eigen::Matrix3d yaw(double angle) { return Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()).toRotationMatrix(); }
 
+// The blocks <link name="...">...</link> (not the self-closed ones) and <joint ...>...</joint>, in
+// file order: [begin, end) each.
+std::vector<Tag> link_and_joint_blocks(const std::string& xml) {
+    std::vector<Tag> blocks;
+    std::size_t at = 0;
+    for (;;) {
+        const Tag link = find_tag(xml, "<link name=\"", at), joint = find_tag(xml, "<joint ", at);
+        if (!link.found() && !joint.found()) break;
+        const bool is_joint = joint.found() && (!link.found() || joint.begin < link.begin);
+        const Tag open = is_joint ? joint : link;
+        if (xml[open.end - 2] == '/') {  // self-closed: no block
+            at = open.end;
+            continue;
+        }
+        const std::string close = is_joint ? "</joint>" : "</link>";
+        const std::size_t end = xml.find(close, open.end);
+        if (end == std::string::npos) break;
+        blocks.push_back({open.begin, end + close.size()});
+        at = end + close.size();
+    }
+    return blocks;
+}
+
 // The robot turned inside its root link: the root's own shapes and inertia and every joint leaving
 // it turned by `yaw` about z. The robot is the same; its root frame's x no longer points forward.
 std::string turn_inside_root(const std::string& xml, const std::string& root, const Eigen::Matrix3d& R) {
     std::string out;
     std::size_t at = 0;
-    const std::regex block(R"re(<link name="([^"]*)">[\s\S]*?</link>|<joint [^>]*>[\s\S]*?</joint>)re");
-    for (auto it = std::sregex_iterator(xml.begin(), xml.end(), block); it != std::sregex_iterator(); ++it) {
-        std::string b = it->str();
+    for (const Tag& t : link_and_joint_blocks(xml)) {
+        std::string b = xml.substr(t.begin, t.end - t.begin);
         const bool joint = b.rfind("<joint", 0) == 0;
-        if ((!joint && (*it)[1].str() == root) || (joint && b.find("<parent link=\"" + root + "\"/>") != std::string::npos))
-            b = turn_origins(b, R, joint);
-        out += xml.substr(at, std::size_t(it->position()) - at) + b;
-        at = std::size_t(it->position() + it->length());
+        const bool root_link = !joint && attribute(b.substr(0, b.find('>')), "name") == root;
+        if (root_link || (joint && b.find("<parent link=\"" + root + "\"/>") != std::string::npos)) b = turn_origins(b, R, joint);
+        out += xml.substr(at, t.begin - at) + b;
+        at = t.end;
     }
     return out + xml.substr(at);
 }
@@ -127,33 +177,23 @@ std::string turn_inside_root(const std::string& xml, const std::string& root, co
 // frame: the robot is the same, the link's x and y point elsewhere.
 std::string turn_link_frame(const std::string& xml, const std::string& link, const Eigen::Matrix3d& R) {
     std::string out = turn_inside_root(xml, link, R.transpose());
-    // One joint's block only: no </joint> between its start and the child.
-    const std::regex joint("<joint [^>]*>(?:(?!</joint>)[\\s\\S])*<child link=\"" + link + "\"/>[\\s\\S]*?</joint>");
-    std::smatch m;
-    if (!std::regex_search(out, m, joint)) return out;
-    std::string block = m.str();
-    char text[256];
-    const std::regex origin(R"re(<origin\s+xyz="([^"]*)"\s+rpy="([^"]*)"\s*/>)re");
-    std::smatch o;
-    if (std::regex_search(block, o, origin)) {
-        const Eigen::Vector3d xyz = parse3(o[1].str()), rpy = parse3(o[2].str());
-        const Eigen::Matrix3d M = (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
-                                   Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
-                                   Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
-                                      .toRotationMatrix() * R;
-        const Eigen::Vector3d ypr = M.eulerAngles(2, 1, 0);
-        std::snprintf(text, sizeof text, "<origin xyz=\"%.9g %.9g %.9g\" rpy=\"%.9g %.9g %.9g\"/>", xyz.x(), xyz.y(),
-                      xyz.z(), ypr.z(), ypr.y(), ypr.x());
-        block.replace(std::size_t(o.position()), std::size_t(o.length()), text);
+    for (const Tag& t : link_and_joint_blocks(out)) {
+        std::string block = out.substr(t.begin, t.end - t.begin);
+        if (block.rfind("<joint", 0) != 0 || block.find("<child link=\"" + link + "\"/>") == std::string::npos) continue;
+        if (const Tag o = find_tag(block, "<origin"); o.found()) {
+            const std::string tag = block.substr(o.begin, o.end - o.begin);
+            const Eigen::Matrix3d M = rpy_matrix(parse3(attribute(tag, "rpy"))) * R;
+            block.replace(o.begin, o.end - o.begin, origin_text(parse3(attribute(tag, "xyz")), M));
+        }
+        if (const Tag a = find_tag(block, "<axis"); a.found()) {
+            const Eigen::Vector3d v = R.transpose() * parse3(attribute(block.substr(a.begin, a.end - a.begin), "xyz"));
+            char text[256];
+            std::snprintf(text, sizeof text, "<axis xyz=\"%.9g %.9g %.9g\"/>", v.x(), v.y(), v.z());
+            block.replace(a.begin, a.end - a.begin, text);
+        }
+        return out.replace(t.begin, t.end - t.begin, block);
     }
-    const std::regex axis(R"re(<axis xyz="([^"]*)"\s*/>)re");
-    std::smatch a;
-    if (std::regex_search(block, a, axis)) {
-        const Eigen::Vector3d v = R.transpose() * parse3(a[1].str());
-        std::snprintf(text, sizeof text, "<axis xyz=\"%.9g %.9g %.9g\"/>", v.x(), v.y(), v.z());
-        block.replace(std::size_t(a.position()), std::size_t(a.length()), text);
-    }
-    return out.replace(std::size_t(m.position()), std::size_t(m.length()), block);
+    return out;
 }
 
 // The world direction of a map direction, at q = 0.
@@ -443,8 +483,12 @@ TEST(RobotMapFit, CommandsSayTheMapWasGuessed) {
     EXPECT_NE(out.find("  left_wrist: 'left_wrist_yaw_link'"), std::string::npos) << out;
     ASSERT_EQ(mimic::test::run_command(quoted(mimic::test::cli_path()) + " robot inspect " + quoted(copy) + " --frames", &out), 0)
         << out;
-    const std::regex frame_line(R"re(\n  left_rubber_hand +\[ *[-0-9.]+ +[-0-9.]+ +[-0-9.]+\]  x \[.*\] y \[.*\] z \[.*\]  \[on left_wrist_yaw_link\])re");
-    EXPECT_TRUE(std::regex_search(out, frame_line)) << out;
+    // The frame's line: its name, origin, three axes and the body it is on.
+    const std::size_t line_at = out.find("\n  left_rubber_hand ");
+    ASSERT_NE(line_at, std::string::npos) << out;
+    const std::string line = out.substr(line_at + 1, out.find('\n', line_at + 1) - line_at - 1);
+    for (const char* part : {" [", "]  x [", "] y [", "] z [", "]  [on left_wrist_yaw_link]"})
+        EXPECT_NE(line.find(part), std::string::npos) << part << " in " << line;
     fs::remove_all(dir);
 }
 
