@@ -168,9 +168,14 @@ void place_start_posture(RobotSetup& s) {
     // Face the floor frame's x: the waist's forward direction, made horizontal, turned onto +x by a
     // yaw of the base. A robot drawn with x forward turns by nothing; one whose root frame looks
     // sideways would otherwise stand across the performer's feet, which the feet-fixed stack holds.
+    // Only a robot more than kFacingToleranceDeg off is turned: a character built from a take
+    // faces the take's own few tenths of a degree off x, and turning it by them moved the boxing
+    // validation's copy from chest 0.041 to 0.212 (tests/character_validation_test.cpp; the
+    // out-of-reach stretch is path dependent).
+    constexpr double kFacingToleranceDeg = 10.0;
     const Eigen::Vector3d facing = data.oMf[std::size_t(s.waist_frame)].R * s.map.waist.forward;
     const double yaw = std::atan2(facing.y(), facing.x());
-    if (std::hypot(facing.x(), facing.y()) > 1e-6 && std::abs(yaw) > 1e-9) {
+    if (std::hypot(facing.x(), facing.y()) > 1e-6 && std::abs(yaw) > kFacingToleranceDeg * std::numbers::pi / 180.0) {
         const Eigen::Quaterniond turn(Eigen::AngleAxisd(-yaw, Eigen::Vector3d::UnitZ()));
         const Eigen::Quaterniond base(s.q_start[3], s.q_start[4], s.q_start[5], s.q_start[6]);
         const Eigen::Quaterniond turned = (turn * base).normalized();
