@@ -14,15 +14,8 @@ using namespace mimic;
 
 namespace {
 
-struct TakeCase {
-    const char* file;
-    const char* marker_set;
-};
-
-const TakeCase kTakes[] = {{"mocap/cmu_02_05.c3d", "cmu41"},
-                           {"mocap/pig_movement_trial.c3d", "plug_in_gait"},
-                           {"mocap/pig_static_trial.c3d", "plug_in_gait"},
-                           {"mocap/opensim_subject01_walk1.trc", "opensim_tutorial"}};
+using TakeCase = test::SharedTake;
+constexpr const auto& kTakes = test::kSharedMarkerTakes;
 
 double angle_deg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
     return std::atan2(a.cross(b).norm(), a.dot(b)) * 180.0 / std::numbers::pi;

@@ -74,14 +74,8 @@ void expect_same_landmarks(const MarkerSetProfile& builtin, const MarkerTake& or
     EXPECT_EQ(g.profile.head_top_offset_m, builtin.head_top_offset_m);
 }
 
-struct TakeCase {
-    const char* file;
-    const char* builtin;
-};
-const TakeCase kTakes[] = {{"mocap/cmu_02_05.c3d", "cmu41"},
-                           {"mocap/pig_movement_trial.c3d", "plug_in_gait"},
-                           {"mocap/pig_static_trial.c3d", "plug_in_gait"},
-                           {"mocap/opensim_subject01_walk1.trc", "opensim_tutorial"}};
+using TakeCase = test::SharedTake;
+constexpr const auto& kTakes = test::kSharedMarkerTakes;
 
 bool opensim_style(const std::string& label) { return label.find('.') != std::string::npos || label == "Sternum"; }
 
@@ -165,7 +159,7 @@ class GuessOnSharedTakes : public ::testing::TestWithParam<TakeCase> {};
 TEST_P(GuessOnSharedTakes, GuessesTheBuiltInProfilesLandmarks) {
     MIMIC_REQUIRE_FILE(path, test::data_file(GetParam().file));
     const MarkerTake take = read_marker_file(path);
-    const MarkerSetProfile builtin = find_marker_set(GetParam().builtin);
+    const MarkerSetProfile builtin = find_marker_set(GetParam().marker_set);
     expect_same_landmarks(builtin, take, take, [](const std::string& s) { return s; });
     const MarkerSetGuess g = guess_marker_set(take);
     EXPECT_EQ(g.placed.size(), take.marker_count());
@@ -200,8 +194,8 @@ TEST_P(GuessOnSharedTakes, GuessesTheBuiltInProfilesLandmarks) {
 TEST_P(GuessOnSharedTakes, RelabelledCopiesGuessTheSameLandmarks) {
     MIMIC_REQUIRE_FILE(path, test::data_file(GetParam().file));
     const MarkerTake take = read_marker_file(path);
-    const MarkerSetProfile builtin = find_marker_set(GetParam().builtin);
-    const bool opensim = std::string(GetParam().builtin) == "opensim_tutorial";
+    const MarkerSetProfile builtin = find_marker_set(GetParam().marker_set);
+    const bool opensim = std::string(GetParam().marker_set) == "opensim_tutorial";
     const std::string dir = test::temp_dir("markerset_guess");
     struct Scheme {
         const char* name;

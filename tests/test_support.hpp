@@ -33,6 +33,16 @@ std::string test_name_of_file(const std::string& path);
 // The names in a folder, sorted.
 std::vector<std::string> folder_entries(const std::string& dir);
 
+// The shared marker takes (under data_file()) with the built-in marker set each is labelled in.
+struct SharedTake {
+    const char* file;
+    const char* marker_set;
+};
+inline constexpr SharedTake kSharedMarkerTakes[] = {{"mocap/cmu_02_05.c3d", "cmu41"},
+                                                    {"mocap/pig_movement_trial.c3d", "plug_in_gait"},
+                                                    {"mocap/pig_static_trial.c3d", "plug_in_gait"},
+                                                    {"mocap/opensim_subject01_walk1.trc", "opensim_tutorial"}};
+
 }  // namespace mimic::test
 
 // Skips the current test with a clear message when a data file is missing.

@@ -51,11 +51,14 @@ void count_new(const MarkerTake& take, std::vector<std::uint8_t>& seen, std::siz
 
 }  // namespace
 
-CleaningReport clean_take(MarkerTake& take, const SegmentGroups& segments, const CleaningOptions& options) {
+CleaningReport clean_take(MarkerTake& take, const SegmentGroups& segments, const CleaningOptions& options,
+                          const SampleCheck* checked) {
     check_options(take, options);
     CleaningReport report;
     report.markers.resize(take.marker_count());
-    report.samples = check_samples(take, options.samples);
+    if (checked && checked->per_marker.size() != take.marker_count())
+        throw std::invalid_argument("clean_take: the sample check given is of another take");
+    report.samples = checked ? *checked : check_samples(take, options.samples);
     reject_samples(take, report.samples);
     for (std::size_t m = 0; m < take.marker_count(); ++m) report.markers[m].rejected = report.samples.per_marker[m];
     if (!report.samples.samples.empty()) report.notes.push_back("cleaning: " + impossible_summary(take, report.samples));

@@ -65,7 +65,10 @@ struct CleaningReport {
 // groups only when that is off (then empty groups mean no segment fill).
 // Throws FormatError naming the take's file for options the take cannot honour: a low-pass cutoff
 // at or above its Nyquist frequency, an odd or out-of-range filter order, a negative max gap.
-CleaningReport clean_take(MarkerTake& take, const SegmentGroups& segments, const CleaningOptions& options = {});
+// `checked`: the sample check already run on this take with options.samples (build_human_take
+// needs it before it binds the marker set); null: clean_take runs it.
+CleaningReport clean_take(MarkerTake& take, const SegmentGroups& segments, const CleaningOptions& options = {},
+                          const SampleCheck* checked = nullptr);
 
 // The report as JSON text (what `mimic clean --json` and `mimic batch --do clean` write): input,
 // output, frames, rate, the options (describe_cleaning), the totals and per-marker counts in the

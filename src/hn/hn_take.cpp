@@ -122,7 +122,9 @@ HumanTake build_human_take(MarkerTake take, const HumanOptions& options) {
 
     capture::SegmentGroups groups;
     for (const auto& seg : profile.segments) groups.push_back(seg.markers);
-    for (auto& n : capture::clean_take(take, groups, options.cleaning).notes) h.notes.push_back(std::move(n));
+    // The check above, unless it ran only to refuse (the check off): then cleaning's own, empty one.
+    const capture::SampleCheck* checked = options.cleaning.samples.enabled ? &check : nullptr;
+    for (auto& n : capture::clean_take(take, groups, options.cleaning, checked).notes) h.notes.push_back(std::move(n));
 
     h.calibration = calibrate_floor(take, h.marker_set, options.calibration);
     {
