@@ -76,19 +76,13 @@ endforeach()
 string(APPEND embedded "};\nconst std::size_t kEmbeddedFileCount = ${embedded_count};\n}  // namespace mimic::detail\n")
 file(CONFIGURE OUTPUT ${MIMIC_EMBEDDED_CPP} CONTENT "${embedded}")
 
-# src/: the library, one folder per pipeline stage.
-file(GLOB_RECURSE MIMIC_CORE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
-add_library(mimic_core STATIC ${MIMIC_CORE_SOURCES} ${MIMIC_EMBEDDED_CPP})
-target_include_directories(mimic_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(mimic_core PUBLIC mimic_formats Eigen3::Eigen nlohmann_json::nlohmann_json
-                                 PRIVATE PkgConfig::URDFDOM assimp::assimp mimic_warnings)
-set_source_files_properties(${PROJECT_SOURCE_DIR}/src/core/source_paths.cpp PROPERTIES
-                            COMPILE_DEFINITIONS MIMIC_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")
+# src/: the library, one static library per pipeline stage (src/CMakeLists.txt).
+add_subdirectory(src)
 
 # cli/: the `mimic` command, one file per subcommand.
 file(GLOB MIMIC_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cli/*.cpp)
 add_executable(mimic ${MIMIC_CLI_SOURCES})
-target_link_libraries(mimic PRIVATE mimic_core CLI11::CLI11 nlohmann_json::nlohmann_json mimic_warnings)
+target_link_libraries(mimic PRIVATE mimic_library CLI11::CLI11 nlohmann_json::nlohmann_json mimic_warnings)
 target_compile_definitions(mimic PRIVATE MIMIC_VERSION="${PROJECT_VERSION}")
 
 if(MIMIC_TESTS)

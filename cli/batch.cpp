@@ -77,7 +77,7 @@ const std::vector<JobEntry>& job_entries() {
     static const std::vector<JobEntry> entries{
         {"retarget", [](const BatchArgs& a) {
              if (a.robot.empty()) throw std::invalid_argument("--do retarget needs --robot (hrp2 or a URDF file)");
-             retarget::RetargetOptions options;
+             pipeline::RetargetOptions options;
              options.human.marker_set = a.marker_set;
              options.human.subject = a.subject;
              apply_batch_cleaning(a, options.human.cleaning);

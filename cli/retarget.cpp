@@ -9,13 +9,13 @@
 #include "cli/commands.hpp"
 #include "formats/output_folder.hpp"
 #include "formats/staged_directory.hpp"
-#include "src/retarget/retarget_take.hpp"
+#include "src/pipeline/retarget_take.hpp"
 
 namespace mimic::cli {
 
 namespace {
 
-void print_summary(const retarget::RetargetSummary& s, const std::string& dir) {
+void print_summary(const pipeline::RetargetSummary& s, const std::string& dir) {
     const eval::RetargetMetrics& m = s.metrics;
     char line[512];
     std::snprintf(line, sizeof line, "mimic retarget: %d frames, %.2f s at %.1f Hz -> %s\n", s.frames, s.duration_s,
@@ -70,7 +70,7 @@ void add_retarget_command(CLI::App& app) {
     auto* cmd = app.add_subcommand("retarget", "Retarget a capture onto a robot with the feet fixed (thesis chapter 4)");
     struct Args {
         std::string take, robot, map, stack, output;
-        retarget::RetargetOptions options;
+        pipeline::RetargetOptions options;
         bool raw_head = false, overwrite = false;
         CleaningArgs cleaning;
     };
@@ -115,7 +115,7 @@ void add_retarget_command(CLI::App& app) {
         const retarget::RobotSetup setup = retarget::load_robot_setup(a->robot, a->map, a->stack);
         std::cout << retarget::describe_map_guess(setup) << std::flush;
         StagedDirectory dir(a->output);
-        const retarget::RetargetSummary summary = retarget::retarget_take(a->take, setup, a->options, dir.staging());
+        const pipeline::RetargetSummary summary = pipeline::retarget_take(a->take, setup, a->options, dir.staging());
         dir.commit();
         if (!claim.note.empty()) std::cerr << "mimic retarget: " << claim.note << '\n';
         // Samples the cleaning rejected as impossible change what was retargeted: say so here,

@@ -10,7 +10,7 @@
 #include "formats/format_error.hpp"
 #include "formats/marker_writers.hpp"
 #include "formats/skeleton_reader.hpp"
-#include "src/capture/synthetic_markers.hpp"
+#include "src/hn/synthetic_markers.hpp"
 
 namespace mimic::cli {
 

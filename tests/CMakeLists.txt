@@ -7,7 +7,7 @@ include(GoogleTest)
 set(MIMIC_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH "Shared test data (mocap/, robots/)")
 
 add_library(mimic_test_support STATIC test_support.cpp)
-target_link_libraries(mimic_test_support PUBLIC mimic_core GTest::gtest mimic_warnings)
+target_link_libraries(mimic_test_support PUBLIC mimic_library GTest::gtest mimic_warnings)
 # PRIVATE: only test_support.cpp knows the paths, so test objects do not depend on the clone's path.
 target_compile_definitions(mimic_test_support PRIVATE
   MIMIC_DATA_DIR="${MIMIC_DATA_DIR}"
@@ -66,7 +66,7 @@ foreach(src ${MIMIC_FUZZ_SOURCES})
       add_test(NAME ${name}_corpus_replay COMMAND ${name} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${name})
     endif()
   endif()
-  target_link_libraries(${name} PRIVATE mimic_core mimic_warnings)
+  target_link_libraries(${name} PRIVATE mimic_library mimic_warnings)
 endforeach()
 
 if(MIMIC_BENCH)

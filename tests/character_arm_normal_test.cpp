@@ -12,8 +12,8 @@
 #include <nlohmann/json.hpp>
 
 #include "formats/skeleton_reader.hpp"
-#include "src/capture/marker_placement.hpp"
-#include "src/capture/synthetic_markers.hpp"
+#include "src/hn/marker_placement.hpp"
+#include "src/hn/synthetic_markers.hpp"
 #include "src/character/skeleton_character.hpp"
 #include "src/hn/hn_take.hpp"
 #include "src/retarget/robot_setup.hpp"

@@ -9,8 +9,8 @@
 #include <gtest/gtest.h>
 
 #include "formats/skeleton_reader.hpp"
-#include "src/capture/marker_placement.hpp"
-#include "src/capture/synthetic_markers.hpp"
+#include "src/hn/marker_placement.hpp"
+#include "src/hn/synthetic_markers.hpp"
 #include "src/character/skeleton_character.hpp"
 #include "src/core/embedded_samples.hpp"
 #include "src/eval/tracking_error.hpp"

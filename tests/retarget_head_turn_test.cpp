@@ -19,13 +19,14 @@
 
 #include "formats/capture_file.hpp"
 #include "formats/marker_writers.hpp"
-#include "src/retarget/retarget_take.hpp"
+#include "src/pipeline/retarget_take.hpp"
 #include "tests/test_support.hpp"
 
 namespace {
 
 using namespace mimic;
 using namespace mimic::retarget;
+using namespace mimic::pipeline;
 namespace fs = std::filesystem;
 
 enum class Turn { yaw, pitch };

@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "src/retarget/retarget_take.hpp"
+#include "src/pipeline/retarget_take.hpp"
 #include "src/retarget/robot_setup.hpp"
 #include "tests/test_support.hpp"
 
@@ -16,6 +16,8 @@ namespace mimic::retarget {
 namespace {
 
 namespace fs = std::filesystem;
+using pipeline::RetargetOptions;
+using pipeline::retarget_take;
 
 nlohmann::json retarget_boxing(bool avoid, const std::string& tag) {
     const fs::path dir = fs::path(test::temp_dir("avoidance_" + tag)) / "out";

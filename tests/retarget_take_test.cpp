@@ -16,16 +16,17 @@
 #include "formats/marker_writers.hpp"
 #include "formats/motion_csv.hpp"
 #include "formats/skeleton_reader.hpp"
-#include "src/capture/marker_placement.hpp"
-#include "src/capture/synthetic_markers.hpp"
+#include "src/hn/marker_placement.hpp"
+#include "src/hn/synthetic_markers.hpp"
 #include "src/hn/skeleton_map.hpp"
-#include "src/retarget/retarget_take.hpp"
+#include "src/pipeline/retarget_take.hpp"
 #include "tests/test_support.hpp"
 
 namespace {
 
 using namespace mimic;
 using namespace mimic::retarget;
+using namespace mimic::pipeline;
 namespace fs = std::filesystem;
 
 const RobotSetup& hrp2() {

@@ -19,7 +19,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "src/retarget/retarget_take.hpp"
+#include "src/pipeline/retarget_take.hpp"
 #include "src/retarget/robot_resolution.hpp"
 #include "src/retarget/robot_setup.hpp"
 #include "src/robot/configuration.hpp"
@@ -269,7 +269,7 @@ struct Figures {
 Figures retarget_figures(const std::string& robot, const std::string& map, const std::string& take, const std::string& tag) {
     const auto setup = mimic::retarget::load_robot_setup(robot, map, "");
     const std::string out = mimic::test::temp_dir("robot-map-fit-run-" + tag);
-    const auto s = mimic::retarget::retarget_take(take, setup, {}, out);
+    const auto s = mimic::pipeline::retarget_take(take, setup, {}, out);
     const auto& m = s.metrics;
     // metrics.json holds the same figures: check one so the test measures what a user reads.
     const auto j = nlohmann::json::parse(mimic::test::slurp(out + "/metrics.json"));

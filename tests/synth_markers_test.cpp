@@ -11,7 +11,7 @@
 #include "formats/capture_file.hpp"
 #include "formats/format_error.hpp"
 #include "formats/skeleton_reader.hpp"
-#include "src/capture/synthetic_markers.hpp"
+#include "src/hn/synthetic_markers.hpp"
 #include "src/hn/skeleton_hn.hpp"
 #include "test_support.hpp"
 

@@ -28,7 +28,7 @@ std::string feet_fixed_issues(const eval::FeetFixedCheck& c) {
 
 }  // namespace
 
-BatchJob make_retarget_job(std::shared_ptr<const retarget::RobotSetup> setup, const retarget::RetargetOptions& options) {
+BatchJob make_retarget_job(std::shared_ptr<const retarget::RobotSetup> setup, const pipeline::RetargetOptions& options) {
     BatchJob job;
     job.name = "retarget";
     char alpha_beta[96];
@@ -44,9 +44,9 @@ BatchJob make_retarget_job(std::shared_ptr<const retarget::RobotSetup> setup, co
                    "feet_fixed_suitable", "feet_fixed_issues"};
     job.accepts = [](const std::filesystem::path& f) { return has_marker_extension(f.string()); };
     job.run = [setup, options](const std::string& input, const std::filesystem::path& folder) {
-        retarget::RetargetOptions take_options = options;
+        pipeline::RetargetOptions take_options = options;
         take_options.human = options_for_take(options.human, input);
-        const retarget::RetargetSummary s = retarget::retarget_take(input, *setup, take_options, folder);
+        const pipeline::RetargetSummary s = pipeline::retarget_take(input, *setup, take_options, folder);
         const eval::RetargetMetrics& m = s.metrics;
         TakeOutcome o;
         o.frames = std::size_t(s.frames);

@@ -7,10 +7,10 @@
 #include <memory>
 
 #include "src/batch/batch_job.hpp"
-#include "src/retarget/retarget_take.hpp"
+#include "src/pipeline/retarget_take.hpp"
 
 namespace mimic::batch {
 
-BatchJob make_retarget_job(std::shared_ptr<const retarget::RobotSetup> setup, const retarget::RetargetOptions& options);
+BatchJob make_retarget_job(std::shared_ptr<const retarget::RobotSetup> setup, const pipeline::RetargetOptions& options);
 
 }  // namespace mimic::batch

@@ -13,8 +13,8 @@
 #include "formats/marker_writers.hpp"
 #include "formats/motion_csv.hpp"
 #include "formats/skeleton_reader.hpp"
-#include "src/capture/marker_placement.hpp"
-#include "src/capture/synthetic_markers.hpp"
+#include "src/hn/marker_placement.hpp"
+#include "src/hn/synthetic_markers.hpp"
 #include "formats/capture_file.hpp"
 #include "src/hn/hn_take.hpp"
 #include "src/hn/skeleton_hn.hpp"
@@ -242,7 +242,7 @@ ValidationResult validate_character(const std::string& skeleton_take, const Vali
 
     capture::SynthOptions synth;
     synth.noise_mm = options.noise_mm;
-    retarget::RetargetOptions retarget_options = options.retarget;
+    pipeline::RetargetOptions retarget_options = options.retarget;
     // The validation asks how closely the method can reproduce the take, so each frame iterates
     // while any level still improves (stall ratio 1) with the solver's default damping. The
     // robot pipeline's faster rule (a level that removed less than half its error is done,
@@ -310,7 +310,7 @@ ValidationResult validate_character(const std::string& skeleton_take, const Vali
         write_text(run.folder / "character.map.json", ch.map_json);
         const retarget::RobotSetup setup = retarget::load_robot_setup(
             (run.folder / "character.urdf").string(), (run.folder / "character.map.json").string(), options.stack);
-        run.summary = retarget::retarget_take(markers_file, setup, retarget_options, run.folder);
+        run.summary = pipeline::retarget_take(markers_file, setup, retarget_options, run.folder);
         if (v.arm == 1.0 && v.leg == 1.0)
             run.joints = compare_with_reference(ch, character_motion(take, ch), read_motion_csv((run.folder / "motion.csv").string()));
         result.runs.push_back(std::move(run));

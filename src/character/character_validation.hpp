@@ -13,7 +13,7 @@
 
 #include "src/character/skeleton_character.hpp"
 #include "formats/robot_motion.hpp"
-#include "src/retarget/retarget_take.hpp"
+#include "src/pipeline/retarget_take.hpp"
 
 namespace mimic::character {
 
@@ -21,7 +21,7 @@ namespace mimic::character {
 inline constexpr const char* kJointPointsMarkerSet = "joints";
 
 struct ValidationOptions {
-    // Synthesized on the take (src/capture/synthetic_markers.hpp): a marker set (cmu41), or
+    // Synthesized on the take (src/hn/synthetic_markers.hpp): a marker set (cmu41), or
     // "joints", the skeleton's joint centres (docs/validate-character.md).
     std::string marker_set = "cmu41";
     double noise_mm = 0.0;
@@ -38,8 +38,8 @@ struct ValidationOptions {
     bool limit_wrist_reach = true;
     // human.calibration.target_height_m 0 (the default): the performer's height, scale 1;
     // align_head off: the head target is the HN head, where the character's own head is.
-    retarget::RetargetOptions retarget = [] {
-        retarget::RetargetOptions o;
+    pipeline::RetargetOptions retarget = [] {
+        pipeline::RetargetOptions o;
         o.align_head = false;
         return o;
     }();
@@ -61,7 +61,7 @@ struct ValidationRun {
     std::string label;                 // "original" or "proportioned"
     double arm_scale = 1.0, leg_scale = 1.0;
     std::filesystem::path folder;      // its retarget outputs
-    retarget::RetargetSummary summary; // HN-property RMS (table 3.3) in summary.metrics
+    pipeline::RetargetSummary summary; // HN-property RMS (table 3.3) in summary.metrics
     JointComparison joints;            // only for the original: the copy has no true angles
 };
 

@@ -29,6 +29,11 @@ struct WristMetrics {
 
 struct RetargetMetrics {
     std::string robot, input;
+    // What the run used, for the report's header (motion.json's provenance holds them too, so
+    // metrics.json leaves them out): the URDF read, where the map came from, the stack's file, and
+    // whether the stack's waist task is a heading.
+    std::string urdf, map_origin, stack_file;
+    bool waist_heading = false;
     int frames = 0;
     double rate_hz = 0.0, duration_s = 0.0;
 

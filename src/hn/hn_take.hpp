@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "formats/marker_take.hpp"
-#include "src/capture/floor_calibration.hpp"
+#include "src/hn/floor_calibration.hpp"
 #include "src/capture/take_cleaning.hpp"
 #include "src/hn/hn_frame.hpp"
 #include "src/hn/hn_model.hpp"

@@ -5,7 +5,7 @@
 //              so a landmark never jumps between definitions mid-take);
 //   elements:  HN element -> rule on landmarks (defaults in samples/markersets/hn_elements.json);
 //   segments:  optional rigid groups, segment name -> markers (gap filling);
-//   placement: optional, where each marker sits on the body (src/capture/marker_placement.hpp).
+//   placement: optional, where each marker sits on the body (src/hn/marker_placement.hpp).
 // The profile of a take is chosen from its labels (rank_marker_sets) unless the user names one.
 #pragma once
 

@@ -19,7 +19,7 @@
 #include <vector>
 
 #include "src/capture/butterworth.hpp"
-#include "src/capture/floor_calibration.hpp"
+#include "src/hn/floor_calibration.hpp"
 #include "src/capture/kalman_gap_fill.hpp"
 #include "src/hn/hn_frame.hpp"
 #include "src/hn/hn_model.hpp"

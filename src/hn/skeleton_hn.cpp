@@ -1,8 +1,8 @@
 #include "skeleton_hn.hpp"
 
 #include "formats/format_error.hpp"
-#include "src/capture/marker_placement.hpp"
-#include "src/capture/synthetic_markers.hpp"
+#include "src/hn/marker_placement.hpp"
+#include "src/hn/synthetic_markers.hpp"
 #include "src/core/embedded_samples.hpp"
 
 namespace mimic {

@@ -28,11 +28,11 @@ std::string py_deg(const eval::DirectionRms& d) {
 
 }  // namespace
 
-std::string retarget_report_markdown(const eval::RetargetMetrics& m, const retarget::RobotSetup& s) {
+std::string retarget_report_markdown(const eval::RetargetMetrics& m) {
     std::ostringstream o;
     o << "# Retargeting report: " << m.input << " on " << m.robot << "\n\n";
     o << m.frames << " frames at " << num(m.rate_hz, "%.1f") << " Hz (" << num(m.duration_s, "%.2f")
-      << " s); robot " << s.urdf << ", map " << s.map_origin << ", stack " << s.stack.file
+      << " s); robot " << m.urdf << ", map " << m.map_origin << ", stack " << m.stack_file
       << " (feet fixed, thesis chapter 4).\n\n";
 
     o << "## Tracking: RMS between the targets (scaled HN) and the robot\n\n"
@@ -54,7 +54,7 @@ std::string retarget_report_markdown(const eval::RetargetMetrics& m, const retar
     o << "| waist | - | - | " << deg(m.waist.angle_deg.rms()) << " | " << py_deg(m.waist)
       << " | 6.4 deg (R 1.1 P 4.62 Y 0.52) |\n\n";
     o << "Pitch and yaw are the parts of the angle about the horizontal and the vertical axis (total^2 = "
-         "pitch^2 + yaw^2)" << (s.stack.heading(retarget::TargetKind::waist) ? "; the waist is a heading (the HN "
+         "pitch^2 + yaw^2)" << (m.waist_heading ? "; the waist is a heading (the HN "
          "waist vector lies on the floor), so only its yaw is compared" : "") << ". In range: the frames whose "
          "target the link's own joints reach from the solved posture, joints in their ranges (the neck for the "
          "head, the chest joints for the chest): head " << deg(m.head_in_range.angle_deg.rms()) << " deg on "
@@ -132,8 +132,8 @@ std::string retarget_report_markdown(const eval::RetargetMetrics& m, const retar
     return o.str();
 }
 
-void write_retarget_report(const eval::RetargetMetrics& m, const retarget::RobotSetup& setup, const std::string& path) {
-    const std::string text = retarget_report_markdown(m, setup);
+void write_retarget_report(const eval::RetargetMetrics& m, const std::string& path) {
+    const std::string text = retarget_report_markdown(m);
     write_file_atomically(path, [&](std::ostream& out) { out << text; });
 }
 

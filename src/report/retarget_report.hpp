@@ -6,11 +6,10 @@
 #include <string>
 
 #include "src/eval/retarget_metrics.hpp"
-#include "src/retarget/robot_setup.hpp"
 
 namespace mimic::report {
 
-std::string retarget_report_markdown(const eval::RetargetMetrics& m, const retarget::RobotSetup& setup);
-void write_retarget_report(const eval::RetargetMetrics& m, const retarget::RobotSetup& setup, const std::string& path);
+std::string retarget_report_markdown(const eval::RetargetMetrics& m);
+void write_retarget_report(const eval::RetargetMetrics& m, const std::string& path);
 
 }  // namespace mimic::report

@@ -53,11 +53,11 @@ FrameSolver::FrameSolver(const RobotSetup& setup, const FrameSolverOptions& opti
             std::unique_ptr<ik::Task> task;
             switch (spec.target) {
                 case TargetKind::left_foot:
-                    task = std::make_unique<ik::PoseTask>(m, setup.left_foot_frame, setup.left_foot_pose);
+                    task = std::make_unique<ik::PoseTask>(m, setup.left_foot_frame);
                     left_foot_ = static_cast<ik::PoseTask*>(task.get());
                     break;
                 case TargetKind::right_foot:
-                    task = std::make_unique<ik::PoseTask>(m, setup.right_foot_frame, setup.right_foot_pose);
+                    task = std::make_unique<ik::PoseTask>(m, setup.right_foot_frame);
                     right_foot_ = static_cast<ik::PoseTask*>(task.get());
                     break;
                 case TargetKind::com:
@@ -168,6 +168,8 @@ void FrameSolver::update(const Eigen::VectorXd& q) {
 }
 
 void FrameSolver::set_targets(const FrameTargets& t) {
+    if (left_foot_) left_foot_->target = t.left_foot;
+    if (right_foot_) right_foot_->target = t.right_foot;
     if (com_) com_->target = t.com;
     if (head_position_) head_position_->target = t.head_position;
     if (left_wrist_) left_wrist_->target = t.left_wrist;

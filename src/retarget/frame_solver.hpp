@@ -135,7 +135,7 @@ public:
         frame_motion_.setZero();
     }
     // While set, the CoM and head position tasks weigh nothing (the approach to the first pose,
-    // retarget_take.cpp): they follow the robot instead of holding it.
+    // take_solver.cpp): they follow the robot instead of holding it.
     void free_com_and_head(bool free) { free_com_and_head_ = free; }
     // Per level, the largest task error (max norm, before gains) at the last kinematics update.
     const Eigen::VectorXd& level_errors() const { return level_error_; }

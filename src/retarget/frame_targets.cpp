@@ -1,10 +1,20 @@
 #include "src/retarget/frame_targets.hpp"
 
+#include <numbers>
+
+#include "src/eval/tracking_error.hpp"
+
 namespace mimic::retarget {
+
+double direction_error_deg(const RobotSetup& s, TargetKind kind, const Eigen::Vector3d& target, const Eigen::Vector3d& robot) {
+    return eval::direction_parts(target, robot, s.stack.heading(kind)).angle * 180.0 / std::numbers::pi;
+}
 
 FrameTargets robot_features(const RobotSetup& s, const robot::RobotData& data) {
     const auto& f = data.oMf;
     FrameTargets out;
+    out.left_foot = f[std::size_t(s.left_foot_frame)];
+    out.right_foot = f[std::size_t(s.right_foot_frame)];
     out.com = data.com.head<2>();
     out.head_position = f[std::size_t(s.head_frame)].act(s.map.head.offset);
     out.left_wrist = f[std::size_t(s.left_wrist_frame)];

@@ -20,6 +20,9 @@
 namespace mimic::retarget {
 
 struct FrameTargets {
+    // The foot links' world poses: the balance plan's (src/balance/balance_plan.hpp), held by the
+    // stack's foot tasks.
+    robot::SE3 left_foot, right_foot;
     Eigen::Vector2d com = Eigen::Vector2d::Zero();
     Eigen::Vector3d head_position = Eigen::Vector3d::Zero();
     robot::SE3 left_wrist, right_wrist;  // pose of the wrist point: position and link rotation
@@ -30,6 +33,11 @@ struct FrameTargets {
 // The robot's own features at the placements in `data` (forward_kinematics done; center_of_mass
 // done for `com`), in the same form as the targets: what the RMS compares with.
 FrameTargets robot_features(const RobotSetup& setup, const robot::RobotData& data);
+
+// The chest, waist or head error (deg) as the metrics measure it: a heading task's horizontal
+// directions, else the vectors (eval::direction_parts).
+double direction_error_deg(const RobotSetup& setup, TargetKind kind, const Eigen::Vector3d& target,
+                           const Eigen::Vector3d& robot);
 
 // Wrist target rotation of eq. 4.14, R_capture = [N x V, N, V], turned into the link's rotation
 // with the map's axes (R_link a_n = N, R_link a_f = V). N is made perpendicular to V first.
@@ -42,8 +50,8 @@ struct HeldCounts {
     int head_position = 0, left_wrist = 0, right_wrist = 0, chest = 0, waist = 0, head = 0;
 };
 
-// Updates every target whose HN elements are valid in `hn` (the CoM is set by the caller from the
-// anticipation model); `head_offset` is added to the head position (see RetargetOptions).
+// Updates every target whose HN elements are valid in `hn` (the feet, the CoM and the stance are
+// set by the caller from the balance plan); `head_offset` is added to the head position (see TakeSolverOptions::align_head).
 void update_targets(const HnFrame& hn, const RobotSetup& setup, const Eigen::Vector3d& head_offset,
                     FrameTargets& targets, HeldCounts& held);
 

@@ -190,24 +190,26 @@ void place_start_posture(RobotSetup& s) {
     const Eigen::Vector3d mid = 0.5 * (left.p + right.p);
     s.q_start.head<3>() -= mid;
     robot::forward_kinematics(m, data, s.q_start);
-    s.left_foot_pose = data.oMf[std::size_t(s.left_foot_frame)];
-    s.right_foot_pose = data.oMf[std::size_t(s.right_foot_frame)];
-
-    // Sole rectangles; a guessed map has no sole size: a small default, said in the notes.
-    int c = 0;
+    // Sole rectangles in the foot link's frame; a guessed map has no sole size: a small default,
+    // said in the notes.
     for (const FootElement* foot : {&s.map.left_foot, &s.map.right_foot}) {
         double length = foot->sole.length, width = foot->sole.width;
         if (length <= 0 || width <= 0) {
             length = 0.2, width = 0.1;
             s.notes.push_back("no sole size in the map: support polygon from 0.2 x 0.1 m soles");
         }
+        const bool is_left = foot == &s.map.left_foot;
+        const robot::SE3 link_inverse = data.oMf[std::size_t(is_left ? s.left_foot_frame : s.right_foot_frame)].inverse();
         const robot::SE3 sole = sole_pose(m, data, *foot);
+        balance::SoleShape& shape = is_left ? s.left_sole : s.right_sole;
+        int c = 0;
         for (const double sx : {-0.5, 0.5}) {
             for (const double sy : {-0.5, 0.5}) {
                 const Eigen::Vector3d local(foot->sole.center.x() + sx * length, foot->sole.center.y() + sy * width, 0.0);
-                s.sole_corners[std::size_t(c++)] = sole.act(local).head<2>();
+                shape.corners[std::size_t(c++)] = link_inverse.act(sole.act(local));
             }
         }
+        shape.center = link_inverse.act(sole.act(Eigen::Vector3d(foot->sole.center.x(), foot->sole.center.y(), 0.0)));
     }
     if (s.map.height <= 0.0) {
         double top = 0.0;
@@ -236,6 +238,15 @@ std::string describe_map_guess(const RobotSetup& setup) {
                       " --frames; give your own with --map, docs/robot-map.md):\n";
     for (const auto& line : setup.map_guess) out += "  " + line + "\n";
     return out;
+}
+
+balance::RobotFeetStart feet_start(const RobotSetup& s, const robot::RobotData& data) {
+    balance::RobotFeetStart start;
+    start.left_foot = data.oMf[std::size_t(s.left_foot_frame)];
+    start.right_foot = data.oMf[std::size_t(s.right_foot_frame)];
+    start.left_sole = s.left_sole, start.right_sole = s.right_sole;
+    start.com = data.com.head<2>();
+    return start;
 }
 
 RobotSetup load_robot_setup(const std::string& robot, const std::string& map_file, const std::string& stack_file) {

@@ -1,7 +1,7 @@
 // RobotSetup: everything about the robot that one retargeting needs and that does not change from
 // take to take: the kinematic model, the robot map, the task stack, the starting posture placed on
-// the floor, the joint limits as vectors, the fixed feet and their support polygon, and the arms'
-// reach. Immutable after load_robot_setup, so threads of a batch share one.
+// the floor, the joint limits as vectors, the soles' shapes, and the arms' reach. Where the feet
+// go during a take is the balance plan's business (src/balance/balance_plan.hpp), not the setup's. Immutable after load_robot_setup, so threads of a batch share one.
 #pragma once
 
 #include <array>
@@ -11,6 +11,7 @@
 
 #include <Eigen/Core>
 
+#include "src/balance/balance_plan.hpp"
 #include "src/collision/self_collision.hpp"
 #include "src/retarget/task_stack.hpp"
 #include "src/robot/robot_map.hpp"
@@ -64,10 +65,8 @@ struct RobotSetup {
     int left_wrist_frame = 0, right_wrist_frame = 0;
     int left_foot_frame = 0, right_foot_frame = 0;
 
-    // Feet held where they are at q_start (world poses of the foot links) and the sole rectangles
-    // there (4 corners each, world, on the floor): the support polygon is their convex hull.
-    robot::SE3 left_foot_pose, right_foot_pose;
-    std::array<Eigen::Vector2d, 8> sole_corners;
+    // The sole rectangles in their foot link's frame (the map's sole; a guessed map's default).
+    balance::SoleShape left_sole, right_sole;
     ArmReach left_arm, right_arm;
 
     // The robot's self-collision checker with its pairs chosen at q_start (docs/self-collision.md):
@@ -84,6 +83,10 @@ struct RobotSetup {
 // indented line per element, each line ending in a newline; empty for a given or built-in map.
 // What `retarget` and `batch` print before they run, so a guess never passes unnoticed.
 std::string describe_map_guess(const RobotSetup& setup);
+
+// Where a balance plan starts: the feet's poses and the CoM at the placements in `data`
+// (forward_kinematics and center_of_mass done), with the setup's soles.
+balance::RobotFeetStart feet_start(const RobotSetup& setup, const robot::RobotData& data);
 
 RobotSetup load_robot_setup(const std::string& robot, const std::string& map_file, const std::string& stack_file);
 

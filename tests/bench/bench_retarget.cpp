@@ -13,7 +13,7 @@
 #include "formats/c3d_writer.hpp"
 #include "formats/capture_file.hpp"
 #include "src/hn/hn_take.hpp"
-#include "src/retarget/retarget_take.hpp"
+#include "src/pipeline/retarget_take.hpp"
 #include "tests/bench/cmu_walk_take.hpp"
 #include "tests/test_support.hpp"
 
@@ -58,8 +58,8 @@ void human_side(benchmark::State& state, const std::string& input, HumanOptions 
 // The FrameSolver as it was before the stall rule (the in-run baseline of BM_WholeRetargetHrp2):
 // no warm-start prediction, stop only at error < 1e-6, a step < 1e-4 or 20 iterations, the
 // solver's default damping (epsilon 0.05, lambda 0.02), no trust region.
-retarget::RetargetOptions old_stopping_rule() {
-    retarget::RetargetOptions o;
+pipeline::RetargetOptions old_stopping_rule() {
+    pipeline::RetargetOptions o;
     o.ik.predict = false;
     o.ik.stall_ratio = 1.0;
     o.ik.tolerance = 1e-6;
@@ -70,13 +70,13 @@ retarget::RetargetOptions old_stopping_rule() {
 
 void BM_HumanSideOnly(benchmark::State& state) { human_side(state, take(), HumanOptions{}); }
 
-void whole_retarget(benchmark::State& state, const retarget::RetargetOptions& options,
+void whole_retarget(benchmark::State& state, const pipeline::RetargetOptions& options,
                     const std::string& input = take()) {
     if (input.empty()) return state.SkipWithError("cmu_02_05.c3d missing");
     const std::filesystem::path dir = test::temp_dir("bench_retarget");
-    retarget::RetargetSummary summary;
+    pipeline::RetargetSummary summary;
     for (auto _ : state) {
-        summary = retarget::retarget_take(input, hrp2(), options, dir);
+        summary = pipeline::retarget_take(input, hrp2(), options, dir);
     }
     state.counters["frames_per_second"] =
         benchmark::Counter(double(summary.frames) * double(state.iterations()), benchmark::Counter::kIsRate);
@@ -91,14 +91,14 @@ void whole_retarget(benchmark::State& state, const retarget::RetargetOptions& op
 // Session 3's FrameSolver (the in-run baseline of this session's changes): the thesis's
 // cross-product error for the chest, waist and head, and the CoM level freezing arm joints on
 // their bounds for the wrists.
-retarget::RetargetOptions session3() {
-    retarget::RetargetOptions o;
+pipeline::RetargetOptions session3() {
+    pipeline::RetargetOptions o;
     o.ik.cross_product_directions = true;
     o.ik.com_yields_arm_bounds = false;
     return o;
 }
 
-void BM_WholeRetargetHrp2(benchmark::State& state) { whole_retarget(state, retarget::RetargetOptions{}); }
+void BM_WholeRetargetHrp2(benchmark::State& state) { whole_retarget(state, pipeline::RetargetOptions{}); }
 void BM_WholeRetargetHrp2Session3(benchmark::State& state) { whole_retarget(state, session3()); }
 void BM_WholeRetargetHrp2OldStoppingRule(benchmark::State& state) { whole_retarget(state, old_stopping_rule()); }
 
@@ -113,16 +113,16 @@ HumanOptions accurate_fill() {
 void BM_GappyHumanSideOnly(benchmark::State& state) { human_side(state, gappy_take(), HumanOptions{}); }
 void BM_GappyHumanSideOnlyAccurateFill(benchmark::State& state) { human_side(state, gappy_take(), accurate_fill()); }
 void BM_GappyWholeRetargetHrp2(benchmark::State& state) {
-    whole_retarget(state, retarget::RetargetOptions{}, gappy_take());
+    whole_retarget(state, pipeline::RetargetOptions{}, gappy_take());
 }
 void BM_GappyWholeRetargetHrp2AccurateFill(benchmark::State& state) {
-    retarget::RetargetOptions o;
+    pipeline::RetargetOptions o;
     o.human = accurate_fill();
     whole_retarget(state, o, gappy_take());
 }
 // The default on one thread: what the fast preset alone gains, apart from filling markers side by side.
 void BM_GappyWholeRetargetHrp2OneThread(benchmark::State& state) {
-    retarget::RetargetOptions o;
+    pipeline::RetargetOptions o;
     o.human.cleaning.threads = 1;
     whole_retarget(state, o, gappy_take());
 }

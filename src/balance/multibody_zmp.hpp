@@ -15,10 +15,10 @@
 #include "src/robot/robot_data.hpp"
 #include "src/robot/robot_model.hpp"
 
-namespace mimic::eval {
+namespace mimic::balance {
 
 bool multibody_zmp(const robot::RobotModel& model, robot::RobotData& data, const Eigen::Ref<const Eigen::VectorXd>& q,
                    const Eigen::Ref<const Eigen::VectorXd>& v, const Eigen::Ref<const Eigen::VectorXd>& a,
                    Eigen::Vector2d& zmp, double* normal_force = nullptr);
 
-}  // namespace mimic::eval
+}  // namespace mimic::balance

@@ -1,10 +1,10 @@
-#include "src/eval/support_polygon.hpp"
+#include "src/balance/support_polygon.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-namespace mimic::eval {
+namespace mimic::balance {
 
 namespace {
 
@@ -53,4 +53,4 @@ double signed_distance_to_polygon(const std::vector<Eigen::Vector2d>& poly, cons
     return inside ? d : -d;
 }
 
-}  // namespace mimic::eval
+}  // namespace mimic::balance

@@ -1,12 +1,12 @@
 // Support polygon of two sole rectangles and the signed ZMP margin.
 #include <gtest/gtest.h>
 
-#include "src/eval/support_polygon.hpp"
+#include "src/balance/support_polygon.hpp"
 
 namespace {
 
-using mimic::eval::convex_hull;
-using mimic::eval::signed_distance_to_polygon;
+using mimic::balance::convex_hull;
+using mimic::balance::signed_distance_to_polygon;
 using V = Eigen::Vector2d;
 
 // Two 0.24 x 0.136 m soles, centres at y = +-0.095 (HRP-2's half-sitting stance).

@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "src/eval/finite_differences.hpp"
-#include "src/eval/multibody_zmp.hpp"
+#include "src/balance/multibody_zmp.hpp"
 #include "src/retarget/robot_setup.hpp"
 #include "src/robot/center_of_mass.hpp"
 #include "src/robot/forward_kinematics.hpp"
@@ -30,7 +30,7 @@ TEST(MultibodyZmp, AtRestIsTheComProjection) {
     robot::RobotData d(s.model);
     const Eigen::VectorXd zero = Eigen::VectorXd::Zero(s.model.nv);
     Eigen::Vector2d zmp;
-    ASSERT_TRUE(eval::multibody_zmp(s.model, d, s.q_start, zero, zero, zmp));
+    ASSERT_TRUE(balance::multibody_zmp(s.model, d, s.q_start, zero, zero, zmp));
     const Eigen::Vector3d c = com_of(s.q_start);
     EXPECT_NEAR(zmp.x(), c.x(), 1e-9);
     EXPECT_NEAR(zmp.y(), c.y(), 1e-9);
@@ -44,7 +44,7 @@ TEST(MultibodyZmp, HorizontalAccelerationShiftsItByComHeightOverG) {
     a[0] = 1.0;   // 1 m/s^2 forward
     a[1] = -0.5;  // 0.5 m/s^2 to the right
     Eigen::Vector2d zmp;
-    ASSERT_TRUE(eval::multibody_zmp(s.model, d, s.q_start, v, a, zmp));
+    ASSERT_TRUE(balance::multibody_zmp(s.model, d, s.q_start, v, a, zmp));
     const Eigen::Vector3d c = com_of(s.q_start);
     EXPECT_GT(c.z(), 0.5);
     EXPECT_NEAR(zmp.x(), c.x() - c.z() * 1.0 / 9.81, 1e-9);
@@ -58,7 +58,7 @@ TEST(MultibodyZmp, FreeFallHasNoZmp) {
     Eigen::VectorXd a = Eigen::VectorXd::Zero(s.model.nv);
     a[2] = -9.81;
     Eigen::Vector2d zmp(7, 7);
-    EXPECT_FALSE(eval::multibody_zmp(s.model, d, s.q_start, v, a, zmp));
+    EXPECT_FALSE(balance::multibody_zmp(s.model, d, s.q_start, v, a, zmp));
     EXPECT_EQ(zmp, Eigen::Vector2d(7, 7));
 }
 

@@ -11,7 +11,7 @@
 
 #include "formats/marker_take.hpp"
 #include "formats/skeleton_take.hpp"
-#include "src/capture/marker_placement.hpp"
+#include "src/hn/marker_placement.hpp"
 #include "src/hn/skeleton_map.hpp"
 
 namespace mimic::capture {

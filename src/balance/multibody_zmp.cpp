@@ -1,8 +1,8 @@
-#include "src/eval/multibody_zmp.hpp"
+#include "src/balance/multibody_zmp.hpp"
 
 #include "src/robot/rnea.hpp"
 
-namespace mimic::eval {
+namespace mimic::balance {
 
 bool multibody_zmp(const robot::RobotModel& model, robot::RobotData& data, const Eigen::Ref<const Eigen::VectorXd>& q,
                    const Eigen::Ref<const Eigen::VectorXd>& v, const Eigen::Ref<const Eigen::VectorXd>& a,
@@ -19,4 +19,4 @@ bool multibody_zmp(const robot::RobotModel& model, robot::RobotData& data, const
     return true;
 }
 
-}  // namespace mimic::eval
+}  // namespace mimic::balance

@@ -7,7 +7,7 @@
 
 #include <Eigen/Core>
 
-namespace mimic::eval {
+namespace mimic::balance {
 
 // Convex hull, counter-clockwise, by Andrew's monotone chain (collinear points dropped).
 std::vector<Eigen::Vector2d> convex_hull(std::vector<Eigen::Vector2d> points);
@@ -16,4 +16,4 @@ std::vector<Eigen::Vector2d> convex_hull(std::vector<Eigen::Vector2d> points);
 // distance to an edge, positive inside, negative outside. -inf for fewer than 3 vertices.
 double signed_distance_to_polygon(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& p);
 
-}  // namespace mimic::eval
+}  // namespace mimic::balance

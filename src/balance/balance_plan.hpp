@@ -1,0 +1,73 @@
+// The whole-take balance plan (issue 17 step 0; docs/ARCHITECTURE.md): computed from the whole
+// human take before the IK, read by it frame by frame. Per frame: the support phase, both foot
+// poses (the foot links' world placements the IK holds), which feet are in contact, the support
+// polygon, the ZMP reference and the CoM reference (its ground projection).
+//
+// One planner per way of keeping balance:
+//   feet fixed (thesis chapter 4): the feet stay where the starting posture puts them, both on the
+//     floor on every frame; the CoM from the anticipation model (eq. 4.15, com_anticipation.hpp)
+//     driven by the stance of the performer's feet; the ZMP reference is the CoM's ground
+//     projection (the anticipation model is quasi-static: it places the CoM, not its acceleration).
+//   stepping (thesis chapter 5): planned footprints and the CoM from preview control.
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "src/balance/com_anticipation.hpp"
+#include "src/balance/stance_detection.hpp"
+#include "src/hn/hn_frame.hpp"
+#include "src/robot/spatial.hpp"
+
+namespace mimic::balance {
+
+// A foot's sole in its link's frame: the rectangle's corners (on the sole plane) and its centre.
+struct SoleShape {
+    std::array<Eigen::Vector3d, 4> corners{};
+    Eigen::Vector3d center = Eigen::Vector3d::Zero();
+};
+
+struct PlanFrame {
+    Stance stance = Stance::double_support;
+    robot::SE3 left_foot, right_foot;  // the foot links' world poses
+    bool left_contact = true, right_contact = true;
+    // Convex hull (counter-clockwise, world x y) of the soles in contact.
+    std::vector<Eigen::Vector2d> support;
+    Eigen::Vector2d zmp_reference = Eigen::Vector2d::Zero();
+    Eigen::Vector2d com = Eigen::Vector2d::Zero();  // CoM ground projection target
+};
+
+struct BalancePlan {
+    std::string mode;  // "feet-fixed" or "stepping"
+    std::vector<PlanFrame> frames;
+    std::vector<std::string> notes;
+};
+
+// The robot at the start of the motion: where its feet are, their soles, and where its CoM is.
+struct RobotFeetStart {
+    robot::SE3 left_foot, right_foot;
+    SoleShape left_sole, right_sole;
+    Eigen::Vector2d com = Eigen::Vector2d::Zero();
+};
+
+struct FeetFixedOptions {
+    StanceOptions stance;
+    ComAnticipationOptions com;
+};
+
+// The soles' corners in the world at these foot poses (left's four, then right's): the corners of
+// the support polygon before the hull.
+std::array<Eigen::Vector2d, 8> sole_corners(const robot::SE3& left_foot, const SoleShape& left_sole,
+                                            const robot::SE3& right_foot, const SoleShape& right_sole);
+
+// Feet fixed: per HN frame (dt the frame period), the performer's stance (StanceDetector), the
+// feet where `start` has them, both in contact, the hull of both soles, and the CoM from the
+// anticipation model started at start.com. The HN head's horizontal velocity drives the model; a
+// frame whose head is invalid gives it zero velocity.
+BalancePlan plan_feet_fixed(const std::vector<HnFrame>& hn, double dt, const RobotFeetStart& start,
+                            const FeetFixedOptions& options);
+
+}  // namespace mimic::balance
