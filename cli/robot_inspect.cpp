@@ -39,7 +39,7 @@ constexpr double kDeg = 180.0 / std::numbers::pi;
 struct Inspection {
     RobotModel model;
     std::string urdf_path;
-    RobotMap map;
+    robot::RobotMap map;
     std::string map_origin;  // resolve_robot's: "built-in ...", "given FILE" or "guessed ..."
     std::vector<std::string> map_matches;  // a guessed map: the name guess, then the geometry's
     std::vector<std::string> map_fit;
@@ -73,7 +73,7 @@ Inspection inspect_robot(const std::string& robot, const std::string& map_file) 
     in.map_origin = r.map_origin;
     in.map_matches = std::move(r.name_matches);
     in.map_fit = std::move(r.guess_lines);
-    const UrdfSummary& summary = r.summary;
+    const robot::UrdfSummary& summary = r.summary;
 
     // A link on a fixed joint (sole, wrist or IMU frame) normally has no inertia: not suspicious.
     for (const auto& w : in.model.warnings) {
@@ -216,7 +216,7 @@ void add_robot_command(CLI::App& app) {
         else print(in, a->frames, out);
         std::cout << out.str();
         if (!a->write_map.empty()) {
-            const std::string text = robot_map_to_json(in.map).dump(2) + "\n";
+            const std::string text = robot::robot_map_to_json(in.map).dump(2) + "\n";
             write_file_atomically(a->write_map, [&text](std::ostream& o) { o << text; });
         }
     });

@@ -283,8 +283,8 @@ TEST_F(Hrp2Model, InertiasFollowFromTheShapes) {
 }
 
 TEST_F(Hrp2Model, HalfSittingCoMIsNearThePublished814mm) {
-    const mimic::RobotMap map = mimic::load_robot_map(mimic::builtin_robot_map_path("hrp2"),
-                                                      mimic::read_urdf_summary(hrp2_urdf()));
+    const mimic::robot::RobotMap map = mimic::robot::load_robot_map(mimic::robot::builtin_robot_map_path("hrp2"),
+                                                      mimic::robot::read_urdf_summary(hrp2_urdf()));
     std::map<std::string, double> angles(map.posture.begin(), map.posture.end());
     const KDL::JntArray q = configuration(angles);
     const KDL::Frame right_sole = pose(q, "RLEG_SOLE");

@@ -31,7 +31,7 @@
 namespace {
 
 namespace fs = std::filesystem;
-using mimic::RobotMap;
+using mimic::robot::RobotMap;
 using mimic::retarget::ResolvedRobot;
 
 std::string g1_urdf() { return mimic::test::data_file("robots/unitree_g1/g1_29dof_rev_1_0.urdf"); }
@@ -249,7 +249,7 @@ void expect_like_builtin(const ResolvedRobot& r, const RobotMap& b) {
 TEST(RobotMapFit, G1GuessIsTheHandWrittenMap) {
     MIMIC_REQUIRE_FILE(urdf, g1_urdf());
     const ResolvedRobot r = mimic::retarget::resolve_robot(copy_urdf(urdf, "g1"), "");
-    expect_like_builtin(r, mimic::builtin_robot_map("g1"));
+    expect_like_builtin(r, mimic::robot::builtin_robot_map("g1"));
     EXPECT_TRUE(has_line(r.guess_lines, "corrected: left_wrist.forearm [0, 0, -1] -> [1, 0, 0]"));
     EXPECT_TRUE(has_line(r.guess_lines, "corrected: left_wrist.arm_normal [0, 1, 0] -> [0, -1, 0]"));
 }
@@ -257,7 +257,7 @@ TEST(RobotMapFit, G1GuessIsTheHandWrittenMap) {
 TEST(RobotMapFit, H1GuessIsTheHandWrittenMap) {
     MIMIC_REQUIRE_FILE(urdf, h1_urdf());
     const ResolvedRobot r = mimic::retarget::resolve_robot(copy_urdf(urdf, "h1"), "");
-    expect_like_builtin(r, mimic::builtin_robot_map("h1"));
+    expect_like_builtin(r, mimic::robot::builtin_robot_map("h1"));
     EXPECT_TRUE(has_line(r.guess_lines, "corrected: right_wrist.offset [0, 0, 0] -> [0.216, 0, 0]"));
 }
 
@@ -282,7 +282,7 @@ Figures retarget_figures(const std::string& robot, const std::string& map, const
 // The map file `map` with the knees bent by `d` more (hips and ankles taking half each, the sole
 // staying flat), written beside `dir`.
 std::string knees_bent(const RobotMap& map, double d, const std::string& tag) {
-    nlohmann::json j = mimic::robot_map_to_json(map);
+    nlohmann::json j = mimic::robot::robot_map_to_json(map);
     j.erase("urdf");
     for (auto& [joint, angle] : j["posture"].items()) {
         if (joint.find("knee") != std::string::npos) angle = angle.get<double>() + d;
@@ -339,7 +339,7 @@ void expect_within_twice(const Figures& guess, const Figures& builtin, const std
 void check_robot(const std::string& urdf, const std::string& name) {
     const std::string copy = copy_urdf(urdf, name + "-run");
     const RobotMap guess = mimic::retarget::resolve_robot(copy, "").map;
-    const RobotMap builtin = mimic::builtin_robot_map(name);
+    const RobotMap builtin = mimic::robot::builtin_robot_map(name);
     for (const auto& [take, spread] : {std::pair{"pig_static_trial.c3d", false}, std::pair{"cmu_02_05.c3d", true}}) {
         const std::string file = mimic::test::data_file(std::string("mocap/") + take);
         if (file.empty()) GTEST_SKIP() << "test data missing: mocap/" << take << " under ../shared/data";
@@ -369,7 +369,7 @@ TEST(RobotMapFit, WristFrameTurnedAboutZGetsAxesFromTheArm) {
         return add_frame(xml, "wrist_right_ft_link", "right_elbow_link", "0.22 0 -0.018", "0 0 1.5707963267948966");
     });
     const ResolvedRobot r = mimic::retarget::resolve_robot(copy, "");
-    const RobotMap builtin = mimic::builtin_robot_map("h1");
+    const RobotMap builtin = mimic::robot::builtin_robot_map("h1");
     for (const auto& [gw, bw] : {std::pair{&r.map.left_wrist, &builtin.left_wrist}, std::pair{&r.map.right_wrist, &builtin.right_wrist}}) {
         EXPECT_EQ(gw->link.substr(gw->link.size() - 7), "ft_link");
         EXPECT_LT((world(r.model, gw->link, gw->forearm) - world(r.model, bw->link, bw->forearm)).norm(), 1e-6);
@@ -418,7 +418,7 @@ TEST(RobotMapFit, RobotTurnedSoThatXIsNotForward) {
     EXPECT_TRUE(r.map.chest.forward.isApprox(Eigen::Vector3d(1, 0, 0), 1e-9)) << r.map.chest.forward.transpose();
     EXPECT_TRUE(has_line(r.guess_lines, "corrected: waist.forward [1, 0, 0] -> [0, 1, 0]"));
     expect_like_builtin(r, [] {
-        RobotMap b = mimic::builtin_robot_map("g1");
+        RobotMap b = mimic::robot::builtin_robot_map("g1");
         b.waist.forward = Eigen::Vector3d(0, 1, 0);
         return b;
     }());
@@ -435,7 +435,7 @@ TEST(RobotMapFit, Hrp2CopyGetsItsSolesAndWristAxes) {
     const std::string copy = dir + "/my_hrp2.urdf";
     fs::copy_file(mimic::test::source_dir() + "/samples/robots/hrp2.urdf", copy);
     const ResolvedRobot r = mimic::retarget::resolve_robot(copy, "");
-    const RobotMap b = mimic::builtin_robot_map("hrp2");
+    const RobotMap b = mimic::robot::builtin_robot_map("hrp2");
     ASSERT_TRUE(r.guessed);
     EXPECT_EQ(r.map.left_foot.sole.frame, "LLEG_SOLE");
     EXPECT_NEAR(r.map.left_foot.sole.length, b.left_foot.sole.length, 0.005);
@@ -448,8 +448,8 @@ TEST(RobotMapFit, Hrp2CopyGetsItsSolesAndWristAxes) {
     }
     // What inspect --write-map saves reads back as the same map.
     const std::string saved = dir + "/guess.map.json";
-    std::ofstream(saved) << mimic::robot_map_to_json(r.map).dump(2);
-    const RobotMap back = mimic::load_robot_map(saved, r.summary);
+    std::ofstream(saved) << mimic::robot::robot_map_to_json(r.map).dump(2);
+    const RobotMap back = mimic::robot::load_robot_map(saved, r.summary);
     EXPECT_EQ(back.left_wrist.link, r.map.left_wrist.link);
     EXPECT_TRUE(back.head.offset.isApprox(r.map.head.offset, 1e-12));
     EXPECT_EQ(back.posture, r.map.posture);
@@ -502,7 +502,7 @@ TEST(RobotMapFit, FootFramesTurnedAboutZKeepTheirSole) {
         return turn_link_frame(xml, "right_ankle_roll_link", yaw(std::numbers::pi / 2));
     });
     const ResolvedRobot r = mimic::retarget::resolve_robot(copy, "");
-    const RobotMap b = mimic::builtin_robot_map("g1");
+    const RobotMap b = mimic::robot::builtin_robot_map("g1");
     for (const auto* foot : {&r.map.left_foot, &r.map.right_foot}) {
         // The length (0.17 m heel to toe) now lies along the link's y.
         EXPECT_NEAR(foot->sole.width, b.left_foot.sole.length, 0.025);

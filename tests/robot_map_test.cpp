@@ -18,8 +18,8 @@
 namespace {
 
 using mimic::FormatError;
-using mimic::RobotMap;
-using mimic::UrdfSummary;
+using mimic::robot::RobotMap;
+using mimic::robot::UrdfSummary;
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
@@ -33,7 +33,7 @@ std::string h1_urdf() {
 UrdfSummary summary_by_urdfdom(const std::string& path) {
     const auto model = urdf::parseURDFFile(path);
     EXPECT_TRUE(model != nullptr) << path;
-    return mimic::summarize_urdf(*model, path);
+    return mimic::robot::summarize_urdf(*model, path);
 }
 
 double posture_angle(const RobotMap& map, const std::string& joint) {
@@ -55,11 +55,11 @@ std::string error_of(Fn fn) {
 }
 
 TEST(RobotMap, Hrp2MapLoadsWithItsPostureFile) {
-    const UrdfSummary urdf = mimic::read_urdf_summary(hrp2_urdf());
-    const RobotMap map = mimic::load_robot_map(mimic::builtin_robot_map_path("hrp2"), urdf);
+    const UrdfSummary urdf = mimic::robot::read_urdf_summary(hrp2_urdf());
+    const RobotMap map = mimic::robot::load_robot_map(mimic::robot::builtin_robot_map_path("hrp2"), urdf);
     EXPECT_EQ(map.robot, "hrp2");
     EXPECT_DOUBLE_EQ(map.height, 1.539);
-    EXPECT_EQ(mimic::robot_map_urdf_path(map), hrp2_urdf());
+    EXPECT_EQ(mimic::robot::robot_map_urdf_path(map), hrp2_urdf());
     EXPECT_EQ(map.head.link, "HEAD_CENTER");
     EXPECT_EQ(map.left_foot.sole.frame, "LLEG_SOLE");
     EXPECT_DOUBLE_EQ(map.right_foot.sole.length, 0.24);
@@ -82,18 +82,18 @@ TEST(RobotMap, BuiltInMapsNeedNoDataFolder) {
     std::string_view urdf_text;
     ASSERT_TRUE(mimic::embedded_sample("robots/hrp2.urdf", urdf_text));
     const UrdfSummary urdf =
-        mimic::parse_urdf_summary(std::string(urdf_text), "samples/robots/hrp2.urdf");
+        mimic::robot::parse_urdf_summary(std::string(urdf_text), "samples/robots/hrp2.urdf");
     EXPECT_EQ(urdf.root, "WAIST");
     EXPECT_EQ(urdf.joints.size(), 30u);
-    const RobotMap map = mimic::builtin_robot_map("hrp2");
-    mimic::check_robot_map(map, urdf);
+    const RobotMap map = mimic::robot::builtin_robot_map("hrp2");
+    mimic::robot::check_robot_map(map, urdf);
     EXPECT_EQ(map.file, "samples/robots/hrp2.map.json");
     EXPECT_EQ(map.posture_file, "samples/robots/hrp2.half_sitting.json");
     EXPECT_EQ(map.posture.size(), 30u);
     EXPECT_NEAR(posture_angle(map, "RARM_JOINT3"), -30 * kDeg, 1e-9);
-    EXPECT_EQ(mimic::builtin_robot_map("g1").left_wrist.link, "left_wrist_yaw_link");
-    EXPECT_EQ(mimic::builtin_robot_map("h1").left_wrist.link, "left_elbow_link");
-    EXPECT_EQ(error_of([] { mimic::builtin_robot_map("nao"); }),
+    EXPECT_EQ(mimic::robot::builtin_robot_map("g1").left_wrist.link, "left_wrist_yaw_link");
+    EXPECT_EQ(mimic::robot::builtin_robot_map("h1").left_wrist.link, "left_elbow_link");
+    EXPECT_EQ(error_of([] { mimic::robot::builtin_robot_map("nao"); }),
               "nao: no built-in robot map of that name (built in: g1, h1, hrp2)");
 }
 
@@ -101,7 +101,7 @@ TEST(RobotMap, UnitreeMapsLoadAgainstTheSharedUrdfs) {
     MIMIC_REQUIRE_FILE(g1, g1_urdf());
     MIMIC_REQUIRE_FILE(h1, h1_urdf());
     const RobotMap g1_map =
-        mimic::load_robot_map(mimic::builtin_robot_map_path("g1"), mimic::read_urdf_summary(g1));
+        mimic::robot::load_robot_map(mimic::robot::builtin_robot_map_path("g1"), mimic::robot::read_urdf_summary(g1));
     EXPECT_DOUBLE_EQ(g1_map.height, 1.32);
     EXPECT_EQ(g1_map.left_foot.link, "left_ankle_roll_link");
     EXPECT_TRUE(g1_map.left_foot.sole.frame.empty());
@@ -110,7 +110,7 @@ TEST(RobotMap, UnitreeMapsLoadAgainstTheSharedUrdfs) {
     EXPECT_DOUBLE_EQ(posture_angle(g1_map, "left_elbow_joint"), 1.05);
 
     const RobotMap h1_map =
-        mimic::load_robot_map(mimic::builtin_robot_map_path("h1"), mimic::read_urdf_summary(h1));
+        mimic::robot::load_robot_map(mimic::robot::builtin_robot_map_path("h1"), mimic::robot::read_urdf_summary(h1));
     EXPECT_DOUBLE_EQ(h1_map.height, 1.80);
     EXPECT_EQ(h1_map.head.link, "torso_link");
     EXPECT_DOUBLE_EQ(h1_map.head.offset.z(), 0.66);
@@ -134,8 +134,8 @@ void expect_guess_matches(const RobotMap& guess, const RobotMap& map) {
 TEST(RobotMapGuess, G1LinkNamesGiveTheG1Map) {
     MIMIC_REQUIRE_FILE(g1, g1_urdf());
     const UrdfSummary urdf = summary_by_urdfdom(g1);
-    const auto guess = mimic::guess_robot_map(urdf);
-    const RobotMap map = mimic::load_robot_map(mimic::builtin_robot_map_path("g1"), urdf);
+    const auto guess = mimic::robot::guess_robot_map(urdf);
+    const RobotMap map = mimic::robot::load_robot_map(mimic::robot::builtin_robot_map_path("g1"), urdf);
     expect_guess_matches(guess.map, map);
     ASSERT_EQ(guess.matches.size(), 7u);
     EXPECT_EQ(guess.matches[0], "waist: 'pelvis' (word 'pelvis')");
@@ -148,8 +148,8 @@ TEST(RobotMapGuess, G1LinkNamesGiveTheG1Map) {
 TEST(RobotMapGuess, H1FallsBackToTorsoForHeadAndElbowForWrist) {
     MIMIC_REQUIRE_FILE(h1, h1_urdf());
     const UrdfSummary urdf = summary_by_urdfdom(h1);
-    const auto guess = mimic::guess_robot_map(urdf);
-    const RobotMap map = mimic::load_robot_map(mimic::builtin_robot_map_path("h1"), urdf);
+    const auto guess = mimic::robot::guess_robot_map(urdf);
+    const RobotMap map = mimic::robot::load_robot_map(mimic::robot::builtin_robot_map_path("h1"), urdf);
     expect_guess_matches(guess.map, map);
     ASSERT_EQ(guess.matches.size(), 7u);
     EXPECT_EQ(guess.matches[2],
@@ -163,8 +163,8 @@ TEST(RobotMapGuess, H1FallsBackToTorsoForHeadAndElbowForWrist) {
 
 TEST(RobotMapGuess, Hrp2GuessFindsTheSameBodiesAndTheSoleFrames) {
     const UrdfSummary urdf = summary_by_urdfdom(hrp2_urdf());
-    const auto guess = mimic::guess_robot_map(urdf);
-    const RobotMap map = mimic::load_robot_map(mimic::builtin_robot_map_path("hrp2"), urdf);
+    const auto guess = mimic::robot::guess_robot_map(urdf);
+    const RobotMap map = mimic::robot::load_robot_map(mimic::robot::builtin_robot_map_path("hrp2"), urdf);
     // The map names the HEAD_CENTER frame; the guess prefers the body carrying it.
     EXPECT_EQ(guess.map.head.link, "HEAD_LINK1");
     EXPECT_EQ(urdf.body_of(map.head.link), "HEAD_LINK1");
@@ -189,8 +189,8 @@ TEST(RobotMapGuess, NamesEveryElementItCannotPlace) {
     </robot>)";
     const auto model = urdf::parseURDF(xml);
     ASSERT_TRUE(model != nullptr);
-    const UrdfSummary urdf = mimic::summarize_urdf(*model, "legless.urdf");
-    EXPECT_EQ(error_of([&] { mimic::guess_robot_map(urdf); }),
+    const UrdfSummary urdf = mimic::robot::summarize_urdf(*model, "legless.urdf");
+    EXPECT_EQ(error_of([&] { mimic::robot::guess_robot_map(urdf); }),
               "legless.urdf: cannot guess the robot map: no link for 'left_foot' (tried ankle, "
               "foot, sole, knee, shank, shin, calf, leg, thigh, hip on the left side); no link "
               "for 'right_foot' (tried ankle, foot, sole, knee, shank, shin, calf, leg, thigh, "
@@ -199,16 +199,16 @@ TEST(RobotMapGuess, NamesEveryElementItCannotPlace) {
 
 TEST(RobotMapGuess, CutsNamesIntoWords) {
     using V = std::vector<std::string>;
-    EXPECT_EQ(mimic::link_name_words("LeftHand"), (V{"left", "hand"}));
-    EXPECT_EQ(mimic::link_name_words("RLEG_JOINT0"), (V{"rleg", "joint", "0"}));
-    EXPECT_EQ(mimic::link_name_words("left_wrist_yaw_link"), (V{"left", "wrist", "yaw", "link"}));
-    EXPECT_EQ(mimic::link_name_words("d435_link"), (V{"d", "435", "link"}));
+    EXPECT_EQ(mimic::robot::link_name_words("LeftHand"), (V{"left", "hand"}));
+    EXPECT_EQ(mimic::robot::link_name_words("RLEG_JOINT0"), (V{"rleg", "joint", "0"}));
+    EXPECT_EQ(mimic::robot::link_name_words("left_wrist_yaw_link"), (V{"left", "wrist", "yaw", "link"}));
+    EXPECT_EQ(mimic::robot::link_name_words("d435_link"), (V{"d", "435", "link"}));
 }
 
 // A copy of the HRP-2 map with its posture inline, edited by `edit`, written to a temporary file.
 std::string write_map(const std::string& name, void (*edit)(nlohmann::json&)) {
     nlohmann::json map;
-    std::ifstream(mimic::builtin_robot_map_path("hrp2")) >> map;
+    std::ifstream(mimic::robot::builtin_robot_map_path("hrp2")) >> map;
     nlohmann::json posture;
     std::ifstream(mimic::test::source_dir() + "/samples/robots/hrp2.half_sitting.json") >> posture;
     map["posture"] = posture["joints"];
@@ -221,9 +221,9 @@ std::string write_map(const std::string& name, void (*edit)(nlohmann::json&)) {
 class BadRobotMap : public ::testing::Test {
 protected:
     std::string load_error(const std::string& path) const {
-        return error_of([&] { mimic::load_robot_map(path, urdf_); });
+        return error_of([&] { mimic::robot::load_robot_map(path, urdf_); });
     }
-    UrdfSummary urdf_ = mimic::read_urdf_summary(hrp2_urdf());
+    UrdfSummary urdf_ = mimic::robot::read_urdf_summary(hrp2_urdf());
 };
 
 TEST_F(BadRobotMap, InlinePostureCopyStillLoads) {
@@ -349,7 +349,7 @@ TEST_F(BadRobotMap, MissingFile) {
 TEST(UrdfSummary, RefusesANonUrdf) {
     const std::string path = mimic::test::temp_dir("robot-map") + "/not.urdf";
     std::ofstream(path) << "<robot name=\"x\"><link name=\"a\"><joint/></robot>";
-    EXPECT_EQ(error_of([&] { mimic::read_urdf_summary(path); }),
+    EXPECT_EQ(error_of([&] { mimic::robot::read_urdf_summary(path); }),
               path + ": not a valid URDF (urdfdom refused it)");
 }
 

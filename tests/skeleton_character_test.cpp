@@ -82,8 +82,8 @@ TEST(SkeletonCharacter, CmuCharacterIsAStandingAdultWithAValidMap) {
     EXPECT_NEAR(model.total_mass, 70.0, 1e-6);
     EXPECT_EQ(model.num_joints(), 90);
     // The map reads and checks against the URDF's names.
-    const mimic::RobotMap map = mimic::parse_robot_map(nlohmann::json::parse(ch.map_json), "character.map.json");
-    EXPECT_NO_THROW(mimic::check_robot_map(map, mimic::parse_urdf_summary(ch.urdf, "character.urdf")));
+    const mimic::robot::RobotMap map = mimic::robot::parse_robot_map(nlohmann::json::parse(ch.map_json), "character.map.json");
+    EXPECT_NO_THROW(mimic::robot::check_robot_map(map, mimic::robot::parse_urdf_summary(ch.urdf, "character.urdf")));
     // The wrist element rides the forearm; its point is the wrist joint, one forearm length on.
     EXPECT_EQ(map.left_wrist.link, "LeftForeArm");
     EXPECT_NEAR(map.left_wrist.offset.norm(), 0.1966, 1e-3);

@@ -55,7 +55,7 @@ double robot_height_for_hn(const std::string& robot) {
     if (lower_extension(robot) == ".urdf")
         throw FormatError(robot, "the hn job scales takes to the robot's height: give a built-in robot "
                                  "(hrp2, g1, h1) or its map file, a URDF alone does not say it");
-    const RobotMap map = std::filesystem::is_regular_file(robot) ? read_robot_map(robot) : builtin_robot_map(robot);
+    const robot::RobotMap map = std::filesystem::is_regular_file(robot) ? robot::read_robot_map(robot) : robot::builtin_robot_map(robot);
     if (!(map.height > 0)) throw FormatError(robot, "the robot map gives no height to scale the takes to");
     return map.height;
 }

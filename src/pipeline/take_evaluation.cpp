@@ -47,7 +47,7 @@ void write_tracking_csv(const retarget::RobotSetup& s, const retarget::SolvedTak
 
 namespace {
 
-void add_wrist(eval::WristMetrics& w, const robot::SE3& target, const robot::SE3& robot, const WristElement& map,
+void add_wrist(eval::WristMetrics& w, const robot::SE3& target, const robot::SE3& robot, const robot::WristElement& map,
                bool reachable, bool beyond_length, double& worst) {
     const Eigen::Vector3d e = target.p - robot.p;
     w.beyond_arm_length_frames += beyond_length;

@@ -27,7 +27,7 @@ FrameTargets robot_features(const RobotSetup& s, const robot::RobotData& data) {
     return out;
 }
 
-bool wrist_rotation(const Eigen::Vector3d& arm_normal, const Eigen::Vector3d& forearm, const WristElement& map,
+bool wrist_rotation(const Eigen::Vector3d& arm_normal, const Eigen::Vector3d& forearm, const robot::WristElement& map,
                     Eigen::Matrix3d& r) {
     if (!arm_normal.allFinite() || !forearm.allFinite() || forearm.norm() < 1e-9) return false;
     const Eigen::Vector3d v = forearm.normalized();
@@ -50,7 +50,7 @@ void update_direction(const HnFrame& hn, HnElement e, Eigen::Vector3d& target, i
     else ++held;
 }
 
-void update_wrist(const HnFrame& hn, HnElement hand, HnElement normal, HnElement forearm, const WristElement& map,
+void update_wrist(const HnFrame& hn, HnElement hand, HnElement normal, HnElement forearm, const robot::WristElement& map,
                   robot::SE3& target, int& held) {
     Eigen::Matrix3d r;
     if (valid(hn, hand) && valid(hn, normal) && valid(hn, forearm) && wrist_rotation(hn[normal], hn[forearm], map, r)) {

@@ -42,7 +42,7 @@ double direction_error_deg(const RobotSetup& setup, TargetKind kind, const Eigen
 // Wrist target rotation of eq. 4.14, R_capture = [N x V, N, V], turned into the link's rotation
 // with the map's axes (R_link a_n = N, R_link a_f = V). N is made perpendicular to V first.
 // False (and r unchanged) when N and V are (nearly) parallel or not finite.
-bool wrist_rotation(const Eigen::Vector3d& arm_normal, const Eigen::Vector3d& forearm, const WristElement& map,
+bool wrist_rotation(const Eigen::Vector3d& arm_normal, const Eigen::Vector3d& forearm, const robot::WristElement& map,
                     Eigen::Matrix3d& r);
 
 // Per target (head position, left wrist, right wrist, chest, waist, head orientation): frames held.

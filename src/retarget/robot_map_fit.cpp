@@ -154,13 +154,13 @@ private:
 };
 
 bool has_word(const std::string& name, const std::string& word) {
-    const auto words = link_name_words(name);
+    const auto words = robot::link_name_words(name);
     return std::find(words.begin(), words.end(), word) != words.end();
 }
 
 class Fitter {
 public:
-    Fitter(RobotMapGuess& guess, const RobotModel& model, const UrdfSummary& urdf)
+    Fitter(robot::RobotMapGuess& guess, const RobotModel& model, const robot::UrdfSummary& urdf)
         : g_(guess), map_(guess.map), m_(model), urdf_(urdf), data_(model), q_(robot::neutral_configuration(model)) {}
 
     MapFit run() {
@@ -239,7 +239,7 @@ private:
     // turns back what the two turned.
     void bend_knee(bool is_left) {
         const std::string side = is_left ? "left" : "right";
-        const FootElement& foot = is_left ? map_.left_foot : map_.right_foot;
+        const robot::FootElement& foot = is_left ? map_.left_foot : map_.right_foot;
         std::vector<int> pitch;
         std::vector<double> sign;
         for (const int j : leg_joints(foot.link)) {
@@ -288,7 +288,7 @@ private:
     }
 
     // Returns the sole plane's height along up.
-    double fit_foot(Shapes& shapes, const std::string& element, FootElement& foot) {
+    double fit_foot(Shapes& shapes, const std::string& element, robot::FootElement& foot) {
         const int body = body_of(foot.link);
         const std::vector<Vector3d> pts = shapes.points(body, true, up_);
         if (pts.empty()) fail(element + ": the body of '" + foot.link + "' has no collision or visual geometry for a sole");
@@ -375,14 +375,14 @@ private:
                              " (centre of its geometry in the top " + num(kHeadShare * map_.height, "%.2f") + " m)");
     }
 
-    void fit_forward(const std::string& element, BodyElement& e) {
+    void fit_forward(const std::string& element, robot::BodyElement& e) {
         const Vector3d before = e.forward;
         e.forward = snap(frame(e.link).R.transpose() * forward_);
         fit_.lines.push_back(element + ": '" + e.link + "', forward " + vec(e.forward));
         if (!e.forward.isApprox(before, 1e-9)) correct(element + ".forward", vec(before), vec(e.forward), "the robot's forward in that link");
     }
 
-    void fit_wrist(Shapes& shapes, const std::string& element, WristElement& wrist, bool arm_end) {
+    void fit_wrist(Shapes& shapes, const std::string& element, robot::WristElement& wrist, bool arm_end) {
         const std::string guessed_link = wrist.link;
         const int body = body_of(wrist.link);
         // The arm above the wrist: the bodies up to (not including) the chest's chain.
@@ -539,7 +539,7 @@ private:
         const Vector3d lf = frame(map_.left_foot.link).p, rf = frame(map_.right_foot.link).p;
         const double leg = (frame(map_.waist.link).p - 0.5 * (lf + rf)).dot(up_);
         const double apart = (lf - rf).dot(left_);
-        StepLimits& s = map_.step_limits;
+        robot::StepLimits& s = map_.step_limits;
         s.max_length = std::clamp(0.42 * leg, 0.0, 2.0);
         s.max_height = std::clamp(0.15 * leg, 0.0, 2.0);
         s.max_width = std::clamp(1.6 * apart, 0.0, 2.0);
@@ -550,10 +550,10 @@ private:
                              " m apart)");
     }
 
-    RobotMapGuess& g_;
-    RobotMap& map_;
+    robot::RobotMapGuess& g_;
+    robot::RobotMap& map_;
     const RobotModel& m_;
-    const UrdfSummary& urdf_;
+    const robot::UrdfSummary& urdf_;
     robot::RobotData data_;
     Eigen::VectorXd q_;
     Vector3d up_ = Vector3d::UnitZ(), left_ = Vector3d::UnitY(), forward_ = Vector3d::UnitX();
@@ -562,7 +562,7 @@ private:
 
 }  // namespace
 
-MapFit fit_map_to_geometry(RobotMapGuess& guess, const robot::RobotModel& model, const UrdfSummary& urdf) {
+MapFit fit_map_to_geometry(robot::RobotMapGuess& guess, const robot::RobotModel& model, const robot::UrdfSummary& urdf) {
     return Fitter(guess, model, urdf).run();
 }
 

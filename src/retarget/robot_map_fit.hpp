@@ -45,6 +45,6 @@ struct MapFit {
 
 // Fits guess.map in place. FormatError "URDF: cannot guess the robot map: ..." when the geometry
 // leaves an element undefined (the feet at the same place, no geometry under a foot).
-MapFit fit_map_to_geometry(RobotMapGuess& guess, const robot::RobotModel& model, const UrdfSummary& urdf);
+MapFit fit_map_to_geometry(robot::RobotMapGuess& guess, const robot::RobotModel& model, const robot::UrdfSummary& urdf);
 
 }  // namespace mimic::retarget

@@ -21,7 +21,7 @@ std::string builtin_map_for_urdf(const std::string& urdf_path) {
     for (const auto& p : embedded_samples_in("robots/")) {
         if (!p.ends_with(".map.json")) continue;
         const std::string robot = fs::path(p).filename().string();
-        const RobotMap map = builtin_robot_map(robot.substr(0, robot.size() - 9));
+        const robot::RobotMap map = robot::builtin_robot_map(robot.substr(0, robot.size() - 9));
         if (!map.urdf.empty() && fs::path(map.urdf).filename().string() == name) return map.robot;
     }
     return {};
@@ -45,7 +45,7 @@ RobotSource locate_robot(const std::string& robot) {
         known = known || name == robot;
     }
     if (!known) throw FormatError(robot, "not a URDF file nor a built-in robot (built in: " + names + ")");
-    const RobotMap builtin = builtin_robot_map(robot);
+    const robot::RobotMap builtin = robot::builtin_robot_map(robot);
     std::string_view text;
     source.urdf = "samples/robots/" + builtin.urdf;
     if (!embedded_sample("robots/" + builtin.urdf, text))
@@ -63,25 +63,25 @@ ResolvedRobot resolve_robot(const std::string& robot, const std::string& map_fil
     r.source = locate_robot(robot);
     if (r.source.builtin_urdf) {
         r.model = robot::load_urdf_string(r.source.xml, r.source.urdf);
-        r.summary = parse_urdf_summary(r.source.xml, r.source.urdf);
+        r.summary = robot::parse_urdf_summary(r.source.xml, r.source.urdf);
     } else {
         // Meshes named package://NAME/... are looked up beside the URDF's folder (NAME/urdf/x.urdf).
         robot::UrdfOptions options;
         options.package_paths.push_back(fs::path(robot).parent_path().parent_path().string());
         r.model = robot::load_urdf_file(robot, options);
-        r.summary = read_urdf_summary(robot);
+        r.summary = robot::read_urdf_summary(robot);
     }
     if (!map_file.empty()) {
-        r.map = load_robot_map(map_file, r.summary);
+        r.map = robot::load_robot_map(map_file, r.summary);
         r.map_origin = "given " + map_file;
     } else if (!r.source.builtin_map.empty()) {
-        r.map = builtin_robot_map(r.source.builtin_map);
-        check_robot_map(r.map, r.summary);
+        r.map = robot::builtin_robot_map(r.source.builtin_map);
+        robot::check_robot_map(r.map, r.summary);
         r.map_origin = "built-in samples/robots/" + r.source.builtin_map + ".map.json";
     } else {
-        RobotMapGuess guess = guess_robot_map(r.summary);
+        robot::RobotMapGuess guess = robot::guess_robot_map(r.summary);
         const MapFit fit = fit_map_to_geometry(guess, r.model, r.summary);
-        check_robot_map(guess.map, r.summary);
+        robot::check_robot_map(guess.map, r.summary);
         r.map = guess.map;
         r.map.robot = r.model.name;
         r.map_origin = "guessed from the link names and the geometry";

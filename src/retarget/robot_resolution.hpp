@@ -35,8 +35,8 @@ RobotSource locate_robot(const std::string& robot);
 struct ResolvedRobot {
     RobotSource source;
     robot::RobotModel model;
-    UrdfSummary summary;
-    RobotMap map;
+    robot::UrdfSummary summary;
+    robot::RobotMap map;
     std::string map_origin;  // "given FILE", "built-in samples/robots/g1.map.json", "guessed ..."
     bool guessed = false;
     // A guessed map: the name guess, one line per element ("head: 'head_link' (word 'head')"); then

@@ -23,7 +23,7 @@ namespace fs = std::filesystem;
 
 // The sole frame of a foot at the current placements: the map's sole frame, or the foot link
 // translated by the sole offset.
-robot::SE3 sole_pose(const robot::RobotModel& model, const robot::RobotData& data, const FootElement& foot) {
+robot::SE3 sole_pose(const robot::RobotModel& model, const robot::RobotData& data, const robot::FootElement& foot) {
     if (!foot.sole.frame.empty()) return data.oMf[std::size_t(model.frame_index(foot.sole.frame))];
     robot::SE3 pose = data.oMf[std::size_t(model.frame_index(foot.link))];
     pose.p = pose.act(foot.sole.offset);
@@ -114,7 +114,7 @@ ArmJoints find_arm_joints(const std::vector<ChainPoint>& points, const Eigen::Ve
 // forearm line or the "upper arm" found is not 0.6 to 2.5 forearms long: a straight arm with a
 // clavicle would otherwise pass the clavicle off as the upper arm.
 bool align_arm_normal(const robot::RobotModel& model, const robot::RobotData& data, const ArmReach& reach,
-                      int wrist_frame, WristElement& wrist) {
+                      int wrist_frame, robot::WristElement& wrist) {
     const robot::SE3& w_pose = data.oMf[std::size_t(wrist_frame)];
     const Eigen::Vector3d w = w_pose.act(wrist.offset);
     const Eigen::Vector3d forearm = w_pose.R * wrist.forearm;
@@ -136,7 +136,7 @@ bool align_arm_normal(const robot::RobotModel& model, const robot::RobotData& da
 // upper arm + forearm from it (|s - e| + |e - w|, what the limb below it reaches stretched); for a
 // straight arm, the first body below the chest and the arm's length.
 void set_limb_reach(const robot::RobotModel& model, const robot::RobotData& data, int wrist_frame,
-                    const WristElement& wrist, ArmReach& reach) {
+                    const robot::WristElement& wrist, ArmReach& reach) {
     const robot::SE3& w_pose = data.oMf[std::size_t(wrist_frame)];
     const Eigen::Vector3d w = w_pose.act(wrist.offset);
     const std::vector<ChainPoint> points = arm_chain_points(model, data, reach, wrist_frame);
@@ -192,7 +192,7 @@ void place_start_posture(RobotSetup& s) {
     robot::forward_kinematics(m, data, s.q_start);
     // Sole rectangles in the foot link's frame; a guessed map has no sole size: a small default,
     // said in the notes.
-    for (const FootElement* foot : {&s.map.left_foot, &s.map.right_foot}) {
+    for (const robot::FootElement* foot : {&s.map.left_foot, &s.map.right_foot}) {
         double length = foot->sole.length, width = foot->sole.width;
         if (length <= 0 || width <= 0) {
             length = 0.2, width = 0.1;

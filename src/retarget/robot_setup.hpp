@@ -37,7 +37,7 @@ struct ArmReach {
 
 struct RobotSetup {
     robot::RobotModel model;
-    RobotMap map;
+    robot::RobotMap map;
     TaskStack stack;
     std::string robot;        // as given: "hrp2" or the URDF path
     std::string urdf;         // the URDF read (built-in: "samples/robots/hrp2.urdf")

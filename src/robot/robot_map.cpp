@@ -15,7 +15,7 @@
 #include "src/core/embedded_samples.hpp"
 #include "src/core/json_fields.hpp"
 
-namespace mimic {
+namespace mimic::robot {
 
 namespace {
 
@@ -312,4 +312,4 @@ std::string builtin_robot_map_path(const std::string& name) {
     return samples_source_dir() + "/robots/" + name + ".map.json";
 }
 
-}  // namespace mimic
+}  // namespace mimic::robot

@@ -15,7 +15,7 @@
 
 #include "src/robot/urdf_summary.hpp"
 
-namespace mimic {
+namespace mimic::robot {
 
 // Head, chest or waist: the HN orientation vector (head forward, chest normal, waist forward) is
 // matched to `forward`, the link's forward direction in its own frame (x on most robots).
@@ -99,4 +99,4 @@ std::string builtin_robot_map_path(const std::string& name);
 // FormatError "NAME: no built-in robot map of that name (built in: g1, h1, hrp2)".
 RobotMap builtin_robot_map(const std::string& name);
 
-}  // namespace mimic
+}  // namespace mimic::robot

@@ -7,7 +7,7 @@
 
 #include "formats/format_error.hpp"
 
-namespace mimic {
+namespace mimic::robot {
 
 namespace {
 
@@ -268,4 +268,4 @@ std::vector<std::string> link_name_words(const std::string& name) {
 
 RobotMapGuess guess_robot_map(const UrdfSummary& urdf) { return Guesser(urdf).run(); }
 
-}  // namespace mimic
+}  // namespace mimic::robot

@@ -23,7 +23,7 @@
 #include "src/robot/robot_map.hpp"
 #include "src/robot/urdf_summary.hpp"
 
-namespace mimic {
+namespace mimic::robot {
 
 struct RobotMapGuess {
     RobotMap map;                  // links (and sole frames) filled in; the rest as documented above
@@ -42,4 +42,4 @@ RobotMapGuess guess_robot_map(const UrdfSummary& urdf);
 // The words of a link name, lower case, as used by the guess.
 std::vector<std::string> link_name_words(const std::string& name);
 
-}  // namespace mimic
+}  // namespace mimic::robot

@@ -11,7 +11,7 @@
 #include "formats/text_file.hpp"
 #include "src/robot/urdf_joint_order.hpp"
 
-namespace mimic {
+namespace mimic::robot {
 
 namespace {
 
@@ -108,4 +108,4 @@ UrdfSummary parse_urdf_summary(const std::string& xml, const std::string& file) 
     return summarize_urdf(*model, file);
 }
 
-}  // namespace mimic
+}  // namespace mimic::robot

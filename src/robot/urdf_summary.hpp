@@ -11,7 +11,7 @@ namespace urdf {
 class ModelInterface;
 }
 
-namespace mimic {
+namespace mimic::robot {
 
 struct UrdfLink {
     std::string name;
@@ -50,4 +50,4 @@ UrdfSummary read_urdf_summary(const std::string& path);
 // The same for URDF text in memory (e.g. the built-in samples/robots/hrp2.urdf).
 UrdfSummary parse_urdf_summary(const std::string& xml, const std::string& file);
 
-}  // namespace mimic
+}  // namespace mimic::robot

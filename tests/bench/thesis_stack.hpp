@@ -33,7 +33,7 @@ using robot::RobotModel;
 
 struct Stack {
     RobotModel model;
-    RobotMap map;
+    robot::RobotMap map;
     std::unique_ptr<RobotData> data;
     Eigen::VectorXd q0, qmin, qmax, vmax;
     std::unique_ptr<PoseTask> lfoot, rfoot, lwrist, rwrist;
@@ -54,7 +54,7 @@ inline void update(Stack& s, const Eigen::VectorXd& q) {
     robot::center_of_mass(s.model, *s.data);
 }
 
-inline std::unique_ptr<Stack> make_stack(const std::string& urdf, const RobotMap& map) {
+inline std::unique_ptr<Stack> make_stack(const std::string& urdf, const robot::RobotMap& map) {
     auto s = std::make_unique<Stack>();
     s->model = robot::load_urdf_file(urdf);
     s->map = map;
@@ -213,7 +213,7 @@ inline FrameResult solve_frame(Stack& s, Eigen::VectorXd& q, bool predict, int m
 
 inline Stack* hrp2() {
     static std::unique_ptr<Stack> s = [] {
-        return make_stack(samples_source_dir() + "/robots/hrp2.urdf", builtin_robot_map("hrp2"));
+        return make_stack(samples_source_dir() + "/robots/hrp2.urdf", robot::builtin_robot_map("hrp2"));
     }();
     return s.get();
 }
@@ -222,7 +222,7 @@ inline Stack* g1() {
     static std::unique_ptr<Stack> s = []() -> std::unique_ptr<Stack> {
         const std::string urdf = test::data_file("robots/unitree_g1/g1_29dof_rev_1_0.urdf");
         if (urdf.empty()) return nullptr;
-        RobotMap map = read_robot_map(samples_source_dir() + "/robots/g1.map.json");
+        robot::RobotMap map = robot::read_robot_map(samples_source_dir() + "/robots/g1.map.json");
         return make_stack(urdf, map);
     }();
     return s.get();
