@@ -47,6 +47,7 @@ void print_guess(const MarkerSetGuess& g, std::size_t labels, std::ostream& out)
     out << "checks\n";
     for (const auto& c : g.checks) out << "  " << c << "\n";
     for (const auto& c : g.corrections) out << "corrected  " << c << "\n";
+    for (const auto& c : g.assumptions) out << "assumed    " << c << "\n";
     if (g.gaps.empty()) out << "result     the profile builds all " << kHnElementCount << " HN elements\n";
     else out << "result     " << g.gaps.describe() << "\n";
     if (!g.checks_passed) out << "result     a standing-frame check failed (above): read the labels it names\n";

@@ -6,6 +6,7 @@
 #include "formats/format_error.hpp"
 #include "src/hn/markerset_guess.hpp"
 #include "src/hn/take_subjects.hpp"
+#include "src/hn/virtual_points.hpp"
 
 namespace mimic {
 
@@ -83,6 +84,7 @@ MarkerSetChoice choose_marker_set(const MarkerTake& take, const MeasuredLabels& 
                       " of " + std::to_string(take.marker_count()) + " labels placed; 'mimic markerset guess " + file +
                       " -o lab.json' writes it to check");
     for (const auto& n : guess.corrections) c.notes.push_back("marker set guess: " + n);
+    for (const auto& n : guess.assumptions) c.notes.push_back("marker set guess: " + n);
     return c;
 }
 
@@ -125,6 +127,9 @@ HumanTake build_human_take(MarkerTake take, const HumanOptions& options) {
     // The check above, unless it ran only to refuse (the check off): then cleaning's own, empty one.
     const capture::SampleCheck* checked = options.cleaning.samples.enabled ? &check : nullptr;
     for (auto& n : capture::clean_take(take, groups, options.cleaning, checked).notes) h.notes.push_back(std::move(n));
+    // The virtual points from the cleaned (gap-filled) sources, after the take's own markers: the
+    // indices resolve_marker_set bound them to.
+    take = with_virtual_points(std::move(take), profile);
 
     h.calibration = calibrate_floor(take, h.marker_set, options.calibration);
     {

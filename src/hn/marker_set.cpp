@@ -1,6 +1,7 @@
 #include "marker_set.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <initializer_list>
 #include <fstream>
@@ -12,6 +13,7 @@
 #include "formats/format_error.hpp"
 #include "formats/text_file.hpp"
 #include "src/core/embedded_samples.hpp"
+#include "src/hn/virtual_points.hpp"
 
 namespace mimic {
 
@@ -116,10 +118,58 @@ HnRule parse_rule(const json& j, const std::string& source, const std::string& k
     return r;
 }
 
+// "virtual": [{"name": "vHEAD", "from": [origin, x_toward, plane], "offset": [x, y, z]}, ...]. A list,
+// not an object, because a point may use an earlier one and JSON objects keep no order. What the
+// profile can check without a take is checked here; the labels are checked when it is bound
+// (labels_with_virtual_points).
+std::vector<VirtualPointDef> parse_virtual_points(const json& v, const std::string& source) {
+    if (!v.is_array())
+        bad_key(source, "virtual", "a list of {\"name\": ..., \"from\": [origin, x_toward, plane], \"offset\": [x, y, z]}");
+    std::vector<VirtualPointDef> out;
+    for (std::size_t k = 0; k < v.size(); ++k) {
+        const std::string key = "virtual[" + std::to_string(k) + "]";
+        const json& e = v[k];
+        if (!e.is_object()) bad_key(source, key, "an object with name, from and offset");
+        allow_only(e, source, key, {"name", "from", "offset"});
+        VirtualPointDef d;
+        if (!e.contains("name") || !e["name"].is_string() || e["name"].get<std::string>().empty())
+            bad_key(source, key + ".name", "the virtual marker's name (a string)");
+        d.name = e["name"].get<std::string>();
+        for (const auto& earlier : out)
+            if (earlier.name == d.name) bad_key(source, key + ".name", "a name no earlier virtual point has, not '" + d.name + "'");
+        if (!e.contains("from")) bad_key(source, key + ".from", "three marker names [origin, x_toward, plane]");
+        const auto from = string_list(e["from"], source, key + ".from");
+        if (from.size() != 3)
+            bad_key(source, key + ".from", "three marker names [origin, x_toward, plane], not " + std::to_string(from.size()));
+        for (std::size_t i = 0; i < 3; ++i) {
+            d.from[i] = from[i];
+            if (from[i] == d.name) bad_key(source, key + ".from", "markers other than the point itself ('" + d.name + "')");
+            for (std::size_t k2 = 0; k2 < i; ++k2)
+                if (from[k2] == from[i])
+                    bad_key(source, key + ".from", "three different markers (a frame needs three points; '" + from[i] +
+                                                       "' is named twice, so the frame is degenerate)");
+        }
+        if (!e.contains("offset") || !e["offset"].is_array() || e["offset"].size() != 3)
+            bad_key(source, key + ".offset", "[x, y, z] in metres in the frame of 'from'");
+        for (std::size_t i = 0; i < 3; ++i) {
+            const json& c = e["offset"][i];
+            // nlohmann reads 1e999 as infinity: a number, but no place.
+            if (!c.is_number() || !std::isfinite(c.get<double>()))
+                bad_key(source, key + ".offset", "[x, y, z], three finite numbers of metres");
+            d.offset[i] = c.get<double>();
+        }
+        if (e.contains("notes") && e["notes"].is_string()) d.notes = e["notes"].get<std::string>();
+        out.push_back(std::move(d));
+    }
+    return out;
+}
+
 json parse_json(std::string_view text, const std::string& source) {
     try {
         return json::parse(text.begin(), text.end());
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) {
+        // parse_error, and out_of_range for a number beyond a double ("1e999"), which would
+        // otherwise escape as a library error naming no file.
         std::string what = e.what();
         std::replace(what.begin(), what.end(), '\n', ' ');
         throw FormatError(source, "not valid JSON: " + what);
@@ -148,7 +198,8 @@ const LandmarkDef* MarkerSetProfile::find_landmark(std::string_view landmark) co
 MarkerSetProfile parse_marker_set(std::string_view json_text, const std::string& source) {
     const json j = parse_json(json_text, source);
     if (!j.is_object()) throw FormatError(source, "expected a JSON object with name, landmarks and elements");
-    allow_only(j, source, "", {"name", "title", "head_top_offset_m", "landmarks", "elements", "segments", "placement"});
+    allow_only(j, source, "", {"name", "title", "head_top_offset_m", "landmarks", "elements", "segments", "placement",
+                               "virtual"});
     MarkerSetProfile p;
     p.source = source;
     if (!j.contains("name") || !j["name"].is_string()) bad_key(source, "name", "a string");
@@ -181,6 +232,8 @@ MarkerSetProfile parse_marker_set(std::string_view json_text, const std::string&
             p.segments.push_back(std::move(s));
         }
     }
+
+    if (j.contains("virtual")) p.virtual_points = parse_virtual_points(j["virtual"], source);
 
     // Defaults first, then the profile's own rules.
     std::array<bool, kHnElementCount> defined{};
@@ -235,15 +288,52 @@ MarkerSetProfile find_marker_set(const std::string& name_or_path) {
     throw FormatError(name_or_path, "no such marker set (built-in: " + names + "; or give a profile JSON file)");
 }
 
-std::vector<MarkerSetMatch> rank_marker_sets(const std::vector<std::string>& labels,
-                                             const std::vector<MarkerSetProfile>& profiles, const MeasuredLabels& measured) {
-    std::set<std::string> have, unmeasured;
-    for (std::size_t i = 0; i < labels.size(); ++i) {
-        if (i < measured.size() && !measured[i]) unmeasured.insert(labels[i]);
-        else have.insert(labels[i]);
+LabelsWithVirtual labels_with_virtual_points(const MarkerSetProfile& profile, const std::vector<std::string>& labels,
+                                             const MeasuredLabels& measured, bool strict) {
+    LabelsWithVirtual out{labels, measured};
+    if (profile.virtual_points.empty()) return out;
+    out.measured.resize(labels.size(), 1);  // empty `measured`: every label measured
+    for (std::size_t k = 0; k < profile.virtual_points.size(); ++k) {
+        const VirtualPointDef& v = profile.virtual_points[k];
+        const std::string key = "virtual[" + std::to_string(k) + "]";
+        bool ok = true;
+        if (std::find(labels.begin(), labels.end(), v.name) != labels.end()) {
+            if (strict)
+                throw FormatError(profile.source, "key '" + key + ".name': '" + v.name +
+                                                      "' is a label of the take; a virtual point needs a name of its own");
+            ok = false;
+        }
+        for (const auto& src : v.from) {
+            // Only the labels and the virtual points before this one: out.labels holds just those.
+            const auto it = std::find(out.labels.begin(), out.labels.end(), src);
+            if (it == out.labels.end()) {
+                if (strict)
+                    throw FormatError(profile.source, "key '" + key + ".from': '" + src +
+                                                          "' is neither a label of the take nor an earlier virtual point");
+                ok = false;
+                continue;
+            }
+            ok = ok && out.measured[std::size_t(it - out.labels.begin())];
+        }
+        out.labels.push_back(v.name);
+        out.measured.push_back(ok ? 1 : 0);
     }
+    return out;
+}
+
+std::vector<MarkerSetMatch> rank_marker_sets(const std::vector<std::string>& take_labels,
+                                             const std::vector<MarkerSetProfile>& profiles,
+                                             const MeasuredLabels& take_measured) {
     std::vector<MarkerSetMatch> out;
     for (const auto& p : profiles) {
+        const LabelsWithVirtual ext = labels_with_virtual_points(p, take_labels, take_measured, false);
+        const auto& labels = ext.labels;
+        const auto& measured = ext.measured;
+        std::set<std::string> have, unmeasured;
+        for (std::size_t i = 0; i < labels.size(); ++i) {
+            if (i < measured.size() && !measured[i]) unmeasured.insert(labels[i]);
+            else have.insert(labels[i]);
+        }
         std::set<std::string> wanted;
         for (const auto& l : p.landmarks) wanted.insert(l.alternatives.front().begin(), l.alternatives.front().end());
         MarkerSetMatch m;
@@ -277,8 +367,15 @@ std::string MarkerSetGaps::describe() const {
     return which + ": landmarks not found: " + lms;
 }
 
-MarkerSetGaps marker_set_gaps(const MarkerSetProfile& profile, const std::vector<std::string>& labels,
-                              const MeasuredLabels& measured) {
+MarkerSetGaps marker_set_gaps(const MarkerSetProfile& profile, const std::vector<std::string>& take_labels,
+                              const MeasuredLabels& take_measured) {
+    const LabelsWithVirtual ext = labels_with_virtual_points(profile, take_labels, take_measured, false);
+    const auto& labels = ext.labels;
+    const auto& measured = ext.measured;
+    auto is_virtual = [&](const std::string& m) {
+        return std::any_of(profile.virtual_points.begin(), profile.virtual_points.end(),
+                           [&](const VirtualPointDef& v) { return v.name == m; });
+    };
     // A label that is never measured is not there (MeasuredLabels).
     std::set<std::string> have, unmeasured;
     for (std::size_t i = 0; i < labels.size(); ++i) {
@@ -309,7 +406,9 @@ MarkerSetGaps marker_set_gaps(const MarkerSetProfile& profile, const std::vector
                 // A guessed profile's "?LFHD": no label was read as that marker.
                 placeholder = placeholder || m.front() == '?';
                 lacking += (lacking.empty() ? "" : " ") + (m.front() == '?' ? m.substr(1) : m) +
-                           (unmeasured.count(m) ? " (never measured)" : "");
+                           (is_virtual(m)         ? " (virtual: a source missing)"
+                            : unmeasured.count(m) ? " (never measured)"
+                                                  : "");
             }
             gaps.landmarks.push_back(name + (placeholder ? " (no marker like " : " (") + lacking + ")");
         }
@@ -332,8 +431,13 @@ int ResolvedMarkerSet::landmark_index(std::string_view landmark) const {
     return -1;
 }
 
-ResolvedMarkerSet resolve_marker_set(const MarkerSetProfile& profile, const std::vector<std::string>& labels,
-                                     const std::string& file, const MeasuredLabels& measured) {
+ResolvedMarkerSet resolve_marker_set(const MarkerSetProfile& profile, const std::vector<std::string>& take_labels,
+                                     const std::string& file, const MeasuredLabels& take_measured) {
+    // The virtual points are labels from here on, after the take's own (with_virtual_points
+    // appends their trajectories in the same order).
+    const LabelsWithVirtual ext = labels_with_virtual_points(profile, take_labels, take_measured, true);
+    const auto& labels = ext.labels;
+    const auto& measured = ext.measured;
     ResolvedMarkerSet r;
     r.profile = profile;
     auto label_of = [&](const std::string& name) {
@@ -388,7 +492,8 @@ ResolvedMarkerSet resolve_marker_set(const MarkerSetProfile& profile, const std:
         for (std::size_t k = 0; k < 4; ++k)
             if (!rule.landmarks[k].empty()) out.landmark[k] = r.landmark_index(rule.landmarks[k]);
     }
-    const MarkerSetGaps gaps = marker_set_gaps(profile, labels, measured);
+    for (auto& n : virtual_point_notes(r, take_labels)) r.notes.push_back(std::move(n));
+    const MarkerSetGaps gaps = marker_set_gaps(profile, take_labels, take_measured);
     if (!gaps.empty())
         throw FormatError(file, "marker set '" + profile.name + "' cannot build the HN model: " + gaps.describe() + ". " +
                                     kMarkerSetAdvice);

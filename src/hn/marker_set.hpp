@@ -5,7 +5,8 @@
 //              so a landmark never jumps between definitions mid-take);
 //   elements:  HN element -> rule on landmarks (defaults in samples/markersets/hn_elements.json);
 //   segments:  optional rigid groups, segment name -> markers (gap filling);
-//   placement: optional, where each marker sits on the body (src/capture/marker_placement.hpp).
+//   placement: optional, where each marker sits on the body (src/capture/marker_placement.hpp);
+//   virtual:   optional, markers computed from others (src/hn/virtual_points.hpp), usable as labels.
 // The profile of a take is chosen from its labels (rank_marker_sets) unless the user names one.
 #pragma once
 
@@ -52,6 +53,15 @@ struct SegmentDef {
     std::vector<std::string> markers;
 };
 
+// A virtual point (key "virtual"): a marker at a fixed offset in the frame of three sources (labels
+// of the take or earlier virtual points), src/hn/virtual_points.hpp says how the frame is built.
+struct VirtualPointDef {
+    std::string name;
+    std::array<std::string, 3> from;    // origin, x toward, x-y plane
+    std::array<double, 3> offset{};     // m, in the frame's x y z
+    std::string notes;                  // the profile's own words on it (the assumption), reported
+};
+
 struct MarkerSetProfile {
     std::string name;
     std::string title;
@@ -60,6 +70,7 @@ struct MarkerSetProfile {
     std::vector<LandmarkDef> landmarks;
     std::array<HnRule, kHnElementCount> rules;
     std::vector<SegmentDef> segments;  // optional "segments": name -> markers
+    std::vector<VirtualPointDef> virtual_points;  // optional "virtual", in their order
 
     const LandmarkDef* find_landmark(std::string_view landmark) const;
 };
@@ -85,6 +96,19 @@ struct MarkerSetMatch {
 // file's writer) that is not impossible (src/capture/sample_check.hpp): a label that is never
 // measured counts as missing when a marker set is chosen and bound. Empty: every label measured.
 using MeasuredLabels = std::vector<std::uint8_t>;
+
+// The labels of a take followed by the profile's virtual point names (in their order: the indices
+// with_virtual_points gives their trajectories), and which are measured: a virtual point is when
+// each of its sources is a label (or an earlier virtual point) that is measured. No virtual
+// points: the labels and `measured` as given. `strict`: a virtual name that is a label of the take,
+// or a source that is neither a label nor an earlier virtual point, throws FormatError naming the
+// profile file and the key; otherwise such a point counts as not measured.
+struct LabelsWithVirtual {
+    std::vector<std::string> labels;
+    MeasuredLabels measured;
+};
+LabelsWithVirtual labels_with_virtual_points(const MarkerSetProfile& profile, const std::vector<std::string>& labels,
+                                             const MeasuredLabels& measured, bool strict);
 
 // All profiles ranked by how many of their markers the labels contain (and measure), best first.
 std::vector<MarkerSetMatch> rank_marker_sets(const std::vector<std::string>& labels,

@@ -1,5 +1,7 @@
 #include "markerset_guess.hpp"
 
+#include "src/hn/virtual_points.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -64,6 +66,22 @@ std::string fmt(const char* f, double v) {
     return buf;
 }
 
+// A head assumed from C7 and the acromia when the take has no head marker (OpenCap's video markers
+// stop at C7). Adult estimates, not measurements:
+//  - de Leva 1996 (J. Biomech. 29(9) 1223-1230, Table 1, from Zatsiorsky-Seluyanov's data): the head
+//    and neck segment from the vertex to C7 (CERV) is about 0.24 m long in adults of either sex;
+//  - a head band's markers sit about 0.10 m below the vertex (the built-in Plug-in Gait and guessed
+//    profiles' head_top_offset_m), so their centroid, which is what head_centre is in a marked set,
+//    is about 0.24 - 0.10 = 0.14 m from C7 along the head;
+//  - C7's spinous process is at the back of the neck while the head's centre is over the neck's
+//    front half; standing upright, the head band's centroid is taken 0.06 m in front of C7.
+//  - the band's front-back and left-right half spans (head length about 0.19 m and breadth about
+//    0.15 m in adults) place the front/back and left/right points: 0.10 m and 0.075 m.
+constexpr double kHeadAboveC7 = 0.14;
+constexpr double kHeadBeforeC7 = 0.06;
+constexpr double kHeadHalfLength = 0.10;
+constexpr double kHeadHalfBreadth = 0.075;
+
 class Guesser {
 public:
     Guesser(const MarkerTake& take, MarkerSetGuess& out) : take_(take), out_(out) {}
@@ -125,6 +143,7 @@ public:
         const bool top = !table_.of(P::head_top).empty();
         j["head_top_offset_m"] = top ? 0.0 : 0.1;
         landmarks(j["landmarks"]);
+        if (!virtual_json_.empty()) j["virtual"] = virtual_json_;
         nlohmann::ordered_json elements = nlohmann::ordered_json::object();
         // Built explicitly: a brace list of string pairs would read as an object.
         auto cross = [](const char* a, const char* b, const char* c, const char* d) {
@@ -325,6 +344,66 @@ private:
         return l.empty() ? std::string() : l.front();
     }
 
+    std::string shoulder_label(char s) {
+        for (P p : {P::shoulder, P::shoulder_front, P::shoulder_back})
+            if (const std::string l = single(p, s); !l.empty()) return l;
+        return {};
+    }
+
+    // No head marker at all, but C7 and both shoulders: virtual head points (virtual_points.hpp) in
+    // the frame of C7, the right and the left shoulder, placed at the standing frame (or the first
+    // frame that has the three) from the estimates above. Rigid with the trunk: the head they give
+    // turns with the chest.
+    bool virtual_head_points(const std::string& c7) {
+        if (!heads().empty() || c7.empty()) return false;
+        const std::string rs = shoulder_label('R'), ls = shoulder_label('L');
+        if (rs.empty() || ls.empty()) return false;
+        std::optional<std::size_t> frame;
+        for (std::size_t k = 0; k < take_.frame_count() && !frame; ++k) {
+            const std::size_t f = (out_.standing_frame + k) % take_.frame_count();
+            if (position(c7, f) && position(rs, f) && position(ls, f)) frame = f;
+        }
+        if (!frame) return false;
+        const Eigen::Vector3d p0 = *position(c7, *frame), p1 = *position(rs, *frame), p2 = *position(ls, *frame);
+        Eigen::Vector3d left = p2 - p1;
+        left -= left.dot(up_) * up_;
+        if (left.norm() < 0.05) return false;  // shoulders not side by side: no lateral axis
+        left.normalize();
+        const Eigen::Vector3d forward = left.cross(up_);  // x forward, y left, z up
+        const Eigen::Vector3d centre = p0 + kHeadAboveC7 * up_ + kHeadBeforeC7 * forward;
+        const std::array<Eigen::Vector3d, 5> targets{centre, centre + kHeadHalfLength * forward,
+                                                     centre - kHeadHalfLength * forward, centre + kHeadHalfBreadth * left,
+                                                     centre - kHeadHalfBreadth * left};
+        const std::array<const char*, 5> names{"vHEAD", "vHEAD_FRONT", "vHEAD_BACK", "vHEAD_LEFT", "vHEAD_RIGHT"};
+        const std::array<const char*, 5> what{"head centre", "front of the head", "back of the head",
+                                              "left of the head", "right of the head"};
+        std::array<Eigen::Vector3d, 5> offsets;
+        for (std::size_t i = 0; i < 5; ++i)
+            if (!virtual_offset(p0, p1, p2, targets[i], offsets[i])) return false;
+        const std::string estimate = fmt("%.2f m above C7 and ", kHeadAboveC7) + fmt("%.2f m in front of it", kHeadBeforeC7);
+        virtual_json_ = nlohmann::ordered_json::array();
+        for (std::size_t i = 0; i < 5; ++i) {
+            std::string name = names[i];
+            while (take_.find(name) >= 0) name += "_virtual";
+            virtual_names_[i] = name;
+            nlohmann::ordered_json v = nlohmann::ordered_json::object();
+            v["name"] = name;
+            v["from"] = {c7, rs, ls};
+            v["offset"] = {std::round(offsets[i].x() * 1e4) / 1e4, std::round(offsets[i].y() * 1e4) / 1e4,
+                           std::round(offsets[i].z() * 1e4) / 1e4};
+            v["notes"] = std::string("assumed ") + what[i] + ", no head marker: head built from " + c7 + ", " + rs +
+                         " and " + ls + " with its centre " + estimate + " at frame " + std::to_string(*frame) +
+                         " (adult estimate after de Leva 1996, docs/hn-model.md); it moves with the trunk";
+            virtual_json_.push_back(v);
+        }
+        out_.assumptions.push_back("no head markers: the head is assumed, built from " + c7 + " and the shoulders " +
+                                   rs + ", " + ls + " as virtual points (centre " + estimate +
+                                   ", an adult estimate after de Leva 1996); it is rigid with the trunk, so the "
+                                   "head's position and forward direction follow the chest (head turns and nods "
+                                   "are not seen)");
+        return true;
+    }
+
     void landmarks(nlohmann::ordered_json& j) {
         j = nlohmann::ordered_json::object();
         auto put = [&](const std::string& name, Alternatives alts, Labels placeholder) {
@@ -342,7 +421,9 @@ private:
         const std::string c7 = single(P::c7, 0), t10 = single(P::t10, 0);
         const std::string clav = single(P::clavicle, 0), strn = single(P::sternum, 0), sacr = single(P::sacrum, 0);
 
+        const bool virtual_head = virtual_head_points(c7);
         Alternatives a;
+        if (virtual_head) add_alternative(a, {virtual_names_[0]});
         add_alternative(a, all_of({fl, fr, bl, br}));
         add_alternative(a, all_of({fl, fr}));
         add_alternative(a, all_of({bl, br}));
@@ -350,11 +431,13 @@ private:
         add_alternative(a, all_of({tr, tl}));
         put("head_centre", a, {"LFHD", "RFHD", "LBHD", "RBHD"});
         a.clear();
+        if (virtual_head) add_alternative(a, {virtual_names_[1]});
         add_alternative(a, all_of({fl, fr}));
         add_alternative(a, all_of({fm}));
         const bool head_front = !a.empty();
         put("head_front", a, {"LFHD", "RFHD"});
         a.clear();
+        if (virtual_head) add_alternative(a, {virtual_names_[2]});
         add_alternative(a, all_of({bl, br}));
         add_alternative(a, all_of({bm}));
         if (head_front) add_alternative(a, all_of({tr, tl}));
@@ -362,6 +445,7 @@ private:
         put("head_back", a, {"LBHD", "RBHD"});
         for (char s : {'L', 'R'}) {
             a.clear();
+            if (virtual_head) add_alternative(a, {virtual_names_[s == 'L' ? 3 : 4]});
             add_alternative(a, all_of({s == 'L' ? fl : fr, s == 'L' ? bl : br}));
             add_alternative(a, all_of({s == 'L' ? fl : fr}));
             add_alternative(a, all_of({s == 'L' ? bl : br}));
@@ -380,6 +464,17 @@ private:
         add_alternative(a, all_of({clav, strn}));
         add_alternative(a, all_of({clav}));
         add_alternative(a, all_of({strn}));
+        // No sternum or clavicle marker (OpenCap's set) but C7 and both shoulders: the chest's front
+        // is the shoulders' midpoint, so the chest normal runs from C7 toward it; its downward tilt
+        // is the "neutral" offset the standing posture removes.
+        if (a.empty() && !c7.empty()) {
+            const std::string rs = shoulder_label('R'), ls = shoulder_label('L');
+            add_alternative(a, all_of({rs, ls}));
+            if (!a.empty())
+                out_.assumptions.push_back("no sternum or clavicle marker: the chest's front is the midpoint of " + rs +
+                                           " and " + ls + ", the chest normal the direction from " + c7 +
+                                           " toward it (its tilt removed at the standing posture)");
+        }
         const bool chest_front = !a.empty();
         put("chest_front", a, {"CLAV", "STRN"});
         a.clear();
@@ -520,6 +615,8 @@ private:
     std::array<Alternatives, 2> shoulder_alts_;
     bool head_from_temples_ = false;
     bool chest_from_shoulders_ = false;
+    nlohmann::ordered_json virtual_json_;      // the "virtual" list, empty: none
+    std::array<std::string, 5> virtual_names_;  // centre, front, back, left, right
 };
 
 }  // namespace

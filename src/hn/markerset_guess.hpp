@@ -27,6 +27,7 @@ struct MarkerSetGuess {
     std::vector<std::string> unplaced;         // "LAJC: no naming pattern", "LTOE2: a second left toe"
     std::vector<std::string> checks;           // standing-frame checks, passed or not, with figures
     std::vector<std::string> corrections;      // what the checks changed ("sides swapped: ...")
+    std::vector<std::string> assumptions;      // what the profile assumes instead of measuring (a virtual head)
     MarkerSetGaps gaps;                        // HN elements the profile cannot build on this take
     std::size_t standing_frame = 0;            // the frame the checks used
     bool checks_passed = true;
