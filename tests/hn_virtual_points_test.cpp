@@ -285,7 +285,7 @@ TEST(OpenCapHead, TheGuessBuildsAVirtualHeadNearTheDroppedHeadMarkers) {
               std::string::npos)
         << notes;
     EXPECT_NE(notes.find("virtual point vHEAD (assumed, not measured)"), std::string::npos) << notes;
-    EXPECT_NE(notes.find("landmarks head_centre are virtual"), std::string::npos) << notes;
+    EXPECT_NE(notes.find("landmark head_centre is virtual"), std::string::npos) << notes;
 }
 
 // The same through the command line: `markerset guess` prints the assumption and `hn` builds the

@@ -391,9 +391,13 @@ private:
             v["from"] = {c7, rs, ls};
             v["offset"] = {std::round(offsets[i].x() * 1e4) / 1e4, std::round(offsets[i].y() * 1e4) / 1e4,
                            std::round(offsets[i].z() * 1e4) / 1e4};
-            v["notes"] = std::string("assumed ") + what[i] + ", no head marker: head built from " + c7 + ", " + rs +
-                         " and " + ls + " with its centre " + estimate + " at frame " + std::to_string(*frame) +
-                         " (adult estimate after de Leva 1996, docs/hn-model.md); it moves with the trunk";
+            static constexpr std::array<const char*, 5> where{"", "0.10 m in front of", "0.10 m behind", "0.075 m left of",
+                                                              "0.075 m right of"};
+            v["notes"] = i == 0 ? "assumed " + std::string(what[i]) + " (no head marker): " + estimate + " at frame " +
+                                      std::to_string(*frame) + ", an adult estimate after de Leva 1996 (docs/hn-model.md); "
+                                      "it moves with the trunk"
+                                : "assumed " + std::string(what[i]) + ", " + where[i] + " the head centre at frame " +
+                                      std::to_string(*frame);
             virtual_json_.push_back(v);
         }
         out_.assumptions.push_back("no head markers: the head is assumed, built from " + c7 + " and the shoulders " +

@@ -107,16 +107,19 @@ std::vector<std::string> virtual_point_notes(const ResolvedMarkerSet& resolved, 
         const VirtualPointDef& v = p.virtual_points[k];
         const int index = int(labels.size() + k);
         std::string users;
+        int count = 0;
         for (std::size_t l = 0; l < resolved.landmark_markers.size(); ++l) {
             const auto& markers = resolved.landmark_markers[l];
             if (std::find(markers.begin(), markers.end(), index) != markers.end())
-                users += (users.empty() ? "" : ", ") + p.landmarks[l].name;
+                users += (users.empty() ? "" : ", ") + p.landmarks[l].name, ++count;
         }
         char offset[96];
         std::snprintf(offset, sizeof offset, "(%.3f, %.3f, %.3f) m", v.offset[0], v.offset[1], v.offset[2]);
         out.push_back("virtual point " + v.name + " (assumed, not measured): offset " + offset + " from " + v.from[0] +
                       " in the frame of " + v.from[0] + ", " + v.from[1] + ", " + v.from[2] + "; " +
-                      (users.empty() ? "no landmark uses it" : "landmarks " + users + " are virtual") +
+                      (count == 0   ? std::string("no landmark uses it")
+                       : count == 1 ? "landmark " + users + " is virtual"
+                                    : "landmarks " + users + " are virtual") +
                       (v.notes.empty() ? "" : ": " + v.notes));
     }
     return out;
