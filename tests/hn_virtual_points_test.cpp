@@ -3,6 +3,7 @@
 // OpenCap's "_study" names, its head markers and the markers OpenCap has no counterpart for
 // dropped) whose guessed profile builds a head from C7 and the shoulders, checked against the head
 // markers that were dropped.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -279,6 +280,33 @@ TEST(OpenCapHead, TheGuessBuildsAVirtualHeadNearTheDroppedHeadMarkers) {
     for (const auto& fr : human.hn) valid += fr.is_valid(HnElement::head_position), forward += fr.is_valid(HnElement::head_forward);
     EXPECT_GT(valid, take.frame_count() * 9 / 10);
     EXPECT_GT(forward, take.frame_count() * 9 / 10);
+    // Against the HN model of the original take with its head markers (cmu41), frame by frame in
+    // their floor frames: the position is close, the forward direction is the chest's, not the
+    // head's. Measured: head position RMS 43.4 mm (worst 97 mm); head forward RMS 36.5 deg, median
+    // 21.9 deg, worst 71.5 deg (the performer's head turns that a head rigid with the trunk cannot
+    // follow); chest normal (from C7 to the shoulders' midpoint instead of C7/T10 to CLAV/STRN) RMS
+    // 21.0 deg.
+    const HumanTake marked = build_human_take(cmu);
+    ASSERT_EQ(marked.hn.size(), human.hn.size());
+    double pos2 = 0.0, fwd2 = 0.0;
+    std::size_t both = 0;
+    for (std::size_t f = 0; f < human.hn.size(); ++f) {
+        const HnFrame &a = human.hn[f], &b = marked.hn[f];
+        if (!a.is_valid(HnElement::head_position) || !b.is_valid(HnElement::head_position) ||
+            !a.is_valid(HnElement::head_forward) || !b.is_valid(HnElement::head_forward))
+            continue;
+        pos2 += (a[HnElement::head_position] - b[HnElement::head_position]).squaredNorm();
+        const double c = std::clamp(a[HnElement::head_forward].dot(b[HnElement::head_forward]), -1.0, 1.0);
+        fwd2 += std::pow(std::acos(c) * 180.0 / std::numbers::pi, 2);
+        ++both;
+    }
+    ASSERT_GT(both, human.hn.size() * 9 / 10);
+    const double pos_rms = std::sqrt(pos2 / double(both)), fwd_rms = std::sqrt(fwd2 / double(both));
+    std::printf("HN vs cmu41 on the original: %zu frames, head position RMS %.1f mm, head forward RMS %.1f deg\n", both,
+                1e3 * pos_rms, fwd_rms);
+    EXPECT_LT(pos_rms, 0.06);
+    EXPECT_LT(fwd_rms, 45.0);
+
     std::string notes;
     for (const auto& s : human.notes) notes += s + "\n";
     EXPECT_NE(notes.find("marker set guess: no head markers: the head is assumed, built from C7_study and the shoulders"),
