@@ -43,6 +43,7 @@ public:
     void calibrate_neutral(const MarkerTake& calibrated, std::size_t begin, std::size_t end);
     // Angle in degrees between the raw marker direction and the calibrated one, per element.
     double neutral_offset_deg(HnElement e) const;
+    const ResolvedMarkerSet& marker_set() const { return *set_; }
 
 private:
     Eigen::Vector3d arm_normal(const Eigen::Vector3d& shoulder, const Eigen::Vector3d& elbow,

@@ -18,7 +18,13 @@ OnlineHumanPipeline::OnlineHumanPipeline(std::size_t marker_count, double rate_h
       filled_(marker_count * 3),
       smooth_(marker_count * 3),
       floor_(marker_count * 3),
-      predicted_(marker_count) {}
+      predicted_(marker_count) {
+    // The builder's landmarks would index the virtual points after the stream's markers, which a
+    // frame of marker_count markers does not hold (with_virtual_points runs offline only).
+    if (!hn.marker_set().profile.virtual_points.empty())
+        throw std::invalid_argument("online pipeline: marker set '" + hn.marker_set().profile.name +
+                                    "' has virtual points, which the online pipeline does not compute");
+}
 
 void OnlineHumanPipeline::reset() {
     kalman_.reset();
