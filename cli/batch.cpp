@@ -86,7 +86,7 @@ const std::vector<JobEntry>& job_entries() {
              return batch::make_retarget_job(std::move(setup), options);
          }},
         {"hn", [](const BatchArgs& a) {
-             HumanOptions options;
+             hn::HumanOptions options;
              options.marker_set = a.marker_set;
              options.subject = a.subject;
              apply_batch_cleaning(a, options.cleaning);

@@ -39,26 +39,26 @@ void add_hn_command(CLI::App& app) {
         const bool json = a->output.size() >= 5 && a->output.substr(a->output.size() - 5) == ".json";
         const bool csv = a->output.size() >= 4 && a->output.substr(a->output.size() - 4) == ".csv";
         if (!json && !csv) throw FormatError(a->output, "output must end in .csv or .json");
-        HumanTake human;
+        hn::HumanTake human;
         if (detect_capture_kind(a->file) == CaptureKind::skeleton) {
             if (!a->marker_set.empty() || !a->subject.empty())
                 throw FormatError(a->file, "--markerset and --subject are for marker takes; this is a skeleton take");
             if (a->cleaning.given(*cmd))
                 throw FormatError(a->file, "the cleaning options are for marker takes; a skeleton take's joint centres "
                                            "have no gaps and no marker noise to clean");
-            SkeletonHnOptions options;
+            hn::SkeletonHnOptions options;
             options.calibration.target_height_m = a->height;
-            human = skeleton_human_take(read_skeleton(a->file), options);
+            human = hn::skeleton_human_take(read_skeleton(a->file), options);
         } else {
-            HumanOptions options;
+            hn::HumanOptions options;
             options.marker_set = a->marker_set;
             options.subject = a->subject;
             options.calibration.target_height_m = a->height;
             apply_cleaning_args(a->cleaning, options.cleaning);
-            human = build_human_take(read_marker_file(a->file), options);
+            human = hn::build_human_take(read_marker_file(a->file), options);
         }
-        if (json) write_hn_json(human.hn, human.markers.rate_hz(), a->output, human.notes);
-        else write_hn_csv(human.hn, human.markers.rate_hz(), a->output);
+        if (json) hn::write_hn_json(human.hn, human.markers.rate_hz(), a->output, human.notes);
+        else hn::write_hn_csv(human.hn, human.markers.rate_hz(), a->output);
         for (const auto& n : human.notes) std::cerr << "mimic hn: " << n << "\n";
         std::cerr << "mimic hn: " << human.hn.size() << " frames written to " << a->output << "\n";
     });

@@ -79,17 +79,17 @@ struct SegmentReport {
 
 SegmentReport segment_report(const MarkerTake& take, const std::string& marker_set) {
     SegmentReport r;
-    MarkerSetProfile profile;
+    hn::MarkerSetProfile profile;
     if (!marker_set.empty()) {
-        profile = find_marker_set(marker_set);
+        profile = hn::find_marker_set(marker_set);
         r.note = "as asked";
-    } else if (take_subjects(take).size() > 1) {
+    } else if (hn::take_subjects(take).size() > 1) {
         r.note = "the labels are of several subjects: --subject NAME checks one subject's segments";
         return r;
     } else {
         // The set `hn` would use, by the same rule.
         try {
-            MarkerSetChoice choice = choose_marker_set(take);
+            hn::MarkerSetChoice choice = hn::choose_marker_set(take);
             profile = std::move(choice.profile);
             r.note = choice.guessed ? "guessed from the labels, as mimic markerset guess does" : "chosen from the labels";
         } catch (const FormatError&) {
@@ -166,7 +166,7 @@ nlohmann::json marker_take_json(const MarkerTake& take, const SegmentReport& seg
     j["first_frame"] = take.first_frame;
     j["duration_s"] = take.duration_s();
     if (!take.subject.empty()) j["subject"] = take.subject;
-    j["subjects"] = take_subjects(take);
+    j["subjects"] = hn::take_subjects(take);
     nlohmann::json markers = nlohmann::json::array();
     for (std::size_t m = 0; m < take.marker_count(); ++m) {
         const MarkerGapStats s = gap_stats(take, m);
@@ -222,7 +222,7 @@ void print_marker_take(const MarkerTake& take, const SegmentReport& segments, co
     out.unsetf(std::ios::floatfield);
     out << "units      " << p.source_units << " (x" << p.to_metres << " to metres)\n";
     if (!take.subject.empty()) out << "subject    " << take.subject << "\n";
-    if (const auto subjects = take_subjects(take); subjects.size() > 1) {
+    if (const auto subjects = hn::take_subjects(take); subjects.size() > 1) {
         out << "subjects   " << subjects.size() << ":";
         for (const auto& s : subjects) out << " " << s;
         out << " (labels prefixed NAME:; pick one with --subject NAME)\n";
@@ -326,7 +326,7 @@ void add_inspect_command(CLI::App& app) {
             else print_skeleton_take(take, out);
         } else {
             MarkerTake take = read_marker_file(*file);
-            if (!subject->empty()) take = select_subject(std::move(take), *subject);
+            if (!subject->empty()) take = hn::select_subject(std::move(take), *subject);
             const capture::SampleCheck check = capture::check_samples(take);
             // Rigidity as cleaning will see the take: without the impossible samples.
             MarkerTake possible = take;

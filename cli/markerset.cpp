@@ -20,7 +20,7 @@ namespace mimic::cli {
 
 namespace {
 
-std::string alternatives_text(const LandmarkDef& l) {
+std::string alternatives_text(const hn::LandmarkDef& l) {
     std::string out;
     for (const auto& alt : l.alternatives) {
         std::string one;
@@ -30,11 +30,11 @@ std::string alternatives_text(const LandmarkDef& l) {
     return out;
 }
 
-void print_guess(const MarkerSetGuess& g, std::size_t labels, std::ostream& out) {
+void print_guess(const hn::MarkerSetGuess& g, std::size_t labels, std::ostream& out) {
     out << "placed     " << g.placed.size() << " of " << labels << " labels\n";
     for (const auto& m : g.placed)
         out << "  " << m.label << ": " << (m.side == 'L' ? "left " : m.side == 'R' ? "right " : "")
-            << marker_part_name(m.part) << "\n";
+            << hn::marker_part_name(m.part) << "\n";
     out << "landmarks  (alternatives in order, the first whose markers all exist is used)\n";
     std::size_t width = 0;
     for (const auto& l : g.profile.landmarks) width = std::max(width, l.name.size());
@@ -48,7 +48,7 @@ void print_guess(const MarkerSetGuess& g, std::size_t labels, std::ostream& out)
     for (const auto& c : g.checks) out << "  " << c << "\n";
     for (const auto& c : g.corrections) out << "corrected  " << c << "\n";
     for (const auto& c : g.assumptions) out << "assumed    " << c << "\n";
-    if (g.gaps.empty()) out << "result     the profile builds all " << kHnElementCount << " HN elements\n";
+    if (g.gaps.empty()) out << "result     the profile builds all " << hn::kHnElementCount << " HN elements\n";
     else out << "result     " << g.gaps.describe() << "\n";
     if (!g.checks_passed) out << "result     a standing-frame check failed (above): read the labels it names\n";
 }
@@ -73,7 +73,7 @@ void add_markerset_command(CLI::App& app) {
     cmd->footer("Example: mimic markerset guess take.c3d -o lab.json && mimic hn take.c3d --markerset lab.json -o hn.csv");
     cmd->callback([a] {
         MarkerTake take = read_marker_file(a->file);
-        take = select_subject(std::move(take), a->subject);
+        take = hn::select_subject(std::move(take), a->subject);
         std::string name = a->name;
         if (name.empty()) {
             const auto slash = a->file.find_last_of('/');
@@ -81,7 +81,7 @@ void add_markerset_command(CLI::App& app) {
             const auto dot = name.find_last_of('.');
             if (dot != std::string::npos && dot > 0) name = name.substr(0, dot);
         }
-        const MarkerSetGuess g = guess_marker_set(take, name);
+        const hn::MarkerSetGuess g = hn::guess_marker_set(take, name);
         std::ostringstream out;
         print_guess(g, take.marker_count(), out);
         if (!a->output.empty()) {

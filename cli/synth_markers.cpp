@@ -49,11 +49,11 @@ void add_synth_markers_command(CLI::App& app) {
     cmd->callback([a] {
         const bool trc = ends_with(a->output, ".trc"), c3d = ends_with(a->output, ".c3d");
         if (!trc && !c3d) throw FormatError(a->output, "output must end in .trc or .c3d");
-        capture::SynthOptions options;
+        hn::SynthOptions options;
         options.noise_mm = a->noise_mm;
         options.seed = a->seed;
-        if (!a->gaps.empty()) options.gaps = capture::parse_gap_spec(a->gaps);
-        const MarkerPlacement placement = find_marker_placement(a->marker_set);
+        if (!a->gaps.empty()) options.gaps = hn::parse_gap_spec(a->gaps);
+        const hn::MarkerPlacement placement = hn::find_marker_placement(a->marker_set);
 
         SkeletonTake take = read_skeleton(a->file);
         if (!a->keep_tpose && drop_tpose_frame(take))
@@ -62,9 +62,9 @@ void add_synth_markers_command(CLI::App& app) {
             const auto frames = std::size_t(std::llround(a->duration_s * take.rate_hz())) + 1;
             if (frames < take.frame_count()) take = skeleton_frames(take, 0, frames);
         }
-        const SkeletonMap map = map_skeleton(take, a->skeleton);
+        const hn::SkeletonMap map = hn::map_skeleton(take, a->skeleton);
         for (const auto& n : map.notes) std::cerr << "mimic synth-markers: " << n << "\n";
-        MarkerTake markers = capture::synthesize_markers(take, map, placement, options);
+        MarkerTake markers = hn::synthesize_markers(take, map, placement, options);
         if (a->z_up) {
             for (std::size_t i = 0; i + 2 < markers.positions().size(); i += 3) {
                 double* p = markers.positions().data() + i;

@@ -36,12 +36,12 @@ TEST(ComAnticipation, NonFiniteHeadVelocityKeepsTheTarget) {
     EXPECT_EQ(com.target(), Eigen::Vector2d(0, 0));
 }
 
-HnFrame feet(double left_z, double right_z, double left_x = 0.0) {
-    HnFrame f;
-    f[HnElement::left_foot] = {left_x, 0.1, 0.08 + left_z};
-    f[HnElement::right_foot] = {0.0, -0.1, 0.08 + right_z};
-    f.set_valid(HnElement::left_foot, true);
-    f.set_valid(HnElement::right_foot, true);
+hn::HnFrame feet(double left_z, double right_z, double left_x = 0.0) {
+    hn::HnFrame f;
+    f[hn::HnElement::left_foot] = {left_x, 0.1, 0.08 + left_z};
+    f[hn::HnElement::right_foot] = {0.0, -0.1, 0.08 + right_z};
+    f.set_valid(hn::HnElement::left_foot, true);
+    f.set_valid(hn::HnElement::right_foot, true);
     return f;
 }
 

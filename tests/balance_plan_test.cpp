@@ -14,12 +14,12 @@ namespace {
 using namespace mimic;
 using namespace mimic::balance;
 
-HnFrame frame(double left_z, double head_y) {
-    HnFrame f;
-    f[HnElement::left_foot] = {0.0, 0.1, 0.08 + left_z};
-    f[HnElement::right_foot] = {0.0, -0.1, 0.08};
-    f[HnElement::head_position] = {0.0, head_y, 1.6};
-    for (HnElement e : {HnElement::left_foot, HnElement::right_foot, HnElement::head_position}) f.set_valid(e, true);
+hn::HnFrame frame(double left_z, double head_y) {
+    hn::HnFrame f;
+    f[hn::HnElement::left_foot] = {0.0, 0.1, 0.08 + left_z};
+    f[hn::HnElement::right_foot] = {0.0, -0.1, 0.08};
+    f[hn::HnElement::head_position] = {0.0, head_y, 1.6};
+    for (hn::HnElement e : {hn::HnElement::left_foot, hn::HnElement::right_foot, hn::HnElement::head_position}) f.set_valid(e, true);
     return f;
 }
 
@@ -38,7 +38,7 @@ RobotFeetStart unit_feet() {
 }
 
 TEST(BalancePlan, FeetFixedHoldsTheFeetAndPlansTheAnticipatedCom) {
-    std::vector<HnFrame> hn;
+    std::vector<hn::HnFrame> hn;
     for (int i = 0; i < 50; ++i) hn.push_back(frame(0.0, 0.001 * i));  // the head drifts left, 10 cm/s
     for (int i = 0; i < 50; ++i) hn.push_back(frame(0.06, 0.05));      // then the left foot lifts
     FeetFixedOptions o;

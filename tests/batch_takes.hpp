@@ -21,7 +21,7 @@ namespace mimic::test {
 inline std::vector<std::string> turned_copies(const std::string& source, const std::filesystem::path& dir, int count,
                                               int first = 0) {
     const MarkerTake original = read_marker_file(source);
-    const std::string up = build_human_take(original).calibration.up_axis;  // "+z" or "+y"
+    const std::string up = hn::build_human_take(original).calibration.up_axis;  // "+z" or "+y"
     const Eigen::Vector3d axis = up == "+y" ? Eigen::Vector3d::UnitY() : Eigen::Vector3d::UnitZ();
     std::vector<std::string> paths;
     for (int k = first; k < first + count; ++k) {

@@ -58,7 +58,7 @@ inline std::vector<GapFillStudyRow> run_gap_fill_study(const MarkerTake& take, c
         add("rts", trials, [](MarkerTake& t, std::size_t m) { rts_fill_marker(t, m); });
         add("linear", trials, [](MarkerTake& t, std::size_t m) { linear_fill_marker(t, m); });
         add("spline", trials, [](MarkerTake& t, std::size_t m) { cubic_spline_fill_marker(t, m); });
-        const RigidSegmentFillOptions fast = CleaningOptions{}.rigid;
+        const RigidSegmentFillOptions fast = hn::CleaningOptions{}.rigid;
         add("rigid", with_mates, [&](MarkerTake& t, std::size_t m) { rigid_segment_fill_marker(t, m, resolved, fast); });
         const RigidSegmentFillOptions accurate = rigid_fill_options(FillQuality::accurate);
         add("rigid-accurate", with_mates,
@@ -75,8 +75,8 @@ inline std::vector<GapFillStudyRow> run_gap_fill_study(const MarkerTake& take, c
         // What build_human_take does (CleaningOptions defaults): rigid where three mates are
         // measured, RTS for the rest.
         add("pipeline", trials, [&](MarkerTake& t, std::size_t m) {
-            rigid_segment_fill_marker(t, m, resolved, CleaningOptions{}.rigid);
-            rts_fill_marker(t, m, CleaningOptions{}.gap_fill);
+            rigid_segment_fill_marker(t, m, resolved, hn::CleaningOptions{}.rigid);
+            rts_fill_marker(t, m, hn::CleaningOptions{}.gap_fill);
         });
     }
     return rows;
@@ -117,7 +117,7 @@ inline void print_segment_rigidity(const MarkerTake& take, const capture::Segmen
             std::vector<GapTrial> own;
             for (const auto& t : trials)
                 if (t.marker == m.marker && mates_visible_throughout(take, t, resolved, 3)) own.push_back(t);
-            const RigidSegmentFillOptions pipeline = CleaningOptions{}.rigid;
+            const RigidSegmentFillOptions pipeline = hn::CleaningOptions{}.rigid;
             const auto score = score_gap_fill(take, own, [&](MarkerTake& t, std::size_t marker) {
                 rigid_segment_fill_marker(t, marker, resolved, pipeline);
             });

@@ -728,7 +728,7 @@ TEST(GapFillStudy, OneLongGapPerMarker) {
     std::vector<GapTrial> with_mates;
     for (const auto& t : plan_gap_trials(take, fully_visible_markers(take), 120, 1, 12, 77))
         if (mates_visible_throughout(take, t, resolved, 3)) with_mates.push_back(t);
-    const RigidSegmentFillOptions pipeline = CleaningOptions{}.rigid;  // the default, FillQuality::fast
+    const RigidSegmentFillOptions pipeline = hn::CleaningOptions{}.rigid;  // the default, FillQuality::fast
     const GapFillScore score = score_gap_fill(
         take, with_mates, [&](MarkerTake& t, std::size_t m) { rigid_segment_fill_marker(t, m, resolved, pipeline); });
     std::printf("one 1 s gap per marker: %zu gaps, rigid %.2f mm RMS, max %.1f mm\n", score.trials,

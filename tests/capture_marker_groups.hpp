@@ -13,13 +13,13 @@ namespace mimic::test {
 
 inline capture::SegmentGroups profile_segment_groups(const std::string& marker_set) {
     capture::SegmentGroups out;
-    for (const auto& s : find_marker_set(marker_set).segments) out.push_back(s.markers);
+    for (const auto& s : hn::find_marker_set(marker_set).segments) out.push_back(s.markers);
     return out;
 }
 
 inline std::vector<std::string> profile_segment_names(const std::string& marker_set) {
     std::vector<std::string> out;
-    for (const auto& s : find_marker_set(marker_set).segments) out.push_back(s.name);
+    for (const auto& s : hn::find_marker_set(marker_set).segments) out.push_back(s.name);
     return out;
 }
 

@@ -35,11 +35,11 @@ void check_take(const std::string& path) {
     SkeletonTake take = read_skeleton(path);
     drop_tpose_frame(take);
     if (take.frame_count() > 1500) take = skeleton_frames(take, 0, 1500);
-    const SkeletonMap skeleton = map_skeleton(take);
-    HumanOptions human;
+    const hn::SkeletonMap skeleton = hn::map_skeleton(take);
+    hn::HumanOptions human;
     human.marker_set = "cmu41";
-    const HumanTake h =
-        build_human_take(capture::synthesize_markers(take, skeleton, find_marker_placement("cmu41")), human);
+    const hn::HumanTake h =
+        hn::build_human_take(hn::synthesize_markers(take, skeleton, hn::find_marker_placement("cmu41")), human);
     for (const double arm_scale : {1.0, 0.8}) {
         character::CharacterOptions co;
         co.arm_scale = arm_scale;

@@ -36,21 +36,21 @@ struct MarkerToHn {
 MarkerToHn marker_to_hn_error(const std::string& path, const std::string& markers, bool neutral_axes) {
     SkeletonTake take = read_skeleton(path);
     drop_tpose_frame(take);
-    const SkeletonMap skeleton = map_skeleton(take);
-    HumanOptions human;
-    MarkerPlacement placement;
+    const hn::SkeletonMap skeleton = hn::map_skeleton(take);
+    hn::HumanOptions human;
+    hn::MarkerPlacement placement;
     if (markers == "joints") {
         std::string_view text;
         EXPECT_TRUE(embedded_sample("skeletons/joint_points.json", text));
-        placement = parse_marker_placement(text, "joint_points.json");
-        human.profile = skeleton_joint_profile();
+        placement = hn::parse_marker_placement(text, "joint_points.json");
+        human.profile = hn::skeleton_joint_profile();
         human.cleaning.fill_gaps = human.cleaning.low_pass = false;
     } else {
-        placement = find_marker_placement(markers);
+        placement = hn::find_marker_placement(markers);
         human.marker_set = markers;
     }
-    const HumanTake h = build_human_take(capture::synthesize_markers(take, skeleton, placement), human);
-    const FloorCalibration& floor = h.calibration;
+    const hn::HumanTake h = hn::build_human_take(hn::synthesize_markers(take, skeleton, placement), human);
+    const hn::FloorCalibration& floor = h.calibration;
 
     character::CharacterOptions co;
     if (neutral_axes) {

@@ -15,16 +15,16 @@ constexpr double kRate = 120.0;
 
 // 121 frames: both feet still, the left hand still, the right hand along x at `hand_mps` (robot
 // scale); the left foot slides `foot_travel` m along y over the take.
-std::vector<HnFrame> take(double hand_mps, double foot_travel) {
-    std::vector<HnFrame> hn(121);
+std::vector<hn::HnFrame> take(double hand_mps, double foot_travel) {
+    std::vector<hn::HnFrame> hn(121);
     for (std::size_t i = 0; i < hn.size(); ++i) {
         const double t = double(i) / kRate;
-        HnFrame& f = hn[i];
-        f[HnElement::left_hand] = {0.3, 0.2, 1.0};
-        f[HnElement::right_hand] = {0.3 + hand_mps * t, -0.2, 1.0};
-        f[HnElement::left_foot] = {0.0, 0.1 + foot_travel * double(i) / double(hn.size() - 1), 0.0};
-        f[HnElement::right_foot] = {0.0, -0.1, 0.0};
-        for (HnElement e : {HnElement::left_hand, HnElement::right_hand, HnElement::left_foot, HnElement::right_foot})
+        hn::HnFrame& f = hn[i];
+        f[hn::HnElement::left_hand] = {0.3, 0.2, 1.0};
+        f[hn::HnElement::right_hand] = {0.3 + hand_mps * t, -0.2, 1.0};
+        f[hn::HnElement::left_foot] = {0.0, 0.1 + foot_travel * double(i) / double(hn.size() - 1), 0.0};
+        f[hn::HnElement::right_foot] = {0.0, -0.1, 0.0};
+        for (hn::HnElement e : {hn::HnElement::left_hand, hn::HnElement::right_hand, hn::HnElement::left_foot, hn::HnElement::right_foot})
             f.set_valid(e, true);
     }
     return hn;
@@ -57,15 +57,15 @@ TEST(FeetFixedCheck, FastHandsAndTravellingFeetAreNamed) {
 // A lost hand sample (an invalid or NaN element) leaves out the speeds that would need it, and a
 // take with no hands at all reports no speed instead of a NaN.
 TEST(FeetFixedCheck, MissingSamplesAreSkippedNotNaN) {
-    std::vector<HnFrame> hn = take(0.6, 0.0);
-    hn[60][HnElement::right_hand] = Eigen::Vector3d::Constant(std::nan(""));
-    hn[61].set_valid(HnElement::right_hand, false);
+    std::vector<hn::HnFrame> hn = take(0.6, 0.0);
+    hn[60][hn::HnElement::right_hand] = Eigen::Vector3d::Constant(std::nan(""));
+    hn[61].set_valid(hn::HnElement::right_hand, false);
     const eval::FeetFixedCheck c = eval::check_feet_fixed(hn, 0.5, kRate, 0);
     EXPECT_NEAR(c.hand_speed_peak_mps, 1.2, 1e-12);
     // Frames 59-62 need sample 60 or 61: there only the still left hand has a speed (0). The
     // others of frames 1-119 are fast.
     EXPECT_NEAR(c.fast_hand_fraction, 115.0 / 119.0, 1e-12);
-    std::vector<HnFrame> empty(10);
+    std::vector<hn::HnFrame> empty(10);
     const eval::FeetFixedCheck none = eval::check_feet_fixed(empty, 1.0, kRate, 0);
     EXPECT_EQ(none.hand_speed_peak_mps, 0.0);
     EXPECT_EQ(none.left_foot_travel_m, 0.0);

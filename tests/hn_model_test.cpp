@@ -36,53 +36,53 @@ class HnOnRealTakes : public ::testing::TestWithParam<TakeCase> {};
 
 TEST_P(HnOnRealTakes, ChoosesTheMarkerSetAndGivesFiniteUnitElements) {
     MIMIC_REQUIRE_FILE(path, test::data_file(GetParam().file));
-    HumanOptions options;
+    hn::HumanOptions options;
     options.calibration.target_height_m = 1.539;  // HRP-2
-    const HumanTake h = build_human_take(read_marker_file(path), options);
+    const hn::HumanTake h = hn::build_human_take(read_marker_file(path), options);
     EXPECT_EQ(h.marker_set.profile.name, GetParam().marker_set);
     EXPECT_DOUBLE_EQ(h.marker_set_match, 1.0);
     ASSERT_EQ(h.hn.size(), h.markers.frame_count());
     EXPECT_NEAR(h.calibration.performer_height_m * h.calibration.scale, 1.539, 1e-12);
 
     std::size_t valid = 0;
-    for (const HnFrame& fr : h.hn) {
-        for (std::size_t e = 0; e < kHnElementCount; ++e) {
-            const HnElement el = HnElement(e);
-            ASSERT_TRUE(fr[el].allFinite()) << hn_element_name(el);
+    for (const hn::HnFrame& fr : h.hn) {
+        for (std::size_t e = 0; e < hn::kHnElementCount; ++e) {
+            const hn::HnElement el = hn::HnElement(e);
+            ASSERT_TRUE(fr[el].allFinite()) << hn::hn_element_name(el);
             if (!fr.is_valid(el)) continue;
             ++valid;
-            if (hn_element_is_direction(el)) {
-                EXPECT_NEAR(fr[el].norm(), 1.0, 1e-9) << hn_element_name(el);
+            if (hn::hn_element_is_direction(el)) {
+                EXPECT_NEAR(fr[el].norm(), 1.0, 1e-9) << hn::hn_element_name(el);
             }
         }
-        EXPECT_EQ(fr[HnElement::com].z(), 0.0);
+        EXPECT_EQ(fr[hn::HnElement::com].z(), 0.0);
     }
     // Nearly every element is seen in these takes (the gaps are short).
-    EXPECT_GT(double(valid) / double(h.hn.size() * kHnElementCount), 0.9);
+    EXPECT_GT(double(valid) / double(h.hn.size() * hn::kHnElementCount), 0.9);
 }
 
 TEST_P(HnOnRealTakes, StandingFramesLookForwardInTheFloorFrame) {
     MIMIC_REQUIRE_FILE(path, test::data_file(GetParam().file));
-    const HumanTake h = build_human_take(read_marker_file(path));
-    const FloorCalibration& c = h.calibration;
+    const hn::HumanTake h = hn::build_human_take(read_marker_file(path));
+    const hn::FloorCalibration& c = h.calibration;
     ASSERT_LT(c.stand_begin, c.stand_end);
     for (std::size_t f = c.stand_begin; f < c.stand_end; ++f) {
-        const HnFrame& fr = h.hn[f];
-        if (fr.is_valid(HnElement::head_forward)) {
-            EXPECT_LT(angle_deg(fr[HnElement::head_forward], Eigen::Vector3d::UnitX()), 10.0) << "frame " << f;
+        const hn::HnFrame& fr = h.hn[f];
+        if (fr.is_valid(hn::HnElement::head_forward)) {
+            EXPECT_LT(angle_deg(fr[hn::HnElement::head_forward], Eigen::Vector3d::UnitX()), 10.0) << "frame " << f;
         }
-        if (fr.is_valid(HnElement::waist_forward)) {
-            EXPECT_LT(angle_deg(fr[HnElement::waist_forward], Eigen::Vector3d::UnitX()), 10.0) << "frame " << f;
+        if (fr.is_valid(hn::HnElement::waist_forward)) {
+            EXPECT_LT(angle_deg(fr[hn::HnElement::waist_forward], Eigen::Vector3d::UnitX()), 10.0) << "frame " << f;
         }
         if (!c.standing_found) continue;  // a walking start: the feet move in the stillest window
         // Feet: left on +y, right on -y, on the floor.
-        EXPECT_GT(fr[HnElement::left_foot].y(), 0.05);
-        EXPECT_LT(fr[HnElement::right_foot].y(), -0.05);
-        EXPECT_LT(std::abs(fr[HnElement::left_foot].z()), 0.15);
+        EXPECT_GT(fr[hn::HnElement::left_foot].y(), 0.05);
+        EXPECT_LT(fr[hn::HnElement::right_foot].y(), -0.05);
+        EXPECT_LT(std::abs(fr[hn::HnElement::left_foot].z()), 0.15);
         if (c.feet_line_used) {
             // Feet side by side: the thesis's floor frame puts both on the y axis.
-            EXPECT_LT(std::abs(fr[HnElement::left_foot].x()), 0.02) << "frame " << f;
-            EXPECT_LT(std::abs(fr[HnElement::right_foot].x()), 0.02) << "frame " << f;
+            EXPECT_LT(std::abs(fr[hn::HnElement::left_foot].x()), 0.02) << "frame " << f;
+            EXPECT_LT(std::abs(fr[hn::HnElement::right_foot].x()), 0.02) << "frame " << f;
         }
     }
 }
@@ -90,7 +90,7 @@ TEST_P(HnOnRealTakes, StandingFramesLookForwardInTheFloorFrame) {
 TEST_P(HnOnRealTakes, RigidlyMovedAndYUpCopiesGiveTheSameModel) {
     MIMIC_REQUIRE_FILE(path, test::data_file(GetParam().file));
     const MarkerTake take = read_marker_file(path);
-    const HumanTake reference = build_human_take(take);
+    const hn::HumanTake reference = hn::build_human_take(take);
 
     // A yaw of 37 degrees and a shift; then the same take written Y-up: (x, y, z) -> (x, z, -y).
     const bool z_up = reference.calibration.up_axis == "+z";
@@ -99,13 +99,13 @@ TEST_P(HnOnRealTakes, RigidlyMovedAndYUpCopiesGiveTheSameModel) {
     Eigen::Matrix3d z_to_y;
     z_to_y << 1, 0, 0, 0, 0, 1, 0, -1, 0;
     for (const Eigen::Matrix3d& R : {Eigen::Matrix3d(yaw), Eigen::Matrix3d(z_up ? z_to_y : z_to_y.transpose())}) {
-        const HumanTake copy = build_human_take(moved(take, R, Eigen::Vector3d(1.25, -3.5, 0.75)));
+        const hn::HumanTake copy = hn::build_human_take(moved(take, R, Eigen::Vector3d(1.25, -3.5, 0.75)));
         ASSERT_EQ(copy.hn.size(), reference.hn.size());
         EXPECT_EQ(copy.calibration.stand_begin, reference.calibration.stand_begin);
         double worst = 0.0;
         for (std::size_t f = 0; f < copy.hn.size(); ++f)
-            for (std::size_t e = 0; e < kHnElementCount; ++e) {
-                ASSERT_EQ(copy.hn[f].is_valid(HnElement(e)), reference.hn[f].is_valid(HnElement(e)));
+            for (std::size_t e = 0; e < hn::kHnElementCount; ++e) {
+                ASSERT_EQ(copy.hn[f].is_valid(hn::HnElement(e)), reference.hn[f].is_valid(hn::HnElement(e)));
                 worst = std::max(worst, (copy.hn[f].value[e] - reference.hn[f].value[e]).norm());
             }
         EXPECT_LT(worst, 1e-9);
@@ -123,7 +123,7 @@ TEST(HnCleaning, FillsTheShortGapsOfCmuAndMarksThem) {
     const int rshn = raw.find("RSHN");
     ASSERT_GE(rshn, 0);
     ASSERT_FALSE(raw.visible(0, std::size_t(rshn)));  // RSHN is missing in frames 0-2 (c3d_reader_test)
-    const HumanTake h = build_human_take(raw);
+    const hn::HumanTake h = hn::build_human_take(raw);
     for (std::size_t f = 0; f < 3; ++f) {
         EXPECT_TRUE(h.markers.visible(f, std::size_t(rshn)));
         EXPECT_TRUE(h.markers.filled(f, std::size_t(rshn)));
@@ -138,11 +138,11 @@ TEST(HnCleaning, RebuildsALongGapFromTheSegmentMatesAndMarksIt) {
     MarkerTake cut = truth;
     const std::size_t lfhd = std::size_t(cut.find("LFHD"));
     for (std::size_t f = 600; f < 720; ++f) cut.set_missing(f, lfhd);  // 1 s; RFHD, LBHD, RBHD stay seen
-    HumanOptions rigid;  // compare the filled samples themselves: no low-pass
+    hn::HumanOptions rigid;  // compare the filled samples themselves: no low-pass
     rigid.cleaning.low_pass = false;
-    HumanOptions smoother_only = rigid;
+    hn::HumanOptions smoother_only = rigid;
     smoother_only.cleaning.rigid_fill = false;
-    const HumanTake h = build_human_take(cut, rigid), s = build_human_take(cut, smoother_only);
+    const hn::HumanTake h = hn::build_human_take(cut, rigid), s = hn::build_human_take(cut, smoother_only);
     // The 120 LFHD samples and RSHN's own 3 missing frames at the start of the take: every gap with
     // three measured mates goes to the segment, the short ones too.
     EXPECT_NE(h.notes[1].find("cleaning: 123 missing samples filled (123 from rigid segments, 0 by the RTS smoother"),
@@ -150,8 +150,8 @@ TEST(HnCleaning, RebuildsALongGapFromTheSegmentMatesAndMarksIt) {
     EXPECT_NE(s.notes[1].find("cleaning: 123 missing samples filled (0 from rigid segments, 123 by the RTS smoother"),
               std::string::npos) << s.notes[1];
     // Errors in the lab frame: undo the calibration of the filled samples.
-    auto error = [&](const HumanTake& t, double& rms) {
-        const FloorCalibration& c = t.calibration;
+    auto error = [&](const hn::HumanTake& t, double& rms) {
+        const hn::FloorCalibration& c = t.calibration;
         double worst = 0.0, sum2 = 0.0;
         for (std::size_t f = 600; f < 720; ++f) {
             EXPECT_TRUE(t.markers.filled(f, lfhd));
@@ -186,31 +186,31 @@ TEST(HnStraightArm, NormalStaysFiniteUnitAndContinuous) {
         take.at(f, std::size_t(wra)) = w;
         take.at(f, std::size_t(wrb)) = w;
     }
-    HumanOptions raw;  // the HN step itself: no low-pass smearing the synthetic segment's edges
+    hn::HumanOptions raw;  // the HN step itself: no low-pass smearing the synthetic segment's edges
     raw.cleaning.fill_gaps = false;
     raw.cleaning.low_pass = false;
-    const HumanTake h = build_human_take(take, raw);
+    const hn::HumanTake h = hn::build_human_take(take, raw);
     double worst_jump = 0.0;
     std::size_t held = 0;
     for (std::size_t f = 100; f < 300; ++f) {
-        const HnFrame& fr = h.hn[f];
-        ASSERT_TRUE(fr.is_valid(HnElement::left_arm_normal)) << f;
-        ASSERT_NEAR(fr[HnElement::left_arm_normal].norm(), 1.0, 1e-9);
-        held += fr.is_held(HnElement::left_arm_normal);
+        const hn::HnFrame& fr = h.hn[f];
+        ASSERT_TRUE(fr.is_valid(hn::HnElement::left_arm_normal)) << f;
+        ASSERT_NEAR(fr[hn::HnElement::left_arm_normal].norm(), 1.0, 1e-9);
+        held += fr.is_held(hn::HnElement::left_arm_normal);
         if (f > 100)
-            worst_jump = std::max(worst_jump, angle_deg(fr[HnElement::left_arm_normal], h.hn[f - 1][HnElement::left_arm_normal]));
+            worst_jump = std::max(worst_jump, angle_deg(fr[hn::HnElement::left_arm_normal], h.hn[f - 1][hn::HnElement::left_arm_normal]));
     }
     EXPECT_GT(held, 0u);
     // Through the line the measured normal would reverse (the arm "bends the other way" by a few
     // millimetres); the HN normal keeps its sign and turns by at most a few degrees a frame.
     EXPECT_LT(worst_jump, 5.0);
-    EXPECT_GT(h.hn[299][HnElement::left_arm_normal].dot(h.hn[100][HnElement::left_arm_normal]), 0.9);
+    EXPECT_GT(h.hn[299][hn::HnElement::left_arm_normal].dot(h.hn[100][hn::HnElement::left_arm_normal]), 0.9);
 }
 
 TEST(HnErrors, TakeWithoutArmAndHeadMarkersIsRefusedWithWhatIsMissing) {
     MIMIC_REQUIRE_FILE(path, test::data_file("mocap/opensim_blanks_for_missing.trc"));
     try {
-        build_human_take(read_marker_file(path));
+        hn::build_human_take(read_marker_file(path));
         FAIL() << "expected a FormatError";
     } catch (const FormatError& e) {
         const std::string msg = e.what();
@@ -226,7 +226,7 @@ TEST(HnErrors, LyingPerformerIsRefused) {
     Eigen::Matrix3d lie;  // z -> x: the performer lies along the lab's x axis
     lie << 0, 0, 1, 0, 1, 0, -1, 0, 0;
     try {
-        build_human_take(moved(read_marker_file(path), lie, Eigen::Vector3d::Zero()));
+        hn::build_human_take(moved(read_marker_file(path), lie, Eigen::Vector3d::Zero()));
         FAIL() << "expected a FormatError";
     } catch (const FormatError& e) {
         EXPECT_NE(std::string(e.what()).find("not upright"), std::string::npos) << e.what();
@@ -236,7 +236,7 @@ TEST(HnErrors, LyingPerformerIsRefused) {
 TEST(MarkerSetProfiles, BadProfilesNameTheKey) {
     auto message = [](const std::string& text) {
         try {
-            parse_marker_set(text, "lab.json");
+            hn::parse_marker_set(text, "lab.json");
         } catch (const FormatError& e) {
             return std::string(e.what());
         }
@@ -256,9 +256,9 @@ TEST(MarkerSetProfiles, BadProfilesNameTheKey) {
 }
 
 TEST(MarkerSetProfiles, BuiltInsLoadAndRankByLabels) {
-    const auto& sets = builtin_marker_sets();
+    const auto& sets = hn::builtin_marker_sets();
     ASSERT_EQ(sets.size(), 3u);
-    const auto ranked = rank_marker_sets({"LFHD", "RFHD", "LBHD", "RBHD", "LFWT", "RFWT", "LBWT", "RBWT"}, sets);
+    const auto ranked = hn::rank_marker_sets({"LFHD", "RFHD", "LBHD", "RBHD", "LFWT", "RFWT", "LBWT", "RBWT"}, sets);
     EXPECT_EQ(ranked.front().profile->name, "cmu41");
-    EXPECT_THROW(find_marker_set("no_such_set"), FormatError);
+    EXPECT_THROW(hn::find_marker_set("no_such_set"), FormatError);
 }

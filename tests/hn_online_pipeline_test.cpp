@@ -24,18 +24,18 @@ namespace {
 // Not movable: the HN builder points at the offline take's marker set.
 struct OnlineFixture {
     explicit OnlineFixture(const std::string& path)
-        : raw(read_c3d(path)), offline(build_human_take(raw)), hn(offline.marker_set) {
+        : raw(read_c3d(path)), offline(hn::build_human_take(raw)), hn(offline.marker_set) {
         hn.calibrate_neutral(offline.markers, offline.calibration.stand_begin, offline.calibration.stand_end);
     }
     OnlineFixture(const OnlineFixture&) = delete;
     OnlineFixture& operator=(const OnlineFixture&) = delete;
     MarkerTake raw;
-    HumanTake offline;
-    HnBuilder hn;
+    hn::HumanTake offline;
+    hn::HnBuilder hn;
 };
 
-std::vector<HnFrame> stream(OnlineHumanPipeline& pipeline, const MarkerTake& take) {
-    std::vector<HnFrame> out(take.frame_count());
+std::vector<hn::HnFrame> stream(hn::OnlineHumanPipeline& pipeline, const MarkerTake& take) {
+    std::vector<hn::HnFrame> out(take.frame_count());
     const std::size_t n = take.marker_count() * 3;
     for (std::size_t f = 0; f < take.frame_count(); ++f) pipeline.step({&take.positions()[f * n], n}, out[f]);
     return out;
@@ -53,59 +53,59 @@ TEST(OnlineHumanPipeline, IsTheCausalStagesComposed) {
     for (std::size_t f = 600; f < 606; ++f) raw.set_missing(f, lwra);
     for (std::size_t f = 1000; f < 1060; ++f) raw.set_missing(f, lwra);
 
-    OnlineHumanPipeline pipeline(raw.marker_count(), raw.rate_hz(), fx.offline.calibration, fx.hn);
+    hn::OnlineHumanPipeline pipeline(raw.marker_count(), raw.rate_hz(), fx.offline.calibration, fx.hn);
     const auto online = stream(pipeline, raw);
 
     MarkerTake causal = raw;
     capture::kalman_fill(causal);
     capture::causal_lowpass(causal);
-    apply_calibration(fx.offline.calibration, causal);
-    HnBuilder builder = fx.hn;  // the same neutral calibration
-    std::vector<HnFrame> reference(causal.frame_count());
+    hn::apply_calibration(fx.offline.calibration, causal);
+    hn::HnBuilder builder = fx.hn;  // the same neutral calibration
+    std::vector<hn::HnFrame> reference(causal.frame_count());
     for (std::size_t f = 0; f < causal.frame_count(); ++f)
         builder.step(&causal.positions()[f * causal.marker_count() * 3], reference[f]);
     ASSERT_EQ(online.size(), 1854u);
     std::size_t invalid_hands = 0;
     for (std::size_t f = 0; f < online.size(); ++f) {
         ASSERT_EQ(online[f].valid, reference[f].valid) << f;
-        for (std::size_t e = 0; e < kHnElementCount; ++e)
-            if (online[f].is_valid(HnElement(e))) {
+        for (std::size_t e = 0; e < hn::kHnElementCount; ++e)
+            if (online[f].is_valid(hn::HnElement(e))) {
                 ASSERT_LT((online[f].value[e] - reference[f].value[e]).norm(), 1e-12) << f << " " << e;
             }
-        invalid_hands += !online[f].is_valid(HnElement::left_hand);
+        invalid_hands += !online[f].is_valid(hn::HnElement::left_hand);
     }
     // The left hand is lost only where the Kalman bound ran out: 60 - 12 frames of the long gap.
     EXPECT_EQ(invalid_hands, 48u);
-    EXPECT_TRUE(online[603].is_valid(HnElement::left_hand));
-    EXPECT_FALSE(online[1030].is_valid(HnElement::left_hand));
+    EXPECT_TRUE(online[603].is_valid(hn::HnElement::left_hand));
+    EXPECT_FALSE(online[1030].is_valid(hn::HnElement::left_hand));
 
     // reset() starts the stream over: the same output again.
     pipeline.reset();
     const auto again = stream(pipeline, raw);
     for (std::size_t f = 0; f < online.size(); f += 97)
-        for (std::size_t e = 0; e < kHnElementCount; ++e)
-            if (online[f].is_valid(HnElement(e))) {
+        for (std::size_t e = 0; e < hn::kHnElementCount; ++e)
+            if (online[f].is_valid(hn::HnElement(e))) {
                 EXPECT_EQ(online[f].value[e], again[f].value[e]);
             }
 
     std::vector<double> short_frame(9);
-    HnFrame out;
+    hn::HnFrame out;
     EXPECT_THROW(pipeline.step(short_frame, out), std::invalid_argument);
 }
 
 TEST(OnlineHumanPipeline, FollowsTheOfflineModelWithinTheFilterLag) {
     MIMIC_REQUIRE_FILE(path, mimic::test::data_file("mocap/cmu_02_05.c3d"));
     const OnlineFixture fx(path);
-    OnlineHumanPipeline pipeline(fx.raw.marker_count(), fx.raw.rate_hz(), fx.offline.calibration, fx.hn);
+    hn::OnlineHumanPipeline pipeline(fx.raw.marker_count(), fx.raw.rate_hz(), fx.offline.calibration, fx.hn);
     const auto online = stream(pipeline, fx.raw);
     // Skip the first 0.5 s (the causal filter settles) and compare with the zero-phase offline model.
     double hand_sq = 0.0, head_angle = 0.0;
     std::size_t n = 0;
     for (std::size_t f = 60; f < online.size(); ++f) {
-        const HnFrame &a = online[f], &b = fx.offline.hn[f];
-        if (!a.is_valid(HnElement::right_hand) || !b.is_valid(HnElement::right_hand)) continue;
-        hand_sq += (a[HnElement::right_hand] - b[HnElement::right_hand]).squaredNorm();
-        head_angle += std::acos(std::clamp(a[HnElement::head_forward].dot(b[HnElement::head_forward]), -1.0, 1.0));
+        const hn::HnFrame &a = online[f], &b = fx.offline.hn[f];
+        if (!a.is_valid(hn::HnElement::right_hand) || !b.is_valid(hn::HnElement::right_hand)) continue;
+        hand_sq += (a[hn::HnElement::right_hand] - b[hn::HnElement::right_hand]).squaredNorm();
+        head_angle += std::acos(std::clamp(a[hn::HnElement::head_forward].dot(b[hn::HnElement::head_forward]), -1.0, 1.0));
         ++n;
     }
     ASSERT_GT(n, 1700u);
@@ -124,9 +124,9 @@ TEST(OnlineHumanPipeline, DoesNotAllocatePerFrame) {
 #else
     MIMIC_REQUIRE_FILE(path, mimic::test::data_file("mocap/cmu_02_05.c3d"));
     const OnlineFixture fx(path);
-    OnlineHumanPipeline pipeline(fx.raw.marker_count(), fx.raw.rate_hz(), fx.offline.calibration, fx.hn);
+    hn::OnlineHumanPipeline pipeline(fx.raw.marker_count(), fx.raw.rate_hz(), fx.offline.calibration, fx.hn);
     const std::size_t n = fx.raw.marker_count() * 3;
-    HnFrame out;
+    hn::HnFrame out;
     const long before = g_allocations.load();
     for (std::size_t f = 0; f < fx.raw.frame_count(); ++f) pipeline.step({&fx.raw.positions()[f * n], n}, out);
     pipeline.reset();

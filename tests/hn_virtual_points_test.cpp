@@ -61,26 +61,26 @@ std::string profile_with(const std::string& virtual_json, const std::string& hea
 TEST(VirtualFrame, HandBuiltMarkersGiveTheKnownPoint) {
     const Eigen::Vector3d p0(1, 2, 3), p1 = p0 + Eigen::Vector3d(0, 2, 0), p2 = p0 + Eigen::Vector3d(-3, 1, 0);
     Eigen::Matrix3d axes;
-    ASSERT_TRUE(virtual_frame(p0, p1, p2, axes));
+    ASSERT_TRUE(hn::virtual_frame(p0, p1, p2, axes));
     EXPECT_LT((axes.col(0) - Eigen::Vector3d(0, 1, 0)).norm(), 1e-12);
     EXPECT_LT((axes.col(1) - Eigen::Vector3d(-1, 0, 0)).norm(), 1e-12);
     EXPECT_LT((axes.col(2) - Eigen::Vector3d(0, 0, 1)).norm(), 1e-12);
     Eigen::Vector3d v;
-    ASSERT_TRUE(virtual_point(p0, p1, p2, Eigen::Vector3d(0.1, 0.2, 0.3), v));
+    ASSERT_TRUE(hn::virtual_point(p0, p1, p2, Eigen::Vector3d(0.1, 0.2, 0.3), v));
     EXPECT_LT((v - Eigen::Vector3d(0.8, 2.1, 3.3)).norm(), 1e-12) << v.transpose();
 
     // Moved rigidly, the three markers carry the point with them; virtual_offset inverts it.
     const Eigen::Matrix3d R = (Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, -2, 0.5).normalized())).toRotationMatrix();
     const Eigen::Vector3d t(-4, 0.25, 9);
     Eigen::Vector3d w, back;
-    ASSERT_TRUE(virtual_point(R * p0 + t, R * p1 + t, R * p2 + t, Eigen::Vector3d(0.1, 0.2, 0.3), w));
+    ASSERT_TRUE(hn::virtual_point(R * p0 + t, R * p1 + t, R * p2 + t, Eigen::Vector3d(0.1, 0.2, 0.3), w));
     EXPECT_LT((w - (R * v + t)).norm(), 1e-12);
-    ASSERT_TRUE(virtual_offset(R * p0 + t, R * p1 + t, R * p2 + t, w, back));
+    ASSERT_TRUE(hn::virtual_offset(R * p0 + t, R * p1 + t, R * p2 + t, w, back));
     EXPECT_LT((back - Eigen::Vector3d(0.1, 0.2, 0.3)).norm(), 1e-12);
 
     // Degenerate: the three on a line, or two together.
-    EXPECT_FALSE(virtual_point(p0, p1, p0 + Eigen::Vector3d(0, -5, 0), Eigen::Vector3d(0.1, 0, 0), v));
-    EXPECT_FALSE(virtual_point(p0, p0 + Eigen::Vector3d(1e-4, 0, 0), p2, Eigen::Vector3d(0.1, 0, 0), v));
+    EXPECT_FALSE(hn::virtual_point(p0, p1, p0 + Eigen::Vector3d(0, -5, 0), Eigen::Vector3d(0.1, 0, 0), v));
+    EXPECT_FALSE(hn::virtual_point(p0, p0 + Eigen::Vector3d(1e-4, 0, 0), p2, Eigen::Vector3d(0.1, 0, 0), v));
 }
 
 // As trajectories: missing where a source is missing, filled where a source is filled, and a
@@ -94,12 +94,12 @@ TEST(VirtualFrame, TrajectoriesFollowTheirSources) {
     }
     take.set_missing(1, 2);
     take.mark_filled(2, 1);
-    const MarkerSetProfile p = parse_marker_set(
+    const hn::MarkerSetProfile p = hn::parse_marker_set(
         profile_with(R"([{"name": "V", "from": ["A", "B", "C"], "offset": [0, 0, 0.5]},
                          {"name": "W", "from": ["V", "A", "B"], "offset": [1, 0, 0]}])",
                      "V"),
         "lab.json");
-    const MarkerTake out = with_virtual_points(take, p);
+    const MarkerTake out = hn::with_virtual_points(take, p);
     ASSERT_EQ(out.marker_count(), 5u);
     EXPECT_EQ(out.names()[3], "V");
     EXPECT_EQ(out.names()[4], "W");
@@ -121,7 +121,7 @@ TEST(VirtualFrame, TrajectoriesFollowTheirSources) {
 // Every key error names the file and the key.
 TEST(VirtualStrict, ErrorsNameTheFileAndTheKey) {
     const std::vector<std::string> labels{"A", "B", "C", "M"};
-    auto parse = [](const std::string& v) { return parse_marker_set(profile_with(v, "V"), "lab.json"); };
+    auto parse = [](const std::string& v) { return hn::parse_marker_set(profile_with(v, "V"), "lab.json"); };
     struct Case {
         const char* virtual_json;
         const char* expect;
@@ -150,20 +150,20 @@ TEST(VirtualStrict, ErrorsNameTheFileAndTheKey) {
              {R"([{"name": "V", "from": ["A", "B", "W"], "offset": [0, 0, 1]}, {"name": "W", "from": ["A", "B", "C"], "offset": [0, 0, 1]}])",
               "lab.json: key 'virtual[0].from': 'W' is neither a label of the take nor an earlier virtual point"}}) {
         SCOPED_TRACE(c.virtual_json);
-        const MarkerSetProfile p = parse(c.virtual_json);
-        const std::string e = error_of([&] { resolve_marker_set(p, labels, "take.c3d"); });
+        const hn::MarkerSetProfile p = parse(c.virtual_json);
+        const std::string e = error_of([&] { hn::resolve_marker_set(p, labels, "take.c3d"); });
         EXPECT_NE(e.find(c.expect), std::string::npos) << e;
     }
     // A frame degenerate on every frame where its sources are measured: A, B, C on a line.
     MarkerTake take(labels, 100.0, 2);
     for (std::size_t f = 0; f < 2; ++f)
         for (std::size_t m = 0; m < 4; ++m) take.at(f, m) = Eigen::Vector3d(double(m), 0, 0);
-    const MarkerSetProfile p = parse(R"([{"name": "V", "from": ["A", "B", "C"], "offset": [0, 0, 1]}])");
-    const std::string e = error_of([&] { with_virtual_points(take, p); });
+    const hn::MarkerSetProfile p = parse(R"([{"name": "V", "from": ["A", "B", "C"], "offset": [0, 0, 1]}])");
+    const std::string e = error_of([&] { hn::with_virtual_points(take, p); });
     EXPECT_NE(e.find("lab.json: key 'virtual[0].from': the frame of A, B, C is degenerate"), std::string::npos) << e;
     EXPECT_NE(e.find("on all 2 frames"), std::string::npos) << e;
     // A landmark may use a virtual point; the notes say which landmarks are virtual.
-    const ResolvedMarkerSet r = resolve_marker_set(p, labels, "take.c3d");
+    const hn::ResolvedMarkerSet r = hn::resolve_marker_set(p, labels, "take.c3d");
     ASSERT_FALSE(r.notes.empty());
     EXPECT_NE(r.notes.back().find("virtual point V (assumed, not measured): offset (0.000, 0.000, 1.000) m from A in the "
                                   "frame of A, B, C; landmarks head_back, head_centre, head_front, head_left, head_right "
@@ -214,7 +214,7 @@ TEST(OpenCapHead, TheGuessBuildsAVirtualHeadNearTheDroppedHeadMarkers) {
     ASSERT_EQ(take.marker_count(), kOpenCapNames.size());
     take.provenance.file = "opencap_like.c3d";
 
-    const MarkerSetGuess g = guess_marker_set(take);
+    const hn::MarkerSetGuess g = hn::guess_marker_set(take);
     ASSERT_TRUE(g.gaps.empty()) << g.gaps.describe();
     EXPECT_TRUE(g.checks_passed);
     ASSERT_EQ(g.profile.virtual_points.size(), 5u);
@@ -232,8 +232,8 @@ TEST(OpenCapHead, TheGuessBuildsAVirtualHeadNearTheDroppedHeadMarkers) {
         j.erase("virtual");
         for (const char* l : {"head_centre", "head_front", "head_back", "head_left", "head_right"})
             j["landmarks"][l] = nlohmann::json::array({nlohmann::json::array({"?LFHD"})});
-        const MarkerSetProfile before = parse_marker_set(j.dump(), "before.json");
-        const std::string e = error_of([&] { resolve_marker_set(before, take.names(), take.provenance.file); });
+        const hn::MarkerSetProfile before = hn::parse_marker_set(j.dump(), "before.json");
+        const std::string e = error_of([&] { hn::resolve_marker_set(before, take.names(), take.provenance.file); });
         EXPECT_NE(e.find("cannot build the HN model"), std::string::npos) << e;
         EXPECT_NE(e.find("head_position"), std::string::npos) << e;
         EXPECT_NE(e.find("head_centre (no marker like LFHD)"), std::string::npos) << e;
@@ -241,7 +241,7 @@ TEST(OpenCapHead, TheGuessBuildsAVirtualHeadNearTheDroppedHeadMarkers) {
 
     // (b) The virtual head against the centroid of the four head markers that were dropped, in the
     // lab frame, over the whole take.
-    const MarkerTake with = with_virtual_points(take, g.profile);
+    const MarkerTake with = hn::with_virtual_points(take, g.profile);
     const int v = with.find("vHEAD");
     ASSERT_GE(v, 0);
     const std::array<int, 4> heads{cmu.find("LFHD"), cmu.find("RFHD"), cmu.find("LBHD"), cmu.find("RBHD")};
@@ -274,10 +274,10 @@ TEST(OpenCapHead, TheGuessBuildsAVirtualHeadNearTheDroppedHeadMarkers) {
     EXPECT_LT(worst, 0.16);
 
     // The HN model builds, with its head from the virtual points, and the notes say it is assumed.
-    const HumanTake human = build_human_take(take);
+    const hn::HumanTake human = hn::build_human_take(take);
     ASSERT_EQ(human.hn.size(), take.frame_count());
     std::size_t valid = 0, forward = 0;
-    for (const auto& fr : human.hn) valid += fr.is_valid(HnElement::head_position), forward += fr.is_valid(HnElement::head_forward);
+    for (const auto& fr : human.hn) valid += fr.is_valid(hn::HnElement::head_position), forward += fr.is_valid(hn::HnElement::head_forward);
     EXPECT_GT(valid, take.frame_count() * 9 / 10);
     EXPECT_GT(forward, take.frame_count() * 9 / 10);
     // Against the HN model of the original take with its head markers (cmu41), frame by frame in
@@ -286,17 +286,17 @@ TEST(OpenCapHead, TheGuessBuildsAVirtualHeadNearTheDroppedHeadMarkers) {
     // 21.9 deg, worst 71.5 deg (the performer's head turns that a head rigid with the trunk cannot
     // follow); chest normal (from C7 to the shoulders' midpoint instead of C7/T10 to CLAV/STRN) RMS
     // 21.0 deg.
-    const HumanTake marked = build_human_take(cmu);
+    const hn::HumanTake marked = hn::build_human_take(cmu);
     ASSERT_EQ(marked.hn.size(), human.hn.size());
     double pos2 = 0.0, fwd2 = 0.0;
     std::size_t both = 0;
     for (std::size_t f = 0; f < human.hn.size(); ++f) {
-        const HnFrame &a = human.hn[f], &b = marked.hn[f];
-        if (!a.is_valid(HnElement::head_position) || !b.is_valid(HnElement::head_position) ||
-            !a.is_valid(HnElement::head_forward) || !b.is_valid(HnElement::head_forward))
+        const hn::HnFrame &a = human.hn[f], &b = marked.hn[f];
+        if (!a.is_valid(hn::HnElement::head_position) || !b.is_valid(hn::HnElement::head_position) ||
+            !a.is_valid(hn::HnElement::head_forward) || !b.is_valid(hn::HnElement::head_forward))
             continue;
-        pos2 += (a[HnElement::head_position] - b[HnElement::head_position]).squaredNorm();
-        const double c = std::clamp(a[HnElement::head_forward].dot(b[HnElement::head_forward]), -1.0, 1.0);
+        pos2 += (a[hn::HnElement::head_position] - b[hn::HnElement::head_position]).squaredNorm();
+        const double c = std::clamp(a[hn::HnElement::head_forward].dot(b[hn::HnElement::head_forward]), -1.0, 1.0);
         fwd2 += std::pow(std::acos(c) * 180.0 / std::numbers::pi, 2);
         ++both;
     }

@@ -43,9 +43,9 @@ MarkerTake relabelled(const MarkerTake& take, const Rename& rename) {
 }
 
 // Each landmark the profile's rules use -> the labels it resolves to on `labels`.
-std::map<std::string, std::set<std::string>> used_landmarks(const MarkerSetProfile& p, const std::vector<std::string>& labels,
+std::map<std::string, std::set<std::string>> used_landmarks(const hn::MarkerSetProfile& p, const std::vector<std::string>& labels,
                                                             const Rename& rename) {
-    const ResolvedMarkerSet r = resolve_marker_set(p, labels, "take");
+    const hn::ResolvedMarkerSet r = hn::resolve_marker_set(p, labels, "take");
     std::map<std::string, std::set<std::string>> out;
     for (const auto& rule : p.rules)
         for (const auto& name : rule.landmarks) {
@@ -59,17 +59,17 @@ std::map<std::string, std::set<std::string>> used_landmarks(const MarkerSetProfi
 
 // The guess on `copy` (the take relabelled by `rename`) resolves every landmark of `builtin` to
 // the renamed markers of the built-in's, with the same rules.
-void expect_same_landmarks(const MarkerSetProfile& builtin, const MarkerTake& original, const MarkerTake& copy,
+void expect_same_landmarks(const hn::MarkerSetProfile& builtin, const MarkerTake& original, const MarkerTake& copy,
                            const Rename& rename) {
-    const MarkerSetGuess g = guess_marker_set(copy);
+    const hn::MarkerSetGuess g = hn::guess_marker_set(copy);
     ASSERT_TRUE(g.gaps.empty()) << g.gaps.describe();
     EXPECT_TRUE(g.checks_passed);
     EXPECT_EQ(used_landmarks(g.profile, copy.names(), [](const std::string& s) { return s; }),
               used_landmarks(builtin, original.names(), rename));
-    for (std::size_t e = 0; e < kHnElementCount; ++e) {
-        EXPECT_EQ(int(g.profile.rules[e].kind), int(builtin.rules[e].kind)) << hn_element_name(HnElement(e));
-        EXPECT_EQ(g.profile.rules[e].landmarks, builtin.rules[e].landmarks) << hn_element_name(HnElement(e));
-        EXPECT_EQ(g.profile.rules[e].neutral, builtin.rules[e].neutral) << hn_element_name(HnElement(e));
+    for (std::size_t e = 0; e < hn::kHnElementCount; ++e) {
+        EXPECT_EQ(int(g.profile.rules[e].kind), int(builtin.rules[e].kind)) << hn::hn_element_name(hn::HnElement(e));
+        EXPECT_EQ(g.profile.rules[e].landmarks, builtin.rules[e].landmarks) << hn::hn_element_name(hn::HnElement(e));
+        EXPECT_EQ(g.profile.rules[e].neutral, builtin.rules[e].neutral) << hn::hn_element_name(hn::HnElement(e));
     }
     EXPECT_EQ(g.profile.head_top_offset_m, builtin.head_top_offset_m);
 }
@@ -159,20 +159,20 @@ class GuessOnSharedTakes : public ::testing::TestWithParam<TakeCase> {};
 TEST_P(GuessOnSharedTakes, GuessesTheBuiltInProfilesLandmarks) {
     MIMIC_REQUIRE_FILE(path, test::data_file(GetParam().file));
     const MarkerTake take = read_marker_file(path);
-    const MarkerSetProfile builtin = find_marker_set(GetParam().marker_set);
+    const hn::MarkerSetProfile builtin = hn::find_marker_set(GetParam().marker_set);
     expect_same_landmarks(builtin, take, take, [](const std::string& s) { return s; });
-    const MarkerSetGuess g = guess_marker_set(take);
+    const hn::MarkerSetGuess g = hn::guess_marker_set(take);
     EXPECT_EQ(g.placed.size(), take.marker_count());
     EXPECT_TRUE(g.unplaced.empty());
     EXPECT_TRUE(g.corrections.empty());
     // The same HN model, frame by frame and bit for bit.
-    HumanOptions with_guess;
+    hn::HumanOptions with_guess;
     with_guess.profile = g.profile;
-    const HumanTake a = build_human_take(take, with_guess), b = build_human_take(take);
+    const hn::HumanTake a = hn::build_human_take(take, with_guess), b = hn::build_human_take(take);
     ASSERT_EQ(a.hn.size(), b.hn.size());
     for (std::size_t f = 0; f < a.hn.size(); ++f) {
         ASSERT_EQ(a.hn[f].valid, b.hn[f].valid) << f;
-        for (std::size_t e = 0; e < kHnElementCount; ++e) ASSERT_EQ(a.hn[f].value[e], b.hn[f].value[e]) << f << " " << e;
+        for (std::size_t e = 0; e < hn::kHnElementCount; ++e) ASSERT_EQ(a.hn[f].value[e], b.hn[f].value[e]) << f << " " << e;
     }
     // The rigid groups are the built-in's where it has them.
     for (const auto& seg : builtin.segments) {
@@ -194,7 +194,7 @@ TEST_P(GuessOnSharedTakes, GuessesTheBuiltInProfilesLandmarks) {
 TEST_P(GuessOnSharedTakes, RelabelledCopiesGuessTheSameLandmarks) {
     MIMIC_REQUIRE_FILE(path, test::data_file(GetParam().file));
     const MarkerTake take = read_marker_file(path);
-    const MarkerSetProfile builtin = find_marker_set(GetParam().marker_set);
+    const hn::MarkerSetProfile builtin = hn::find_marker_set(GetParam().marker_set);
     const bool opensim = std::string(GetParam().marker_set) == "opensim_tutorial";
     const std::string dir = test::temp_dir("markerset_guess");
     struct Scheme {
@@ -222,7 +222,7 @@ TEST_P(GuessOnSharedTakes, RelabelledCopiesGuessTheSameLandmarks) {
         ASSERT_EQ(copy.marker_count(), take.marker_count());
         EXPECT_EQ(copy.names()[0], scheme.rename(take.names()[0]));
         expect_same_landmarks(builtin, take, copy, scheme.rename);
-        const MarkerSetGuess g = guess_marker_set(copy);
+        const hn::MarkerSetGuess g = hn::guess_marker_set(copy);
         EXPECT_EQ(g.placed.size(), take.marker_count());
         EXPECT_EQ(g.corrections.size(), std::string(scheme.name) == "mirrored" ? 1u : 0u);
     }
@@ -234,7 +234,7 @@ TEST(GuessChecks, HeadMarkersAtTheFeetFailTheStandingFrameCheck) {
     const MarkerTake take = relabelled(read_marker_file(path), [](const std::string& s) {
         return s == "LFHD" ? std::string("LTOE") : s == "LTOE" ? std::string("LFHD") : s;
     });
-    const MarkerSetGuess g = guess_marker_set(take);
+    const hn::MarkerSetGuess g = hn::guess_marker_set(take);
     EXPECT_FALSE(g.checks_passed);
     bool named = false;
     for (const auto& c : g.checks)
@@ -251,42 +251,42 @@ TEST(MarkerLabels, ReadSideAndPartWhateverTheSpelling) {
     struct Case {
         const char* label;
         char side;
-        MarkerPart part;
+        hn::MarkerPart part;
     };
-    const Case cases[] = {{"Subject:LASI", 'L', MarkerPart::asis},     {"r.ASIS_study", 'R', MarkerPart::asis},
-                          {"WaistLFront", 'L', MarkerPart::asis},      {"L.Wrist.Med", 'L', MarkerPart::wrist_ulnar},
-                          {"Top.Head", 0, MarkerPart::head_top},       {"LeftShoulder", 'L', MarkerPart::shoulder},
-                          {"leftshoulder", 'L', MarkerPart::shoulder}, {"R_Shoulder", 'R', MarkerPart::shoulder},
-                          {"LFSH", 'L', MarkerPart::shoulder_front},   {"RBSH", 'R', MarkerPart::shoulder_back},
-                          {"LIEL", 'L', MarkerPart::elbow_medial},     {"ROEL", 'R', MarkerPart::elbow_lateral},
-                          {"LEPI", 'L', MarkerPart::elbow_lateral},    {"LIWR", 'L', MarkerPart::wrist_ulnar},
-                          {"ROWR", 'R', MarkerPart::wrist_radial},     {"LRSTY", 'L', MarkerPart::wrist_radial},
-                          {"RUSTY", 'R', MarkerPart::wrist_ulnar},     {"LHEL", 'L', MarkerPart::heel},
-                          {"rhee", 'R', MarkerPart::heel},             {"LMT1", 'L', MarkerPart::mt1},
-                          {"r_5meta_study", 'R', MarkerPart::mt5},     {"LFWT", 'L', MarkerPart::asis},
-                          {"RBWT", 'R', MarkerPart::psis},             {"LFHD", 'L', MarkerPart::head_front},
-                          {"RBHD", 'R', MarkerPart::head_back},        {"C7", 0, MarkerPart::c7},
-                          {"V.Sacral", 0, MarkerPart::sacrum},         {"LTH3", 'L', MarkerPart::thigh},
-                          {"L_ACR", 'L', MarkerPart::shoulder},        {"LAJC", 0, MarkerPart::none},
+    const Case cases[] = {{"Subject:LASI", 'L', hn::MarkerPart::asis},     {"r.ASIS_study", 'R', hn::MarkerPart::asis},
+                          {"WaistLFront", 'L', hn::MarkerPart::asis},      {"L.Wrist.Med", 'L', hn::MarkerPart::wrist_ulnar},
+                          {"Top.Head", 0, hn::MarkerPart::head_top},       {"LeftShoulder", 'L', hn::MarkerPart::shoulder},
+                          {"leftshoulder", 'L', hn::MarkerPart::shoulder}, {"R_Shoulder", 'R', hn::MarkerPart::shoulder},
+                          {"LFSH", 'L', hn::MarkerPart::shoulder_front},   {"RBSH", 'R', hn::MarkerPart::shoulder_back},
+                          {"LIEL", 'L', hn::MarkerPart::elbow_medial},     {"ROEL", 'R', hn::MarkerPart::elbow_lateral},
+                          {"LEPI", 'L', hn::MarkerPart::elbow_lateral},    {"LIWR", 'L', hn::MarkerPart::wrist_ulnar},
+                          {"ROWR", 'R', hn::MarkerPart::wrist_radial},     {"LRSTY", 'L', hn::MarkerPart::wrist_radial},
+                          {"RUSTY", 'R', hn::MarkerPart::wrist_ulnar},     {"LHEL", 'L', hn::MarkerPart::heel},
+                          {"rhee", 'R', hn::MarkerPart::heel},             {"LMT1", 'L', hn::MarkerPart::mt1},
+                          {"r_5meta_study", 'R', hn::MarkerPart::mt5},     {"LFWT", 'L', hn::MarkerPart::asis},
+                          {"RBWT", 'R', hn::MarkerPart::psis},             {"LFHD", 'L', hn::MarkerPart::head_front},
+                          {"RBHD", 'R', hn::MarkerPart::head_back},        {"C7", 0, hn::MarkerPart::c7},
+                          {"V.Sacral", 0, hn::MarkerPart::sacrum},         {"LTH3", 'L', hn::MarkerPart::thigh},
+                          {"L_ACR", 'L', hn::MarkerPart::shoulder},        {"LAJC", 0, hn::MarkerPart::none},
                           // OpenCap's video markers
-                          {"r_calc_study", 'R', MarkerPart::heel},     {"L_lwrist_study", 'L', MarkerPart::wrist_radial},
-                          {"r_mwrist_study", 'R', MarkerPart::wrist_ulnar}, {"r_melbow_study", 'R', MarkerPart::elbow_medial},
-                          {"L_sh2_study", 'L', MarkerPart::shank},     {"r_thigh1_study", 'R', MarkerPart::thigh},
-                          {"C7_study", 0, MarkerPart::c7},             {"L.PSIS_study", 'L', MarkerPart::psis},
+                          {"r_calc_study", 'R', hn::MarkerPart::heel},     {"L_lwrist_study", 'L', hn::MarkerPart::wrist_radial},
+                          {"r_mwrist_study", 'R', hn::MarkerPart::wrist_ulnar}, {"r_melbow_study", 'R', hn::MarkerPart::elbow_medial},
+                          {"L_sh2_study", 'L', hn::MarkerPart::shank},     {"r_thigh1_study", 'R', hn::MarkerPart::thigh},
+                          {"C7_study", 0, hn::MarkerPart::c7},             {"L.PSIS_study", 'L', hn::MarkerPart::psis},
                           // Qualisys' sports and animation templates
-                          {"HeadL", 'L', MarkerPart::head_side},       {"HeadTop", 0, MarkerPart::head_top},
-                          {"HeadFront", 0, MarkerPart::head_front_middle}, {"SpineTop", 0, MarkerPart::c7},
-                          {"Chest", 0, MarkerPart::sternum},           {"LShoulderBack", 'L', MarkerPart::shoulder_back},
-                          {"RElbowOut", 'R', MarkerPart::elbow_lateral}, {"LWristIn", 'L', MarkerPart::wrist_ulnar},
-                          {"WaistRBack", 'R', MarkerPart::psis},       {"LForefootIn", 'L', MarkerPart::mt1},
-                          {"RHeelBack", 'R', MarkerPart::heel},        {"LKneeOut", 'L', MarkerPart::knee_lateral}};
+                          {"HeadL", 'L', hn::MarkerPart::head_side},       {"HeadTop", 0, hn::MarkerPart::head_top},
+                          {"HeadFront", 0, hn::MarkerPart::head_front_middle}, {"SpineTop", 0, hn::MarkerPart::c7},
+                          {"Chest", 0, hn::MarkerPart::sternum},           {"LShoulderBack", 'L', hn::MarkerPart::shoulder_back},
+                          {"RElbowOut", 'R', hn::MarkerPart::elbow_lateral}, {"LWristIn", 'L', hn::MarkerPart::wrist_ulnar},
+                          {"WaistRBack", 'R', hn::MarkerPart::psis},       {"LForefootIn", 'L', hn::MarkerPart::mt1},
+                          {"RHeelBack", 'R', hn::MarkerPart::heel},        {"LKneeOut", 'L', hn::MarkerPart::knee_lateral}};
     // Labels that are no marker name at all read as nothing, without a fault.
     for (const char* odd : {"", ":", "L", "R_", "Subject:", "____", "L1", "123", "Left", "a:b:c", "LR"})
-        EXPECT_EQ(read_marker_label(odd).part, MarkerPart::none) << odd;
+        EXPECT_EQ(hn::read_marker_label(odd).part, hn::MarkerPart::none) << odd;
     for (const auto& c : cases) {
-        const LabelReading r = read_marker_label(c.label);
+        const hn::LabelReading r = hn::read_marker_label(c.label);
         EXPECT_EQ(r.side, c.side) << c.label;
-        EXPECT_EQ(marker_part_name(r.part), std::string(marker_part_name(c.part))) << c.label;
+        EXPECT_EQ(hn::marker_part_name(r.part), std::string(hn::marker_part_name(c.part))) << c.label;
     }
 }
 
@@ -444,14 +444,14 @@ TEST(FiftyThreeMarkers, InspectNamesEachSegmentAfterItsOwnMarkers) {
                                 &out),
               0)
         << out;
-    const MarkerSetProfile cmu41 = find_marker_set("cmu41");
+    const hn::MarkerSetProfile cmu41 = hn::find_marker_set("cmu41");
     const auto groups = nlohmann::json::parse(out)["segments"]["groups"];
     ASSERT_FALSE(groups.empty());
     std::set<std::string> seen;
     for (const auto& g : groups) {
         const std::string name = g["name"];
         seen.insert(name);
-        const SegmentDef* def = nullptr;
+        const hn::SegmentDef* def = nullptr;
         for (const auto& s : cmu41.segments)
             if (s.name == name) def = &s;
         ASSERT_NE(def, nullptr) << name;
@@ -474,7 +474,7 @@ TEST(FiftyThreeMarkers, InspectNamesEachSegmentAfterItsOwnMarkers) {
 TEST(StrictProfiles, AnUnknownKeyIsAnErrorNamingIt) {
     auto message = [](const std::string& text) {
         try {
-            parse_marker_set(text, "lab.json");
+            hn::parse_marker_set(text, "lab.json");
         } catch (const FormatError& e) {
             return std::string(e.what());
         }
@@ -493,15 +493,15 @@ TEST(StrictProfiles, AnUnknownKeyIsAnErrorNamingIt) {
                   .find("orthogonal_to and ground only with a direction"),
               std::string::npos);
     // Comments pass: "notes" and any "*_notes" (the built-in sets use segments_notes, placement_notes).
-    const MarkerSetGuess g = [] {
+    const hn::MarkerSetGuess g = [] {
         MarkerTake t({"LFHD"}, 100.0, 1);
-        return guess_marker_set(t);
+        return hn::guess_marker_set(t);
     }();
     auto j = nlohmann::json::parse(g.profile_json);
     j["notes"] = "ours";
     j["segments_notes"] = "why";
-    EXPECT_NO_THROW(parse_marker_set(j.dump(), "lab.json"));
-    EXPECT_EQ(builtin_marker_sets().size(), 3u);  // and the built-in sets are strict-clean
+    EXPECT_NO_THROW(hn::parse_marker_set(j.dump(), "lab.json"));
+    EXPECT_EQ(hn::builtin_marker_sets().size(), 3u);  // and the built-in sets are strict-clean
 }
 
 TEST(MarkerSetRefusal, NamesEachMissingLandmarkOnceAndPointsToTheGuess) {
@@ -595,7 +595,7 @@ TEST(BatchFolderProfile, TakesUseTheProfileBesideThem) {
     const std::string dir = test::temp_dir("markerset_batch");
     std::filesystem::create_directories(dir + "/lab");
     write_c3d(fifty_three_markers(read_marker_file(path)), dir + "/lab/lab53.c3d");
-    auto profile = nlohmann::json::parse(guess_marker_set(read_marker_file(dir + "/lab/lab53.c3d")).profile_json);
+    auto profile = nlohmann::json::parse(hn::guess_marker_set(read_marker_file(dir + "/lab/lab53.c3d")).profile_json);
     profile["name"] = "lab53_profile";
     {
         std::ofstream f(dir + "/lab/markerset.json");
@@ -643,18 +643,18 @@ TEST(QualisysHead, TheGuessBuildsTheHeadFromFrontSideAndTopMarkers) {
         q.at(f, k + 2) = 0.5 * (at(rf) + at(rb));
         q.at(f, k + 3) = 0.25 * (at(lf) + at(rf) + at(lb) + at(rb)) + Eigen::Vector3d(0, 0, 0.10);
     }
-    const MarkerSetGuess g = guess_marker_set(q);
+    const hn::MarkerSetGuess g = hn::guess_marker_set(q);
     ASSERT_TRUE(g.gaps.empty()) << g.gaps.describe();
     EXPECT_TRUE(g.checks_passed) << testing::PrintToString(g.checks);
     EXPECT_EQ(g.profile.head_top_offset_m, 0.0);  // a top-of-head marker: the height is its own
-    const HumanTake guessed = build_human_take(q), builtin = build_human_take(pig);
+    const hn::HumanTake guessed = hn::build_human_take(q), builtin = hn::build_human_take(pig);
     EXPECT_NE(guessed.notes[0].find("marker set guessed from the labels"), std::string::npos) << guessed.notes[0];
     ASSERT_EQ(guessed.hn.size(), builtin.hn.size());
     double sum = 0.0;
     std::size_t n = 0;
     for (std::size_t f = 0; f < guessed.hn.size(); ++f) {
-        if (!guessed.hn[f].is_valid(HnElement::head_forward) || !builtin.hn[f].is_valid(HnElement::head_forward)) continue;
-        const Eigen::Vector3d a = guessed.hn[f][HnElement::head_forward], b = builtin.hn[f][HnElement::head_forward];
+        if (!guessed.hn[f].is_valid(hn::HnElement::head_forward) || !builtin.hn[f].is_valid(hn::HnElement::head_forward)) continue;
+        const Eigen::Vector3d a = guessed.hn[f][hn::HnElement::head_forward], b = builtin.hn[f][hn::HnElement::head_forward];
         const double deg = std::atan2(a.cross(b).norm(), a.dot(b)) * 180.0 / std::numbers::pi;
         sum += deg * deg, ++n;
     }

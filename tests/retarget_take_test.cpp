@@ -301,7 +301,7 @@ std::string synthesized_trc(const std::string& bvh, std::size_t sanitized_frames
     (void)sanitized_frames;
 #endif
     const std::string path = test::temp_dir("retarget_synth") + "/" + fs::path(bvh).stem().string() + ".trc";
-    write_trc(capture::synthesize_markers(take, map_skeleton(take), find_marker_placement("cmu41")), path);
+    write_trc(hn::synthesize_markers(take, hn::map_skeleton(take), hn::find_marker_placement("cmu41")), path);
     return path;
 }
 

@@ -25,14 +25,14 @@ double angle_deg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
 
 struct Cmu {
     SkeletonTake take;
-    SkeletonMap map;
-    MarkerPlacement placement;
+    hn::SkeletonMap map;
+    hn::MarkerPlacement placement;
 };
 
 Cmu load_cmu(const std::string& path) {
-    Cmu c{read_skeleton(path), {}, find_marker_placement("cmu41")};
+    Cmu c{read_skeleton(path), {}, hn::find_marker_placement("cmu41")};
     drop_tpose_frame(c.take);
-    c.map = map_skeleton(c.take);
+    c.map = hn::map_skeleton(c.take);
     return c;
 }
 
@@ -43,18 +43,18 @@ std::string quoted(const std::string& s) { return "'" + s + "'"; }
 TEST(SynthMarkers, Cmu41MarkersSitAtTheirOffsetsOnEveryFrame) {
     MIMIC_REQUIRE_FILE(path, test::debian_bvh("01_01.bvh"));
     const Cmu c = load_cmu(path);
-    const MarkerTake m = capture::synthesize_markers(c.take, c.map, c.placement);
+    const MarkerTake m = hn::synthesize_markers(c.take, c.map, c.placement);
     ASSERT_EQ(m.marker_count(), 41u);
     ASSERT_EQ(m.frame_count(), c.take.frame_count());
     EXPECT_DOUBLE_EQ(m.rate_hz(), c.take.rate_hz());
     // The built-in cmu41 profile recognises its own synthesized labels completely.
-    const auto ranked = rank_marker_sets(m.names(), builtin_marker_sets());
+    const auto ranked = hn::rank_marker_sets(m.names(), hn::builtin_marker_sets());
     EXPECT_EQ(ranked.front().profile->name, "cmu41");
     EXPECT_DOUBLE_EQ(ranked.front().score(), 1.0);
 
     const int lsho = m.find("LSHO"), lwra = m.find("LWRA"), lwrb = m.find("LWRB"), lhee = m.find("LHEE");
-    const std::size_t shoulder = std::size_t(c.map[SkeletonRole::left_shoulder]);
-    const std::size_t wrist = std::size_t(c.map[SkeletonRole::left_wrist]);
+    const std::size_t shoulder = std::size_t(c.map[hn::SkeletonRole::left_shoulder]);
+    const std::size_t wrist = std::size_t(c.map[hn::SkeletonRole::left_wrist]);
     double worst_sho = 0.0, worst_mid = 0.0, worst_bar = 0.0;
     for (std::size_t f = 0; f < m.frame_count(); f += 7) {
         const SkeletonPose pose = c.take.world_pose(f);
@@ -74,14 +74,14 @@ TEST(SynthMarkers, Cmu41MarkersSitAtTheirOffsetsOnEveryFrame) {
 TEST(SynthMarkers, NoiseIsReproducibleFromTheSeedAndHasTheAskedSpread) {
     MIMIC_REQUIRE_FILE(path, test::debian_bvh("01_01.bvh"));
     const Cmu c = load_cmu(path);
-    const MarkerTake clean = capture::synthesize_markers(c.take, c.map, c.placement);
-    capture::SynthOptions o;
+    const MarkerTake clean = hn::synthesize_markers(c.take, c.map, c.placement);
+    hn::SynthOptions o;
     o.noise_mm = 2.0;
     o.seed = 7;
-    const MarkerTake a = capture::synthesize_markers(c.take, c.map, c.placement, o);
-    const MarkerTake b = capture::synthesize_markers(c.take, c.map, c.placement, o);
+    const MarkerTake a = hn::synthesize_markers(c.take, c.map, c.placement, o);
+    const MarkerTake b = hn::synthesize_markers(c.take, c.map, c.placement, o);
     o.seed = 8;
-    const MarkerTake other = capture::synthesize_markers(c.take, c.map, c.placement, o);
+    const MarkerTake other = hn::synthesize_markers(c.take, c.map, c.placement, o);
     EXPECT_EQ(a.positions(), b.positions());
     EXPECT_NE(a.positions(), other.positions());
     double sum = 0.0, sum2 = 0.0;
@@ -99,10 +99,10 @@ TEST(SynthMarkers, NoiseIsReproducibleFromTheSeedAndHasTheAskedSpread) {
 TEST(SynthMarkers, GapsRemoveExactlyTheAskedSamples) {
     MIMIC_REQUIRE_FILE(path, test::debian_bvh("01_01.bvh"));
     const Cmu c = load_cmu(path);
-    capture::SynthOptions o;
-    o.gaps = capture::parse_gap_spec("LWRA:1.0:0.5,random:4:0.25");
+    hn::SynthOptions o;
+    o.gaps = hn::parse_gap_spec("LWRA:1.0:0.5,random:4:0.25");
     ASSERT_EQ(o.gaps.size(), 5u);
-    const MarkerTake m = capture::synthesize_markers(c.take, c.map, c.placement, o);
+    const MarkerTake m = hn::synthesize_markers(c.take, c.map, c.placement, o);
     const std::size_t lwra = std::size_t(m.find("LWRA"));
     EXPECT_TRUE(m.visible(119, lwra));
     for (std::size_t f = 120; f < 180; ++f) EXPECT_FALSE(m.visible(f, lwra)) << f;  // 120 Hz: frames 120-179
@@ -111,15 +111,15 @@ TEST(SynthMarkers, GapsRemoveExactlyTheAskedSamples) {
     for (std::size_t mk = 0; mk < m.marker_count(); ++mk) missing += gap_stats(m, mk).missing_frames;
     EXPECT_LE(missing, 60u + 4u * 30u);   // random gaps may overlap
     EXPECT_GE(missing, 60u + 30u);
-    const MarkerTake again = capture::synthesize_markers(c.take, c.map, c.placement, o);
+    const MarkerTake again = hn::synthesize_markers(c.take, c.map, c.placement, o);
     for (std::size_t i = 0; i < m.positions().size(); ++i)
         ASSERT_EQ(std::isnan(m.positions()[i]), std::isnan(again.positions()[i]));
 
-    EXPECT_THROW(capture::parse_gap_spec("LWRA:1.0"), FormatError);
-    EXPECT_THROW(capture::parse_gap_spec("random:2.5:0.1"), FormatError);
-    EXPECT_THROW(capture::parse_gap_spec("LWRA:x:0.1"), FormatError);
-    o.gaps = capture::parse_gap_spec("NOPE:0:0.1");
-    EXPECT_THROW(capture::synthesize_markers(c.take, c.map, c.placement, o), FormatError);
+    EXPECT_THROW(hn::parse_gap_spec("LWRA:1.0"), FormatError);
+    EXPECT_THROW(hn::parse_gap_spec("random:2.5:0.1"), FormatError);
+    EXPECT_THROW(hn::parse_gap_spec("LWRA:x:0.1"), FormatError);
+    o.gaps = hn::parse_gap_spec("NOPE:0:0.1");
+    EXPECT_THROW(hn::synthesize_markers(c.take, c.map, c.placement, o), FormatError);
 }
 
 namespace {
@@ -137,19 +137,19 @@ struct Stat {
 // 10 cm off the shoulder-wrist line; `worst_excess` is their worst error minus atan(0.035 / h),
 // the tilt the lateral elbow marker gives the marker plane.
 struct MarkersAgainstJoints {
-    std::array<Stat, kHnElementCount> stat{};
+    std::array<Stat, hn::kHnElementCount> stat{};
     double worst_excess = -1e9;
     std::size_t arm_frames = 0;
     std::string chosen_set;
     double floor_shift_m = 0.0;
-    double rms(HnElement e) const { return stat[std::size_t(e)].rms(); }
-    double worst(HnElement e) const { return stat[std::size_t(e)].worst; }
+    double rms(hn::HnElement e) const { return stat[std::size_t(e)].rms(); }
+    double worst(hn::HnElement e) const { return stat[std::size_t(e)].worst; }
 };
 
-MarkersAgainstJoints compare_markers_with_joints(const Cmu& c, const MarkerPlacement& placement) {
+MarkersAgainstJoints compare_markers_with_joints(const Cmu& c, const hn::MarkerPlacement& placement) {
     MarkersAgainstJoints r;
-    const HumanTake markers = build_human_take(capture::synthesize_markers(c.take, c.map, placement));
-    const HumanTake joints = skeleton_human_take(c.take);
+    const hn::HumanTake markers = hn::build_human_take(hn::synthesize_markers(c.take, c.map, placement));
+    const hn::HumanTake joints = hn::skeleton_human_take(c.take);
     EXPECT_EQ(markers.hn.size(), joints.hn.size());
     r.chosen_set = markers.marker_set.profile.name;
     const Eigen::Vector3d shift = markers.calibration.to_floor(joints.calibration.origin);
@@ -158,13 +158,13 @@ MarkersAgainstJoints compare_markers_with_joints(const Cmu& c, const MarkerPlace
     const int elb[2] = {joints.markers.find("LELBOW"), joints.markers.find("RELBOW")};
     const int wri[2] = {joints.markers.find("LWRIST"), joints.markers.find("RWRIST")};
     for (std::size_t f = 0; f < std::min(markers.hn.size(), joints.hn.size()); ++f) {
-        for (std::size_t e = 0; e < kHnElementCount; ++e) {
-            const HnElement el = HnElement(e);
-            EXPECT_TRUE(markers.hn[f].is_valid(el)) << f << " " << hn_element_name(el);
+        for (std::size_t e = 0; e < hn::kHnElementCount; ++e) {
+            const hn::HnElement el = hn::HnElement(e);
+            EXPECT_TRUE(markers.hn[f].is_valid(el)) << f << " " << hn::hn_element_name(el);
             if (!markers.hn[f].is_valid(el)) return r;
             const Eigen::Vector3d a = markers.hn[f][el], b = joints.hn[f][el];
-            if (el == HnElement::left_arm_normal || el == HnElement::right_arm_normal) {
-                const int side = el == HnElement::left_arm_normal ? 0 : 1;
+            if (el == hn::HnElement::left_arm_normal || el == hn::HnElement::right_arm_normal) {
+                const int side = el == hn::HnElement::left_arm_normal ? 0 : 1;
                 const Eigen::Vector3d S = joints.markers.at(f, std::size_t(sho[side]));
                 const Eigen::Vector3d E = joints.markers.at(f, std::size_t(elb[side]));
                 const Eigen::Vector3d W = joints.markers.at(f, std::size_t(wri[side]));
@@ -174,12 +174,12 @@ MarkersAgainstJoints compare_markers_with_joints(const Cmu& c, const MarkerPlace
                 r.worst_excess = std::max(r.worst_excess, angle_deg(a, b) - bound);
                 ++r.arm_frames;
             }
-            r.stat[e].add(hn_element_is_direction(el) ? angle_deg(a, b) : (a - shift - b).norm());
+            r.stat[e].add(hn::hn_element_is_direction(el) ? angle_deg(a, b) : (a - shift - b).norm());
         }
     }
-    for (std::size_t e = 0; e < kHnElementCount; ++e)
-        std::printf("%-20s rms %8.4f  max %8.4f %s\n", std::string(hn_element_name(HnElement(e))).c_str(), r.stat[e].rms(),
-                    r.stat[e].worst, hn_element_is_direction(HnElement(e)) ? "deg" : "m");
+    for (std::size_t e = 0; e < hn::kHnElementCount; ++e)
+        std::printf("%-20s rms %8.4f  max %8.4f %s\n", std::string(hn::hn_element_name(hn::HnElement(e))).c_str(), r.stat[e].rms(),
+                    r.stat[e].worst, hn::hn_element_is_direction(hn::HnElement(e)) ? "deg" : "m");
     std::printf("arm normals: %zu frames with h > 10 cm, worst error minus bound %.2f deg\n", r.arm_frames, r.worst_excess);
     return r;
 }
@@ -217,36 +217,36 @@ TEST(SynthMarkers, HnOfTheMarkersAgreesWithTheHnOfTheJoints) {
     const double worst_excess = r.worst_excess;
     const std::size_t arm_frames = r.arm_frames;
 
-    auto rms = [&](HnElement e) { return r.rms(e); };
-    auto worst = [&](HnElement e) { return r.worst(e); };
+    auto rms = [&](hn::HnElement e) { return r.rms(e); };
+    auto worst = [&](hn::HnElement e) { return r.worst(e); };
     // Measured (01_01, 2751 frames): head 1.4 / 9.1 mm, hands 1.8 / 8.4 mm (rms / max).
-    for (HnElement e : {HnElement::head_position, HnElement::left_hand, HnElement::right_hand}) {
-        EXPECT_LT(rms(e), 0.003) << hn_element_name(e);
-        EXPECT_LT(worst(e), 0.015) << hn_element_name(e);
+    for (hn::HnElement e : {hn::HnElement::head_position, hn::HnElement::left_hand, hn::HnElement::right_hand}) {
+        EXPECT_LT(rms(e), 0.003) << hn::hn_element_name(e);
+        EXPECT_LT(worst(e), 0.015) << hn::hn_element_name(e);
     }
     // Head, chest, waist: 0.2-0.6 deg rms, 1.9-3.9 deg worst.
-    for (HnElement e : {HnElement::head_forward, HnElement::chest_normal, HnElement::waist_forward}) {
-        EXPECT_LT(rms(e), 1.0) << hn_element_name(e);
-        EXPECT_LT(worst(e), 5.0) << hn_element_name(e);
+    for (hn::HnElement e : {hn::HnElement::head_forward, hn::HnElement::chest_normal, hn::HnElement::waist_forward}) {
+        EXPECT_LT(rms(e), 1.0) << hn::hn_element_name(e);
+        EXPECT_LT(worst(e), 5.0) << hn::hn_element_name(e);
     }
     // Forearms: the elbow marker's offset shows, 10.0 deg rms, 11.4 worst; atan(0.035/0.197) = 10.1.
-    for (HnElement e : {HnElement::left_forearm, HnElement::right_forearm}) {
-        EXPECT_GT(rms(e), 8.0) << hn_element_name(e);
-        EXPECT_LT(worst(e), 12.5) << hn_element_name(e);
+    for (hn::HnElement e : {hn::HnElement::left_forearm, hn::HnElement::right_forearm}) {
+        EXPECT_GT(rms(e), 8.0) << hn::hn_element_name(e);
+        EXPECT_LT(worst(e), 12.5) << hn::hn_element_name(e);
     }
     EXPECT_GT(arm_frames, 2000u);
     EXPECT_LT(worst_excess, 4.0);
     // Feet 2.5 cm rms, 4.5 cm worst; foot directions 3.8-4.4 deg rms; CoM 3.4 cm rms, 5.7 cm worst.
-    for (HnElement e : {HnElement::left_foot, HnElement::right_foot}) {
-        EXPECT_LT(rms(e), 0.03) << hn_element_name(e);
-        EXPECT_LT(worst(e), 0.05) << hn_element_name(e);
+    for (hn::HnElement e : {hn::HnElement::left_foot, hn::HnElement::right_foot}) {
+        EXPECT_LT(rms(e), 0.03) << hn::hn_element_name(e);
+        EXPECT_LT(worst(e), 0.05) << hn::hn_element_name(e);
     }
-    for (HnElement e : {HnElement::left_foot_forward, HnElement::right_foot_forward}) {
-        EXPECT_LT(rms(e), 5.0) << hn_element_name(e);
-        EXPECT_LT(worst(e), 30.0) << hn_element_name(e);
+    for (hn::HnElement e : {hn::HnElement::left_foot_forward, hn::HnElement::right_foot_forward}) {
+        EXPECT_LT(rms(e), 5.0) << hn::hn_element_name(e);
+        EXPECT_LT(worst(e), 30.0) << hn::hn_element_name(e);
     }
-    EXPECT_LT(rms(HnElement::com), 0.04);
-    EXPECT_LT(worst(HnElement::com), 0.06);
+    EXPECT_LT(rms(hn::HnElement::com), 0.04);
+    EXPECT_LT(worst(hn::HnElement::com), 0.06);
 }
 
 // The same with the OpenSim tutorial set's placement (samples/markersets/opensim_tutorial.json):
@@ -254,10 +254,10 @@ TEST(SynthMarkers, HnOfTheMarkersAgreesWithTheHnOfTheJoints) {
 TEST(SynthMarkers, OpenSimTutorialMarkersGiveTheHnOfTheJoints) {
     MIMIC_REQUIRE_FILE(path, test::debian_bvh("01_01.bvh"));
     const Cmu c = load_cmu(path);
-    const MarkerPlacement placement = find_marker_placement("opensim_tutorial");
+    const hn::MarkerPlacement placement = hn::find_marker_placement("opensim_tutorial");
     ASSERT_EQ(placement.markers.size(), 41u);
-    const MarkerTake m = capture::synthesize_markers(c.take, c.map, placement);
-    const auto ranked = rank_marker_sets(m.names(), builtin_marker_sets());
+    const MarkerTake m = hn::synthesize_markers(c.take, c.map, placement);
+    const auto ranked = hn::rank_marker_sets(m.names(), hn::builtin_marker_sets());
     EXPECT_EQ(ranked.front().profile->name, "opensim_tutorial");
     EXPECT_DOUBLE_EQ(ranked.front().score(), 1.0);
     const MarkersAgainstJoints r = compare_markers_with_joints(c, placement);
@@ -266,40 +266,40 @@ TEST(SynthMarkers, OpenSimTutorialMarkersGiveTheHnOfTheJoints) {
     // Measured (01_01, 2751 frames), rms / worst. Head 19.3 / 26.6 mm: by construction, the
     // centroid of the temples (0.4 of the way from the head joint to the top, 2 cm ahead) and of
     // Top.Head sits 0.1 head lengths above and 1.3 cm ahead of the joints' head centre.
-    EXPECT_LT(r.rms(HnElement::head_position), 0.025);
-    EXPECT_LT(r.worst(HnElement::head_position), 0.032);
+    EXPECT_LT(r.rms(hn::HnElement::head_position), 0.025);
+    EXPECT_LT(r.worst(hn::HnElement::head_position), 0.032);
     // No hand markers: the wrist bar's midpoint is the wrist joint; 6.2-6.3 / 14.8 mm from the
     // low-pass on the punches and the floor frames' small difference (it is built from the feet).
-    for (HnElement e : {HnElement::left_hand, HnElement::right_hand}) {
-        EXPECT_LT(r.rms(e), 0.008) << hn_element_name(e);
-        EXPECT_LT(r.worst(e), 0.02) << hn_element_name(e);
+    for (hn::HnElement e : {hn::HnElement::left_hand, hn::HnElement::right_hand}) {
+        EXPECT_LT(r.rms(e), 0.008) << hn::hn_element_name(e);
+        EXPECT_LT(r.worst(e), 0.02) << hn::hn_element_name(e);
     }
     // Head (temples and top of head), chest (acromia and sternum), waist (ASIS and sacrum):
     // 0.21-0.50 deg rms, 1.9-3.8 deg worst, as good as the cmu41 set's head band and chest plane.
-    for (HnElement e : {HnElement::head_forward, HnElement::chest_normal, HnElement::waist_forward}) {
-        EXPECT_LT(r.rms(e), 1.0) << hn_element_name(e);
-        EXPECT_LT(r.worst(e), 5.0) << hn_element_name(e);
+    for (hn::HnElement e : {hn::HnElement::head_forward, hn::HnElement::chest_normal, hn::HnElement::waist_forward}) {
+        EXPECT_LT(r.rms(e), 1.0) << hn::hn_element_name(e);
+        EXPECT_LT(r.worst(e), 5.0) << hn::hn_element_name(e);
     }
     // The same lateral elbow marker as cmu41: forearms 9.9-10.2 / 11.4 deg, arm normals within
     // atan(0.035 / h) + 2.7 deg.
-    for (HnElement e : {HnElement::left_forearm, HnElement::right_forearm}) {
-        EXPECT_GT(r.rms(e), 8.0) << hn_element_name(e);
-        EXPECT_LT(r.worst(e), 12.5) << hn_element_name(e);
+    for (hn::HnElement e : {hn::HnElement::left_forearm, hn::HnElement::right_forearm}) {
+        EXPECT_GT(r.rms(e), 8.0) << hn::hn_element_name(e);
+        EXPECT_LT(r.worst(e), 12.5) << hn::hn_element_name(e);
     }
     EXPECT_GT(r.arm_frames, 2000u);
     EXPECT_LT(r.worst_excess, 4.0);
     // Feet: heel, midfoot, toe tip centroid 1.3-1.5 / 3.0 cm from the joints' foot point; foot
     // directions heel -> toe tip 1.9-2.1 / 15.6 deg; CoM (from the ASIS and sacrum) 2.0 / 3.9 cm.
-    for (HnElement e : {HnElement::left_foot, HnElement::right_foot}) {
-        EXPECT_LT(r.rms(e), 0.02) << hn_element_name(e);
-        EXPECT_LT(r.worst(e), 0.035) << hn_element_name(e);
+    for (hn::HnElement e : {hn::HnElement::left_foot, hn::HnElement::right_foot}) {
+        EXPECT_LT(r.rms(e), 0.02) << hn::hn_element_name(e);
+        EXPECT_LT(r.worst(e), 0.035) << hn::hn_element_name(e);
     }
-    for (HnElement e : {HnElement::left_foot_forward, HnElement::right_foot_forward}) {
-        EXPECT_LT(r.rms(e), 3.0) << hn_element_name(e);
-        EXPECT_LT(r.worst(e), 20.0) << hn_element_name(e);
+    for (hn::HnElement e : {hn::HnElement::left_foot_forward, hn::HnElement::right_foot_forward}) {
+        EXPECT_LT(r.rms(e), 3.0) << hn::hn_element_name(e);
+        EXPECT_LT(r.worst(e), 20.0) << hn::hn_element_name(e);
     }
-    EXPECT_LT(r.rms(HnElement::com), 0.025);
-    EXPECT_LT(r.worst(HnElement::com), 0.045);
+    EXPECT_LT(r.rms(hn::HnElement::com), 0.025);
+    EXPECT_LT(r.worst(hn::HnElement::com), 0.045);
 }
 
 // The command end to end, as the retarget demo uses it: synthesize cmu41 markers from 01_01 and
@@ -364,7 +364,7 @@ TEST(CliSynthMarkers, TrcAndC3dFromABvhTakeReadBackAndFeedMimicHn) {
 
 TEST(SynthMarkers, PlacementErrorsNameTheKey) {
     try {
-        parse_marker_placement(R"({"name": "lab", "landmarks": {}})", "lab.json");  // a profile without placement data
+        hn::parse_marker_placement(R"({"name": "lab", "landmarks": {}})", "lab.json");  // a profile without placement data
         FAIL() << "expected a FormatError";
     } catch (const FormatError& e) {
         EXPECT_NE(std::string(e.what()).find("has no 'placement'"), std::string::npos) << e.what();
@@ -375,7 +375,7 @@ TEST(SynthMarkers, PlacementErrorsNameTheKey) {
     const char* unknown_key = R"({"name": "x", "placement": {"A": {"on": "head", "offest": [0, 0, 0]}}})";
     for (const char* text : {bad_role, bad_offset, bad_at, unknown_key}) {
         try {
-            parse_marker_placement(text, "lab.json");
+            hn::parse_marker_placement(text, "lab.json");
             FAIL() << "expected a FormatError for " << text;
         } catch (const FormatError& e) {
             const std::string msg = e.what();
@@ -383,6 +383,6 @@ TEST(SynthMarkers, PlacementErrorsNameTheKey) {
             EXPECT_EQ(msg.find('\n'), std::string::npos);
         }
     }
-    EXPECT_EQ(find_marker_placement("plug_in_gait").markers.size(), 39u);
-    EXPECT_EQ(find_marker_placement("cmu41").markers.size(), 41u);
+    EXPECT_EQ(hn::find_marker_placement("plug_in_gait").markers.size(), 39u);
+    EXPECT_EQ(hn::find_marker_placement("cmu41").markers.size(), 41u);
 }

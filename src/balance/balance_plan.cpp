@@ -14,7 +14,7 @@ std::array<Eigen::Vector2d, 8> sole_corners(const robot::SE3& left_foot, const S
     return out;
 }
 
-BalancePlan plan_feet_fixed(const std::vector<HnFrame>& hn, double dt, const RobotFeetStart& start,
+BalancePlan plan_feet_fixed(const std::vector<hn::HnFrame>& hn, double dt, const RobotFeetStart& start,
                             const FeetFixedOptions& options) {
     BalancePlan plan;
     plan.mode = "feet-fixed";
@@ -34,9 +34,9 @@ BalancePlan plan_feet_fixed(const std::vector<HnFrame>& hn, double dt, const Rob
         f.stance = stance.step(hn[i], dt);
         // The head's velocity since the last frame that saw it (eq. 4.15's V_head).
         Eigen::Vector2d head_velocity = Eigen::Vector2d::Zero();
-        if (hn[i].is_valid(HnElement::head_position) && hn[i][HnElement::head_position].allFinite()) {
-            if (has_last_head) head_velocity = (hn[i][HnElement::head_position] - last_head).head<2>() / dt;
-            last_head = hn[i][HnElement::head_position];
+        if (hn[i].is_valid(hn::HnElement::head_position) && hn[i][hn::HnElement::head_position].allFinite()) {
+            if (has_last_head) head_velocity = (hn[i][hn::HnElement::head_position] - last_head).head<2>() / dt;
+            last_head = hn[i][hn::HnElement::head_position];
             has_last_head = true;
         }
         f.com = com.step(f.stance, head_velocity, dt);

@@ -67,7 +67,7 @@ std::array<Eigen::Vector2d, 8> sole_corners(const robot::SE3& left_foot, const S
 // feet where `start` has them, both in contact, the hull of both soles, and the CoM from the
 // anticipation model started at start.com. The HN head's horizontal velocity drives the model; a
 // frame whose head is invalid gives it zero velocity.
-BalancePlan plan_feet_fixed(const std::vector<HnFrame>& hn, double dt, const RobotFeetStart& start,
+BalancePlan plan_feet_fixed(const std::vector<hn::HnFrame>& hn, double dt, const RobotFeetStart& start,
                             const FeetFixedOptions& options);
 
 }  // namespace mimic::balance

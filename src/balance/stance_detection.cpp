@@ -26,9 +26,9 @@ void StanceDetector::update_foot(Foot& foot, const Eigen::Vector3d& p, double dt
     }
 }
 
-Stance StanceDetector::step(const HnFrame& frame, double dt) {
-    if (frame.is_valid(HnElement::left_foot)) update_foot(left_, frame[HnElement::left_foot], dt);
-    if (frame.is_valid(HnElement::right_foot)) update_foot(right_, frame[HnElement::right_foot], dt);
+Stance StanceDetector::step(const hn::HnFrame& frame, double dt) {
+    if (frame.is_valid(hn::HnElement::left_foot)) update_foot(left_, frame[hn::HnElement::left_foot], dt);
+    if (frame.is_valid(hn::HnElement::right_foot)) update_foot(right_, frame[hn::HnElement::right_foot], dt);
     if (!left_.lifted && !right_.lifted) stance_ = Stance::double_support;
     else if (left_.lifted && !right_.lifted) stance_ = Stance::right_support;
     else if (right_.lifted && !left_.lifted) stance_ = Stance::left_support;

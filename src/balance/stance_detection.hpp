@@ -32,7 +32,7 @@ public:
     explicit StanceDetector(const StanceOptions& options = {}) : options_(options) {}
     // The stance at this frame; dt the time since the previous frame (s). A foot whose element is
     // invalid keeps its state.
-    Stance step(const HnFrame& frame, double dt);
+    Stance step(const hn::HnFrame& frame, double dt);
     Stance stance() const { return stance_; }
 
 private:

@@ -4,10 +4,10 @@
 
 namespace mimic::batch {
 
-HumanOptions options_for_take(const HumanOptions& options, const std::string& input) {
+hn::HumanOptions options_for_take(const hn::HumanOptions& options, const std::string& input) {
     if (!options.marker_set.empty() || options.profile) return options;
     const std::filesystem::path folder = std::filesystem::path(input).parent_path();
-    HumanOptions out = options;
+    hn::HumanOptions out = options;
     std::error_code ec;
     if (!options.subject.empty()) {
         const auto per_subject = folder / ("markerset." + options.subject + ".json");

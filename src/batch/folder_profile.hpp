@@ -15,6 +15,6 @@ inline constexpr const char* kFolderProfile = "markerset.json";
 
 // `options` for the take `input`: unchanged when they name a marker set or carry a profile;
 // otherwise with marker_set set to the profile found beside the take, if any.
-HumanOptions options_for_take(const HumanOptions& options, const std::string& input);
+hn::HumanOptions options_for_take(const hn::HumanOptions& options, const std::string& input);
 
 }  // namespace mimic::batch

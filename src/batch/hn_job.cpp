@@ -23,7 +23,7 @@ std::string number(double v) {
 
 }  // namespace
 
-BatchJob make_hn_job(const HumanOptions& options) {
+BatchJob make_hn_job(const hn::HumanOptions& options) {
     BatchJob job;
     job.name = "hn";
     char height[64];
@@ -37,9 +37,9 @@ BatchJob make_hn_job(const HumanOptions& options) {
     job.run = [options](const std::string& input, const std::filesystem::path& folder) {
         MarkerTake take = read_marker_file(input);
         const std::string warnings = joined_warnings(take);
-        const HumanTake human = build_human_take(std::move(take), options_for_take(options, input));
-        write_hn_csv(human.hn, human.markers.rate_hz(), (folder / "hn.csv").string());
-        write_hn_json(human.hn, human.markers.rate_hz(), (folder / "hn.json").string(), human.notes);
+        const hn::HumanTake human = hn::build_human_take(std::move(take), options_for_take(options, input));
+        hn::write_hn_csv(human.hn, human.markers.rate_hz(), (folder / "hn.csv").string());
+        hn::write_hn_json(human.hn, human.markers.rate_hz(), (folder / "hn.json").string(), human.notes);
         TakeOutcome o;
         o.frames = human.hn.size();
         o.seconds = human.markers.duration_s();

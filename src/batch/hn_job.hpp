@@ -11,7 +11,7 @@
 namespace mimic::batch {
 
 // `options` is copied into the job and shared read-only by the worker threads.
-BatchJob make_hn_job(const HumanOptions& options);
+BatchJob make_hn_job(const hn::HumanOptions& options);
 
 // The height to scale to for --robot R: a built-in robot's name (hrp2, g1, h1) or a robot map
 // file (its "height"). Throws FormatError when R is neither.

@@ -42,11 +42,11 @@ constexpr double kThesisWaistM[3] = {0.024, 0.037, 0.014};
 constexpr double kThesisWaistDeg[3] = {1.53, 3.95, 3.67};
 
 // The joint centres of samples/skeletons/joint_points.json as a marker placement.
-MarkerPlacement joint_point_placement() {
+hn::MarkerPlacement joint_point_placement() {
     std::string_view text;
     if (!embedded_sample("skeletons/joint_points.json", text))
         throw FormatError("skeletons/joint_points.json", "built-in file missing from this build");
-    return parse_marker_placement(text, "skeletons/joint_points.json");
+    return hn::parse_marker_placement(text, "skeletons/joint_points.json");
 }
 
 std::string fixed(double v, int digits) {
@@ -114,9 +114,9 @@ JointComparison compare_with_reference(const SkeletonCharacter& character, const
     }
 
     const std::string left_arm[3] = {
-        character.skeleton_joint_name(SkeletonRole::left_shoulder),
-        character.skeleton_joint_name(SkeletonRole::left_elbow),
-        character.skeleton_joint_name(SkeletonRole::left_wrist)};
+        character.skeleton_joint_name(hn::SkeletonRole::left_shoulder),
+        character.skeleton_joint_name(hn::SkeletonRole::left_elbow),
+        character.skeleton_joint_name(hn::SkeletonRole::left_wrist)};
     double all = 0.0;
     int all_n = 0;
     for (std::size_t k = 0; k < character.joint_names.size(); ++k) {
@@ -238,9 +238,9 @@ ValidationResult validate_character(const std::string& skeleton_take, const Vali
     SkeletonTake take = read_skeleton(skeleton_take);
     drop_tpose_frame(take);
     if (options.max_frames > 0 && options.max_frames < take.frame_count()) take = skeleton_frames(take, 0, options.max_frames);
-    const SkeletonMap skeleton = map_skeleton(take);
+    const hn::SkeletonMap skeleton = hn::map_skeleton(take);
 
-    capture::SynthOptions synth;
+    hn::SynthOptions synth;
     synth.noise_mm = options.noise_mm;
     pipeline::RetargetOptions retarget_options = options.retarget;
     // The validation asks how closely the method can reproduce the take, so each frame iterates
@@ -259,17 +259,17 @@ ValidationResult validate_character(const std::string& skeleton_take, const Vali
     // (the merged tree); on 01_01 both forms are within the target.
     retarget_options.ik.cross_product_directions = true;
     retarget_options.ik.limit_wrist_reach = options.limit_wrist_reach;
-    HumanOptions& human = retarget_options.human;
+    hn::HumanOptions& human = retarget_options.human;
     const bool joint_points = options.marker_set == kJointPointsMarkerSet;
     if (joint_points) {
         // The skeleton's joint centres as markers (src/hn/skeleton_hn.hpp): exact, so no cleaning.
-        human.profile = skeleton_joint_profile();
+        human.profile = hn::skeleton_joint_profile();
         if (options.noise_mm <= 0) human.cleaning.fill_gaps = false, human.cleaning.low_pass = false;
     } else if (human.marker_set.empty() && !human.profile) {
         human.marker_set = options.marker_set;
     }
-    const MarkerTake markers = capture::synthesize_markers(
-        take, skeleton, joint_points ? joint_point_placement() : find_marker_placement(options.marker_set), synth);
+    const MarkerTake markers = hn::synthesize_markers(
+        take, skeleton, joint_points ? joint_point_placement() : hn::find_marker_placement(options.marker_set), synth);
     const std::string markers_file = (out_dir / "markers.trc").string();
     write_trc(markers, markers_file);
     result.frames = int(markers.frame_count());
@@ -279,10 +279,10 @@ ValidationResult validate_character(const std::string& skeleton_take, const Vali
     // chest and waist axes must share) and the performer's height. Retargeting onto the take's own
     // skeleton, the markers are not scaled (target height = performer height: scale 1): the
     // trunk and head of both characters are the performer's.
-    HumanOptions unscaled = human;
+    hn::HumanOptions unscaled = human;
     unscaled.calibration.target_height_m = 0.0;
-    const HumanTake measured = build_human_take(read_marker_file(markers_file), unscaled);
-    const FloorCalibration& floor = measured.calibration;
+    const hn::HumanTake measured = hn::build_human_take(read_marker_file(markers_file), unscaled);
+    const hn::FloorCalibration& floor = measured.calibration;
     if (human.calibration.target_height_m <= 0) human.calibration.target_height_m = floor.performer_height_m;
 
     struct Variant { const char* label; double arm, leg; };

@@ -40,15 +40,15 @@ bool descends_from(const SkeletonTake& take, int j, int ancestor) {
 struct Roles {
     int waist, chest, head, head_end;
     int shoulder[2], elbow[2], wrist[2], hip[2], knee[2], ankle[2];
-    explicit Roles(const SkeletonMap& m)
-        : waist(m[SkeletonRole::pelvis]), chest(m[SkeletonRole::chest]), head(m[SkeletonRole::head]),
+    explicit Roles(const hn::SkeletonMap& m)
+        : waist(m[hn::SkeletonRole::pelvis]), chest(m[hn::SkeletonRole::chest]), head(m[hn::SkeletonRole::head]),
           head_end(m.head_top),
-          shoulder{m[SkeletonRole::left_shoulder], m[SkeletonRole::right_shoulder]},
-          elbow{m[SkeletonRole::left_elbow], m[SkeletonRole::right_elbow]},
-          wrist{m[SkeletonRole::left_wrist], m[SkeletonRole::right_wrist]},
-          hip{m[SkeletonRole::left_hip], m[SkeletonRole::right_hip]},
-          knee{m[SkeletonRole::left_knee], m[SkeletonRole::right_knee]},
-          ankle{m[SkeletonRole::left_ankle], m[SkeletonRole::right_ankle]} {}
+          shoulder{m[hn::SkeletonRole::left_shoulder], m[hn::SkeletonRole::right_shoulder]},
+          elbow{m[hn::SkeletonRole::left_elbow], m[hn::SkeletonRole::right_elbow]},
+          wrist{m[hn::SkeletonRole::left_wrist], m[hn::SkeletonRole::right_wrist]},
+          hip{m[hn::SkeletonRole::left_hip], m[hn::SkeletonRole::right_hip]},
+          knee{m[hn::SkeletonRole::left_knee], m[hn::SkeletonRole::right_knee]},
+          ankle{m[hn::SkeletonRole::left_ankle], m[hn::SkeletonRole::right_ankle]} {}
 };
 
 // Rotation channels of a joint as axis indices, in the written order ("Zrotation Yrotation
@@ -201,14 +201,14 @@ Eigen::Vector3d tait_bryan_angles(const Eigen::Matrix3d& R, int a, int b, int c)
 }
 
 SkeletonCharacter build_skeleton_character(const SkeletonTake& take, const CharacterOptions& options) {
-    return build_skeleton_character(take, map_skeleton(take), options);
+    return build_skeleton_character(take, hn::map_skeleton(take), options);
 }
 
-SkeletonCharacter build_skeleton_character(const SkeletonTake& take, const SkeletonMap& skeleton,
+SkeletonCharacter build_skeleton_character(const SkeletonTake& take, const hn::SkeletonMap& skeleton,
                                            const CharacterOptions& options) {
     SkeletonCharacter ch;
     ch.skeleton = skeleton;
-    for (std::size_t k = 0; k < kSkeletonRoleCount; ++k)
+    for (std::size_t k = 0; k < hn::kSkeletonRoleCount; ++k)
         if (skeleton.joint[k] >= 0) ch.role_joints[k] = take.joint(std::size_t(skeleton.joint[k])).name;
     const Roles r(skeleton);
     if (take.joint(std::size_t(r.waist)).parent >= 0 && take.joint(std::size_t(r.waist)).parent != 0)

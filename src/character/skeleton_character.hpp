@@ -53,18 +53,18 @@ struct SkeletonCharacter {
     std::string map_json;              // its robot map (docs/robot-map.md)
     std::vector<std::string> joint_names;  // URDF joint names in file order
     Eigen::Matrix3d file_to_character = Eigen::Matrix3d::Identity();  // C
-    SkeletonMap skeleton;              // the roles of the take's joints
-    std::array<std::string, kSkeletonRoleCount> role_joints;  // role -> skeleton joint (= link) name
+    hn::SkeletonMap skeleton;              // the roles of the take's joints
+    std::array<std::string, hn::kSkeletonRoleCount> role_joints;  // role -> skeleton joint (= link) name
     double height_m = 0.0;             // sole to head top in the rest pose
 
-    const std::string& skeleton_joint_name(SkeletonRole r) const { return role_joints[std::size_t(r)]; }
+    const std::string& skeleton_joint_name(hn::SkeletonRole r) const { return role_joints[std::size_t(r)]; }
 };
 
 // Throws FormatError naming the take's file when a role is missing (map_skeleton) or the rest pose
 // is not a standing humanoid in metres.
 SkeletonCharacter build_skeleton_character(const SkeletonTake& take, const CharacterOptions& options = {});
 // The same with a skeleton map found beforehand.
-SkeletonCharacter build_skeleton_character(const SkeletonTake& take, const SkeletonMap& skeleton,
+SkeletonCharacter build_skeleton_character(const SkeletonTake& take, const hn::SkeletonMap& skeleton,
                                            const CharacterOptions& options = {});
 
 // The take's own motion as configurations of the character: rows are frames, columns

@@ -10,10 +10,10 @@ namespace mimic::eval {
 namespace {
 
 // Largest horizontal distance of an HN point from its first valid sample.
-double horizontal_travel(const std::vector<HnFrame>& hn, HnElement e) {
+double horizontal_travel(const std::vector<hn::HnFrame>& hn, hn::HnElement e) {
     std::optional<Eigen::Vector2d> first;
     double travel = 0.0;
-    for (const HnFrame& f : hn) {
+    for (const hn::HnFrame& f : hn) {
         if (!f.is_valid(e) || !f[e].allFinite()) continue;
         const Eigen::Vector2d p = f[e].head<2>();
         if (!first) first = p;
@@ -23,10 +23,10 @@ double horizontal_travel(const std::vector<HnFrame>& hn, HnElement e) {
 }
 
 // Central-difference speed of an HN point at frame i, or a negative value when a neighbour is missing.
-double speed(const std::vector<HnFrame>& hn, std::size_t i, HnElement e, double rate_hz) {
+double speed(const std::vector<hn::HnFrame>& hn, std::size_t i, hn::HnElement e, double rate_hz) {
     if (i == 0 || i + 1 >= hn.size()) return -1.0;
-    const HnFrame& a = hn[i - 1];
-    const HnFrame& b = hn[i + 1];
+    const hn::HnFrame& a = hn[i - 1];
+    const hn::HnFrame& b = hn[i + 1];
     if (!a.is_valid(e) || !b.is_valid(e) || !a[e].allFinite() || !b[e].allFinite()) return -1.0;
     return (b[e] - a[e]).norm() * rate_hz / 2.0;
 }
@@ -46,17 +46,17 @@ std::string format(const char* pattern, double a, double b = 0.0, double c = 0.0
 
 }  // namespace
 
-FeetFixedCheck check_feet_fixed(const std::vector<HnFrame>& hn, double scale, double rate_hz,
+FeetFixedCheck check_feet_fixed(const std::vector<hn::HnFrame>& hn, double scale, double rate_hz,
                                 int frames_at_velocity_limit, const FeetFixedOptions& options) {
     FeetFixedCheck c;
-    c.left_foot_travel_m = horizontal_travel(hn, HnElement::left_foot);
-    c.right_foot_travel_m = horizontal_travel(hn, HnElement::right_foot);
+    c.left_foot_travel_m = horizontal_travel(hn, hn::HnElement::left_foot);
+    c.right_foot_travel_m = horizontal_travel(hn, hn::HnElement::right_foot);
 
     std::vector<double> hand_speed;  // the faster hand, performer's scale
     hand_speed.reserve(hn.size());
     const double to_performer = scale > 0 ? 1.0 / scale : 1.0;
     for (std::size_t i = 0; i < hn.size(); ++i) {
-        const double fastest = std::max(speed(hn, i, HnElement::left_hand, rate_hz), speed(hn, i, HnElement::right_hand, rate_hz));
+        const double fastest = std::max(speed(hn, i, hn::HnElement::left_hand, rate_hz), speed(hn, i, hn::HnElement::right_hand, rate_hz));
         if (fastest >= 0) hand_speed.push_back(fastest * to_performer);
     }
     if (!hand_speed.empty()) {

@@ -38,7 +38,7 @@ struct FeetFixedCheck {
 
 // hn: the scaled HN model (floor frame, robot scale); scale: robot height / performer height;
 // frames_at_velocity_limit: from the solved motion (LimitViolations).
-FeetFixedCheck check_feet_fixed(const std::vector<HnFrame>& hn, double scale, double rate_hz,
+FeetFixedCheck check_feet_fixed(const std::vector<hn::HnFrame>& hn, double scale, double rate_hz,
                                 int frames_at_velocity_limit, const FeetFixedOptions& options = {});
 
 }  // namespace mimic::eval

@@ -9,7 +9,7 @@
 #include "formats/format_error.hpp"
 #include "src/hn/landmarks.hpp"
 
-namespace mimic {
+namespace mimic::hn {
 
 namespace {
 
@@ -205,4 +205,4 @@ void apply_calibration(const FloorCalibration& calibration, MarkerTake& take) {
     }
 }
 
-}  // namespace mimic
+}  // namespace mimic::hn

@@ -14,7 +14,7 @@
 #include "formats/marker_take.hpp"
 #include "src/hn/marker_set.hpp"
 
-namespace mimic {
+namespace mimic::hn {
 
 struct CalibrationOptions {
     double target_height_m = 0.0;      // robot height; 0 keeps the performer's size (scale 1)
@@ -46,4 +46,4 @@ FloorCalibration calibrate_floor(const MarkerTake& take, const ResolvedMarkerSet
 // Moves every visible sample into the floor frame, scaled. Missing samples stay NaN.
 void apply_calibration(const FloorCalibration& calibration, MarkerTake& take);
 
-}  // namespace mimic
+}  // namespace mimic::hn

@@ -1,6 +1,6 @@
 #include "hn_frame.hpp"
 
-namespace mimic {
+namespace mimic::hn {
 
 namespace {
 constexpr std::array<std::string_view, kHnElementCount> kNames = {
@@ -35,4 +35,4 @@ bool hn_element_is_direction(HnElement e) {
     }
 }
 
-}  // namespace mimic
+}  // namespace mimic::hn

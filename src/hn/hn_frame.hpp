@@ -14,7 +14,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-namespace mimic {
+namespace mimic::hn {
 
 // The 13 elements of the complete HN model plus the two forearm directions that the wrist target
 // rotation needs (thesis eq. 4.14: R = [N_arm x V, N_arm, V], V the unit vector elbow -> wrist).
@@ -63,4 +63,4 @@ struct HnFrame {
     }
 };
 
-}  // namespace mimic
+}  // namespace mimic::hn

@@ -7,7 +7,7 @@
 
 #include "formats/atomic_file.hpp"
 
-namespace mimic {
+namespace mimic::hn {
 
 namespace {
 
@@ -66,4 +66,4 @@ void write_hn_json(const std::vector<HnFrame>& frames, double rate_hz, const std
     write_file_atomically(path, [&](std::ostream& out) { out << j.dump(1) << "\n"; });
 }
 
-}  // namespace mimic
+}  // namespace mimic::hn

@@ -8,10 +8,10 @@
 
 #include "src/hn/hn_frame.hpp"
 
-namespace mimic {
+namespace mimic::hn {
 
 void write_hn_csv(const std::vector<HnFrame>& frames, double rate_hz, const std::string& path);
 void write_hn_json(const std::vector<HnFrame>& frames, double rate_hz, const std::string& path,
                    const std::vector<std::string>& notes = {});
 
-}  // namespace mimic
+}  // namespace mimic::hn

@@ -8,7 +8,7 @@
 
 #include "src/hn/landmarks.hpp"
 
-namespace mimic {
+namespace mimic::hn {
 
 namespace {
 
@@ -187,4 +187,4 @@ std::vector<HnFrame> compute_hn(const MarkerTake& calibrated, const ResolvedMark
     return frames;
 }
 
-}  // namespace mimic
+}  // namespace mimic::hn

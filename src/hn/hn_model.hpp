@@ -13,7 +13,7 @@
 #include "src/hn/hn_frame.hpp"
 #include "src/hn/marker_set.hpp"
 
-namespace mimic {
+namespace mimic::hn {
 
 struct HnOptions {
     // An arm whose shoulder-elbow and shoulder-wrist directions are closer than straight_arm_deg is
@@ -68,4 +68,4 @@ std::vector<HnFrame> compute_hn(const MarkerTake& calibrated, const ResolvedMark
                                 const HnOptions& options = {}, std::size_t stand_begin = 0,
                                 std::size_t stand_end = 0, std::vector<std::string>* notes = nullptr);
 
-}  // namespace mimic
+}  // namespace mimic::hn

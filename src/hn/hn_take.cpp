@@ -8,7 +8,7 @@
 #include "src/hn/take_subjects.hpp"
 #include "src/hn/virtual_points.hpp"
 
-namespace mimic {
+namespace mimic::hn {
 
 namespace {
 
@@ -146,4 +146,4 @@ HumanTake build_human_take(MarkerTake take, const HumanOptions& options) {
     return h;
 }
 
-}  // namespace mimic
+}  // namespace mimic::hn

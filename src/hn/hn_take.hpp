@@ -15,7 +15,7 @@
 #include "src/hn/marker_set.hpp"
 #include "src/hn/markerset_guess.hpp"
 
-namespace mimic {
+namespace mimic::hn {
 
 // Offline cleaning before calibration: segments, the RTS smoother, the low-pass
 // (src/capture/take_cleaning.hpp).
@@ -64,4 +64,4 @@ MarkerSetChoice choose_marker_set(const MarkerTake& take, const MeasuredLabels& 
 // or the calibration fails.
 HumanTake build_human_take(MarkerTake take, const HumanOptions& options = {});
 
-}  // namespace mimic
+}  // namespace mimic::hn

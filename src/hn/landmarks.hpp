@@ -8,7 +8,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-namespace mimic {
+namespace mimic::hn {
 
 // Fills `out` and returns true when every marker of `markers` is visible in `frame_positions`.
 inline bool landmark_position(const double* frame_positions, const std::vector<int>& markers, Eigen::Vector3d& out) {
@@ -23,4 +23,4 @@ inline bool landmark_position(const double* frame_positions, const std::vector<i
     return true;
 }
 
-}  // namespace mimic
+}  // namespace mimic::hn

@@ -5,7 +5,7 @@
 #include <utility>
 #include <vector>
 
-namespace mimic {
+namespace mimic::hn {
 
 namespace {
 
@@ -222,4 +222,4 @@ LabelReading read_marker_label(std::string_view label) {
     return r;
 }
 
-}  // namespace mimic
+}  // namespace mimic::hn

@@ -8,7 +8,7 @@
 #include <string>
 #include <string_view>
 
-namespace mimic {
+namespace mimic::hn {
 
 // What a label names on the body.
 enum class MarkerPart {
@@ -31,4 +31,4 @@ struct LabelReading {
 // "L.Wrist.Med" -> L wrist_ulnar; "Top.Head" -> head_top. Part none when no pattern fits.
 LabelReading read_marker_label(std::string_view label);
 
-}  // namespace mimic
+}  // namespace mimic::hn

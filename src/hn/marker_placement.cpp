@@ -9,7 +9,7 @@
 #include "src/core/embedded_samples.hpp"
 #include "src/core/json_fields.hpp"
 
-namespace mimic {
+namespace mimic::hn {
 
 namespace {
 
@@ -124,4 +124,4 @@ std::vector<BoundMarker> bind_placement(const MarkerPlacement& placement, const 
     return out;
 }
 
-}  // namespace mimic
+}  // namespace mimic::hn

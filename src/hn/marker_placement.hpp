@@ -26,7 +26,7 @@
 
 #include "src/hn/skeleton_map.hpp"
 
-namespace mimic {
+namespace mimic::hn {
 
 struct PlacedMarker {
     std::string name;
@@ -59,4 +59,4 @@ struct BoundMarker {
 std::vector<BoundMarker> bind_placement(const MarkerPlacement& placement, const SkeletonTake& take,
                                         const SkeletonMap& map);
 
-}  // namespace mimic
+}  // namespace mimic::hn

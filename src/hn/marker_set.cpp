@@ -15,7 +15,7 @@
 #include "src/core/embedded_samples.hpp"
 #include "src/hn/virtual_points.hpp"
 
-namespace mimic {
+namespace mimic::hn {
 
 namespace {
 
@@ -500,4 +500,4 @@ ResolvedMarkerSet resolve_marker_set(const MarkerSetProfile& profile, const std:
     return r;
 }
 
-}  // namespace mimic
+}  // namespace mimic::hn

@@ -19,7 +19,7 @@
 
 #include "src/hn/hn_frame.hpp"
 
-namespace mimic {
+namespace mimic::hn {
 
 struct LandmarkDef {
     std::string name;
@@ -166,4 +166,4 @@ struct ResolvedMarkerSet {
 ResolvedMarkerSet resolve_marker_set(const MarkerSetProfile& profile, const std::vector<std::string>& labels,
                                      const std::string& file, const MeasuredLabels& measured = {});
 
-}  // namespace mimic
+}  // namespace mimic::hn

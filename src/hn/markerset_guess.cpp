@@ -14,7 +14,7 @@
 #include <Eigen/Geometry>
 #include <nlohmann/json.hpp>
 
-namespace mimic {
+namespace mimic::hn {
 
 using P = MarkerPart;
 
@@ -636,4 +636,4 @@ MarkerSetGuess guess_marker_set(const MarkerTake& take, const std::string& name)
     return out;
 }
 
-}  // namespace mimic
+}  // namespace mimic::hn

@@ -12,7 +12,7 @@
 #include "src/hn/marker_labels.hpp"
 #include "src/hn/marker_set.hpp"
 
-namespace mimic {
+namespace mimic::hn {
 
 struct GuessedMarker {
     std::string label;
@@ -37,4 +37,4 @@ struct MarkerSetGuess {
 // first, src/hn/take_subjects.hpp). Never throws for labels it cannot read: they are listed.
 MarkerSetGuess guess_marker_set(const MarkerTake& take, const std::string& name = "guessed");
 
-}  // namespace mimic
+}  // namespace mimic::hn

@@ -3,7 +3,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace mimic {
+namespace mimic::hn {
 
 OnlineHumanPipeline::OnlineHumanPipeline(std::size_t marker_count, double rate_hz,
                                          const FloorCalibration& calibration, const HnBuilder& hn,
@@ -51,4 +51,4 @@ void OnlineHumanPipeline::step(std::span<const double> lab_frame, HnFrame& out) 
     hn_.step(floor_.data(), out);
 }
 
-}  // namespace mimic
+}  // namespace mimic::hn

@@ -24,7 +24,7 @@
 #include "src/hn/hn_frame.hpp"
 #include "src/hn/hn_model.hpp"
 
-namespace mimic {
+namespace mimic::hn {
 
 struct OnlineCleaningOptions {
     capture::KalmanGapFillOptions gap_fill;
@@ -62,4 +62,4 @@ private:
     std::vector<std::uint8_t> predicted_;
 };
 
-}  // namespace mimic
+}  // namespace mimic::hn

@@ -5,7 +5,7 @@
 #include "src/hn/synthetic_markers.hpp"
 #include "src/core/embedded_samples.hpp"
 
-namespace mimic {
+namespace mimic::hn {
 
 namespace {
 
@@ -34,7 +34,7 @@ const MarkerSetProfile& skeleton_joint_profile() {
 }
 
 MarkerTake skeleton_joint_points(const SkeletonTake& take, const SkeletonMap& map) {
-    MarkerTake points = capture::synthesize_markers(take, map, joint_placement());
+    MarkerTake points = synthesize_markers(take, map, joint_placement());
     points.provenance.format = take.provenance.format.empty() ? "skeleton" : take.provenance.format;
     return points;
 }
@@ -56,4 +56,4 @@ HumanTake skeleton_human_take(SkeletonTake take, const SkeletonHnOptions& option
     return h;
 }
 
-}  // namespace mimic
+}  // namespace mimic::hn

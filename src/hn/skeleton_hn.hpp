@@ -13,7 +13,7 @@
 #include "src/hn/hn_take.hpp"
 #include "src/hn/skeleton_map.hpp"
 
-namespace mimic {
+namespace mimic::hn {
 
 struct SkeletonHnOptions {
     std::string skeleton_map;            // built-in name or JSON file; empty: chosen or guessed
@@ -36,4 +36,4 @@ MarkerTake skeleton_joint_points(const SkeletonTake& take, const SkeletonMap& ma
 // The human side of a skeleton take: HumanTake::markers holds the calibrated joint points.
 HumanTake skeleton_human_take(SkeletonTake take, const SkeletonHnOptions& options = {});
 
-}  // namespace mimic
+}  // namespace mimic::hn

@@ -11,7 +11,7 @@
 #include "src/core/embedded_samples.hpp"
 #include "src/core/json_fields.hpp"
 
-namespace mimic {
+namespace mimic::hn {
 
 namespace {
 
@@ -238,4 +238,4 @@ SkeletonMap map_skeleton(const SkeletonTake& take, const std::string& profile) {
     return guess_skeleton_map(take);
 }
 
-}  // namespace mimic
+}  // namespace mimic::hn

@@ -19,7 +19,7 @@
 
 #include "formats/skeleton_take.hpp"
 
-namespace mimic {
+namespace mimic::hn {
 
 enum class SkeletonRole : std::uint8_t {
     pelvis, chest, neck, head,
@@ -67,4 +67,4 @@ SkeletonMap map_skeleton(const SkeletonTake& take, const std::string& profile = 
 // The guess alone (exposed for tests): roles from name patterns and the tree.
 SkeletonMap guess_skeleton_map(const SkeletonTake& take);
 
-}  // namespace mimic
+}  // namespace mimic::hn

@@ -7,7 +7,7 @@
 
 #include "formats/format_error.hpp"
 
-namespace mimic::capture {
+namespace mimic::hn {
 
 namespace {
 
@@ -120,4 +120,4 @@ MarkerTake synthesize_markers(const SkeletonTake& take, const SkeletonMap& map, 
     return out;
 }
 
-}  // namespace mimic::capture
+}  // namespace mimic::hn

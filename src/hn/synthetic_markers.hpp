@@ -14,7 +14,7 @@
 #include "src/hn/marker_placement.hpp"
 #include "src/hn/skeleton_map.hpp"
 
-namespace mimic::capture {
+namespace mimic::hn {
 
 // A run of missing samples of one marker: [start_s, start_s + duration_s).
 struct SyntheticGap {
@@ -39,4 +39,4 @@ std::vector<SyntheticGap> parse_gap_spec(const std::string& spec);
 MarkerTake synthesize_markers(const SkeletonTake& take, const SkeletonMap& map, const MarkerPlacement& placement,
                               const SynthOptions& options = {});
 
-}  // namespace mimic::capture
+}  // namespace mimic::hn

@@ -4,7 +4,7 @@
 
 #include "formats/format_error.hpp"
 
-namespace mimic {
+namespace mimic::hn {
 
 namespace {
 
@@ -86,4 +86,4 @@ MarkerTake select_subject(MarkerTake take, const std::string& name) {
     return out;
 }
 
-}  // namespace mimic
+}  // namespace mimic::hn

@@ -8,7 +8,7 @@
 
 #include "formats/marker_take.hpp"
 
-namespace mimic {
+namespace mimic::hn {
 
 // The subjects whose prefixes the labels carry, in order of first appearance; the reader's single
 // subject (take.subject) when it stripped one; empty when the labels carry none.
@@ -19,4 +19,4 @@ std::vector<std::string> take_subjects(const MarkerTake& take);
 // FormatError(file, ...) for a name the take does not hold.
 MarkerTake select_subject(MarkerTake take, const std::string& name);
 
-}  // namespace mimic
+}  // namespace mimic::hn

@@ -9,7 +9,7 @@
 
 #include "formats/format_error.hpp"
 
-namespace mimic {
+namespace mimic::hn {
 
 bool virtual_frame(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, Eigen::Matrix3d& axes) {
     const Eigen::Vector3d a = p1 - p0, b = p2 - p0;
@@ -125,4 +125,4 @@ std::vector<std::string> virtual_point_notes(const ResolvedMarkerSet& resolved, 
     return out;
 }
 
-}  // namespace mimic
+}  // namespace mimic::hn

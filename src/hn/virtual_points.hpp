@@ -12,7 +12,7 @@
 #include "formats/marker_take.hpp"
 #include "src/hn/marker_set.hpp"
 
-namespace mimic {
+namespace mimic::hn {
 
 // The frame of three points p0, p1, p2 (columns x, y, z, right-handed, orthonormal):
 //   origin p0;  x = unit(p1 - p0);  z = unit((p1 - p0) x (p2 - p0));  y = z x x.
@@ -45,4 +45,4 @@ MarkerTake with_virtual_points(MarkerTake take, const MarkerSetProfile& profile)
 // landmarks of `resolved` that use it ("virtual point vHEAD (assumed, not measured): ...").
 std::vector<std::string> virtual_point_notes(const ResolvedMarkerSet& resolved, const std::vector<std::string>& labels);
 
-}  // namespace mimic
+}  // namespace mimic::hn

@@ -26,24 +26,24 @@ using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 // A take the stack cannot follow: an HN element that a task needs is never seen.
-void check_transferable(const HumanTake& human, const std::string& input) {
+void check_transferable(const hn::HumanTake& human, const std::string& input) {
     if (human.hn.size() < 2) throw FormatError(input, "fewer than 2 frames: nothing to retarget");
     struct Need {
-        HnElement element;
+        hn::HnElement element;
         const char* what;
     };
     const Need needs[] = {
-        {HnElement::head_position, "the head (head markers)"},
-        {HnElement::left_hand, "the left wrist (left hand/wrist markers)"},
-        {HnElement::right_hand, "the right wrist (right hand/wrist markers)"},
-        {HnElement::left_arm_normal, "the left arm plane (left shoulder, elbow and wrist markers)"},
-        {HnElement::right_arm_normal, "the right arm plane (right shoulder, elbow and wrist markers)"},
-        {HnElement::chest_normal, "the chest (chest and back markers)"},
-        {HnElement::waist_forward, "the waist (pelvis markers)"},
+        {hn::HnElement::head_position, "the head (head markers)"},
+        {hn::HnElement::left_hand, "the left wrist (left hand/wrist markers)"},
+        {hn::HnElement::right_hand, "the right wrist (right hand/wrist markers)"},
+        {hn::HnElement::left_arm_normal, "the left arm plane (left shoulder, elbow and wrist markers)"},
+        {hn::HnElement::right_arm_normal, "the right arm plane (right shoulder, elbow and wrist markers)"},
+        {hn::HnElement::chest_normal, "the chest (chest and back markers)"},
+        {hn::HnElement::waist_forward, "the waist (pelvis markers)"},
     };
     std::string missing;
     for (const Need& n : needs) {
-        const bool seen = std::any_of(human.hn.begin(), human.hn.end(), [&](const HnFrame& f) { return f.is_valid(n.element); });
+        const bool seen = std::any_of(human.hn.begin(), human.hn.end(), [&](const hn::HnFrame& f) { return f.is_valid(n.element); });
         if (!seen) missing += (missing.empty() ? "" : ", ") + std::string(n.what);
     }
     if (!missing.empty()) throw FormatError(input, "cannot retarget: no frame has " + missing);
@@ -59,7 +59,7 @@ RobotMotion to_motion(const retarget::RobotSetup& s, const Eigen::MatrixXd& q, d
     return motion;
 }
 
-nlohmann::json provenance(const std::string& input, const retarget::RobotSetup& s, const RetargetOptions& o, const HumanTake& human) {
+nlohmann::json provenance(const std::string& input, const retarget::RobotSetup& s, const RetargetOptions& o, const hn::HumanTake& human) {
     return {{"input", input},
             {"mimic_version", version()},
             {"robot", s.robot},
@@ -89,10 +89,10 @@ nlohmann::json provenance(const std::string& input, const retarget::RobotSetup& 
 RetargetRun run_retarget(const std::string& input, const retarget::RobotSetup& setup, const RetargetOptions& options) {
     const auto t_start = Clock::now();
     RetargetRun run;
-    HumanOptions human_options = options.human;
+    hn::HumanOptions human_options = options.human;
     if (human_options.calibration.target_height_m <= 0) human_options.calibration.target_height_m = setup.map.height;
-    run.human = build_human_take(read_marker_file(input), human_options);
-    const HumanTake& human = run.human;
+    run.human = hn::build_human_take(read_marker_file(input), human_options);
+    const hn::HumanTake& human = run.human;
     check_transferable(human, input);
     const double rate = human.markers.rate_hz();
 

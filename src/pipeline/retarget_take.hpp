@@ -25,7 +25,7 @@
 namespace mimic::pipeline {
 
 struct RetargetOptions {
-    HumanOptions human;  // calibration.target_height_m 0: the robot map's height
+    hn::HumanOptions human;  // calibration.target_height_m 0: the robot map's height
     balance::StanceOptions stance;
     balance::ComAnticipationOptions com;  // alpha, beta (thesis eq. 4.15)
     retarget::FrameSolverOptions ik;                // iteration cap, tolerance, damping
@@ -53,7 +53,7 @@ struct RetargetSummary {
 // A take retargeted in memory, every stage's result (retarget_take writes them): the human side,
 // the solved take (with its plan and ZMP) and the metrics.
 struct RetargetRun {
-    HumanTake human;
+    hn::HumanTake human;
     retarget::SolvedTake solved;
     eval::RetargetMetrics metrics;
 };

@@ -43,14 +43,14 @@ bool wrist_rotation(const Eigen::Vector3d& arm_normal, const Eigen::Vector3d& fo
 
 namespace {
 
-bool valid(const HnFrame& hn, HnElement e) { return hn.is_valid(e) && hn[e].allFinite(); }
+bool valid(const hn::HnFrame& hn, hn::HnElement e) { return hn.is_valid(e) && hn[e].allFinite(); }
 
-void update_direction(const HnFrame& hn, HnElement e, Eigen::Vector3d& target, int& held) {
+void update_direction(const hn::HnFrame& hn, hn::HnElement e, Eigen::Vector3d& target, int& held) {
     if (valid(hn, e) && hn[e].norm() > 1e-9) target = hn[e].normalized();
     else ++held;
 }
 
-void update_wrist(const HnFrame& hn, HnElement hand, HnElement normal, HnElement forearm, const robot::WristElement& map,
+void update_wrist(const hn::HnFrame& hn, hn::HnElement hand, hn::HnElement normal, hn::HnElement forearm, const robot::WristElement& map,
                   robot::SE3& target, int& held) {
     Eigen::Matrix3d r;
     if (valid(hn, hand) && valid(hn, normal) && valid(hn, forearm) && wrist_rotation(hn[normal], hn[forearm], map, r)) {
@@ -63,17 +63,17 @@ void update_wrist(const HnFrame& hn, HnElement hand, HnElement normal, HnElement
 
 }  // namespace
 
-void update_targets(const HnFrame& hn, const RobotSetup& s, const Eigen::Vector3d& head_offset, FrameTargets& t,
+void update_targets(const hn::HnFrame& hn, const RobotSetup& s, const Eigen::Vector3d& head_offset, FrameTargets& t,
                     HeldCounts& held) {
-    if (valid(hn, HnElement::head_position)) t.head_position = hn[HnElement::head_position] + head_offset;
+    if (valid(hn, hn::HnElement::head_position)) t.head_position = hn[hn::HnElement::head_position] + head_offset;
     else ++held.head_position;
-    update_wrist(hn, HnElement::left_hand, HnElement::left_arm_normal, HnElement::left_forearm, s.map.left_wrist,
+    update_wrist(hn, hn::HnElement::left_hand, hn::HnElement::left_arm_normal, hn::HnElement::left_forearm, s.map.left_wrist,
                  t.left_wrist, held.left_wrist);
-    update_wrist(hn, HnElement::right_hand, HnElement::right_arm_normal, HnElement::right_forearm, s.map.right_wrist,
+    update_wrist(hn, hn::HnElement::right_hand, hn::HnElement::right_arm_normal, hn::HnElement::right_forearm, s.map.right_wrist,
                  t.right_wrist, held.right_wrist);
-    update_direction(hn, HnElement::chest_normal, t.chest, held.chest);
-    update_direction(hn, HnElement::waist_forward, t.waist, held.waist);
-    update_direction(hn, HnElement::head_forward, t.head, held.head);
+    update_direction(hn, hn::HnElement::chest_normal, t.chest, held.chest);
+    update_direction(hn, hn::HnElement::waist_forward, t.waist, held.waist);
+    update_direction(hn, hn::HnElement::head_forward, t.head, held.head);
 }
 
 }  // namespace mimic::retarget

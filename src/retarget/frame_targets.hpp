@@ -52,7 +52,7 @@ struct HeldCounts {
 
 // Updates every target whose HN elements are valid in `hn` (the feet, the CoM and the stance are
 // set by the caller from the balance plan); `head_offset` is added to the head position (see TakeSolverOptions::align_head).
-void update_targets(const HnFrame& hn, const RobotSetup& setup, const Eigen::Vector3d& head_offset,
+void update_targets(const hn::HnFrame& hn, const RobotSetup& setup, const Eigen::Vector3d& head_offset,
                     FrameTargets& targets, HeldCounts& held);
 
 }  // namespace mimic::retarget

@@ -13,14 +13,14 @@ namespace {
 
 // Head offset of TakeSolverOptions::align_head: robot head at the start minus the mean HN head
 // over the standing interval (or the first frame).
-Eigen::Vector3d head_offset(const HumanTake& human, const FrameTargets& start) {
+Eigen::Vector3d head_offset(const hn::HumanTake& human, const FrameTargets& start) {
     const std::size_t begin = human.calibration.stand_begin;
     const std::size_t end = std::max(human.calibration.stand_end, begin + 1);
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
     int n = 0;
     for (std::size_t i = begin; i < end && i < human.hn.size(); ++i) {
-        if (!human.hn[i].is_valid(HnElement::head_position)) continue;
-        sum += human.hn[i][HnElement::head_position];
+        if (!human.hn[i].is_valid(hn::HnElement::head_position)) continue;
+        sum += human.hn[i][hn::HnElement::head_position];
         ++n;
     }
     return n > 0 ? Eigen::Vector3d(start.head_position - sum / n) : Eigen::Vector3d::Zero();
@@ -28,7 +28,7 @@ Eigen::Vector3d head_offset(const HumanTake& human, const FrameTargets& start) {
 
 }  // namespace
 
-TakeSolver::TakeSolver(const HumanTake& human, const RobotSetup& setup, const TakeSolverOptions& options)
+TakeSolver::TakeSolver(const hn::HumanTake& human, const RobotSetup& setup, const TakeSolverOptions& options)
     : human_(&human), setup_(&setup), options_(options), solver_(setup, options.ik), q_(setup.q_start) {}
 
 balance::RobotFeetStart TakeSolver::approach() {

@@ -30,7 +30,7 @@ struct TakeSolverOptions {
 class TakeSolver {
 public:
     // `human` and `setup` must outlive the solver.
-    TakeSolver(const HumanTake& human, const RobotSetup& setup, const TakeSolverOptions& options);
+    TakeSolver(const hn::HumanTake& human, const RobotSetup& setup, const TakeSolverOptions& options);
     // The approach to the first frame (once, before solve): the robot's feet as they were held and
     // its CoM where the first pose puts it, the start of the balance plan.
     balance::RobotFeetStart approach();
@@ -38,7 +38,7 @@ public:
     SolvedTake solve(const balance::BalancePlan& plan);
 
 private:
-    const HumanTake* human_;
+    const hn::HumanTake* human_;
     const RobotSetup* setup_;
     TakeSolverOptions options_;
     FrameSolver solver_;

@@ -17,8 +17,8 @@ namespace {
 
 using namespace mimic;
 
-const HumanTake* human_take() {
-    static const HumanTake* human = bench::cmu_walk_take() ? new HumanTake(build_human_take(*bench::cmu_walk_take())) : nullptr;
+const hn::HumanTake* human_take() {
+    static const hn::HumanTake* human = bench::cmu_walk_take() ? new hn::HumanTake(hn::build_human_take(*bench::cmu_walk_take())) : nullptr;
     return human;
 }
 
@@ -30,10 +30,10 @@ BENCHMARK(BM_CopyFrame);
 
 void BM_HnStep(benchmark::State& state) {
     if (!human_take()) return state.SkipWithError("cmu_02_05.c3d missing");
-    const HumanTake& h = *human_take();
-    HnBuilder builder(h.marker_set);
+    const hn::HumanTake& h = *human_take();
+    hn::HnBuilder builder(h.marker_set);
     const std::size_t n = h.markers.marker_count() * 3;
-    HnFrame frame;
+    hn::HnFrame frame;
     std::size_t f = 0;
     for (auto _ : state) {
         builder.step(&h.markers.positions()[f * n], frame);
@@ -48,13 +48,13 @@ BENCHMARK(BM_HnStep);
 // start (as a live session calibrates before it streams).
 void BM_OnlinePipelineFrame(benchmark::State& state) {
     if (!human_take()) return state.SkipWithError("cmu_02_05.c3d missing");
-    const HumanTake& h = *human_take();
+    const hn::HumanTake& h = *human_take();
     const MarkerTake& raw = *bench::cmu_walk_take();
-    HnBuilder hn(h.marker_set);
+    hn::HnBuilder hn(h.marker_set);
     hn.calibrate_neutral(h.markers, h.calibration.stand_begin, h.calibration.stand_end);
-    OnlineHumanPipeline pipeline(raw.marker_count(), raw.rate_hz(), h.calibration, hn);
+    hn::OnlineHumanPipeline pipeline(raw.marker_count(), raw.rate_hz(), h.calibration, hn);
     const std::size_t n = raw.marker_count() * 3;
-    HnFrame frame;
+    hn::HnFrame frame;
     std::size_t f = 0;
     for (auto _ : state) {
         pipeline.step({&raw.positions()[f * n], n}, frame);
@@ -73,7 +73,7 @@ void BM_HumanSideWholeTake(benchmark::State& state) {
     if (!bench::cmu_walk_take()) return state.SkipWithError("cmu_02_05.c3d missing");
     const MarkerTake& raw = *bench::cmu_walk_take();
     for (auto _ : state) {
-        HumanTake h = build_human_take(raw);
+        hn::HumanTake h = hn::build_human_take(raw);
         benchmark::DoNotOptimize(h.hn.data());
     }
     state.SetItemsProcessed(std::int64_t(state.iterations() * raw.frame_count()));

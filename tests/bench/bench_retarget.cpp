@@ -43,12 +43,12 @@ const retarget::RobotSetup& hrp2() {
     return s;
 }
 
-void human_side(benchmark::State& state, const std::string& input, HumanOptions options) {
+void human_side(benchmark::State& state, const std::string& input, hn::HumanOptions options) {
     if (input.empty()) return state.SkipWithError("cmu_02_05.c3d missing");
     options.calibration.target_height_m = hrp2().map.height;
     std::size_t frames = 0;
     for (auto _ : state) {
-        const HumanTake h = build_human_take(read_marker_file(input), options);
+        const hn::HumanTake h = hn::build_human_take(read_marker_file(input), options);
         frames = h.hn.size();
         benchmark::DoNotOptimize(h.hn.data());
     }
@@ -68,7 +68,7 @@ pipeline::RetargetOptions old_stopping_rule() {
     return o;
 }
 
-void BM_HumanSideOnly(benchmark::State& state) { human_side(state, take(), HumanOptions{}); }
+void BM_HumanSideOnly(benchmark::State& state) { human_side(state, take(), hn::HumanOptions{}); }
 
 void whole_retarget(benchmark::State& state, const pipeline::RetargetOptions& options,
                     const std::string& input = take()) {
@@ -105,12 +105,12 @@ void BM_WholeRetargetHrp2OldStoppingRule(benchmark::State& state) { whole_retarg
 // The gappy walk: the human side alone and the whole retarget, with the default cleaning (the
 // fast segment fill) and with the accurate one (`--fill-quality accurate`, the default before
 // issue 15: the in-run baseline).
-HumanOptions accurate_fill() {
-    HumanOptions o;
+hn::HumanOptions accurate_fill() {
+    hn::HumanOptions o;
     o.cleaning.rigid = capture::rigid_fill_options(capture::FillQuality::accurate);
     return o;
 }
-void BM_GappyHumanSideOnly(benchmark::State& state) { human_side(state, gappy_take(), HumanOptions{}); }
+void BM_GappyHumanSideOnly(benchmark::State& state) { human_side(state, gappy_take(), hn::HumanOptions{}); }
 void BM_GappyHumanSideOnlyAccurateFill(benchmark::State& state) { human_side(state, gappy_take(), accurate_fill()); }
 void BM_GappyWholeRetargetHrp2(benchmark::State& state) {
     whole_retarget(state, pipeline::RetargetOptions{}, gappy_take());
