@@ -18,6 +18,8 @@ BalancePlan plan_feet_fixed(const std::vector<hn::HnFrame>& hn, double dt, const
                             const FeetFixedOptions& options) {
     BalancePlan plan;
     plan.mode = "feet-fixed";
+    plan.com_height_m = start.com_height_m;
+    plan.footprints = 2;
     const std::array<Eigen::Vector2d, 8> corners =
         sole_corners(start.left_foot, start.left_sole, start.right_foot, start.right_sole);
     Eigen::Vector2d left_centre = Eigen::Vector2d::Zero(), right_centre = Eigen::Vector2d::Zero();

@@ -43,6 +43,10 @@ struct PlanFrame {
 struct BalancePlan {
     std::string mode;  // "feet-fixed" or "stepping"
     std::vector<PlanFrame> frames;
+    double com_height_m = 0.0;  // the cart-table model's z_c: the CoM's height at the start
+    int steps = 0;              // swings of either foot
+    int footprints = 0;         // stances of either foot, the starting ones included
+    int footprints_adjusted = 0;
     std::vector<std::string> notes;
 };
 
@@ -51,6 +55,7 @@ struct RobotFeetStart {
     robot::SE3 left_foot, right_foot;
     SoleShape left_sole, right_sole;
     Eigen::Vector2d com = Eigen::Vector2d::Zero();
+    double com_height_m = 0.0;  // above the floor
 };
 
 struct FeetFixedOptions {

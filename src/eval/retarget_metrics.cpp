@@ -90,7 +90,18 @@ json metrics_to_json(const RetargetMetrics& m) {
                 {"median_margin_m", m.zmp_frames > 0 ? json(m.zmp_median_margin_m) : json(nullptr)},
                 {"worst_frame", m.zmp_worst_frame},
                 {"frames_defined", m.zmp_frames},
-                {"frames_unloaded", m.zmp_unloaded_frames}};
+                {"frames_unloaded", m.zmp_unloaded_frames},
+                {"reference_tracking_rms_m", m.zmp_reference_tracking_rms_m}};
+    j["stepping"] = {{"mode", m.stepping.mode},
+                     {"steps", m.stepping.steps},
+                     {"footprints", m.stepping.footprints},
+                     {"footprints_adjusted", m.stepping.footprints_adjusted}};
+    j["feet"] = {{"stances", m.feet.stances},
+                 {"slide_max_m", m.feet.slide_max_m},
+                 {"penetration_max_m", m.feet.penetration_max_m},
+                 {"stance_float_max_m", m.feet.stance_float_max_m},
+                 {"landings", m.feet.landings},
+                 {"landing_speed_max_m_s", m.feet.landing_speed_max_m_s}};
     j["self_collisions"] = {{"checked", m.self_collisions.checked},
                             {"reason", m.self_collisions.checked ? json(nullptr) : json(m.self_collisions.reason)},
                             {"links_not_checked", m.self_collisions.links_not_checked},

@@ -27,6 +27,24 @@ struct WristMetrics {
     int beyond_arm_length_frames = 0;  // targets further from the shoulder than the arm's length
 };
 
+// How the feet were planned (the balance plan, src/balance/balance_plan.hpp).
+struct SteppingMetrics {
+    std::string mode = "feet-fixed";  // "feet-fixed" or "stepping"
+    int steps = 0;                    // swings of either foot
+    int footprints = 0;               // stances of either foot (the starting ones included)
+    int footprints_adjusted = 0;      // moved or turned to meet the robot's step limits
+};
+
+// The robot's soles against the plan's contacts (the achieved foot poses with the map's soles).
+struct FeetMetrics {
+    int stances = 0;                 // contact intervals of either foot
+    double slide_max_m = 0;          // largest horizontal motion of a sole centre within one stance
+    double penetration_max_m = 0;    // deepest sole corner below the floor (z = 0), any frame
+    double stance_float_max_m = 0;   // highest sole above the floor while the plan has it in contact
+    double landing_speed_max_m_s = 0;  // sole speed over the last frame before each landing
+    int landings = 0;
+};
+
 struct RetargetMetrics {
     std::string robot, input;
     // What the run used, for the report's header (motion.json's provenance holds them too, so
@@ -59,6 +77,11 @@ struct RetargetMetrics {
     // metres outside even with the feet loaded (the finite-difference accelerations are huge), so
     // the minimum alone does not say how the take balances.
     double zmp_median_margin_m = 0;
+    // The cart-table ZMP of the planned CoM, p = c - (z_c / g) c'' (REFERENCE section 6), against
+    // the plan's ZMP reference: how well the CoM plan realises it (RMS over the frames, m).
+    double zmp_reference_tracking_rms_m = 0;
+    SteppingMetrics stepping;
+    FeetMetrics feet;
     SelfCollisionCount self_collisions;
     FeetFixedCheck feet_fixed;    // does the take suit feet-fixed retargeting, and if not why
 

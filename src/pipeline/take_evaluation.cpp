@@ -202,6 +202,63 @@ void report_acceleration_bound(const retarget::RobotSetup& s, const retarget::Fr
     m.acceleration_bound_max = bounds.back();
 }
 
+// The soles the robot achieved against the plan's contacts (metrics.json "feet"): per foot, each
+// run of contact frames is a stance; its sole centre must not move horizontally (slide), its sole
+// must lie on the floor (float above, penetration below, from the corners' heights), and the frame
+// before a landing (contact after a swing) gives the landing speed.
+void feet_metrics(const retarget::RobotSetup& s, const retarget::SolvedTake& solved, eval::RetargetMetrics& m) {
+    const std::size_t n = solved.achieved.size();
+    if (n == 0 || solved.plan.frames.size() < n) return;
+    eval::FeetMetrics& f = m.feet;
+    for (const bool left : {true, false}) {
+        const balance::SoleShape& sole = left ? s.left_sole : s.right_sole;
+        Eigen::Vector2d stance_start = Eigen::Vector2d::Zero();
+        Eigen::Vector3d last_centre = Eigen::Vector3d::Zero();
+        for (std::size_t i = 0; i < n; ++i) {
+            const robot::SE3& foot = left ? solved.achieved[i].left_foot : solved.achieved[i].right_foot;
+            const balance::PlanFrame& p = solved.plan.frames[i];
+            const bool contact = left ? p.left_contact : p.right_contact;
+            const bool was_contact = i > 0 && (left ? solved.plan.frames[i - 1].left_contact : solved.plan.frames[i - 1].right_contact);
+            const Eigen::Vector3d centre = foot.act(sole.center);
+            double lowest = std::numeric_limits<double>::infinity(), highest = -lowest;
+            for (const Eigen::Vector3d& c : sole.corners) {
+                const double z = foot.act(c).z();
+                lowest = std::min(lowest, z), highest = std::max(highest, z);
+            }
+            f.penetration_max_m = std::max(f.penetration_max_m, -lowest);
+            if (contact) {
+                if (!was_contact) {
+                    ++f.stances;
+                    stance_start = centre.head<2>();
+                    if (i > 0) {
+                        ++f.landings;
+                        f.landing_speed_max_m_s = std::max(f.landing_speed_max_m_s, (centre - last_centre).norm() * solved.rate_hz);
+                    }
+                }
+                f.slide_max_m = std::max(f.slide_max_m, (centre.head<2>() - stance_start).norm());
+                f.stance_float_max_m = std::max(f.stance_float_max_m, lowest);
+            }
+            last_centre = centre;
+        }
+    }
+}
+
+// The cart-table ZMP of the planned CoM against the plan's reference (REFERENCE section 6:
+// p = c - (z_c / g) c'', c'' by central differences; the end frames use their neighbour's).
+double zmp_reference_tracking_rms(const balance::BalancePlan& plan, double dt, double gravity) {
+    const std::size_t n = plan.frames.size();
+    if (n < 3 || plan.com_height_m <= 0) return 0.0;
+    const double k = plan.com_height_m / gravity / (dt * dt);
+    double sum = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        const std::size_t c = std::clamp<std::size_t>(i, 1, n - 2);
+        const Eigen::Vector2d acc_dt2 = plan.frames[c + 1].com - 2.0 * plan.frames[c].com + plan.frames[c - 1].com;
+        const Eigen::Vector2d zmp = plan.frames[i].com - k * acc_dt2;
+        sum += (zmp - plan.frames[i].zmp_reference).squaredNorm();
+    }
+    return std::sqrt(sum / double(n));
+}
+
 }  // namespace
 
 void evaluate_solved_take(const retarget::RobotSetup& setup, retarget::SolvedTake& solved,
@@ -218,6 +275,12 @@ void evaluate_solved_take(const retarget::RobotSetup& setup, retarget::SolvedTak
     report_acceleration_bound(setup, ik, m);
     tracking_metrics(setup, solved, m);
     dynamics_metrics(setup, solved, 1.0 / solved.rate_hz, options, m);
+    feet_metrics(setup, solved, m);
+    m.zmp_reference_tracking_rms_m = zmp_reference_tracking_rms(solved.plan, 1.0 / solved.rate_hz, setup.model.gravity.norm());
+    m.stepping.mode = solved.plan.mode;
+    m.stepping.steps = solved.plan.steps;
+    m.stepping.footprints = solved.plan.footprints;
+    m.stepping.footprints_adjusted = solved.plan.footprints_adjusted;
     m.ik_us_median = percentile(solved.ik_us, 0.5);
     m.ik_us_p99 = percentile(solved.ik_us, 0.99);
 }

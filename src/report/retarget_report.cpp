@@ -104,8 +104,21 @@ std::string retarget_report_markdown(const eval::RetargetMetrics& m) {
       << " (a reversal: a velocity that changes sign between two steps both faster than 5% of the joint's limit, "
          "or 0.05 m/s for a point; docs/retarget.md)\n";
     o << "- stance: " << m.double_support_frames << " frames double support, " << m.single_support_frames
-      << " single support (the robot's feet stay fixed; single support moves the CoM target onto the support "
-         "foot)\n";
+      << (m.stepping.mode == "stepping" ? " single support\n"
+                                        : " single support (the robot's feet stay fixed; single support moves the CoM "
+                                          "target onto the support foot)\n");
+
+    o << "\n## Feet and stepping\n\n";
+    o << "- mode: **" << m.stepping.mode << "**; " << m.stepping.steps << " steps, " << m.stepping.footprints
+      << " footprints, " << m.stepping.footprints_adjusted << " adjusted to the robot's step limits\n";
+    o << "- stance feet: " << m.feet.stances << " stances, slide at most " << num(1000.0 * m.feet.slide_max_m, "%.3f")
+      << " mm; soles at most " << num(1000.0 * m.feet.penetration_max_m, "%.3f") << " mm into the floor and "
+      << num(1000.0 * m.feet.stance_float_max_m, "%.3f") << " mm above it in stance\n";
+    if (m.feet.landings > 0)
+      o << "- landings: " << m.feet.landings << ", the fastest at " << num(100.0 * m.feet.landing_speed_max_m_s, "%.2f")
+        << " cm/s\n";
+    o << "- planned CoM: its cart-table ZMP follows the ZMP reference within " << num(1000.0 * m.zmp_reference_tracking_rms_m, "%.2f")
+      << " mm RMS\n";
 
     o << "\n## Does the take suit feet-fixed retargeting?\n\n";
     const eval::FeetFixedCheck& f = m.feet_fixed;

@@ -246,6 +246,7 @@ balance::RobotFeetStart feet_start(const RobotSetup& s, const robot::RobotData& 
     start.right_foot = data.oMf[std::size_t(s.right_foot_frame)];
     start.left_sole = s.left_sole, start.right_sole = s.right_sole;
     start.com = data.com.head<2>();
+    start.com_height_m = data.com.z();
     return start;
 }
 

@@ -73,6 +73,7 @@ balance::RobotFeetStart TakeSolver::approach() {
     start.left_foot = targets_.left_foot, start.right_foot = targets_.right_foot;
     start.left_sole = s.left_sole, start.right_sole = s.right_sole;
     start.com = robot.com;
+    start.com_height_m = solver_.data().com.z();
     return start;
 }
 
