@@ -38,6 +38,9 @@ struct PlanFrame {
     std::vector<Eigen::Vector2d> support;
     Eigen::Vector2d zmp_reference = Eigen::Vector2d::Zero();
     Eigen::Vector2d com = Eigen::Vector2d::Zero();  // CoM ground projection target
+    // Where the footprints' adjustments moved the feet from the performer's (scaled) footprints:
+    // the upper-body targets are shifted by it so the planned feet can carry them (thesis 5.3.2).
+    Eigen::Vector2d target_shift = Eigen::Vector2d::Zero();
 };
 
 struct BalancePlan {

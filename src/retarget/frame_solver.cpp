@@ -12,33 +12,36 @@ namespace mimic::retarget {
 
 namespace {
 
-bool avoids(const RobotSetup& setup, const FrameSolverOptions& options) {
-    return options.avoid_self_collision && setup.self_collision && options.collision_rows > 0 && setup.stack.levels.size() > 2;
+bool avoids(const RobotSetup& setup, const TaskStack& stack, const FrameSolverOptions& options) {
+    return options.avoid_self_collision && setup.self_collision && options.collision_rows > 0 && stack.levels.size() > 2;
 }
 
-int count_levels(const RobotSetup& setup, const FrameSolverOptions& options) {
-    return static_cast<int>(setup.stack.levels.size()) + (avoids(setup, options) ? 1 : 0);
+int count_levels(const RobotSetup& setup, const TaskStack& stack, const FrameSolverOptions& options) {
+    return static_cast<int>(stack.levels.size()) + (avoids(setup, stack, options) ? 1 : 0);
 }
 
-int count_rows(const RobotSetup& setup, const FrameSolverOptions& options) {
-    return setup.stack.total_rows(setup.model.num_joints()) + (avoids(setup, options) ? options.collision_rows : 0);
+int count_rows(const RobotSetup& setup, const TaskStack& stack, const FrameSolverOptions& options) {
+    return stack.total_rows(setup.model.num_joints()) + (avoids(setup, stack, options) ? options.collision_rows : 0);
 }
 
 }  // namespace
 
 FrameSolver::FrameSolver(const RobotSetup& setup, const FrameSolverOptions& options)
+    : FrameSolver(setup, options, setup.stack) {}
+
+FrameSolver::FrameSolver(const RobotSetup& setup, const FrameSolverOptions& options, const TaskStack& stack)
     : setup_(&setup),
       options_(options),
       data_(setup.model),
-      problem_(setup.model.nv, count_rows(setup, options), count_levels(setup, options)),
-      solver_(setup.model.nv, count_rows(setup, options), count_levels(setup, options), options.solver),
+      problem_(setup.model.nv, count_rows(setup, stack, options), count_levels(setup, stack, options)),
+      solver_(setup.model.nv, count_rows(setup, stack, options), count_levels(setup, stack, options), options.solver),
       no_speed_limit_(Eigen::VectorXd::Constant(setup.model.num_joints(), std::numeric_limits<double>::infinity())),
       step_limit_(Eigen::VectorXd::Constant(setup.model.num_joints(), options.max_step > 0 ? options.max_step : std::numeric_limits<double>::infinity())),
       joint_velocity_(Eigen::VectorXd::Zero(setup.model.num_joints())),
       q_before_(setup.model.nq),
       frame_motion_(Eigen::VectorXd::Zero(setup.model.nv)),
-      level_error_(Eigen::VectorXd::Zero(count_levels(setup, options))),
-      previous_level_error_(Eigen::VectorXd::Zero(count_levels(setup, options))) {
+      level_error_(Eigen::VectorXd::Zero(count_levels(setup, stack, options))),
+      previous_level_error_(Eigen::VectorXd::Zero(count_levels(setup, stack, options))) {
     const auto& m = setup.model;
     const auto& map = setup.map;
     for (const int wrist_frame : {setup.left_wrist_frame, setup.right_wrist_frame}) {
@@ -47,7 +50,7 @@ FrameSolver::FrameSolver(const RobotSetup& setup, const FrameSolverOptions& opti
             arm_columns_.push_back(m.bodies[std::size_t(b)].iv);
     }
     int level = 0;
-    for (const auto& tasks : setup.stack.levels) {
+    for (const auto& tasks : stack.levels) {
         int row = 0;
         for (const TaskSpec& spec : tasks) {
             std::unique_ptr<ik::Task> task;
@@ -101,7 +104,7 @@ FrameSolver::FrameSolver(const RobotSetup& setup, const FrameSolverOptions& opti
         level_rows_.push_back(row);
         ++level;
     }
-    if (avoids(setup, options_)) {
+    if (avoids(setup, stack, options_)) {
         // The collision level goes right below the feet, the CoM and the head position: every later
         // level moves down. Measured on hrp2 cmu_02_05 (docs/retarget.md): above the CoM it moved
         // the CoM 2.3 mm; right below the CoM the head position was 5.9 mm instead of 1.9; below

@@ -119,6 +119,8 @@ struct FrameSolveStats {
 class FrameSolver {
 public:
     FrameSolver(const RobotSetup& setup, const FrameSolverOptions& options = {});
+    // With another stack than the setup's (the stepping stack); it must outlive the solver.
+    FrameSolver(const RobotSetup& setup, const FrameSolverOptions& options, const TaskStack& stack);
     // q: the previous frame's solution in, this frame's out. dt: the frame period (s).
     // max_iterations > 0 overrides the options' cap. settle: iterate while any level's error still
     // decreases at all (stall ratio 1), for the approach to the first frame, where a level that

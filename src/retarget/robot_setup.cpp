@@ -259,6 +259,7 @@ RobotSetup load_robot_setup(const std::string& robot, const std::string& map_fil
                                                       stack_file.find(".json") == std::string::npos &&
                                                       !std::filesystem::exists(stack_file));
     s.stack = builtin_stack ? builtin_task_stack(stack_file.empty() ? "feet_fixed" : stack_file) : read_task_stack(stack_file);
+    s.stepping_stack = stack_file.empty() ? builtin_task_stack("stepping") : s.stack;
     const robot::RobotModel& m = s.model;
     s.head_frame = m.frame_index(s.map.head.link);
     s.chest_frame = m.frame_index(s.map.chest.link);

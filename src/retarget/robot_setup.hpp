@@ -38,7 +38,8 @@ struct ArmReach {
 struct RobotSetup {
     robot::RobotModel model;
     robot::RobotMap map;
-    TaskStack stack;
+    TaskStack stack;           // feet fixed: the given stack, else the built-in feet_fixed
+    TaskStack stepping_stack;  // stepping: the given stack, else the built-in stepping
     std::string robot;        // as given: "hrp2" or the URDF path
     std::string urdf;         // the URDF read (built-in: "samples/robots/hrp2.urdf")
     std::string map_origin;   // "built-in samples/robots/hrp2.map.json", "given FILE", "guessed ..."

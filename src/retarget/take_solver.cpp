@@ -29,7 +29,11 @@ Eigen::Vector3d head_offset(const hn::HumanTake& human, const FrameTargets& star
 }  // namespace
 
 TakeSolver::TakeSolver(const hn::HumanTake& human, const RobotSetup& setup, const TakeSolverOptions& options)
-    : human_(&human), setup_(&setup), options_(options), solver_(setup, options.ik), q_(setup.q_start) {}
+    : human_(&human),
+      setup_(&setup),
+      options_(options),
+      solver_(setup, options.ik, options.stepping ? setup.stepping_stack : setup.stack),
+      q_(setup.q_start) {}
 
 balance::RobotFeetStart TakeSolver::approach() {
     const RobotSetup& s = *setup_;
@@ -103,15 +107,24 @@ SolvedTake TakeSolver::solve(const balance::BalancePlan& plan) {
     Eigen::VectorXd q_previous = q_;  // allocated once: the frame loop allocates nothing
     for (std::size_t i = 0; i < n; ++i) {
         const balance::PlanFrame& p = plan.frames[i];
-        targets_.stance = p.stance;
-        targets_.com = p.com;
-        targets_.left_foot = p.left_foot, targets_.right_foot = p.right_foot;
-        // Frame 0's HN targets were set by the approach.
+        // Frame 0's HN targets were set by the approach. targets_ keeps the HN targets as they
+        // are (a held one stays unshifted); `frame` adds the plan's feet, CoM and shift.
         if (i > 0) update_targets(human_->hn[i], s, head_offset_, targets_, held_);
+        FrameTargets& frame = out.targets[i];
+        frame = targets_;
+        frame.stance = p.stance;
+        frame.com = p.com;
+        frame.left_foot = p.left_foot, frame.right_foot = p.right_foot;
+        if (p.target_shift != Eigen::Vector2d::Zero()) {
+            const Eigen::Vector3d shift(p.target_shift.x(), p.target_shift.y(), 0.0);
+            frame.head_position += shift;
+            frame.left_wrist.p += shift;
+            frame.right_wrist.p += shift;
+        }
 
         q_previous = q_;
         const auto t0 = Clock::now();
-        const FrameSolveStats stats = solver_.solve(targets_, dt, q_);
+        const FrameSolveStats stats = solver_.solve(frame, dt, q_);
         out.ik_us[i] = std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
         if (!q_.allFinite()) {
             // Never a NaN in the output: keep the previous posture (counted; should not happen).
@@ -126,11 +139,10 @@ SolvedTake TakeSolver::solve(const balance::BalancePlan& plan) {
         if (!stats.converged) ++counts.frames_not_converged;
 
         out.q.col(Eigen::Index(i)) = q_;
-        out.targets[i] = targets_;
         out.achieved[i] = robot_features(s, solver_.data());
         const auto& d = solver_.data();
-        const double left_d = (targets_.left_wrist.p - d.oMi[std::size_t(s.left_arm.shoulder_body)].p).norm();
-        const double right_d = (targets_.right_wrist.p - d.oMi[std::size_t(s.right_arm.shoulder_body)].p).norm();
+        const double left_d = (frame.left_wrist.p - d.oMi[std::size_t(s.left_arm.shoulder_body)].p).norm();
+        const double right_d = (frame.right_wrist.p - d.oMi[std::size_t(s.right_arm.shoulder_body)].p).norm();
         out.left_beyond_length[i] = left_d > s.left_arm.length_m;
         out.right_beyond_length[i] = right_d > s.right_arm.length_m;
         // Reachable: the solution is there already, or the arm alone gets there (the check runs
@@ -138,15 +150,15 @@ SolvedTake TakeSolver::solve(const balance::BalancePlan& plan) {
         auto reachable = [&](ArmReachCheck& check, const Eigen::Vector3d& target, const Eigen::Vector3d& reached) {
             return (target - reached).norm() <= check.tolerance_m || check.residual(d, q_, target) <= check.tolerance_m;
         };
-        out.left_reachable[i] = reachable(left_reach, targets_.left_wrist.p, out.achieved[i].left_wrist.p);
-        out.right_reachable[i] = reachable(right_reach, targets_.right_wrist.p, out.achieved[i].right_wrist.p);
+        out.left_reachable[i] = reachable(left_reach, frame.left_wrist.p, out.achieved[i].left_wrist.p);
+        out.right_reachable[i] = reachable(right_reach, frame.right_wrist.p, out.achieved[i].right_wrist.p);
         auto in_range = [&](DirectionReachCheck& check, TargetKind kind, const Eigen::Vector3d& target,
                             const Eigen::Vector3d& reached) {
             return direction_error_deg(s, kind, target, reached) * std::numbers::pi / 180.0 <= check.tolerance_rad ||
                    check.residual(d, q_, target) <= check.tolerance_rad;
         };
-        out.chest_in_range[i] = in_range(chest_reach, TargetKind::chest, targets_.chest, out.achieved[i].chest);
-        out.head_in_range[i] = in_range(head_reach, TargetKind::head, targets_.head, out.achieved[i].head);
+        out.chest_in_range[i] = in_range(chest_reach, TargetKind::chest, frame.chest, out.achieved[i].chest);
+        out.head_in_range[i] = in_range(head_reach, TargetKind::head, frame.head, out.achieved[i].head);
     }
     counts.iterations_mean = n > 0 ? iterations / double(n) : 0.0;
     counts.held = held_;

@@ -25,6 +25,8 @@ struct TakeSolverOptions {
     // where the robot's does in half-sitting, and a head task of that high a priority would
     // otherwise stretch the legs to reach it. Off: the HN head as it is (the thesis's form).
     bool align_head = true;
+    // The stack: RobotSetup::stepping_stack for a stepping plan, else RobotSetup::stack.
+    bool stepping = false;
 };
 
 class TakeSolver {

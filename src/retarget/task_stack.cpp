@@ -135,7 +135,7 @@ TaskStack read_task_stack(const std::string& path) { return parse_task_stack(rea
 TaskStack builtin_task_stack(const std::string& name) {
     std::string_view text;
     if (!embedded_sample("stacks/" + name + ".json", text))
-        throw FormatError(name, "no built-in task stack of that name (built in: feet_fixed, head_first, thesis_8_levels, character)");
+        throw FormatError(name, "no built-in task stack of that name (built in: feet_fixed, stepping, head_first, thesis_8_levels, character)");
     const std::string path = "samples/stacks/" + name + ".json";
     return parse_task_stack(parse_json_text(std::string(text), path), path);
 }
