@@ -1,0 +1,125 @@
+// Offline contact detection of both feet over a whole take, the support phase per frame, flight
+// phases bridged so that the robot always keeps a support, and the basic segments of the thesis
+// (chapter 5.1.1; REFERENCE section 6). Non-causal: the whole take is known (issue 17, item 1).
+//
+// A foot is in contact when its height above its own floor level and its horizontal speed are
+// both low, with hysteresis (it enters contact below the land_* thresholds and leaves it only
+// above the lift_* ones) and minimum durations (gaps in a contact shorter than min_gap_s are
+// closed first, then contacts shorter than min_contact_s are dropped). The thresholds, and why:
+//   - land_height_m 0.03 / lift_height_m 0.05: REFERENCE section 6 quotes 3-6 cm as used in
+//     practice (holosoma's mocap rule: within 3 cm of the foot's lowest). Our P_lf is the centroid
+//     of the heel, toe and ankle markers, which rises by 1-3 cm when the heel rolls off before the
+//     toe leaves the floor; 5 cm to leave contact keeps a rolling stance foot in contact.
+//   - land_speed_mps 0.30 / lift_speed_mps 0.60: REFERENCE quotes 0.15-0.9 m/s, holosoma 0.3 m/s.
+//     A swinging foot moves at 2-5 m/s, a stance foot at < 0.1 m/s plus marker noise (1 mm of
+//     noise at 120 Hz gives about 0.05 m/s through the differentiation below).
+//   - min_contact_s 0.10, gaps up to min_gap_s 0.067 closed: holosoma's values (REFERENCE 6).
+// The floor level of a foot is the 5th percentile of its height over the take (offline; robust to
+// a few low outliers; the foot stands at its floor level for far more than 5% of any take with
+// a stance). The speed is the centred difference over +-speed_half_window_s (about 25 ms), which
+// averages the marker noise without smearing a lift-off by more than a frame or two.
+//
+// Invalid samples (a lost foot marker) hold the last valid sample (the first valid one before
+// it); no value is ever NaN. A foot never valid is taken as standing at its (zero) position.
+//
+// Bridging a flight (neither foot in contact; a jump, a run): the foot that lifted last keeps its
+// contact through the flight until the first landing. Why this one and not "the foot that lands
+// next": keeping the last support makes the robot stay where it is and let the human's landing
+// come to it, so no footprint is moved in time before the human reached it; and the support
+// before a flight is the foot that pushed off last, so the ZMP reference stays on a foot the CoM
+// was already over. When the same foot lifts last and lands first (a hop) its two stances merge
+// (the robot stands instead of hopping; the footprint is the mean of both). When bridging leaves
+// the other foot a swing shorter than min_bridged_swing_s (both feet of a jump land together),
+// that foot's landing is delayed until the swing lasts min_bridged_swing_s, as long as its next
+// stance keeps min_contact_s: the robot steps after the jump instead of teleporting a foot.
+//
+// Phases: DSS both feet in contact, LFSS only the left, RFSS only the right, flight none.
+// Segments (thesis 5.1.1, on the bridged phases): a segment runs from one change of stance to the
+// frame before the next, and is named by the stance it starts in and the one that follows:
+// START_LFSS / START_RFSS (from the first frame, double support, to just before the first single
+// support), LFSS_TO_DSS, LFSS_TO_RFSS, RFSS_TO_DSS, RFSS_TO_LFSS, DSS_LFSS, DSS_RFSS. The thesis
+// does not name the last segment of a take (no next stance) nor a take that never changes stance;
+// ours: DSS_END, LFSS_END, RFSS_END and START_END.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "src/hn/hn_frame.hpp"
+
+namespace mimic::balance {
+
+enum class SupportPhase : std::uint8_t { double_support, left_support, right_support, flight };
+enum class BasicSegment : std::uint8_t {
+    start_lfss, start_rfss, lfss_to_dss, lfss_to_rfss, rfss_to_dss, rfss_to_lfss, dss_lfss, dss_rfss,
+    dss_end, lfss_end, rfss_end, start_end
+};
+enum class Foot : std::uint8_t { left, right };
+
+// "DSS", "LFSS", "RFSS", "flight".
+const char* support_phase_name(SupportPhase p);
+// "START_LFSS" ... "DSS_RFSS", "DSS_END", "LFSS_END", "RFSS_END", "START_END".
+const char* basic_segment_name(BasicSegment s);
+const char* foot_name(Foot f);  // "left", "right"
+
+// One foot over the take, floor frame (x forward, z up; m), one sample per frame.
+struct FootSamples {
+    std::vector<Eigen::Vector3d> position;
+    std::vector<Eigen::Vector2d> forward;  // horizontal forward (need not be unit); zero: unknown
+    std::vector<std::uint8_t> valid;       // 1 valid; empty: every sample valid
+};
+
+// The HN foot of every frame (P_lf, V_lf or P_rf, V_rf), valid where the position element is.
+FootSamples foot_samples_from_hn(const std::vector<HnFrame>& hn, Foot foot);
+
+struct StancePhaseOptions {
+    double land_height_m = 0.03;
+    double lift_height_m = 0.05;
+    double land_speed_mps = 0.30;
+    double lift_speed_mps = 0.60;
+    double min_contact_s = 0.10;
+    double min_gap_s = 0.067;
+    double floor_percentile = 0.05;
+    double speed_half_window_s = 0.025;
+    double min_bridged_swing_s = 0.25;
+};
+
+// A contact (stance) of one foot: frames [begin, end).
+struct ContactInterval {
+    std::size_t begin = 0, end = 0;
+};
+
+struct StancePhases {
+    double rate_hz = 0.0;
+    std::vector<SupportPhase> detected;   // per frame, before bridging (may be flight)
+    std::vector<SupportPhase> phase;      // per frame, bridged: never flight
+    std::vector<BasicSegment> segment;    // per frame, from `phase`
+    std::vector<ContactInterval> left_detected, right_detected;  // before bridging
+    std::vector<ContactInterval> left, right;                    // bridged, sorted, disjoint
+    std::vector<std::uint8_t> left_contact, right_contact;       // per frame, bridged
+    double left_floor_z = 0.0, right_floor_z = 0.0;              // the feet's floor levels
+    std::vector<double> left_height, right_height;               // above the floor level, per frame
+    std::vector<double> left_speed, right_speed;                 // horizontal, m/s, per frame
+    std::size_t flight_frames = 0;                               // frames bridged
+    std::vector<std::string> notes;                              // what was bridged or delayed
+};
+
+// The held (invalid samples filled) positions of a foot: what every later stage reads.
+std::vector<Eigen::Vector3d> held_positions(const FootSamples& foot, std::size_t frame_count);
+
+// Whole-take detection. Throws std::invalid_argument when the feet's frame counts differ or
+// rate_hz <= 0.
+StancePhases detect_stance_phases(const FootSamples& left, const FootSamples& right, double rate_hz,
+                                  const StancePhaseOptions& options = {});
+
+// The basic segment of every frame of a phase sequence without flight.
+std::vector<BasicSegment> basic_segments(const std::vector<SupportPhase>& phase);
+
+// DIR/stances.csv: frame,time,phase,segment (bridged phase).
+void write_stances_csv(const std::string& path, const StancePhases& phases);
+
+}  // namespace mimic::balance

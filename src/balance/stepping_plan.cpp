@@ -1,0 +1,122 @@
+#include "src/balance/stepping_plan.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include "src/balance/cart_table_exact.hpp"
+
+namespace mimic::balance {
+
+namespace {
+
+double cross(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+}
+
+void add_corners(const FootPose& f, const SoleRectangle& sole, std::array<Eigen::Vector2d, 8>& pts, std::size_t& n) {
+    const double c = std::cos(f.yaw), s = std::sin(f.yaw);
+    for (const double sx : {-0.5, 0.5})
+        for (const double sy : {-0.5, 0.5}) {
+            const double lx = sole.center.x() + sx * sole.length, ly = sole.center.y() + sy * sole.width;
+            pts[n++] = Eigen::Vector2d(f.x + c * lx - s * ly, f.y + s * lx + c * ly);
+        }
+}
+
+}  // namespace
+
+SupportPolygon support_polygon(const FootPose* left, const FootPose* right, const SoleRectangle& sole) {
+    std::array<Eigen::Vector2d, 8> pts;
+    std::size_t n = 0;
+    if (left) add_corners(*left, sole, pts, n);
+    if (right) add_corners(*right, sole, pts, n);
+    // Insertion sort by x then y (at most 8 points; std::sort here trips g++ 12's array-bounds
+    // false positive).
+    for (std::size_t i = 1; i < n; ++i)
+        for (std::size_t j = i; j > 0; --j) {
+            const Eigen::Vector2d& a = pts[j - 1];
+            const Eigen::Vector2d& b = pts[j];
+            if (!(b.x() < a.x() || (b.x() == a.x() && b.y() < a.y()))) break;
+            std::swap(pts[j - 1], pts[j]);
+        }
+    SupportPolygon out;
+    if (n < 3) return out;
+    // Andrew's monotone chain into a fixed buffer (at most 2n points before the last is dropped).
+    std::array<Eigen::Vector2d, 17> hull;
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        while (k >= 2 && cross(hull[k - 2], hull[k - 1], pts[i]) <= 0) --k;
+        hull[k++] = pts[i];
+    }
+    for (std::size_t i = n - 1, t = k + 1; i-- > 0;) {
+        while (k >= t && cross(hull[k - 2], hull[k - 1], pts[i]) <= 0) --k;
+        hull[k++] = pts[i];
+    }
+    out.count = std::uint8_t(std::min<std::size_t>(8, k - 1));
+    for (std::size_t i = 0; i < out.count; ++i) out.corner[i] = hull[i];
+    return out;
+}
+
+SteppingPlan plan_stepping(const FootSamples& left, const FootSamples& right, double rate_hz, const RobotFeet& feet,
+                           const FootstepLimits& limits, const SteppingOptions& options) {
+    SteppingPlan plan;
+    plan.rate_hz = rate_hz;
+    plan.phases = detect_stance_phases(left, right, rate_hz, options.stances);
+    const StancePhases& ph = plan.phases;
+    const std::size_t n = ph.phase.size();
+    for (const std::string& note : ph.notes) plan.notes.push_back(note);
+
+    const std::vector<Eigen::Vector3d> lp = held_positions(left, n), rp = held_positions(right, n);
+    // Each foot's offset: from its first human footprint (or its first held sample) to the robot's
+    // starting sole, so the robot's first footprints are exactly its starting feet.
+    const std::vector<Footprint> raw = human_footprints(ph, lp, left.forward, rp, right.forward,
+                                                        Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+    const auto offset = [&](Foot foot, const Eigen::Vector3d& start, const std::vector<Eigen::Vector3d>& held) {
+        for (const Footprint& f : raw)
+            if (f.foot == foot)
+                return Eigen::Vector3d(start.x() - f.human.x(), start.y() - f.human.y(), wrap_angle(start.z() - f.human.z()));
+        const Eigen::Vector3d h = held.empty() ? Eigen::Vector3d::Zero() : held.front();
+        return Eigen::Vector3d(start.x() - h.x(), start.y() - h.y(), 0.0);
+    };
+    plan.footprints = human_footprints(ph, lp, left.forward, rp, right.forward, offset(Foot::left, feet.left_start, lp),
+                                       offset(Foot::right, feet.right_start, rp));
+    plan.footprints_adjusted = make_feasible(plan.footprints, limits, feet.sole);
+    bool has[2] = {false, false};
+    for (const Footprint& f : plan.footprints) {
+        has[int(f.foot)] = true;
+        if (!f.adjusted.empty())
+            plan.notes.push_back("footprint " + std::to_string(f.index) + " (" + foot_name(f.foot) + "): " + f.adjusted);
+    }
+    plan.steps = plan.footprints.size() - std::size_t(has[0]) - std::size_t(has[1]);
+
+    const FootPose lstart{feet.left_start.x(), feet.left_start.y(), 0.0, feet.left_start.z()};
+    const FootPose rstart{feet.right_start.x(), feet.right_start.y(), 0.0, feet.right_start.z()};
+    const std::vector<FootPose> lf = foot_trajectory(plan.footprints, Foot::left, lp, ph.left_floor_z, options.swing, lstart);
+    const std::vector<FootPose> rf = foot_trajectory(plan.footprints, Foot::right, rp, ph.right_floor_z, options.swing, rstart);
+    const std::vector<Eigen::Vector2d> zref = zmp_reference(ph, plan.footprints, feet.sole, options.zmp);
+
+    const PreviewOptions& po = options.preview;
+    const Eigen::Vector2d* c0 = options.com_start ? &*options.com_start : nullptr;
+    const ComTrajectory preview = preview_com(zref, rate_hz, po, c0);
+    const ComTrajectory exact = cart_table_exact(zref, rate_hz, po.com_height_m, po.gravity);
+    const ComTrajectory& com = options.com_method == ComMethod::preview ? preview : exact;
+
+    plan.frames.resize(n);
+    double sq = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+        PlanFrame& fr = plan.frames[i];
+        fr.phase = ph.phase[i], fr.segment = ph.segment[i];
+        fr.left = lf[i], fr.right = rf[i];
+        fr.support = support_polygon(ph.left_contact[i] ? &lf[i] : nullptr, ph.right_contact[i] ? &rf[i] : nullptr, feet.sole);
+        fr.zmp_ref = zref[i];
+        fr.com = com.com[i], fr.com_velocity = com.velocity[i], fr.zmp = com.zmp[i];
+        const double e = (fr.zmp - fr.zmp_ref).norm();
+        sq += e * e;
+        plan.zmp_tracking_max_m = std::max(plan.zmp_tracking_max_m, e);
+        plan.com_other_method_max_m = std::max(plan.com_other_method_max_m, (preview.com[i] - exact.com[i]).norm());
+    }
+    plan.zmp_tracking_rms_m = n > 0 ? std::sqrt(sq / double(n)) : 0.0;
+    return plan;
+}
+
+}  // namespace mimic::balance
