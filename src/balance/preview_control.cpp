@@ -25,8 +25,35 @@ Eigen::Matrix4d solve_dare_doubling(const Eigen::Matrix4d& A, const Eigen::Vecto
         Ak = An, G = 0.5 * (Gn + Gn.transpose()), H = 0.5 * (Hn + Hn.transpose());
         if (change < 1e-13) { ++k; break; }
     }
+    // Polish by Newton's method on the DARE (Hewer 1971): with K from P, solve the Stein equation
+    // P = A_cᵀ P A_c + Q + Kᵀ R K, A_c = A − B K, exactly (16 unknowns). At R = 1e-6 the doubling's
+    // I + G H has a condition number near 1e7 and leaves P about 6e-6 off; two Newton steps bring
+    // the residual to rounding (balance_preview_control_test).
+    Eigen::Matrix4d P = 0.5 * (H + H.transpose());
+    for (int newton = 0; newton < 6; ++newton) {
+        const Eigen::RowVector4d K = (B.transpose() * P * A) / (R + B.dot(P * B));
+        const Eigen::Matrix4d Ac = A - B * K;
+        Eigen::Matrix<double, 16, 16> L = Eigen::Matrix<double, 16, 16>::Identity();
+        for (int i = 0; i < 4; ++i)
+            for (int j = 0; j < 4; ++j)
+                for (int r = 0; r < 4; ++r)
+                    for (int c = 0; c < 4; ++c) L(i * 4 + j, r * 4 + c) -= Ac(r, i) * Ac(c, j);
+        const Eigen::Matrix4d rhs = Q + K.transpose() * R * K;
+        Eigen::Matrix<double, 16, 1> v;
+        for (int i = 0; i < 4; ++i)
+            for (int j = 0; j < 4; ++j) v(i * 4 + j) = rhs(i, j);
+        const Eigen::Matrix<double, 16, 1> x = L.fullPivLu().solve(v);
+        Eigen::Matrix4d Pn;
+        for (int i = 0; i < 4; ++i)
+            for (int j = 0; j < 4; ++j) Pn(i, j) = x(i * 4 + j);
+        Pn = 0.5 * (Pn + Pn.transpose());
+        const double change = (Pn - P).norm() / std::max(1e-300, Pn.norm());
+        P = Pn;
+        ++k;
+        if (change < 1e-14) break;
+    }
     if (iterations) *iterations = k;
-    return H;
+    return P;
 }
 
 PreviewGains preview_gains(double T, const PreviewOptions& o) {

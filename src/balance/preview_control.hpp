@@ -10,7 +10,9 @@
 //   [G_i G_x] = (R + B̃ᵀPB̃)⁻¹ B̃ᵀPÃ, Ã_c = Ã − B̃ [G_i G_x], X_1 = −Ã_cᵀ P Ĩ (Ĩ = [1 0 0 0]ᵀ),
 //   G_p(1) = −G_i, G_p(j) = (R + B̃ᵀPB̃)⁻¹ B̃ᵀ X_{j−1}, X_j = Ã_cᵀ X_{j−1}.
 // P is solved once per take by the structured doubling algorithm (Chu, Fan, Lin 2005: quadratic
-// convergence, a few dozen 4x4 steps) to a relative change below 1e-13.
+// convergence, about a dozen 4x4 steps) to a relative change below 1e-13, then polished by
+// Newton (Hewer) steps, each an exact 16-unknown Stein solve, until it changes by < 1e-14: at
+// R = 1e-6 the doubling alone stops about 6e-6 off (its I + GH is ill-conditioned).
 //
 // Defaults (REFERENCE section 6, checked in hrpsys-base and jrl-walkgen): Q = 1, R = 1e-6, preview
 // 1.6 s, g = 9.80665; z_c from the robot's half-sitting posture (HRP-2 about 0.814 m).
@@ -51,7 +53,7 @@ struct PreviewGains {
 };
 
 // The stabilising solution of P = AᵀPA − AᵀPB (R + BᵀPB)⁻¹ BᵀPA + Q by the structured doubling
-// algorithm; `iterations` (optional) receives the number of steps.
+// algorithm and Newton polishing; `iterations` (optional) receives the number of steps of both.
 Eigen::Matrix4d solve_dare_doubling(const Eigen::Matrix4d& A, const Eigen::Vector4d& B, const Eigen::Matrix4d& Q,
                                     double R, int* iterations = nullptr);
 
