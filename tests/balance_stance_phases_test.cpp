@@ -69,10 +69,10 @@ TEST(StancePhases, FlickersShorterThanTheMinimumDurationsAreIgnored) {
     swings[0].foot = 1, swings[0].lift = 200, swings[0].land = 500, swings[0].to = Eigen::Vector2d(0.3, -0.095);
     test::SyntheticFeet feet = test::synthetic_feet(n, 120.0, swings);
     for (std::size_t i = 100; i < 103; ++i) feet.left.position[i].z() += 0.08;
-    // The right foot, lifted from 200 to 500, rises by 2 cm a frame to 15 cm, is held still in the
+    // The right foot, lifted from 200 to 500, rises by 3 cm a frame to 15 cm, is held still in the
     // air from 300 to 400, and comes down for 6 frames on the way.
     for (std::size_t i = 200; i < 500; ++i)
-        feet.right.position[i].z() = 0.05 + std::min({0.15, 0.02 * double(i - 199), 0.02 * double(500 - i)});
+        feet.right.position[i].z() = 0.05 + std::min({0.15, 0.03 * double(i - 199), 0.03 * double(500 - i)});
     for (std::size_t i = 300; i < 400; ++i) feet.right.position[i] = Eigen::Vector3d(0.1, -0.095, 0.20);
     for (std::size_t i = 340; i < 346; ++i) feet.right.position[i].z() = 0.05;
     const StancePhases ph = detect_stance_phases(feet.left, feet.right, 120.0);

@@ -1,6 +1,6 @@
 // Synthetic feet with known stance timings for the balance tests: each foot stands still (its
 // centroid 5 cm above the floor, as the HN foot's markers sit), and swings at a constant
-// horizontal speed with a half-sine rise, so that its lift and landing frames are known exactly.
+// horizontal speed with a brisk rise, so that its lift and landing frames are known exactly.
 #pragma once
 
 #include <cmath>
@@ -20,7 +20,7 @@ struct SyntheticSwing {
     std::size_t lift = 0, land = 0;  // frames: last contact frame is lift - 1, first new contact land
     Eigen::Vector2d to = Eigen::Vector2d::Zero();  // landing position (x, y)
     double yaw_to = 0.0;
-    double height = 0.10;         // rise of the centroid at mid-swing
+    double height = 0.15;         // rise of the centroid at mid-swing
 };
 
 struct SyntheticFeet {
@@ -51,7 +51,10 @@ inline SyntheticFeet synthetic_feet(std::size_t n, double rate, const std::vecto
                 const double tau = double(i - w.lift + 1) / double(w.land - w.lift + 1);
                 const Eigen::Vector2d p = at + (w.to - at) * tau;
                 const double a = yaw + (w.yaw_to - yaw) * tau;
-                feet[s]->position[i] = Eigen::Vector3d(p.x(), p.y(), 0.05 + w.height * std::sin(std::numbers::pi * tau));
+                // A brisk rise and fall (sin^0.3: 44% of the height one frame in at 120 Hz), as a
+                // heel leaves the floor and lands, so the lift and landing frames are sharp.
+                const double rise = std::pow(std::sin(std::numbers::pi * tau), 0.3);
+                feet[s]->position[i] = Eigen::Vector3d(p.x(), p.y(), 0.05 + w.height * rise);
                 feet[s]->forward[i] = Eigen::Vector2d(std::cos(a), std::sin(a));
             }
             at = w.to, yaw = w.yaw_to, done = w.land;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <locale>
 #include <stdexcept>
 
@@ -83,18 +84,27 @@ struct FootTrack {
     std::vector<ContactInterval> contacts;
 };
 
-FootTrack track_foot(const FootSamples& foot, std::size_t n, double rate, const StancePhaseOptions& o) {
+double floor_level(const std::vector<Eigen::Vector3d>& p, double percentile) {
+    if (p.empty()) return 0.0;
+    std::vector<double> z(p.size());
+    for (std::size_t i = 0; i < p.size(); ++i) z[i] = p[i].z();
+    const std::size_t k = std::min(z.size() - 1, std::size_t(std::floor(percentile * double(z.size() - 1))));
+    std::nth_element(z.begin(), z.begin() + long(k), z.end());
+    return z[k];
+}
+
+std::size_t speed_half_window(const StancePhaseOptions& o, double rate) {
+    return std::max<std::size_t>(1, std::size_t(std::lround(o.speed_half_window_s * rate)));
+}
+
+FootTrack track_foot(const FootSamples& foot, std::size_t n, double rate, const StancePhaseOptions& o,
+                     const Eigen::Vector2d& floor_velocity) {
     FootTrack t;
-    const std::vector<Eigen::Vector3d> p = held_positions(foot, n);
+    const std::vector<Eigen::Vector3d> p = ground_positions(foot, n, rate, floor_velocity);
     std::vector<double> z(n);
     for (std::size_t i = 0; i < n; ++i) z[i] = p[i].z();
-    if (n > 0) {
-        std::vector<double> sorted = z;
-        const std::size_t k = std::min(n - 1, std::size_t(std::floor(o.floor_percentile * double(n - 1))));
-        std::nth_element(sorted.begin(), sorted.begin() + long(k), sorted.end());
-        t.floor_z = sorted[k];
-    }
-    const std::size_t h = std::max<std::size_t>(1, std::size_t(std::lround(o.speed_half_window_s * rate)));
+    t.floor_z = floor_level(p, o.floor_percentile);
+    const std::size_t h = speed_half_window(o, rate);
     t.height.resize(n), t.speed.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
         t.height[i] = z[i] - t.floor_z;
@@ -102,10 +112,9 @@ FootTrack track_foot(const FootSamples& foot, std::size_t n, double rate, const 
         t.speed[i] = b > a ? (p[b] - p[a]).head<2>().norm() * rate / double(b - a) : 0.0;
     }
     // Hysteresis: enter contact below both land thresholds, leave above either lift threshold. The
-    // first frame is judged against the thresholds' midpoints (no history to lean on).
+    // first frame is judged by the land thresholds (a take may start in a swing).
     std::vector<std::uint8_t> contact(n, 0);
-    bool in = n > 0 && t.height[0] < 0.5 * (o.land_height_m + o.lift_height_m) &&
-              t.speed[0] < 0.5 * (o.land_speed_mps + o.lift_speed_mps);
+    bool in = n > 0 && t.height[0] < o.land_height_m && t.speed[0] < o.land_speed_mps;
     for (std::size_t i = 0; i < n; ++i) {
         if (i > 0) {
             in = in ? !(t.height[i] > o.lift_height_m || t.speed[i] > o.lift_speed_mps)
@@ -221,6 +230,40 @@ std::vector<Eigen::Vector3d> held_positions(const FootSamples& foot, std::size_t
     return out;
 }
 
+std::vector<Eigen::Vector3d> ground_positions(const FootSamples& foot, std::size_t n, double rate,
+                                              const Eigen::Vector2d& v) {
+    std::vector<Eigen::Vector3d> p = held_positions(foot, n);
+    if (v.x() != 0.0 || v.y() != 0.0)
+        for (std::size_t i = 0; i < n; ++i) p[i].head<2>() -= v * (double(i) / rate);
+    return p;
+}
+
+Eigen::Vector2d estimate_floor_velocity(const FootSamples& left, const FootSamples& right, double rate,
+                                        const StancePhaseOptions& o) {
+    // Frames of a foot flat on the floor: within 1.5 cm of its floor level (landing and push-off
+    // frames, up to land_height_m, move relative to the belt and would bias the estimate).
+    constexpr double kFlatHeight = 0.015;
+    const std::size_t n = std::min(left.position.size(), right.position.size());
+    const std::size_t h = speed_half_window(o, rate);
+    std::vector<double> vx, vy;
+    for (const FootSamples* f : {&left, &right}) {
+        const std::vector<Eigen::Vector3d> p = held_positions(*f, n);
+        const double floor_z = floor_level(p, o.floor_percentile);
+        for (std::size_t i = h; i + h < n; ++i) {
+            if (p[i].z() - floor_z >= kFlatHeight) continue;
+            const Eigen::Vector2d v = (p[i + h] - p[i - h]).head<2>() * rate / double(2 * h);
+            vx.push_back(v.x()), vy.push_back(v.y());
+        }
+    }
+    if (vx.empty()) return Eigen::Vector2d::Zero();
+    const auto median = [](std::vector<double>& a) {
+        std::nth_element(a.begin(), a.begin() + long(a.size() / 2), a.end());
+        return a[a.size() / 2];
+    };
+    const Eigen::Vector2d v(median(vx), median(vy));
+    return v.norm() >= o.treadmill_min_speed_mps ? v : Eigen::Vector2d::Zero();
+}
+
 std::vector<BasicSegment> basic_segments(const std::vector<SupportPhase>& input) {
     const std::size_t n = input.size();
     std::vector<SupportPhase> phase(input);
@@ -262,7 +305,17 @@ StancePhases detect_stance_phases(const FootSamples& left, const FootSamples& ri
     const std::size_t n = left.position.size();
     StancePhases out;
     out.rate_hz = rate_hz;
-    FootTrack lt = track_foot(left, n, rate_hz, options), rt = track_foot(right, n, rate_hz, options);
+    out.floor_velocity = options.detect_treadmill ? estimate_floor_velocity(left, right, rate_hz, options)
+                                                  : options.floor_velocity;
+    if (options.detect_treadmill && out.floor_velocity.norm() > 0.0) {
+        char buf[200];
+        std::snprintf(buf, sizeof buf,
+                      "treadmill: the stance feet move at (%.3f, %.3f) m/s; the feet are planned in the belt's frame",
+                      out.floor_velocity.x(), out.floor_velocity.y());
+        out.notes.push_back(buf);
+    }
+    FootTrack lt = track_foot(left, n, rate_hz, options, out.floor_velocity);
+    FootTrack rt = track_foot(right, n, rate_hz, options, out.floor_velocity);
     out.left_floor_z = lt.floor_z, out.right_floor_z = rt.floor_z;
     out.left_height = std::move(lt.height), out.right_height = std::move(rt.height);
     out.left_speed = std::move(lt.speed), out.right_speed = std::move(rt.speed);

@@ -3,21 +3,37 @@
 // (chapter 5.1.1; REFERENCE section 6). Non-causal: the whole take is known (issue 17, item 1).
 //
 // A foot is in contact when its height above its own floor level and its horizontal speed are
-// both low, with hysteresis (it enters contact below the land_* thresholds and leaves it only
-// above the lift_* ones) and minimum durations (gaps in a contact shorter than min_gap_s are
+// both low, with hysteresis (it enters contact below both land_* thresholds and leaves it only
+// above either lift_* one; the first frame is judged by the land_* ones) and minimum durations (gaps in a contact shorter than min_gap_s are
 // closed first, then contacts shorter than min_contact_s are dropped). The thresholds, and why:
-//   - land_height_m 0.03 / lift_height_m 0.05: REFERENCE section 6 quotes 3-6 cm as used in
-//     practice (holosoma's mocap rule: within 3 cm of the foot's lowest). Our P_lf is the centroid
-//     of the heel, toe and ankle markers, which rises by 1-3 cm when the heel rolls off before the
-//     toe leaves the floor; 5 cm to leave contact keeps a rolling stance foot in contact.
-//   - land_speed_mps 0.30 / lift_speed_mps 0.60: REFERENCE quotes 0.15-0.9 m/s, holosoma 0.3 m/s.
-//     A swinging foot moves at 2-5 m/s, a stance foot at < 0.1 m/s plus marker noise (1 mm of
-//     noise at 120 Hz gives about 0.05 m/s through the differentiation below).
+//   - enter contact below land_height_m 0.045 and land_speed_mps 0.9, the upper ends of the
+//     ranges REFERENCE section 6 quotes (3-6 cm, 0.15-0.9 m/s): our P_lf is the centroid of the
+//     heel, toe and ankle markers, not a heel or toe marker. At heel strike the heel is down but
+//     the forefoot still rotates down, so the centroid is 4-4.5 cm above its stance level and
+//     moves at about 1 m/s; one frame later it is under 0.045 m and 0.9 m/s. Hand marks on the
+//     shared OpenSim walk (docs/stepping.md): onsets 1 frame (17 ms) after heel strike with these
+//     values, 5 frames (83 ms) with holosoma's 3 cm / 0.3 m/s, which find foot-flat instead.
+//   - leave contact above lift_height_m 0.065 or lift_speed_mps 1.3: the centroid rises with the
+//     heel long before the toe leaves (heel-off to toe-off takes about 80 ms); the human still
+//     stands on the toes, and a flat-soled robot has to keep the whole sole down until then.
+//     These put the end within 2 frames (33 ms) of toe-off on the OpenSim walk, where 5 cm and
+//     0.6 m/s ended every stance 4-5 frames early. A stance foot neither rises 6.5 cm nor moves at
+//     1.3 m/s; the cost is that a shuffling step lower and slower than that is not seen.
 //   - min_contact_s 0.10, gaps up to min_gap_s 0.067 closed: holosoma's values (REFERENCE 6).
 // The floor level of a foot is the 5th percentile of its height over the take (offline; robust to
 // a few low outliers; the foot stands at its floor level for far more than 5% of any take with
 // a stance). The speed is the centred difference over +-speed_half_window_s (about 25 ms), which
 // averages the marker noise without smearing a lift-off by more than a frame or two.
+//
+// Treadmills: on a treadmill take (the shared OpenSim walk is one: the pelvis stays put while a
+// stance foot moves back at the belt's 1.1 m/s) no foot is ever still in the capture frame. The
+// floor's horizontal velocity is estimated as the median velocity of both feet over the frames
+// where they are flat on the floor (within 1.5 cm of their floor level); above treadmill_min_speed_mps
+// (0.2 m/s: a stance foot overground moves at < 0.1 m/s) the take is taken as a treadmill take,
+// and every foot position is moved into the belt's frame, p − v t, where a stance foot is still
+// and the walker travels as overground. The speed thresholds and all later stages (footprints,
+// swing paths) then work in that frame (ground_positions); StancePhases::floor_velocity says what
+// was removed, so that the rest of the body can be moved the same way.
 //
 // Invalid samples (a lost foot marker) hold the last valid sample (the first valid one before
 // it); no value is ever NaN. A foot never valid is taken as standing at its (zero) position.
@@ -77,15 +93,18 @@ struct FootSamples {
 FootSamples foot_samples_from_hn(const std::vector<HnFrame>& hn, Foot foot);
 
 struct StancePhaseOptions {
-    double land_height_m = 0.03;
-    double lift_height_m = 0.05;
-    double land_speed_mps = 0.30;
-    double lift_speed_mps = 0.60;
+    double land_height_m = 0.045;
+    double lift_height_m = 0.065;
+    double land_speed_mps = 0.9;
+    double lift_speed_mps = 1.3;
     double min_contact_s = 0.10;
     double min_gap_s = 0.067;
     double floor_percentile = 0.05;
     double speed_half_window_s = 0.025;
     double min_bridged_swing_s = 0.25;
+    bool detect_treadmill = true;          // estimate the floor velocity; false: floor_velocity
+    double treadmill_min_speed_mps = 0.2;
+    Eigen::Vector2d floor_velocity = Eigen::Vector2d::Zero();  // m/s, used when !detect_treadmill
 };
 
 // A contact (stance) of one foot: frames [begin, end).
@@ -104,12 +123,23 @@ struct StancePhases {
     double left_floor_z = 0.0, right_floor_z = 0.0;              // the feet's floor levels
     std::vector<double> left_height, right_height;               // above the floor level, per frame
     std::vector<double> left_speed, right_speed;                 // horizontal, m/s, per frame
+    Eigen::Vector2d floor_velocity = Eigen::Vector2d::Zero();   // removed from the feet (treadmill)
     std::size_t flight_frames = 0;                               // frames bridged
     std::vector<std::string> notes;                              // what was bridged or delayed
 };
 
-// The held (invalid samples filled) positions of a foot: what every later stage reads.
+// The held (invalid samples filled) positions of a foot.
 std::vector<Eigen::Vector3d> held_positions(const FootSamples& foot, std::size_t frame_count);
+
+// The held positions in the floor's frame, p(t) − v t (t = frame / rate; v = floor_velocity,
+// zero overground): what the footprints and swing paths read.
+std::vector<Eigen::Vector3d> ground_positions(const FootSamples& foot, std::size_t frame_count, double rate_hz,
+                                              const Eigen::Vector2d& floor_velocity);
+
+// The floor's horizontal velocity from the feet (see the treadmill note above): zero when below
+// treadmill_min_speed_mps.
+Eigen::Vector2d estimate_floor_velocity(const FootSamples& left, const FootSamples& right, double rate_hz,
+                                        const StancePhaseOptions& options = {});
 
 // Whole-take detection. Throws std::invalid_argument when the feet's frame counts differ or
 // rate_hz <= 0.

@@ -66,7 +66,9 @@ SteppingPlan plan_stepping(const FootSamples& left, const FootSamples& right, do
     const std::size_t n = ph.phase.size();
     for (const std::string& note : ph.notes) plan.notes.push_back(note);
 
-    const std::vector<Eigen::Vector3d> lp = held_positions(left, n), rp = held_positions(right, n);
+    // Positions in the floor's frame (the belt's on a treadmill; stance_phases.hpp).
+    const std::vector<Eigen::Vector3d> lp = ground_positions(left, n, rate_hz, ph.floor_velocity);
+    const std::vector<Eigen::Vector3d> rp = ground_positions(right, n, rate_hz, ph.floor_velocity);
     // Each foot's offset: from its first human footprint (or its first held sample) to the robot's
     // starting sole, so the robot's first footprints are exactly its starting feet.
     const std::vector<Footprint> raw = human_footprints(ph, lp, left.forward, rp, right.forward,

@@ -7,6 +7,9 @@
 // stands exactly where it starts and every later footprint keeps the human's displacement from
 // there (the HN is already scaled to the robot's height).
 //
+// On a treadmill take (StancePhases::floor_velocity non-zero) everything is planned in the belt's
+// frame: the HN upper body must be moved by the same − v t to stay with the feet.
+//
 // The CoM: ComMethod::preview (Kajita's preview servo, preview_control.hpp) by default, the exact
 // boundary-value solution (cart_table_exact.hpp) on request. Why the preview ships, with the
 // figures measured in balance_preview_control_test and balance_stepping_plan_test (see
