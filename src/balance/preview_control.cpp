@@ -117,14 +117,20 @@ ComTrajectory preview_com(const std::vector<Eigen::Vector2d>& ref, double rate_h
         const Eigen::Vector2d p = f + 1 < n ? Eigen::Vector2d((1 - w) * ref[f] + w * ref[f + 1]) : ref[n - 1];
         rx[m] = p.x(), ry[m] = p.y();
     }
-    const Eigen::Vector2d c0 = initial_com ? *initial_com : ref[0];
+    // Relative to the first reference: the servo with its integral is not translation invariant
+    // (G_x(0) + Σ G_p ≠ 0 for a finite preview), so a CoM at rest on a constant reference far from
+    // the origin would otherwise start with a jerk.
+    const Eigen::Vector2d origin = ref[0];
+    for (std::size_t m = 0; m < M + N; ++m) rx[m] -= origin.x(), ry[m] -= origin.y();
+    const Eigen::Vector2d c0 = (initial_com ? *initial_com : ref[0]) - origin;
     Eigen::Vector3d x(c0.x(), 0, 0), y(c0.y(), 0, 0);
     double sx = 0.0, sy = 0.0;  // Σ e
     for (std::size_t m = 0; m < M; ++m) {
         if (m % sub == 0) {
             const std::size_t f = m / sub;
-            out.com[f] = {x(0), y(0)}, out.velocity[f] = {x(1), y(1)}, out.acceleration[f] = {x(2), y(2)};
-            out.zmp[f] = {g.C * x, g.C * y};
+            out.com[f] = Eigen::Vector2d(x(0), y(0)) + origin;
+            out.velocity[f] = {x(1), y(1)}, out.acceleration[f] = {x(2), y(2)};
+            out.zmp[f] = Eigen::Vector2d(g.C * x, g.C * y) + origin;
         }
         sx += g.C * x - rx[m], sy += g.C * y - ry[m];
         double px = 0.0, py = 0.0;

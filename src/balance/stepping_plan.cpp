@@ -95,7 +95,20 @@ SteppingPlan plan_stepping(const FootSamples& left, const FootSamples& right, do
     const FootPose rstart{feet.right_start.x(), feet.right_start.y(), 0.0, feet.right_start.z()};
     const std::vector<FootPose> lf = foot_trajectory(plan.footprints, Foot::left, lp, ph.left_floor_z, options.swing, lstart);
     const std::vector<FootPose> rf = foot_trajectory(plan.footprints, Foot::right, rp, ph.right_floor_z, options.swing, rstart);
-    const std::vector<Eigen::Vector2d> zref = zmp_reference(ph, plan.footprints, feet.sole, options.zmp);
+    // The ZMP reference over the lead-in and the take: the lead-in is standing in the take's first
+    // phase on the first footprints, which then start L frames earlier.
+    const std::size_t L = n > 0 && options.lead_in_s > 0 ? std::size_t(std::lround(options.lead_in_s * rate_hz)) : 0;
+    StancePhases ext;
+    ext.rate_hz = rate_hz;
+    ext.phase.reserve(L + n);
+    ext.phase.assign(L, n > 0 ? ph.phase[0] : SupportPhase::double_support);
+    ext.phase.insert(ext.phase.end(), ph.phase.begin(), ph.phase.end());
+    std::vector<Footprint> ext_prints = plan.footprints;
+    for (Footprint& f : ext_prints) {
+        f.end_frame += L;
+        f.begin_frame = f.begin_frame == 0 ? 0 : f.begin_frame + L;
+    }
+    const std::vector<Eigen::Vector2d> zref = zmp_reference(ext, ext_prints, feet.sole, options.zmp);
 
     const PreviewOptions& po = options.preview;
     const Eigen::Vector2d* c0 = options.com_start ? &*options.com_start : nullptr;
@@ -104,18 +117,21 @@ SteppingPlan plan_stepping(const FootSamples& left, const FootSamples& right, do
     const ComTrajectory& com = options.com_method == ComMethod::preview ? preview : exact;
 
     plan.frames.resize(n);
+    plan.lead_in.resize(L);
     double sq = 0.0;
-    for (std::size_t i = 0; i < n; ++i) {
-        PlanFrame& fr = plan.frames[i];
+    for (std::size_t k = 0; k < L + n; ++k) {
+        const std::size_t i = k < L ? 0 : k - L;
+        PlanFrame& fr = k < L ? plan.lead_in[k] : plan.frames[i];
         fr.phase = ph.phase[i], fr.segment = ph.segment[i];
         fr.left = lf[i], fr.right = rf[i];
         fr.support = support_polygon(ph.left_contact[i] ? &lf[i] : nullptr, ph.right_contact[i] ? &rf[i] : nullptr, feet.sole);
-        fr.zmp_ref = zref[i];
-        fr.com = com.com[i], fr.com_velocity = com.velocity[i], fr.zmp = com.zmp[i];
+        fr.zmp_ref = zref[k];
+        fr.com = com.com[k], fr.com_velocity = com.velocity[k], fr.zmp = com.zmp[k];
+        plan.com_other_method_max_m = std::max(plan.com_other_method_max_m, (preview.com[k] - exact.com[k]).norm());
+        if (k < L) continue;
         const double e = (fr.zmp - fr.zmp_ref).norm();
         sq += e * e;
         plan.zmp_tracking_max_m = std::max(plan.zmp_tracking_max_m, e);
-        plan.com_other_method_max_m = std::max(plan.com_other_method_max_m, (preview.com[i] - exact.com[i]).norm());
     }
     plan.zmp_tracking_rms_m = n > 0 ? std::sqrt(sq / double(n)) : 0.0;
     return plan;

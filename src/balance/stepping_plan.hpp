@@ -54,6 +54,13 @@ struct SteppingOptions {
     PreviewOptions preview;       // preview.com_height_m = z_c
     ComMethod com_method = ComMethod::preview;
     std::optional<Eigen::Vector2d> com_start;  // the robot's CoM (x, y) at the start; none: the reference's
+    // A standing lead-in before the first frame, over which the CoM starts from rest: a take may
+    // start mid-walk (the shared OpenSim walk lifts a foot 0.15 s in), and no CoM at rest can
+    // reach a foot that soon. The preview's horizon (1.6 s) by default, so that the first change
+    // of the reference is out of sight when the CoM starts. The CoM at frame 0 may then be
+    // moving; the lead-in frames (feet at their first poses) are in SteppingPlan::lead_in, for a
+    // pipeline that plays them first. 0: none (the CoM starts at rest at frame 0).
+    double lead_in_s = 1.6;
 };
 
 // The convex hull of the soles in contact, counter-clockwise, at most 8 corners.
@@ -78,10 +85,11 @@ struct SteppingPlan {
     StancePhases phases;
     std::vector<Footprint> footprints;
     std::vector<PlanFrame> frames;
+    std::vector<PlanFrame> lead_in;       // SteppingOptions::lead_in_s of standing before frames[0]
     std::vector<std::string> notes;       // bridging, adjustments ("footprint 3 (left): ...")
     std::size_t steps = 0;                // footprints after each foot's first
     std::size_t footprints_adjusted = 0;
-    double zmp_tracking_rms_m = 0.0;      // cart-table ZMP against the reference
+    double zmp_tracking_rms_m = 0.0;      // cart-table ZMP against the reference, over `frames`
     double zmp_tracking_max_m = 0.0;
     double com_other_method_max_m = 0.0;  // largest |CoM - CoM of the other ComMethod|
 };
