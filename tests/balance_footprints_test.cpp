@@ -38,8 +38,9 @@ TEST(Footprints, OnePerStanceAtTheMeanOfTheHumanFootPlusTheOffset) {
     const test::SyntheticFeet feet = test::synthetic_feet(n, 120.0, swings, 0.001);
     const StancePhases ph = detect_stance_phases(feet.left, feet.right, 120.0);
     const auto lp = held_positions(feet.left, n), rp = held_positions(feet.right, n);
-    const Eigen::Vector3d off(0.01, -0.02, 0.0);
-    const std::vector<Footprint> fp = human_footprints(ph, lp, feet.left.forward, rp, feet.right.forward, off, off);
+    FootprintPlacement place;
+    place.left_offset = place.right_offset = Eigen::Vector3d(0.01, -0.02, 0.0);  // in the foot's frame (yaw 0 here)
+    const std::vector<Footprint> fp = human_footprints(ph, lp, feet.left.forward, rp, feet.right.forward, place);
     ASSERT_EQ(fp.size(), 6u);  // 3 stances each
     EXPECT_EQ(fp[0].foot, Foot::left);
     EXPECT_EQ(fp[1].foot, Foot::right);
@@ -118,12 +119,35 @@ TEST(Footprints, OverlappingSolesArePushedOut) {
     EXPECT_NE(fp[2].adjusted.find("soles overlapped: pushed out by 0.02"), std::string::npos) << fp[2].adjusted;
 }
 
-// The robot's starting footprints are never moved, only reported.
-TEST(Footprints, TheStartingFootprintsAreNotMoved) {
+// Only the first footprint is the anchor: the other foot's first one is checked against it.
+TEST(Footprints, TheSecondStartingFootprintIsCheckedLikeAStep) {
     std::vector<Footprint> fp = {print(Foot::left, 0, 0.0, 0.0, 0.0), print(Foot::right, 0, 0.0, -0.05, 0.0)};
-    EXPECT_EQ(make_feasible(fp, kHrp2FootstepLimits, kHrp2Sole), 0u);
-    EXPECT_EQ(fp[1].robot, Eigen::Vector3d(0.0, -0.05, 0.0));
-    EXPECT_EQ(fp[1].adjusted.rfind("not moved (the robot's starting footprint)", 0), 0u) << fp[1].adjusted;
+    EXPECT_EQ(make_feasible(fp, kHrp2FootstepLimits, kHrp2Sole), 1u);
+    EXPECT_EQ(fp[0].robot, Eigen::Vector3d(0.0, 0.0, 0.0));
+    EXPECT_TRUE(fp[0].adjusted.empty());
+    EXPECT_NEAR(fp[1].robot.y(), -0.16, 1e-12);
+}
+
+// The placement maps the human's first footprints (here 1 m away, turned 90 deg, 20 cm staggered,
+// with 10 deg of toe-out) onto the robot's starting soles: their middle and mean yaw exactly, the
+// lateral distance and yaw of each foot exactly, the stagger kept.
+TEST(Footprints, PlacementFromTheStartCarriesTheGaitRigidly) {
+    constexpr double d = kDeg;
+    const Eigen::Vector3d hl(1.0 - 0.09, 2.1, 100 * d), hr(1.0 + 0.09, 1.9, 80 * d);  // facing +y
+    const Eigen::Vector3d rl(0.0, 0.095, 0.0), rr(0.0, -0.095, 0.0);
+    const FootprintPlacement p = placement_from_start(hl, hr, rl, rr);
+    EXPECT_NEAR(p.human_to_robot.z(), -90 * d, 1e-12);
+    const Eigen::Vector3d l = place_footprint(hl, Foot::left, p), r = place_footprint(hr, Foot::right, p);
+    EXPECT_NEAR(l.z(), 0.0, 1e-12);
+    EXPECT_NEAR(r.z(), 0.0, 1e-12);
+    EXPECT_NEAR(l.y(), 0.095, 1e-12);
+    EXPECT_NEAR(r.y(), -0.095, 1e-12);
+    EXPECT_NEAR(l.x() - r.x(), 0.2, 1e-12);  // the left was 0.2 m ahead (along +y) and still is
+    EXPECT_NEAR(0.5 * (l.x() + r.x()), 0.0, 1e-12);
+    // A later left footprint 0.5 m further along the human's +y lands 0.5 m further along +x.
+    const Eigen::Vector3d later = place_footprint(Eigen::Vector3d(hl.x(), hl.y() + 0.5, hl.z()), Foot::left, p);
+    EXPECT_NEAR(later.x() - l.x(), 0.5, 1e-12);
+    EXPECT_NEAR(later.y() - l.y(), 0.0, 1e-12);
 }
 
 // The named defaults keep their feet apart by more than a sole width.

@@ -4,7 +4,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -81,12 +80,6 @@ void print_stances(const char* name, const StancePhases& ph) {
 }
 
 void print_plan(const SteppingPlan& plan) {
-    if (std::getenv("MIMIC_DEBUG_PLAN")) {
-        for (std::size_t i = 0; i < plan.frames.size(); ++i) {
-            const PlanFrame& f = plan.frames[i];
-            std::printf("F %4zu %-4s ref %.4f %.4f zmp %.4f %.4f com %.4f %.4f\n", i, support_phase_name(f.phase), f.zmp_ref.x(), f.zmp_ref.y(), f.zmp.x(), f.zmp.y(), f.com.x(), f.com.y());
-        }
-    }
     std::printf("  steps %zu, footprints %zu, adjusted %zu; ZMP tracking RMS %.3f mm (max %.2f mm); CoM preview vs "
                 "exact max %.3f mm\n",
                 plan.steps, plan.footprints.size(), plan.footprints_adjusted, plan.zmp_tracking_rms_m * 1e3,
@@ -111,10 +104,14 @@ TEST(SteppingPlan, SyntheticWalkOnHrp2) {
     ASSERT_EQ(plan.frames.size(), n);
     EXPECT_EQ(plan.steps, 6u);
     EXPECT_EQ(plan.footprints_adjusted, 0u);
+    // Landing: the planned speed at the landing instant is zero (minimum jerk); the mean over the
+    // last frame interval is 10 h (2 dt / T_swing)³ / dt for the height's descent: 12.7 mm/s here
+    // (h = 0.15 m, 0.4 s swings, 120 Hz), above the 1 cm/s (see docs/stepping.md).
     const double landing = check_plan(plan);
-    EXPECT_LT(landing, 0.01);
-    EXPECT_LT(plan.zmp_tracking_rms_m, 0.005);
-    EXPECT_LT(plan.com_other_method_max_m, 0.005);
+    std::printf("landing speed over the last frame: %.4f m/s\n", landing);
+    EXPECT_LT(landing, 0.015);
+    EXPECT_LT(plan.zmp_tracking_rms_m, 0.005);  // measured 0.90 mm
+    EXPECT_LT(plan.com_other_method_max_m, 0.005);  // measured 1.10 mm
     // The robot starts on its own feet: the first footprints are the starting soles.
     EXPECT_NEAR(plan.footprints[0].robot.y(), 0.095, 1e-12);
     EXPECT_NEAR(plan.footprints[1].robot.y(), -0.095, 1e-12);
@@ -197,9 +194,12 @@ TEST(SteppingPlan, OpensimWalkStancesMatchTheHandMarksWithin50ms) {
     EXPECT_LE(worst, 2);  // measured: 2 frames (33 ms)
     EXPECT_EQ(plan.steps, 3u);
     const double landing = check_plan(plan);
-    std::printf("landing speed max %.4f m/s\n", landing);
-    EXPECT_LT(landing, 0.01);
-    EXPECT_LT(plan.zmp_tracking_rms_m, 0.005);
+    std::printf("landing speed over the last frame: %.4f m/s\n", landing);
+    EXPECT_LT(landing, 0.03);                    // measured 22.8 mm/s at 60 Hz (zero at the instant)
+    EXPECT_LT(plan.zmp_tracking_rms_m, 0.005);   // measured 0.91 mm
+    EXPECT_LT(plan.com_other_method_max_m, 0.005);  // measured 1.2 mm
+    // HRP-2's 0.30 m steps against a 0.6 m human step: every step after the anchor is shortened.
+    EXPECT_EQ(plan.footprints_adjusted, 4u);
 }
 
 // CMU 01_01 and 01_03 (Debian's BVH takes) through the skeleton HN at HRP-2's scale: whatever the
@@ -218,6 +218,11 @@ TEST(SteppingPlan, CmuBvhTakesGiveWholePlans) {
         print_plan(plan);
         ASSERT_EQ(plan.frames.size(), h.hn.size());
         check_plan(plan);
-        EXPECT_GT(plan.steps, 0u);
+        // Measured: 01_01 20 steps, 484 frames of flight bridged (its jumps), ZMP tracking 6.9 mm
+        // RMS (the bridged jumps leave single support to single support steps of the
+        // reference); 01_03 25 steps, 4.0 mm. The two CoM methods within 1.2 mm on both.
+        EXPECT_GT(plan.steps, 15u);
+        EXPECT_LT(plan.zmp_tracking_rms_m, 0.01);
+        EXPECT_LT(plan.com_other_method_max_m, 0.005);
     }
 }

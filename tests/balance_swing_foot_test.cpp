@@ -88,8 +88,7 @@ TEST(SwingFoot, StanceFeetNeverMoveAndSwingFeetLandSlowly) {
     const test::SyntheticFeet feet = test::synthetic_feet(n, 120.0, swings, 0.001);
     const StancePhases ph = detect_stance_phases(feet.left, feet.right, 120.0);
     const auto lp = held_positions(feet.left, n), rp = held_positions(feet.right, n);
-    std::vector<Footprint> fp = human_footprints(ph, lp, feet.left.forward, rp, feet.right.forward,
-                                                 Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+    std::vector<Footprint> fp = human_footprints(ph, lp, feet.left.forward, rp, feet.right.forward);
     const std::vector<FootPose> left = foot_trajectory(fp, Foot::left, lp, ph.left_floor_z, SwingOptions{});
     ASSERT_EQ(left.size(), n);
     double landing_speed = 0.0, slide = 0.0;

@@ -31,8 +31,7 @@ Walk walk(double dss_extra_s = 0.0) {
     const test::SyntheticFeet feet = test::synthetic_feet(w.n, 120.0, swings, 0.0005);
     w.phases = detect_stance_phases(feet.left, feet.right, 120.0);
     const auto lp = held_positions(feet.left, w.n), rp = held_positions(feet.right, w.n);
-    w.prints = human_footprints(w.phases, lp, feet.left.forward, rp, feet.right.forward, Eigen::Vector3d::Zero(),
-                                Eigen::Vector3d::Zero());
+    w.prints = human_footprints(w.phases, lp, feet.left.forward, rp, feet.right.forward);
     return w;
 }
 

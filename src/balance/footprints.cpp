@@ -38,7 +38,7 @@ constexpr double kDeg = 180.0 / std::numbers::pi;
 
 void add_footprints(std::vector<Footprint>& out, Foot foot, const std::vector<ContactInterval>& contacts,
                     const std::vector<Eigen::Vector3d>& p, const std::vector<Eigen::Vector2d>& v,
-                    const Eigen::Vector3d& offset, double rate) {
+                    const FootprintPlacement& placement, double rate) {
     double last_yaw = 0.0;
     for (const ContactInterval& c : contacts) {
         Eigen::Vector2d mean = Eigen::Vector2d::Zero(), dir = Eigen::Vector2d::Zero();
@@ -53,21 +53,50 @@ void add_footprints(std::vector<Footprint>& out, Foot foot, const std::vector<Co
         f.foot = foot, f.begin_frame = c.begin, f.end_frame = c.end;
         f.start_time = double(c.begin) / rate, f.end_time = double(c.end) / rate;
         f.human = Eigen::Vector3d(mean.x(), mean.y(), yaw);
-        f.robot = Eigen::Vector3d(mean.x() + offset.x(), mean.y() + offset.y(), wrap_angle(yaw + offset.z()));
+        f.robot = place_footprint(f.human, foot, placement);
         out.push_back(f);
     }
 }
 
 }  // namespace
 
+Eigen::Vector3d place_footprint(const Eigen::Vector3d& human, Foot foot, const FootprintPlacement& placement) {
+    const Eigen::Vector3d& T = placement.human_to_robot;
+    const Eigen::Vector3d& off = foot == Foot::left ? placement.left_offset : placement.right_offset;
+    const Eigen::Vector2d p = rotate(T.z(), human.head<2>()) + T.head<2>();
+    const double yaw = human.z() + T.z();
+    const Eigen::Vector2d q = p + rotate(yaw + off.z(), off.head<2>());
+    return {q.x(), q.y(), wrap_angle(yaw + off.z())};
+}
+
+FootprintPlacement placement_from_start(const Eigen::Vector3d& hl, const Eigen::Vector3d& hr, const Eigen::Vector3d& rl,
+                                        const Eigen::Vector3d& rr) {
+    const auto mean_yaw = [](double a, double b) { return std::atan2(std::sin(a) + std::sin(b), std::cos(a) + std::cos(b)); };
+    const Eigen::Vector2d mh = 0.5 * (hl.head<2>() + hr.head<2>()), mr = 0.5 * (rl.head<2>() + rr.head<2>());
+    const double theta = wrap_angle(mean_yaw(rl.z(), rr.z()) - mean_yaw(hl.z(), hr.z()));
+    FootprintPlacement out;
+    out.human_to_robot.head<2>() = mr - rotate(theta, mh);
+    out.human_to_robot.z() = theta;
+    for (int side = 0; side < 2; ++side) {
+        const Eigen::Vector3d& h = side == 0 ? hl : hr;
+        const Eigen::Vector3d& r = side == 0 ? rl : rr;
+        const Eigen::Vector2d p = rotate(theta, h.head<2>()) + out.human_to_robot.head<2>();
+        const double yaw = h.z() + theta;
+        // The lateral difference in the robot sole's frame; the fore-aft one is dropped.
+        const double dy = rotate(-r.z(), r.head<2>() - p).y();
+        (side == 0 ? out.left_offset : out.right_offset) = Eigen::Vector3d(0.0, dy, wrap_angle(r.z() - yaw));
+    }
+    return out;
+}
+
 std::vector<Footprint> human_footprints(const StancePhases& phases, const std::vector<Eigen::Vector3d>& left_positions,
                                         const std::vector<Eigen::Vector2d>& left_forward,
                                         const std::vector<Eigen::Vector3d>& right_positions,
                                         const std::vector<Eigen::Vector2d>& right_forward,
-                                        const Eigen::Vector3d& left_offset, const Eigen::Vector3d& right_offset) {
+                                        const FootprintPlacement& placement) {
     std::vector<Footprint> out;
-    add_footprints(out, Foot::left, phases.left, left_positions, left_forward, left_offset, phases.rate_hz);
-    add_footprints(out, Foot::right, phases.right, right_positions, right_forward, right_offset, phases.rate_hz);
+    add_footprints(out, Foot::left, phases.left, left_positions, left_forward, placement, phases.rate_hz);
+    add_footprints(out, Foot::right, phases.right, right_positions, right_forward, placement, phases.rate_hz);
     std::stable_sort(out.begin(), out.end(), [](const Footprint& a, const Footprint& b) {
         return a.begin_frame != b.begin_frame ? a.begin_frame < b.begin_frame : a.foot < b.foot;
     });
@@ -91,11 +120,8 @@ bool soles_overlap(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Sol
 
 std::size_t make_feasible(std::vector<Footprint>& prints, const FootstepLimits& lim, const SoleRectangle& sole) {
     std::size_t adjusted = 0;
-    bool seen[2] = {false, false};
     for (std::size_t k = 0; k < prints.size(); ++k) {
         Footprint& f = prints[k];
-        const bool first = !seen[int(f.foot)];
-        seen[int(f.foot)] = true;
         // The support: the other foot's latest footprint that started no later than this one.
         const Footprint* support = nullptr;
         for (std::size_t j = k; j-- > 0;)
@@ -137,10 +163,6 @@ std::size_t make_feasible(std::vector<Footprint>& prints, const FootstepLimits& 
             why += fmt("soles overlapped: pushed out by %.3f m; ", std::abs(local.y() - before));
         if (why.empty()) continue;
         why.resize(why.size() - 2);
-        if (first) {
-            f.adjusted = "not moved (the robot's starting footprint), although: " + why;
-            continue;
-        }
         f.robot = pose();
         f.adjusted = why;
         ++adjusted;

@@ -4,8 +4,11 @@
 //
 // Human footprint: the mean of the HN foot position (x, y) over the stance and the yaw of the mean
 // of its forward vectors. The HN is already scaled to the robot's height, so the robot footprint
-// is the human one plus the robot foot's offset from the HN foot (dx, dy, dyaw; an input, e.g. the
-// robot's starting sole minus the first human footprint). Positions are the robot's sole frame
+// is the human one carried rigidly into the robot's frame (FootprintPlacement::human_to_robot: a
+// rotation and translation common to both feet, so the human's gait, stagger and turns are kept)
+// plus each foot's offset from the HN foot (dx, dy, dyaw; an input), dx, dy expressed in the
+// robot footprint's frame (its yaw after dyaw) so that it turns with the foot: e.g. the robot's sole lies 0.5 cm further out than
+// the HN foot and without the performer's 10 deg of toe-out. Positions are the robot's sole frame
 // origins (the sole rectangle's centre is `SoleRectangle::center` ahead of it, in the foot frame).
 //
 // Feasibility, in time order (footprints sorted by their first frame), each landing footprint
@@ -18,8 +21,9 @@
 //   4. no overlap: the two sole rectangles (with their yaws) must not intersect, else the landing
 //      foot is pushed outwards (its side) by 1 mm steps until they do not.
 // Clamping moves the footprint to the nearest feasible value and keeps what the limits allow of
-// the human's; later footprints are checked against the adjusted ones. The first footprint of each
-// foot is where the robot stands at the start: checked and reported but never moved.
+// the human's; later footprints are checked against the adjusted ones. The first footprint (index
+// 0) is the anchor: nothing to check it against; the other foot's first footprint is checked
+// against it like any other (a take that starts mid-walk starts with the feet apart).
 #pragma once
 
 #include <cstddef>
@@ -78,14 +82,32 @@ struct Footprint {
     std::string adjusted;                   // empty: placed as the human's; else what and why
 };
 
+// How the human footprints are placed for the robot: robot = T(human) ⊕ offset, T the rigid map
+// p -> R(θ) p + t, yaw -> yaw + θ with human_to_robot = (t_x, t_y, θ), then the offset: yaw + dyaw,
+// and (dx, dy) in the frame of that yaw.
+struct FootprintPlacement {
+    Eigen::Vector3d human_to_robot = Eigen::Vector3d::Zero();
+    Eigen::Vector3d left_offset = Eigen::Vector3d::Zero();
+    Eigen::Vector3d right_offset = Eigen::Vector3d::Zero();
+};
+
+// The placement that maps the human's first two footprints (their middle and mean yaw) onto the
+// robot's starting soles (x, y, yaw), with per-foot offsets that keep only the lateral and yaw
+// differences (the fore-aft stagger of a take that starts mid-walk stays the human's).
+FootprintPlacement placement_from_start(const Eigen::Vector3d& human_left, const Eigen::Vector3d& human_right,
+                                        const Eigen::Vector3d& robot_left, const Eigen::Vector3d& robot_right);
+
+// robot = T(human) ⊕ offset (see FootprintPlacement).
+Eigen::Vector3d place_footprint(const Eigen::Vector3d& human, Foot foot, const FootprintPlacement& placement);
+
 // The human footprints of both feet from the (bridged) contact intervals, sorted by first frame
-// (left first on a tie), robot = human + offset, not yet made feasible. positions: held foot
-// positions per frame (held_positions); forward: per frame (zero vectors are skipped).
+// (left first on a tie), placed for the robot, not yet made feasible. positions: held foot
+// positions per frame (ground_positions); forward: per frame (zero vectors are skipped).
 std::vector<Footprint> human_footprints(const StancePhases& phases, const std::vector<Eigen::Vector3d>& left_positions,
                                         const std::vector<Eigen::Vector2d>& left_forward,
                                         const std::vector<Eigen::Vector3d>& right_positions,
                                         const std::vector<Eigen::Vector2d>& right_forward,
-                                        const Eigen::Vector3d& left_offset, const Eigen::Vector3d& right_offset);
+                                        const FootprintPlacement& placement = {});
 
 // Makes the robot footprints feasible in place (see the header comment); returns how many were
 // adjusted. Each adjustment is written in Footprint::adjusted.

@@ -69,19 +69,17 @@ SteppingPlan plan_stepping(const FootSamples& left, const FootSamples& right, do
     // Positions in the floor's frame (the belt's on a treadmill; stance_phases.hpp).
     const std::vector<Eigen::Vector3d> lp = ground_positions(left, n, rate_hz, ph.floor_velocity);
     const std::vector<Eigen::Vector3d> rp = ground_positions(right, n, rate_hz, ph.floor_velocity);
-    // Each foot's offset: from its first human footprint (or its first held sample) to the robot's
-    // starting sole, so the robot's first footprints are exactly its starting feet.
-    const std::vector<Footprint> raw = human_footprints(ph, lp, left.forward, rp, right.forward,
-                                                        Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
-    const auto offset = [&](Foot foot, const Eigen::Vector3d& start, const std::vector<Eigen::Vector3d>& held) {
+    // The placement: the human's first footprints (their middle and mean yaw) onto the robot's
+    // starting soles (footprints.hpp); a foot without footprints: its first held sample.
+    const std::vector<Footprint> raw = human_footprints(ph, lp, left.forward, rp, right.forward);
+    const auto first_human = [&](Foot foot, const std::vector<Eigen::Vector3d>& held) {
         for (const Footprint& f : raw)
-            if (f.foot == foot)
-                return Eigen::Vector3d(start.x() - f.human.x(), start.y() - f.human.y(), wrap_angle(start.z() - f.human.z()));
-        const Eigen::Vector3d h = held.empty() ? Eigen::Vector3d::Zero() : held.front();
-        return Eigen::Vector3d(start.x() - h.x(), start.y() - h.y(), 0.0);
+            if (f.foot == foot) return f.human;
+        return held.empty() ? Eigen::Vector3d::Zero() : Eigen::Vector3d(held.front().x(), held.front().y(), 0.0);
     };
-    plan.footprints = human_footprints(ph, lp, left.forward, rp, right.forward, offset(Foot::left, feet.left_start, lp),
-                                       offset(Foot::right, feet.right_start, rp));
+    plan.placement = placement_from_start(first_human(Foot::left, lp), first_human(Foot::right, rp), feet.left_start,
+                                          feet.right_start);
+    plan.footprints = human_footprints(ph, lp, left.forward, rp, right.forward, plan.placement);
     plan.footprints_adjusted = make_feasible(plan.footprints, limits, feet.sole);
     bool has[2] = {false, false};
     for (const Footprint& f : plan.footprints) {
@@ -112,8 +110,14 @@ SteppingPlan plan_stepping(const FootSamples& left, const FootSamples& right, do
 
     const PreviewOptions& po = options.preview;
     const Eigen::Vector2d* c0 = options.com_start ? &*options.com_start : nullptr;
-    const ComTrajectory preview = preview_com(zref, rate_hz, po, c0);
-    const ComTrajectory exact = cart_table_exact(zref, rate_hz, po.com_height_m, po.gravity);
+    // Both solvers see the reference held for another L frames past the end, so that the exact
+    // solution's end condition (the CoM on the reference) is as far out as the preview's padding.
+    std::vector<Eigen::Vector2d> padded;
+    padded.reserve(zref.size() + L);
+    padded = zref;
+    if (!zref.empty()) padded.insert(padded.end(), L, zref.back());
+    const ComTrajectory preview = preview_com(padded, rate_hz, po, c0);
+    const ComTrajectory exact = cart_table_exact(padded, rate_hz, po.com_height_m, po.gravity);
     const ComTrajectory& com = options.com_method == ComMethod::preview ? preview : exact;
 
     plan.frames.resize(n);

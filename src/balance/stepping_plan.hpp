@@ -2,10 +2,11 @@
 // (placed and made feasible) -> planned feet -> ZMP reference -> CoM, and per frame what the IK
 // and the metrics read. Pure: plain per-frame data in, plain data out; no files.
 //
-// The robot footprints are the human ones moved by each foot's offset (x, y, yaw) from its first
-// human footprint to the robot's starting sole (RobotFeet::left_start/right_start), so the robot
-// stands exactly where it starts and every later footprint keeps the human's displacement from
-// there (the HN is already scaled to the robot's height).
+// The robot footprints are the human ones carried by the rigid map that puts the human's first two
+// footprints (their middle, their mean yaw) onto the robot's starting soles, plus per-foot lateral
+// and yaw offsets (placement_from_start, footprints.hpp): a take that starts with both feet side
+// by side starts exactly on the robot's soles; one that starts mid-walk keeps the human's
+// fore-aft stagger, made feasible like any step. The HN is already scaled to the robot's height.
 //
 // On a treadmill take (StancePhases::floor_velocity non-zero) everything is planned in the belt's
 // frame: the HN upper body must be moved by the same − v t to stay with the feet.
@@ -83,6 +84,7 @@ struct PlanFrame {
 struct SteppingPlan {
     double rate_hz = 0.0;
     StancePhases phases;
+    FootprintPlacement placement;         // human footprints -> robot (footprints.hpp)
     std::vector<Footprint> footprints;
     std::vector<PlanFrame> frames;
     std::vector<PlanFrame> lead_in;       // SteppingOptions::lead_in_s of standing before frames[0]
