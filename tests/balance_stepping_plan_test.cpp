@@ -202,6 +202,43 @@ TEST(SteppingPlan, OpensimWalkStancesMatchTheHandMarksWithin50ms) {
     EXPECT_EQ(plan.footprints_adjusted, 4u);
 }
 
+// Hand marks on CMU 01_01's first three jumps (120 Hz, skeleton HN at HRP-2's scale; the BVH
+// has joints, not markers): landing = the toe joint back within 5 mm of its standing height,
+// takeoff = the toe joint 2 cm above it (docs/stepping.md). The detected stances (before bridging:
+// the human's) within 6 frames (50 ms) of them; measured within 3 frames (25 ms).
+TEST(SteppingPlan, Cmu0101JumpsMatchTheHandMarksWithin50ms) {
+    MIMIC_REQUIRE_FILE(bvh, test::debian_bvh("01_01.bvh"));
+    SkeletonHnOptions options;
+    options.calibration.target_height_m = kHrp2Height;
+    const HumanTake h = skeleton_human_take(read_skeleton(bvh), options);
+    ASSERT_EQ(h.markers.rate_hz(), 120.0);
+    const FootSamples l = foot_samples_from_hn(h.hn, Foot::left), r = foot_samples_from_hn(h.hn, Foot::right);
+    const StancePhases ph = detect_stance_phases(l, r, 120.0);
+    // [landing, takeoff); the fourth stance's end is not marked.
+    const ContactInterval left_marks[] = {{0, 224}, {275, 424}, {469, 592}, {642, 0}};
+    const ContactInterval right_marks[] = {{0, 223}, {275, 423}, {470, 591}, {642, 0}};
+    ASSERT_GE(ph.left_detected.size(), 4u);
+    ASSERT_GE(ph.right_detected.size(), 4u);
+    long worst = 0;
+    for (int side = 0; side < 2; ++side) {
+        for (std::size_t k = 0; k < 4; ++k) {
+            const ContactInterval got = side == 0 ? ph.left_detected[k] : ph.right_detected[k];
+            const ContactInterval m = side == 0 ? left_marks[k] : right_marks[k];
+            const long db = long(got.begin) - long(m.begin);
+            EXPECT_LE(std::abs(db), 6) << (side ? "right" : "left") << " landing " << k;
+            worst = std::max(worst, std::abs(db));
+            if (m.end == 0) continue;
+            const long de = long(got.end) - long(m.end);
+            EXPECT_LE(std::abs(de), 6) << (side ? "right" : "left") << " takeoff " << k;
+            worst = std::max(worst, std::abs(de));
+        }
+    }
+    std::printf("01_01: worst difference to the hand marks %ld frames (%.0f ms)\n", worst, double(worst) / 120.0 * 1e3);
+    EXPECT_LE(worst, 3);
+    // Each of these jumps is a flight of both feet, bridged.
+    EXPECT_GT(ph.flight_frames, 100u);
+}
+
 // CMU 01_01 and 01_03 (Debian's BVH takes) through the skeleton HN at HRP-2's scale: whatever the
 // performer does (01_01 jumps and turns), the plan is whole, finite and always on a support.
 TEST(SteppingPlan, CmuBvhTakesGiveWholePlans) {
