@@ -10,10 +10,11 @@
 // construction. The ends: the CoM on the reference, as a robot at rest over its ZMP starts and
 // ends; velocity and acceleration by centred differences (one-sided at the ends).
 //
-// Which one the pipeline ships: see docs/stepping.md and stepping_plan.hpp (ComMethod). Measured
-// on a step reference and on the shared walk (balance_preview_control_test): the two CoMs differ
-// by about a millimetre, the preview's ZMP lags its reference by a few mm RMS around each
-// change, the exact one by nothing.
+// Which one the pipeline ships: the preview (ComMethod::preview; stepping_plan.hpp says why),
+// with this one computed beside it as its check. Measured (balance_preview_control_test,
+// balance_stepping_plan_test): the two CoMs differ by 1.1-1.2 mm at most on a walk-like reference
+// and on the synthetic, OpenSim and CMU plans; the preview's cart-table ZMP is 0.9-3 mm RMS off a
+// continuous reference (up to 0.12 m for a few frames at a step of it), this one's 1e-13 m.
 #pragma once
 
 #include <vector>
