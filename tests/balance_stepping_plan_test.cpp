@@ -202,6 +202,42 @@ TEST(SteppingPlan, OpensimWalkStancesMatchTheHandMarksWithin50ms) {
     EXPECT_EQ(plan.footprints_adjusted, 4u);
 }
 
+// The same walk at G1's scale (1.32 m; thresholds are absolute, so the HN feet are 14% lower and
+// slower than at HRP-2's): the same stances within a frame, and G1's limits.
+TEST(SteppingPlan, OpensimWalkOnG1) {
+    MIMIC_REQUIRE_FILE(path, test::data_file("mocap/opensim_subject01_walk1.trc"));
+    HumanOptions options;
+    options.calibration.target_height_m = 1.32;  // g1.map.json
+    const HumanTake h = build_human_take(read_marker_file(path), options);
+    const FootSamples l = foot_samples_from_hn(h.hn, Foot::left), r = foot_samples_from_hn(h.hn, Foot::right);
+    RobotFeet feet;
+    feet.left_start = Eigen::Vector3d(0.0, 0.12, 0.0);  // an estimate of G1's stance (hips at y +-0.064)
+    feet.right_start = Eigen::Vector3d(0.0, -0.12, 0.0);
+    feet.sole = kG1Sole;
+    SteppingOptions o;
+    o.swing.max_height_m = 0.10;     // g1.map.json step_limits.max_height
+    o.preview.com_height_m = 0.60;   // an estimate: pelvis 0.787 m above the sole at q = 0, knees bent
+    const SteppingPlan plan = plan_stepping(l, r, h.markers.rate_hz(), feet, kG1FootstepLimits, o);
+    print_stances("opensim_subject01_walk1 (g1 scale)", plan.phases);
+    print_plan(plan);
+    const ContactInterval left_marks[] = {{0, 49}, {74, 123}};
+    const ContactInterval right_marks[] = {{0, 11}, {36, 86}, {110, 151}};
+    ASSERT_EQ(plan.phases.left.size(), 2u);
+    ASSERT_EQ(plan.phases.right.size(), 3u);
+    long worst = 0;
+    for (int side = 0; side < 2; ++side) {
+        const auto& got = side == 0 ? plan.phases.left : plan.phases.right;
+        for (std::size_t k = 0; k < got.size(); ++k) {
+            const ContactInterval m = side == 0 ? left_marks[k] : right_marks[k];
+            worst = std::max({worst, std::abs(long(got[k].begin) - long(m.begin)), std::abs(long(got[k].end) - long(m.end))});
+        }
+    }
+    std::printf("g1 scale: worst difference to the hand marks %ld frames\n", worst);
+    EXPECT_LE(worst, 3);
+    check_plan(plan);
+    EXPECT_LT(plan.zmp_tracking_rms_m, 0.005);
+}
+
 // Hand marks on CMU 01_01's first three jumps (120 Hz, skeleton HN at HRP-2's scale; the BVH
 // has joints, not markers): landing = the toe joint back within 5 mm of its standing height,
 // takeoff = the toe joint 2 cm above it (docs/stepping.md). The detected stances (before bridging:
