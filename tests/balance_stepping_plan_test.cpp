@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "balance_synthetic_walk.hpp"
+#include "malloc_counter.hpp"
 #include "formats/capture_file.hpp"
 #include "formats/skeleton_reader.hpp"
 #include "src/balance/stepping_plan.hpp"
@@ -139,6 +140,30 @@ TEST(SteppingPlan, LongStepsAreShortenedForHrp2) {
     EXPECT_TRUE(said);
     check_plan(plan);
     EXPECT_LT(plan.zmp_tracking_rms_m, 0.005);
+}
+
+// The per-frame pieces of the plan's frame loop do not allocate: the support polygon (a fixed
+// 8-corner hull) and a swing written into a caller's buffer.
+TEST(SteppingPlan, ThePerFramePiecesDoNotAllocate) {
+#if !defined(MIMIC_COUNT_MALLOC)
+    GTEST_SKIP() << "malloc is not counted under AddressSanitizer";
+#else
+    const FootPose a{0.0, 0.1, 0.0, 0.2}, b{0.3, -0.1, 0.0, -0.1};
+    Footprint lift, land;
+    lift.end_frame = 11, land.begin_frame = 60;
+    lift.robot = Eigen::Vector3d(0, 0.1, 0), land.robot = Eigen::Vector3d(0.3, 0.1, 0.2);
+    std::vector<Eigen::Vector2d> path(51, Eigen::Vector2d(0.1, 0.1));  // frames 10 .. 60
+    std::vector<double> height(51, 0.05);
+    std::vector<FootPose> out(49);  // frames 11 .. 59
+    int corners = 0;
+    const long before = g_allocations.load();
+    for (int i = 0; i < 1000; ++i) {
+        corners += support_polygon(&a, &b, kHrp2Sole).count + support_polygon(&a, nullptr, kHrp2Sole).count;
+        plan_swing(lift, land, path.data(), height.data(), SwingOptions{}, out.data());
+    }
+    EXPECT_EQ(g_allocations.load() - before, 0);
+    EXPECT_EQ(corners, 1000 * (6 + 4));  // two turned soles: a hexagon
+#endif
 }
 
 // Planning speed (issue 17: planning + IK >= 2,000 frames/s on one core, so the plan alone must be
