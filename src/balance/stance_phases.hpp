@@ -4,8 +4,9 @@
 //
 // A foot is in contact when its height above its own floor level and its horizontal speed are
 // both low, with hysteresis (it enters contact below both land_* thresholds and leaves it only
-// above either lift_* one; the first frame is judged by the land_* ones) and minimum durations (gaps in a contact shorter than min_gap_s are
-// closed first, then contacts shorter than min_contact_s are dropped). The thresholds, and why:
+// above either lift_* one; the first frame is judged by the land_* ones) and minimum durations
+// (gaps in a contact shorter than min_gap_s are closed first, then contacts shorter than
+// min_contact_s are dropped). The thresholds, and why:
 //   - enter contact below land_height_m 0.045 and land_speed_mps 0.9, the upper ends of the
 //     ranges REFERENCE section 6 quotes (3-6 cm, 0.15-0.9 m/s): our P_lf is the centroid of the
 //     heel, toe and ankle markers, not a heel or toe marker. At heel strike the heel is down but
@@ -26,12 +27,12 @@
 // averages the marker noise without smearing a lift-off by more than a frame or two.
 //
 // Treadmills: on a treadmill take (the shared OpenSim walk is one: the pelvis stays put while a
-// stance foot moves back at the belt's 1.1 m/s) no foot is ever still in the capture frame. The
-// floor's horizontal velocity is estimated as the median velocity of both feet over the frames
-// where they are flat on the floor (within 1.5 cm of their floor level); above treadmill_min_speed_mps
-// (0.2 m/s: a stance foot overground moves at < 0.1 m/s) the take is taken as a treadmill take,
-// and every foot position is moved into the belt's frame, p − v t, where a stance foot is still
-// and the walker travels as overground. The speed thresholds and all later stages (footprints,
+// stance foot moves back with the belt at 1.16 m/s) no foot is ever still in the capture frame.
+// The floor's horizontal velocity is estimated as the median velocity of both feet over the
+// frames where they are flat on the floor (within 1.5 cm of their floor level); above
+// treadmill_min_speed_mps (0.2 m/s: a stance foot overground moves at < 0.1 m/s) the take is taken
+// as a treadmill take and every foot position is moved into the belt's frame, p − v t, where a
+// stance foot is still and the walker travels as overground. The speed thresholds and all later stages (footprints,
 // swing paths) then work in that frame (ground_positions); StancePhases::floor_velocity says what
 // was removed, so that the rest of the body can be moved the same way.
 //
@@ -45,9 +46,10 @@
 // before a flight is the foot that pushed off last, so the ZMP reference stays on a foot the CoM
 // was already over. When the same foot lifts last and lands first (a hop) its two stances merge
 // (the robot stands instead of hopping; the footprint is the mean of both). When bridging leaves
-// the other foot a swing shorter than min_bridged_swing_s (both feet of a jump land together),
-// that foot's landing is delayed until the swing lasts min_bridged_swing_s, as long as its next
-// stance keeps min_contact_s: the robot steps after the jump instead of teleporting a foot.
+// the kept foot a swing shorter than min_bridged_swing_s (both feet of a jump land together),
+// its landing is delayed until the swing lasts min_bridged_swing_s, as long as its next stance
+// keeps min_contact_s and the other foot is down: the robot steps after the jump instead of
+// teleporting a foot.
 //
 // Phases: DSS both feet in contact, LFSS only the left, RFSS only the right, flight none.
 // Segments (thesis 5.1.1, on the bridged phases): a segment runs from one change of stance to the
