@@ -188,9 +188,9 @@ TEST(SteppingPlan, PlansFarFasterThanTheIk) {
 // first frame and the right foot still down at the last.
 TEST(SteppingPlan, OpensimWalkStancesMatchTheHandMarksWithin50ms) {
     MIMIC_REQUIRE_FILE(path, test::data_file("mocap/opensim_subject01_walk1.trc"));
-    HumanOptions options;
+    hn::HumanOptions options;
     options.calibration.target_height_m = kHrp2Height;
-    const HumanTake h = build_human_take(read_marker_file(path), options);
+    const hn::HumanTake h = hn::build_human_take(read_marker_file(path), options);
     const double rate = h.markers.rate_hz();
     ASSERT_EQ(rate, 60.0);
     const FootSamples l = foot_samples_from_hn(h.hn, Foot::left), r = foot_samples_from_hn(h.hn, Foot::right);
@@ -231,9 +231,9 @@ TEST(SteppingPlan, OpensimWalkStancesMatchTheHandMarksWithin50ms) {
 // slower than at HRP-2's): the same stances within a frame, and G1's limits.
 TEST(SteppingPlan, OpensimWalkOnG1) {
     MIMIC_REQUIRE_FILE(path, test::data_file("mocap/opensim_subject01_walk1.trc"));
-    HumanOptions options;
+    hn::HumanOptions options;
     options.calibration.target_height_m = 1.32;  // g1.map.json
-    const HumanTake h = build_human_take(read_marker_file(path), options);
+    const hn::HumanTake h = hn::build_human_take(read_marker_file(path), options);
     const FootSamples l = foot_samples_from_hn(h.hn, Foot::left), r = foot_samples_from_hn(h.hn, Foot::right);
     RobotFeet feet;
     feet.left_start = Eigen::Vector3d(0.0, 0.12, 0.0);  // an estimate of G1's stance (hips at y +-0.064)
@@ -269,9 +269,9 @@ TEST(SteppingPlan, OpensimWalkOnG1) {
 // the human's) within 6 frames (50 ms) of them; measured within 3 frames (25 ms).
 TEST(SteppingPlan, Cmu0101JumpsMatchTheHandMarksWithin50ms) {
     MIMIC_REQUIRE_FILE(bvh, test::debian_bvh("01_01.bvh"));
-    SkeletonHnOptions options;
+    hn::SkeletonHnOptions options;
     options.calibration.target_height_m = kHrp2Height;
-    const HumanTake h = skeleton_human_take(read_skeleton(bvh), options);
+    const hn::HumanTake h = skeleton_human_take(read_skeleton(bvh), options);
     ASSERT_EQ(h.markers.rate_hz(), 120.0);
     const FootSamples l = foot_samples_from_hn(h.hn, Foot::left), r = foot_samples_from_hn(h.hn, Foot::right);
     const StancePhases ph = detect_stance_phases(l, r, 120.0);
@@ -306,9 +306,9 @@ TEST(SteppingPlan, CmuBvhTakesGiveWholePlans) {
     for (const char* name : {"01_01.bvh", "01_03.bvh"}) {
         const std::string bvh = test::debian_bvh(name);
         if (bvh.empty() || !std::ifstream(bvh).good()) GTEST_SKIP() << "test data missing: " << name << " (install assimp-testmodels)";
-        SkeletonHnOptions options;
+        hn::SkeletonHnOptions options;
         options.calibration.target_height_m = kHrp2Height;
-        const HumanTake h = skeleton_human_take(read_skeleton(bvh), options);
+        const hn::HumanTake h = skeleton_human_take(read_skeleton(bvh), options);
         const double rate = h.markers.rate_hz();
         const FootSamples l = foot_samples_from_hn(h.hn, Foot::left), r = foot_samples_from_hn(h.hn, Foot::right);
         const SteppingPlan plan = plan_stepping(l, r, rate, hrp2_feet(), kHrp2FootstepLimits, hrp2_options());

@@ -40,12 +40,12 @@ const char* basic_segment_name(BasicSegment s) {
 
 const char* foot_name(Foot f) { return f == Foot::left ? "left" : "right"; }
 
-FootSamples foot_samples_from_hn(const std::vector<HnFrame>& hn, Foot foot) {
-    const HnElement p = foot == Foot::left ? HnElement::left_foot : HnElement::right_foot;
-    const HnElement v = foot == Foot::left ? HnElement::left_foot_forward : HnElement::right_foot_forward;
+FootSamples foot_samples_from_hn(const std::vector<hn::HnFrame>& hn, Foot foot) {
+    const hn::HnElement p = foot == Foot::left ? hn::HnElement::left_foot : hn::HnElement::right_foot;
+    const hn::HnElement v = foot == Foot::left ? hn::HnElement::left_foot_forward : hn::HnElement::right_foot_forward;
     FootSamples out;
     out.position.reserve(hn.size()), out.forward.reserve(hn.size()), out.valid.reserve(hn.size());
-    for (const HnFrame& f : hn) {
+    for (const hn::HnFrame& f : hn) {
         out.position.push_back(f[p]);
         out.forward.push_back(f.is_valid(v) ? Eigen::Vector2d(f[v].head<2>()) : Eigen::Vector2d::Zero());
         out.valid.push_back(f.is_valid(p) && f[p].allFinite() ? 1 : 0);

@@ -92,7 +92,7 @@ struct FootSamples {
 };
 
 // The HN foot of every frame (P_lf, V_lf or P_rf, V_rf), valid where the position element is.
-FootSamples foot_samples_from_hn(const std::vector<HnFrame>& hn, Foot foot);
+FootSamples foot_samples_from_hn(const std::vector<hn::HnFrame>& hn, Foot foot);
 
 struct StancePhaseOptions {
     double land_height_m = 0.045;
