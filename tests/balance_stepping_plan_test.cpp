@@ -43,7 +43,7 @@ SteppingOptions hrp2_options() {
 // reference inside the support polygon in single support. Returns the largest landing speed.
 double check_plan(const SteppingPlan& plan) {
     const std::size_t n = plan.frames.size();
-    for (const PlanFrame& f : plan.frames) {
+    for (const SteppingFrame& f : plan.frames) {
         EXPECT_NE(f.phase, SupportPhase::flight);
         const double sum = f.left.x + f.left.y + f.left.z + f.left.yaw + f.right.x + f.right.y + f.right.z +
                            f.right.yaw + f.com.sum() + f.com_velocity.sum() + f.zmp_ref.sum() + f.zmp.sum();
@@ -117,7 +117,7 @@ TEST(SteppingPlan, SyntheticWalkOnHrp2) {
     EXPECT_NEAR(plan.footprints[0].robot.y(), 0.095, 1e-12);
     EXPECT_NEAR(plan.footprints[1].robot.y(), -0.095, 1e-12);
     // Single support: 4 corners (one sole); the ZMP reference is its centre.
-    const PlanFrame& mid = plan.frames[swings[0].lift + 20];
+    const SteppingFrame& mid = plan.frames[swings[0].lift + 20];
     EXPECT_EQ(mid.phase, SupportPhase::right_support);
     EXPECT_EQ(mid.support.count, 4);
     // The end: standing at rest, the CoM over the middle of the feet (x 1.25 m + the sole centre).

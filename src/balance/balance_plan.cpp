@@ -1,5 +1,9 @@
 #include "src/balance/balance_plan.hpp"
 
+#include <cmath>
+
+#include <Eigen/Geometry>
+
 #include "src/balance/support_polygon.hpp"
 
 namespace mimic::balance {
@@ -47,6 +51,108 @@ BalancePlan plan_feet_fixed(const std::vector<hn::HnFrame>& hn, double dt, const
         f.left_contact = f.right_contact = true;
         f.support = support;
     }
+    return plan;
+}
+
+}  // namespace mimic::balance
+
+namespace mimic::balance {
+
+namespace {
+
+double yaw_of(const Eigen::Matrix3d& r) { return std::atan2(r(1, 0), r(0, 0)); }
+
+Eigen::Matrix3d rotation_z(double yaw) { return Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix(); }
+
+// The foot link's pose for a planned sole pose: the sole at (x, y, z) turned by yaw, keeping the
+// tilt the sole has at the start (flat on a robot standing on a level floor).
+robot::SE3 foot_link_pose(const FootPose& sole, const Eigen::Matrix3d& tilt, const SoleShape& shape) {
+    const robot::SE3 sole_world{rotation_z(sole.yaw) * tilt, Eigen::Vector3d(sole.x, sole.y, sole.z)};
+    return sole_world * shape.frame.inverse();
+}
+
+// Per frame, one foot's carry (robot footprint - human footprint, x y): held in a stance, blended
+// by minimum jerk between consecutive footprints of the foot, the first before it and the last after.
+std::vector<Eigen::Vector2d> foot_carry(const std::vector<Footprint>& footprints, Foot foot, std::size_t n) {
+    std::vector<const Footprint*> own;
+    for (const Footprint& f : footprints)
+        if (f.foot == foot) own.push_back(&f);
+    std::vector<Eigen::Vector2d> carry(n, Eigen::Vector2d::Zero());
+    if (own.empty()) return carry;
+    auto of = [](const Footprint* f) { return Eigen::Vector2d(f->robot.head<2>() - f->human.head<2>()); };
+    for (std::size_t i = 0; i < n; ++i) {
+        std::size_t k = 0;
+        while (k + 1 < own.size() && own[k + 1]->begin_frame <= i) ++k;
+        if (i < own[0]->begin_frame || k + 1 >= own.size() || i < own[k]->end_frame) {
+            carry[i] = of(own[k]);
+            continue;
+        }
+        // In the swing from own[k] (ends at end_frame) to own[k + 1] (begins at begin_frame).
+        const double span = double(own[k + 1]->begin_frame) - double(own[k]->end_frame) + 1.0;
+        const double tau = (double(i) - double(own[k]->end_frame) + 1.0) / span;
+        carry[i] = of(own[k]) + minimum_jerk(tau) * (of(own[k + 1]) - of(own[k]));
+    }
+    return carry;
+}
+
+PlanFrame to_plan_frame(const SteppingFrame& f, const Eigen::Matrix3d& left_tilt, const Eigen::Matrix3d& right_tilt,
+                        const RobotFeetStart& start) {
+    PlanFrame out;
+    out.left_contact = f.phase == SupportPhase::double_support || f.phase == SupportPhase::left_support;
+    out.right_contact = f.phase == SupportPhase::double_support || f.phase == SupportPhase::right_support;
+    out.stance = out.left_contact && out.right_contact ? Stance::double_support
+                 : out.left_contact                    ? Stance::left_support
+                                                       : Stance::right_support;
+    out.left_foot = foot_link_pose(f.left, left_tilt, start.left_sole);
+    out.right_foot = foot_link_pose(f.right, right_tilt, start.right_sole);
+    out.support.assign(f.support.corner.begin(), f.support.corner.begin() + f.support.count);
+    out.zmp_reference = f.zmp_ref;
+    out.com = f.com;
+    return out;
+}
+
+}  // namespace
+
+BalancePlan plan_stepping_take(const std::vector<hn::HnFrame>& hn, double rate_hz, const RobotFeetStart& start,
+                               const FootstepLimits& limits, SteppingOptions options, SteppingPlan* detail) {
+    const robot::SE3 left_sole = start.left_foot * start.left_sole.frame;
+    const robot::SE3 right_sole = start.right_foot * start.right_sole.frame;
+    const double left_yaw = yaw_of(left_sole.R), right_yaw = yaw_of(right_sole.R);
+    const Eigen::Matrix3d left_tilt = rotation_z(-left_yaw) * left_sole.R;
+    const Eigen::Matrix3d right_tilt = rotation_z(-right_yaw) * right_sole.R;
+    RobotFeet feet;
+    feet.left_start = {left_sole.p.x(), left_sole.p.y(), left_yaw};
+    feet.right_start = {right_sole.p.x(), right_sole.p.y(), right_yaw};
+    feet.sole = {start.left_sole.length, start.left_sole.width, start.left_sole.rectangle_center};
+    options.preview.com_height_m = start.com_height_m;
+    options.com_start = start.com;
+    SteppingPlan stepping = plan_stepping(foot_samples_from_hn(hn, Foot::left), foot_samples_from_hn(hn, Foot::right),
+                                          rate_hz, feet, limits, options);
+
+    BalancePlan plan;
+    plan.mode = "stepping";
+    plan.com_height_m = start.com_height_m;
+    plan.steps = int(stepping.steps);
+    plan.footprints = int(stepping.footprints.size());
+    plan.footprints_adjusted = int(stepping.footprints_adjusted);
+    plan.notes = stepping.notes;
+    const std::size_t n = stepping.frames.size();
+    const std::vector<Eigen::Vector2d> left_carry = foot_carry(stepping.footprints, Foot::left, n);
+    const std::vector<Eigen::Vector2d> right_carry = foot_carry(stepping.footprints, Foot::right, n);
+    const Eigen::Vector2d carry0 = n > 0 ? Eigen::Vector2d(0.5 * (left_carry[0] + right_carry[0])) : Eigen::Vector2d::Zero();
+    plan.frames.reserve(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        PlanFrame f = to_plan_frame(stepping.frames[i], left_tilt, right_tilt, start);
+        f.target_shift = 0.5 * (left_carry[i] + right_carry[i]) - carry0 -
+                         stepping.phases.floor_velocity * (double(i) / rate_hz);
+        plan.frames.push_back(std::move(f));
+    }
+    for (const SteppingFrame& f : stepping.lead_in) plan.lead_in.push_back(to_plan_frame(f, left_tilt, right_tilt, start));
+    if (stepping.phases.floor_velocity != Eigen::Vector2d::Zero())
+        plan.notes.push_back("treadmill take: the floor moves at (" + std::to_string(stepping.phases.floor_velocity.x()) + ", " +
+                             std::to_string(stepping.phases.floor_velocity.y()) +
+                             ") m/s; the feet are planned on the belt and the upper body carried with them");
+    if (detail) *detail = std::move(stepping);
     return plan;
 }
 

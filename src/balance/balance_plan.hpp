@@ -18,16 +18,21 @@
 #include <Eigen/Core>
 
 #include "src/balance/com_anticipation.hpp"
+#include "src/balance/stepping_plan.hpp"
 #include "src/balance/stance_detection.hpp"
 #include "src/hn/hn_frame.hpp"
 #include "src/robot/spatial.hpp"
 
 namespace mimic::balance {
 
-// A foot's sole in its link's frame: the rectangle's corners (on the sole plane) and its centre.
+// A foot's sole in its link's frame: the rectangle's corners (on the sole plane) and its centre;
+// the sole frame (x forward, z the sole's normal) in the link's frame and the rectangle in it.
 struct SoleShape {
     std::array<Eigen::Vector3d, 4> corners{};
     Eigen::Vector3d center = Eigen::Vector3d::Zero();
+    robot::SE3 frame;
+    double length = 0.0, width = 0.0;
+    Eigen::Vector2d rectangle_center = Eigen::Vector2d::Zero();  // in the sole frame
 };
 
 struct PlanFrame {
@@ -46,6 +51,9 @@ struct PlanFrame {
 struct BalancePlan {
     std::string mode;  // "feet-fixed" or "stepping"
     std::vector<PlanFrame> frames;
+    // Frames the robot plays before frames[0], not part of the motion (the stepping plan's
+    // standing lead-in, over which its CoM starts from rest); their upper-body targets are frame 0's.
+    std::vector<PlanFrame> lead_in;
     double com_height_m = 0.0;  // the cart-table model's z_c: the CoM's height at the start
     int steps = 0;              // swings of either foot
     int footprints = 0;         // stances of either foot, the starting ones included
@@ -77,5 +85,20 @@ std::array<Eigen::Vector2d, 8> sole_corners(const robot::SE3& left_foot, const S
 // frame whose head is invalid gives it zero velocity.
 BalancePlan plan_feet_fixed(const std::vector<hn::HnFrame>& hn, double dt, const RobotFeetStart& start,
                             const FeetFixedOptions& options);
+
+// Stepping (issue 17; docs/stepping.md): plan_stepping on the HN feet, from the robot's starting
+// soles and CoM (start.com_height_m the cart-table model's z_c), its frames as the IK reads them:
+// the sole poses turned into foot-link poses, the contacts from the support phase, and the
+// upper-body target shift. `detail`, when given, receives the stepping plan itself (stances,
+// footprints, for stances.csv and footprints.csv).
+//
+// The shift carries the upper body with the feet: per foot, its robot footprint minus its human
+// footprint (the placement, the foot's offset and any feasibility adjustment), held through a
+// stance and blended by minimum jerk over the swing to the next footprint; the shift is the two
+// feet's mean, less its value at frame 0 (where the robot starts under the performer), less the
+// treadmill's belt motion v t (the feet are planned in the belt's frame). A yaw adjustment is not
+// carried: the upper-body targets are translated, not turned.
+BalancePlan plan_stepping_take(const std::vector<hn::HnFrame>& hn, double rate_hz, const RobotFeetStart& start,
+                               const FootstepLimits& limits, SteppingOptions options, SteppingPlan* detail = nullptr);
 
 }  // namespace mimic::balance

@@ -125,7 +125,7 @@ SteppingPlan plan_stepping(const FootSamples& left, const FootSamples& right, do
     double sq = 0.0;
     for (std::size_t k = 0; k < L + n; ++k) {
         const std::size_t i = k < L ? 0 : k - L;
-        PlanFrame& fr = k < L ? plan.lead_in[k] : plan.frames[i];
+        SteppingFrame& fr = k < L ? plan.lead_in[k] : plan.frames[i];
         fr.phase = ph.phase[i], fr.segment = ph.segment[i];
         fr.left = lf[i], fr.right = rf[i];
         fr.support = support_polygon(ph.left_contact[i] ? &lf[i] : nullptr, ph.right_contact[i] ? &rf[i] : nullptr, feet.sole);

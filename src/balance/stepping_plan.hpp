@@ -70,7 +70,7 @@ struct SupportPolygon {
     std::uint8_t count = 0;
 };
 
-struct PlanFrame {
+struct SteppingFrame {
     SupportPhase phase = SupportPhase::double_support;
     BasicSegment segment = BasicSegment::start_end;
     FootPose left, right;
@@ -86,8 +86,8 @@ struct SteppingPlan {
     StancePhases phases;
     FootprintPlacement placement;         // human footprints -> robot (footprints.hpp)
     std::vector<Footprint> footprints;
-    std::vector<PlanFrame> frames;
-    std::vector<PlanFrame> lead_in;       // SteppingOptions::lead_in_s of standing before frames[0]
+    std::vector<SteppingFrame> frames;
+    std::vector<SteppingFrame> lead_in;       // SteppingOptions::lead_in_s of standing before frames[0]
     std::vector<std::string> notes;       // bridging, adjustments ("footprint 3 (left): ...")
     std::size_t steps = 0;                // footprints after each foot's first
     std::size_t footprints_adjusted = 0;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 
 #include <nlohmann/json.hpp>
 
@@ -59,8 +60,10 @@ RobotMotion to_motion(const retarget::RobotSetup& s, const Eigen::MatrixXd& q, d
     return motion;
 }
 
-nlohmann::json provenance(const std::string& input, const retarget::RobotSetup& s, const RetargetOptions& o, const hn::HumanTake& human) {
+nlohmann::json provenance(const std::string& input, const retarget::RobotSetup& s, const RetargetOptions& o, const hn::HumanTake& human,
+                          const std::string& mode) {
     return {{"input", input},
+            {"mode", mode},
             {"mimic_version", version()},
             {"robot", s.robot},
             {"urdf", s.urdf},
@@ -84,7 +87,58 @@ nlohmann::json provenance(const std::string& input, const retarget::RobotSetup& 
               {"align_head", o.align_head}}}};
 }
 
+// The robot map's step limits as the footprint planner reads them (a map without them: the
+// planner's HRP-2 defaults); backward steps half the forward ones, the yaw between the feet 30 deg
+// (balance/footprints.hpp).
+balance::FootstepLimits footstep_limits(const robot::StepLimits& map) {
+    balance::FootstepLimits limits;
+    if (map.max_length > 0) limits.max_forward_m = map.max_length, limits.max_backward_m = 0.5 * map.max_length;
+    if (map.min_width > 0) limits.min_width_m = map.min_width;
+    if (map.max_width > 0) limits.max_width_m = map.max_width;
+    return limits;
+}
+
 }  // namespace
+
+const char* balance_mode_name(BalanceMode mode) {
+    switch (mode) {
+        case BalanceMode::automatic: return "auto";
+        case BalanceMode::feet_fixed: return "feet-fixed";
+        case BalanceMode::stepping: return "stepping";
+    }
+    return "auto";
+}
+
+BalanceMode parse_balance_mode(const std::string& text) {
+    for (const BalanceMode m : {BalanceMode::automatic, BalanceMode::feet_fixed, BalanceMode::stepping})
+        if (text == balance_mode_name(m)) return m;
+    throw FormatError("--mode", "'" + text + "' is not a mode (auto, feet-fixed or stepping)");
+}
+
+ModeChoice choose_mode(const hn::HumanTake& human, const RetargetOptions& options) {
+    if (options.mode == BalanceMode::feet_fixed) return {BalanceMode::feet_fixed, "feet-fixed, as asked (--mode feet-fixed)"};
+    if (options.mode == BalanceMode::stepping) return {BalanceMode::stepping, "stepping, as asked (--mode stepping)"};
+    // Automatic: a step in the performer's stances (a foot that lifts and lands again), or a foot
+    // that travels further than the feet-fixed check allows (a slide or a shuffle).
+    const double rate = human.markers.rate_hz();
+    const balance::StancePhases phases =
+        balance::detect_stance_phases(balance::foot_samples_from_hn(human.hn, balance::Foot::left),
+                                      balance::foot_samples_from_hn(human.hn, balance::Foot::right), rate,
+                                      options.stepping.stances);
+    const std::size_t steps = (phases.left.empty() ? 0 : phases.left.size() - 1) + (phases.right.empty() ? 0 : phases.right.size() - 1);
+    const eval::FeetFixedCheck travel = eval::check_feet_fixed(human.hn, human.calibration.scale, rate, 0);
+    char line[200];
+    if (steps > 0) {
+        std::snprintf(line, sizeof line, "stepping (auto): the performer steps %zu times", steps);
+        return {BalanceMode::stepping, line};
+    }
+    if (travel.feet_travel) {
+        std::snprintf(line, sizeof line, "stepping (auto): the performer's feet travel %.2f m (left) and %.2f m (right)",
+                      travel.left_foot_travel_m, travel.right_foot_travel_m);
+        return {BalanceMode::stepping, line};
+    }
+    return {BalanceMode::feet_fixed, "feet-fixed (auto): the performer's feet stay down"};
+}
 
 RetargetRun run_retarget(const std::string& input, const retarget::RobotSetup& setup, const RetargetOptions& options) {
     const auto t_start = Clock::now();
@@ -107,9 +161,19 @@ RetargetRun run_retarget(const std::string& input, const retarget::RobotSetup& s
     m.human_seconds = seconds_since(t_start);
 
     const auto t_ik = Clock::now();
-    retarget::TakeSolver solver(human, setup, {options.ik, options.align_head});
+    run.mode = choose_mode(human, options);
+    const bool stepping = run.mode.mode == BalanceMode::stepping;
+    retarget::TakeSolver solver(human, setup, {options.ik, options.align_head, stepping});
     const balance::RobotFeetStart start = solver.approach();
-    const balance::BalancePlan plan = balance::plan_feet_fixed(human.hn, 1.0 / rate, start, {options.stance, options.com});
+    balance::BalancePlan plan;
+    if (stepping) {
+        balance::SteppingOptions stepping_options = options.stepping;
+        if (setup.map.step_limits.max_height > 0) stepping_options.swing.max_height_m = setup.map.step_limits.max_height;
+        plan = balance::plan_stepping_take(human.hn, rate, start, footstep_limits(setup.map.step_limits), stepping_options,
+                                           &run.stepping);
+    } else {
+        plan = balance::plan_feet_fixed(human.hn, 1.0 / rate, start, {options.stance, options.com});
+    }
     run.solved = solver.solve(plan);
     m.ik_seconds = seconds_since(t_ik);
 
@@ -121,6 +185,8 @@ RetargetRun run_retarget(const std::string& input, const retarget::RobotSetup& s
     m.notes = human.notes;
     m.notes.insert(m.notes.end(), setup.notes.begin(), setup.notes.end());
     if (options.align_head) m.notes.push_back("head target aligned on the robot's head at the standing posture");
+    m.notes.push_back("mode: " + run.mode.why);
+    m.notes.insert(m.notes.end(), run.solved.plan.notes.begin(), run.solved.plan.notes.end());
     return run;
 }
 
@@ -130,12 +196,16 @@ RetargetSummary retarget_take(const std::string& input, const retarget::RobotSet
     const eval::RetargetMetrics& m = run.metrics;
     const RobotMotion motion = to_motion(setup, run.solved.q, run.solved.rate_hz);
     write_motion_csv(motion, (out_dir / "motion.csv").string());
-    write_motion_json(motion, provenance(input, setup, options, run.human), (out_dir / "motion.json").string());
+    write_motion_json(motion, provenance(input, setup, options, run.human, run.solved.plan.mode), (out_dir / "motion.json").string());
     retarget::write_targets_csv(run.solved.targets, run.solved.rate_hz, (out_dir / "targets.csv").string());
     write_tracking_csv(setup, run.solved, (out_dir / "tracking.csv").string());
     const nlohmann::json metrics = eval::metrics_to_json(m);
     write_file_atomically((out_dir / "metrics.json").string(), [&](std::ostream& o) { o << metrics.dump(2) << '\n'; });
     if (options.write_report) report::write_retarget_report(m, (out_dir / "report.md").string());
+    if (run.mode.mode == BalanceMode::stepping) {
+        balance::write_stances_csv((out_dir / "stances.csv").string(), run.stepping.phases);
+        balance::write_footprints_csv((out_dir / "footprints.csv").string(), run.stepping.footprints);
+    }
 
     RetargetSummary summary;
     summary.metrics = m;

@@ -24,10 +24,19 @@
 
 namespace mimic::pipeline {
 
+// How the robot keeps its balance: feet fixed (thesis chapter 4), stepping (chapter 5), or
+// automatic: stepping when the performer's stances show a step or a foot travels (choose_mode).
+enum class BalanceMode { automatic, feet_fixed, stepping };
+const char* balance_mode_name(BalanceMode mode);  // "auto", "feet-fixed", "stepping"
+// "auto", "feet-fixed" or "stepping"; FormatError naming the value otherwise.
+BalanceMode parse_balance_mode(const std::string& text);
+
 struct RetargetOptions {
+    BalanceMode mode = BalanceMode::automatic;
     hn::HumanOptions human;  // calibration.target_height_m 0: the robot map's height
     balance::StanceOptions stance;
     balance::ComAnticipationOptions com;  // alpha, beta (thesis eq. 4.15)
+    balance::SteppingOptions stepping;    // stances, swing, ZMP reference, preview (docs/stepping.md)
     retarget::FrameSolverOptions ik;                // iteration cap, tolerance, damping
     // The head target is the HN head plus the constant offset that puts the standing posture's
     // head on the robot's head at its starting posture: the scaled performer's head does not sit
@@ -50,12 +59,22 @@ struct RetargetSummary {
     std::vector<std::string> notes;
 };
 
+// The mode a take runs in, and why (the report's and the summary's line): `mode` as given, or for
+// automatic the one the take's stances call for.
+struct ModeChoice {
+    BalanceMode mode = BalanceMode::feet_fixed;
+    std::string why;
+};
+ModeChoice choose_mode(const hn::HumanTake& human, const RetargetOptions& options);
+
 // A take retargeted in memory, every stage's result (retarget_take writes them): the human side,
 // the solved take (with its plan and ZMP) and the metrics.
 struct RetargetRun {
     hn::HumanTake human;
     retarget::SolvedTake solved;
     eval::RetargetMetrics metrics;
+    ModeChoice mode;
+    balance::SteppingPlan stepping;  // the stepping plan (stances, footprints) when mode is stepping
 };
 
 // read -> human -> plan -> IK -> metrics, nothing written. Throws as retarget_take.

@@ -210,6 +210,9 @@ void place_start_posture(RobotSetup& s) {
             }
         }
         shape.center = link_inverse.act(sole.act(Eigen::Vector3d(foot->sole.center.x(), foot->sole.center.y(), 0.0)));
+        shape.frame = link_inverse * sole;
+        shape.length = length, shape.width = width;
+        shape.rectangle_center = foot->sole.center;
     }
     if (s.map.height <= 0.0) {
         double top = 0.0;

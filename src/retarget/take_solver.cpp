@@ -105,6 +105,17 @@ SolvedTake TakeSolver::solve(const balance::BalancePlan& plan) {
     SolveCounts& counts = out.counts;
     double iterations = 0;
     Eigen::VectorXd q_previous = q_;  // allocated once: the frame loop allocates nothing
+    // The plan's lead-in (a stepping plan's CoM starting from rest before frame 0): played on
+    // frame 0's upper-body targets, not part of the motion.
+    for (const balance::PlanFrame& p : plan.lead_in) {
+        FrameTargets frame = targets_;
+        frame.stance = p.stance;
+        frame.com = p.com;
+        frame.left_foot = p.left_foot, frame.right_foot = p.right_foot;
+        q_previous = q_;
+        solver_.solve(frame, dt, q_);
+        if (!q_.allFinite()) q_ = q_previous, solver_.update(q_);
+    }
     for (std::size_t i = 0; i < n; ++i) {
         const balance::PlanFrame& p = plan.frames[i];
         // Frame 0's HN targets were set by the approach. targets_ keeps the HN targets as they
