@@ -53,7 +53,7 @@ std::string self_collision_totals(const batch::BatchJob& job, const std::vector<
 
 struct BatchArgs {
     std::vector<std::string> inputs;
-    std::string output, job = "retarget", robot, map, stack, marker_set, subject, shard;
+    std::string output, job = "retarget", robot, map, stack, marker_set, subject, shard, mode = "auto";
     unsigned jobs = 0;
     bool resume = false, quiet = false, overwrite = false;
     CleaningArgs cleaning;
@@ -78,6 +78,7 @@ const std::vector<JobEntry>& job_entries() {
         {"retarget", [](const BatchArgs& a) {
              if (a.robot.empty()) throw std::invalid_argument("--do retarget needs --robot (hrp2 or a URDF file)");
              pipeline::RetargetOptions options;
+             options.mode = pipeline::parse_balance_mode(a.mode);
              options.human.marker_set = a.marker_set;
              options.human.subject = a.subject;
              apply_batch_cleaning(a, options.human.cleaning);
@@ -177,7 +178,10 @@ void add_batch_command(CLI::App& app) {
                     "their built-in maps from the file name); hn: hrp2, g1, h1 (built-in maps) or a map file, to scale to "
                     "its height");
     cmd->add_option("--map", a->map, "retarget: robot map JSON (default: built-in, or guessed from the URDF)");
-    cmd->add_option("--stack", a->stack, "retarget: task stack, built-in feet_fixed (the default), head_first, thesis_8_levels or character, or a JSON file");
+    cmd->add_option("--mode", a->mode, "retarget: auto (the default: stepping for a take whose performer steps or whose feet "
+                    "travel), feet-fixed or stepping, as mimic retarget --mode")
+        ->check(CLI::IsMember({"auto", "feet-fixed", "stepping"}));
+    cmd->add_option("--stack", a->stack, "retarget: task stack, built-in feet_fixed (the default with the feet fixed), stepping (the default when stepping), head_first, thesis_8_levels or character, or a JSON file");
     cmd->add_option("--markerset", a->marker_set, "marker set for every take: " + kMarkerSetHelp +
                                                       "; default: a markerset.json beside the take, else chosen per take");
     cmd->add_option("--subject", a->subject, kSubjectHelp + "; a markerset.NAME.json beside the take is then used first");

@@ -67,9 +67,9 @@ void print_summary(const pipeline::RetargetSummary& s, const std::string& dir) {
 }  // namespace
 
 void add_retarget_command(CLI::App& app) {
-    auto* cmd = app.add_subcommand("retarget", "Retarget a capture onto a robot with the feet fixed (thesis chapter 4)");
+    auto* cmd = app.add_subcommand("retarget", "Retarget a capture onto a robot: feet fixed (thesis chapter 4) or stepping (chapter 5)");
     struct Args {
-        std::string take, robot, map, stack, output;
+        std::string take, robot, map, stack, output, mode = "auto";
         pipeline::RetargetOptions options;
         bool raw_head = false, overwrite = false;
         CleaningArgs cleaning;
@@ -79,7 +79,11 @@ void add_retarget_command(CLI::App& app) {
     cmd->add_option("--robot", a->robot, "built-in robot (hrp2) or a URDF file; Unitree's g1_29dof_rev_1_0.urdf and h1.urdf "
                     "(not shipped) get their built-in maps from the file name")->required();
     cmd->add_option("--map", a->map, "robot map JSON (default: the built-in map, or guessed from the URDF)");
-    cmd->add_option("--stack", a->stack, "task stack: built-in feet_fixed (the default), head_first (the head's direction above its position), thesis_8_levels (the thesis's stack) or character, or a "
+    cmd->add_option("--mode", a->mode, "balance: auto (the default: stepping when the performer steps or a foot travels), "
+                    "feet-fixed (the feet stay where they start; CoM anticipation) or stepping (planned footprints, "
+                    "the CoM by preview control; writes stances.csv and footprints.csv; docs/stepping.md)")
+        ->check(CLI::IsMember({"auto", "feet-fixed", "stepping"}));
+    cmd->add_option("--stack", a->stack, "task stack: built-in feet_fixed (the default with the feet fixed), stepping (the default when stepping), head_first (the head's direction above its position), thesis_8_levels (the thesis's stack) or character, or a "
                     "JSON file (docs/retarget.md)");
     cmd->add_option("-o,--output", a->output,
                     "output folder, written whole; an earlier mimic retarget output there is replaced, any other "
@@ -111,6 +115,7 @@ void add_retarget_command(CLI::App& app) {
     cmd->callback([a] {
         const OutputFolderClaim claim = claim_output_folder(a->output, retarget_output_kind(), a->overwrite);
         a->options.align_head = !a->raw_head;
+        a->options.mode = pipeline::parse_balance_mode(a->mode);
         apply_cleaning_args(a->cleaning, a->options.human.cleaning);
         const retarget::RobotSetup setup = retarget::load_robot_setup(a->robot, a->map, a->stack);
         std::cout << retarget::describe_map_guess(setup) << std::flush;

@@ -5,6 +5,9 @@
 #include <filesystem>
 
 #include "src/balance/balance_plan.hpp"
+#include "formats/capture_file.hpp"
+#include "src/robot/center_of_mass.hpp"
+#include "src/robot/forward_kinematics.hpp"
 #include "src/pipeline/retarget_take.hpp"
 #include "src/retarget/robot_setup.hpp"
 #include "tests/test_support.hpp"
@@ -96,6 +99,46 @@ TEST(BalancePlan, TheIkHoldsThePlannedFeetOnARealTake) {
     // The evaluation measured the ZMP against the plan's polygon on every loaded frame.
     ASSERT_EQ(s.zmp_margin.size(), std::size_t(s.frames()));
     EXPECT_EQ(run.metrics.zmp_frames + run.metrics.zmp_unloaded_frames, s.frames());
+}
+
+}  // namespace
+
+namespace {
+
+// A standing trial planned for stepping: no step, the feet on the robot's starting soles.
+TEST(BalancePlan, SteppingOnAStandingTrialKeepsTheStartingFeet) {
+    const std::string take = mimic::test::data_file("mocap/pig_static_trial.c3d");
+    if (!std::filesystem::exists(take)) GTEST_SKIP() << "shared data missing: " << take;
+    const mimic::retarget::RobotSetup setup = mimic::retarget::load_robot_setup("hrp2", "", "");
+    mimic::hn::HumanOptions human;
+    human.calibration.target_height_m = setup.map.height;
+    const mimic::hn::HumanTake h = mimic::hn::build_human_take(mimic::read_marker_file(take), human);
+    mimic::robot::RobotData data(setup.model);
+    mimic::robot::forward_kinematics(setup.model, data, setup.q_start);
+    mimic::robot::center_of_mass(setup.model, data);
+    const mimic::balance::RobotFeetStart start = mimic::retarget::feet_start(setup, data);
+    const mimic::balance::BalancePlan plan =
+        mimic::balance::plan_stepping_take(h.hn, h.markers.rate_hz(), start, {}, {});
+    EXPECT_EQ(plan.mode, "stepping");
+    EXPECT_EQ(plan.steps, 0);
+    ASSERT_EQ(plan.frames.size(), h.hn.size());
+    // The feet stay on their first footprints, which are the starting soles up to the performer's
+    // fore-aft stagger (the placement keeps it; 2.9 mm here), level and unturned.
+    const mimic::balance::PlanFrame& f0 = plan.frames.front();
+    EXPECT_LT((f0.left_foot.p - start.left_foot.p).norm(), 0.005);
+    EXPECT_LT((f0.right_foot.p - start.right_foot.p).norm(), 0.005);
+    EXPECT_NEAR(f0.left_foot.p.z(), start.left_foot.p.z(), 1e-9);
+    double moved = 0, turned = 0;
+    for (const mimic::balance::PlanFrame& f : plan.frames) {
+        EXPECT_TRUE(f.left_contact && f.right_contact);
+        moved = std::max({moved, (f.left_foot.p - f0.left_foot.p).norm(), (f.right_foot.p - f0.right_foot.p).norm()});
+        turned = std::max({turned, (f.left_foot.R - start.left_foot.R).norm(), (f.right_foot.R - start.right_foot.R).norm()});
+    }
+    EXPECT_EQ(moved, 0.0);
+    EXPECT_LT(turned, 1e-9);
+    // The upper body goes with the planned CoM: the shift is the CoM plan minus the performer's.
+    const mimic::balance::PlanFrame& last = plan.frames.back();
+    EXPECT_NEAR((last.target_shift - (last.com - h.hn.back()[mimic::hn::HnElement::com].head<2>())).norm(), 0.0, 1e-12);
 }
 
 }  // namespace

@@ -303,7 +303,7 @@ TEST(CliBatch, RetargetJobWritesRetargetFoldersAndQualityColumns) {
     const std::string& failed = &ok == &rows[1] ? rows[2] : rows[1];
     EXPECT_NE(ok.find(",ok,498,"), std::string::npos) << ok;
     EXPECT_NE(ok.find(",0,0,"), std::string::npos) << "zero joint position and velocity violations: " << ok;
-    EXPECT_EQ(ok.substr(ok.size() - 3), ",1,") << "the standing trial suits feet-fixed retargeting: " << ok;
+    EXPECT_EQ(ok.substr(ok.size() - 16), ",1,,feet-fixed,0") << "the standing trial suits feet-fixed retargeting, auto keeps the feet fixed: " << ok;
     EXPECT_NE(failed.find(",failed,"), std::string::npos) << failed;
     for (const char* file : {"motion.csv", "motion.json", "targets.csv", "metrics.json", "report.md"})
         EXPECT_TRUE(fs::exists(root / "out" / "pig_static_trial" / file)) << file;

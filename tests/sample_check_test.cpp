@@ -60,7 +60,9 @@ struct Retargeted {
 
 Retargeted retarget(const std::string& take, const std::string& out) {
     Retargeted r;
-    EXPECT_EQ(run_command(mimic_cli("retarget " + quoted(take) + " --robot hrp2 -o " + quoted(out)), &r.text), 0) << r.text;
+    // Feet fixed: the comparison is of the human side's targets, on the same stack either way.
+    EXPECT_EQ(run_command(mimic_cli("retarget " + quoted(take) + " --robot hrp2 --mode feet-fixed -o " + quoted(out)), &r.text), 0)
+        << r.text;
     std::ifstream(out + "/metrics.json") >> r.metrics;
     std::ifstream csv(out + "/targets.csv");
     std::string line;

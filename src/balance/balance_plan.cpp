@@ -137,17 +137,41 @@ BalancePlan plan_stepping_take(const std::vector<hn::HnFrame>& hn, double rate_h
     plan.footprints_adjusted = int(stepping.footprints_adjusted);
     plan.notes = stepping.notes;
     const std::size_t n = stepping.frames.size();
+    // The upper body follows the planned CoM: the shift is the planned CoM minus the performer's
+    // (HN com). Frames without
+    // the HN com hold the last one; a take without it falls back to the feet's carry.
     const std::vector<Eigen::Vector2d> left_carry = foot_carry(stepping.footprints, Foot::left, n);
     const std::vector<Eigen::Vector2d> right_carry = foot_carry(stepping.footprints, Foot::right, n);
-    const Eigen::Vector2d carry0 = n > 0 ? Eigen::Vector2d(0.5 * (left_carry[0] + right_carry[0])) : Eigen::Vector2d::Zero();
+    std::vector<Eigen::Vector2d> shift(n, Eigen::Vector2d::Zero());
+    bool has_com = false;
+    Eigen::Vector2d human_com = Eigen::Vector2d::Zero();
+    for (std::size_t i = 0; i < n; ++i) {
+        if (i < hn.size() && hn[i].is_valid(hn::HnElement::com) && hn[i][hn::HnElement::com].allFinite())
+            human_com = hn[i][hn::HnElement::com].head<2>(), has_com = true;
+        const Eigen::Vector2d belt = stepping.phases.floor_velocity * (double(i) / rate_hz);
+        // The HN is in the room's frame: the CoM shift carries it onto the robot directly; the
+        // footprints are in the belt's, so the carry needs the belt's motion too.
+        shift[i] = has_com ? Eigen::Vector2d(stepping.frames[i].com - human_com)
+                           : Eigen::Vector2d(0.5 * (left_carry[i] + right_carry[i]) - belt);
+    }
+    // Frames before the first HN com take the first shift.
+    std::size_t first = 0;
+    while (first < n && !(hn[first].is_valid(hn::HnElement::com) && hn[first][hn::HnElement::com].allFinite())) ++first;
+    if (has_com)
+        for (std::size_t i = 0; i < first && first < n; ++i) shift[i] = shift[first];
     plan.frames.reserve(n);
     for (std::size_t i = 0; i < n; ++i) {
         PlanFrame f = to_plan_frame(stepping.frames[i], left_tilt, right_tilt, start);
-        f.target_shift = 0.5 * (left_carry[i] + right_carry[i]) - carry0 -
-                         stepping.phases.floor_velocity * (double(i) / rate_hz);
+        f.target_shift = shift[i];
         plan.frames.push_back(std::move(f));
     }
-    for (const SteppingFrame& f : stepping.lead_in) plan.lead_in.push_back(to_plan_frame(f, left_tilt, right_tilt, start));
+    // The lead-in carries frame 0's upper body with its CoM (the human's frame-0 CoM held).
+    const Eigen::Vector2d com0 = n > 0 ? Eigen::Vector2d(stepping.frames[0].com - shift[0]) : Eigen::Vector2d::Zero();
+    for (const SteppingFrame& sf : stepping.lead_in) {
+        PlanFrame f = to_plan_frame(sf, left_tilt, right_tilt, start);
+        f.target_shift = has_com ? Eigen::Vector2d(sf.com - com0) : shift.empty() ? Eigen::Vector2d::Zero() : shift[0];
+        plan.lead_in.push_back(std::move(f));
+    }
     if (stepping.phases.floor_velocity != Eigen::Vector2d::Zero())
         plan.notes.push_back("treadmill take: the floor moves at (" + std::to_string(stepping.phases.floor_velocity.x()) + ", " +
                              std::to_string(stepping.phases.floor_velocity.y()) +

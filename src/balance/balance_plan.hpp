@@ -92,12 +92,13 @@ BalancePlan plan_feet_fixed(const std::vector<hn::HnFrame>& hn, double dt, const
 // upper-body target shift. `detail`, when given, receives the stepping plan itself (stances,
 // footprints, for stances.csv and footprints.csv).
 //
-// The shift carries the upper body with the feet: per foot, its robot footprint minus its human
-// footprint (the placement, the foot's offset and any feasibility adjustment), held through a
-// stance and blended by minimum jerk over the swing to the next footprint; the shift is the two
-// feet's mean, less its value at frame 0 (where the robot starts under the performer), less the
-// treadmill's belt motion v t (the feet are planned in the belt's frame). A yaw adjustment is not
-// carried: the upper-body targets are translated, not turned.
+// The shift carries the upper body with the robot: the planned CoM minus the performer's (the HN
+// com, in the room's frame even on a treadmill), so the performer's upper body stands over the
+// robot's CoM as it stood over the performer's. Where the footprints were shortened to the robot's
+// step limits, the CoM, and with it the upper body, stays over the robot's feet; over the lead-in
+// the shift follows the lead-in's CoM from frame 0's. A take without an
+// HN com uses the feet's carry instead (per foot its robot footprint minus its human one, blended
+// over the swings). The upper-body targets are translated, not turned.
 BalancePlan plan_stepping_take(const std::vector<hn::HnFrame>& hn, double rate_hz, const RobotFeetStart& start,
                                const FootstepLimits& limits, SteppingOptions options, SteppingPlan* detail = nullptr);
 

@@ -37,11 +37,12 @@ BatchJob make_retarget_job(std::shared_ptr<const retarget::RobotSetup> setup, co
     job.config = "robot " + setup->robot + " (" + setup->map_origin + "), stack " + setup->stack.name +
                  ", marker set " + (options.human.marker_set.empty() ? "chosen per take (markerset.json beside it first)" : options.human.marker_set) +
                  (options.human.subject.empty() ? "" : ", subject " + options.human.subject) +
-                 alpha_beta + ", " + capture::describe_cleaning(options.human.cleaning);
+                 alpha_beta + ", mode " + pipeline::balance_mode_name(options.mode) + ", " +
+                 capture::describe_cleaning(options.human.cleaning);
     job.columns = {"head_rms_m",         "com_rms_m",         "left_wrist_rms_m", "right_wrist_rms_m",
                    "chest_rms_deg",      "waist_rms_deg",     "head_rms_deg",     "joint_position_violations",
                    "joint_velocity_violations", "zmp_inside_fraction", "self_collision_frames",
-                   "feet_fixed_suitable", "feet_fixed_issues"};
+                   "feet_fixed_suitable", "feet_fixed_issues", "mode",              "steps"};
     job.accepts = [](const std::filesystem::path& f) { return has_marker_extension(f.string()); };
     job.run = [setup, options](const std::string& input, const std::filesystem::path& folder) {
         pipeline::RetargetOptions take_options = options;
@@ -64,7 +65,9 @@ BatchJob make_retarget_job(std::shared_ptr<const retarget::RobotSetup> setup, co
                     number(m.zmp_inside_fraction()),
                     m.self_collisions.checked ? std::to_string(m.self_collisions.frames) : std::string(),
                     m.feet_fixed.suitable() ? "1" : "0",
-                    feet_fixed_issues(m.feet_fixed)};
+                    feet_fixed_issues(m.feet_fixed),
+                    m.stepping.mode,
+                    std::to_string(m.stepping.steps)};
         return o;
     };
     return job;

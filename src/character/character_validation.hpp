@@ -37,10 +37,12 @@ struct ValidationOptions {
     // reach its target does not turn the trunk (docs/validate-character.md).
     bool limit_wrist_reach = true;
     // human.calibration.target_height_m 0 (the default): the performer's height, scale 1;
-    // align_head off: the head target is the HN head, where the character's own head is.
+    // align_head off: the head target is the HN head, where the character's own head is; the feet
+    // fixed, the validation of the thesis's chapter 3 (its table 3.3 is of the feet-fixed method).
     pipeline::RetargetOptions retarget = [] {
         pipeline::RetargetOptions o;
         o.align_head = false;
+        o.mode = pipeline::BalanceMode::feet_fixed;
         return o;
     }();
 };

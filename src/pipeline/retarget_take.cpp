@@ -17,6 +17,8 @@
 #include "src/report/retarget_report.hpp"
 #include "src/retarget/take_solver.hpp"
 #include "src/retarget/targets_csv.hpp"
+#include "src/robot/center_of_mass.hpp"
+#include "src/robot/forward_kinematics.hpp"
 
 namespace mimic::pipeline {
 
@@ -164,15 +166,27 @@ RetargetRun run_retarget(const std::string& input, const retarget::RobotSetup& s
     run.mode = choose_mode(human, options);
     const bool stepping = run.mode.mode == BalanceMode::stepping;
     retarget::TakeSolver solver(human, setup, {options.ik, options.align_head, stepping});
-    const balance::RobotFeetStart start = solver.approach();
     balance::BalancePlan plan;
     if (stepping) {
+        // The feet are planned from the starting posture's soles; the robot's approach then goes
+        // to the first planned footprints, and the CoM is planned again from where the approach
+        // left it (the feet do not depend on the CoM's start).
         balance::SteppingOptions stepping_options = options.stepping;
         if (setup.map.step_limits.max_height > 0) stepping_options.swing.max_height_m = setup.map.step_limits.max_height;
-        plan = balance::plan_stepping_take(human.hn, rate, start, footstep_limits(setup.map.step_limits), stepping_options,
-                                           &run.stepping);
+        const balance::FootstepLimits limits = footstep_limits(setup.map.step_limits);
+        robot::RobotData data(setup.model);
+        robot::forward_kinematics(setup.model, data, setup.q_start);
+        robot::center_of_mass(setup.model, data);
+        balance::RobotFeetStart start = retarget::feet_start(setup, data);
+        const balance::BalancePlan feet = balance::plan_stepping_take(human.hn, rate, start, limits, stepping_options);
+        const balance::PlanFrame* first = !feet.lead_in.empty() ? &feet.lead_in.front()
+                                          : !feet.frames.empty() ? &feet.frames.front()
+                                                                 : nullptr;
+        const balance::RobotFeetStart approached = solver.approach(first);
+        start.com = approached.com, start.com_height_m = approached.com_height_m;
+        plan = balance::plan_stepping_take(human.hn, rate, start, limits, stepping_options, &run.stepping);
     } else {
-        plan = balance::plan_feet_fixed(human.hn, 1.0 / rate, start, {options.stance, options.com});
+        plan = balance::plan_feet_fixed(human.hn, 1.0 / rate, solver.approach(), {options.stance, options.com});
     }
     run.solved = solver.solve(plan);
     m.ik_seconds = seconds_since(t_ik);

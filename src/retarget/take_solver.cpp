@@ -26,6 +26,19 @@ Eigen::Vector3d head_offset(const hn::HumanTake& human, const FrameTargets& star
     return n > 0 ? Eigen::Vector3d(start.head_position - sum / n) : Eigen::Vector3d::Zero();
 }
 
+// The targets of one frame: the HN targets with the plan's feet, CoM, stance and upper-body shift.
+void apply_plan(const balance::PlanFrame& p, FrameTargets& frame) {
+    frame.stance = p.stance;
+    frame.com = p.com;
+    frame.left_foot = p.left_foot, frame.right_foot = p.right_foot;
+    if (p.target_shift != Eigen::Vector2d::Zero()) {
+        const Eigen::Vector3d shift(p.target_shift.x(), p.target_shift.y(), 0.0);
+        frame.head_position += shift;
+        frame.left_wrist.p += shift;
+        frame.right_wrist.p += shift;
+    }
+}
+
 }  // namespace
 
 TakeSolver::TakeSolver(const hn::HumanTake& human, const RobotSetup& setup, const TakeSolverOptions& options)
@@ -35,11 +48,12 @@ TakeSolver::TakeSolver(const hn::HumanTake& human, const RobotSetup& setup, cons
       solver_(setup, options.ik, options.stepping ? setup.stepping_stack : setup.stack),
       q_(setup.q_start) {}
 
-balance::RobotFeetStart TakeSolver::approach() {
+balance::RobotFeetStart TakeSolver::approach(const balance::PlanFrame* feet) {
     const RobotSetup& s = *setup_;
     const double dt = 1.0 / human_->markers.rate_hz();
     solver_.update(q_);
     targets_ = robot_features(s, solver_.data());  // the feet held where the starting posture has them
+    if (feet) targets_.left_foot = feet->left_foot, targets_.right_foot = feet->right_foot;
     head_offset_ = options_.align_head ? head_offset(*human_, targets_) : Eigen::Vector3d::Zero();
     if (!human_->hn.empty()) update_targets(human_->hn.front(), s, head_offset_, targets_, held_);
     // The motion starts where the robot has converged on the first frame's targets, not at its
@@ -56,21 +70,33 @@ balance::RobotFeetStart TakeSolver::approach() {
     // so the head pitched 19 deg down on a standing trial). The balance plan then starts from the
     // first pose's CoM and the head target from its head (align_head), so the first frame's
     // targets are consistent.
+    // A plan's first frame moves the feet (a stepping take that starts mid-walk) and carries the
+    // upper body with its CoM; the approach solves those targets, its CoM free.
+    FrameTargets frame = targets_;
+    if (feet) {
+        const Eigen::Vector2d com = frame.com;
+        apply_plan(*feet, frame);
+        frame.com = com;  // free during the approach anyway; the plan starts from where it ends
+        frame.stance = targets_.stance;
+    }
     Eigen::VectorXd before = q_;
     solver_.free_com_and_head(options_.align_head);
     for (int k = 0; k < int(2.0 / dt); ++k) {
         before = q_;
         // Each approach frame settles (no early stop on a crawling level) and the approach ends
         // when a frame no longer moves: then q is the first frame's fixed point.
-        solver_.solve(targets_, dt, q_, 0, true);
+        solver_.solve(frame, dt, q_, 0, true);
         if ((q_ - before).cwiseAbs().maxCoeff() < 1e-6) break;
     }
     solver_.free_com_and_head(false);
     solver_.reset_velocity();
     const FrameTargets robot = robot_features(s, solver_.data());
     if (options_.align_head) {
-        head_offset_ += robot.head_position - targets_.head_position;
-        targets_.head_position = robot.head_position;
+        // The head target becomes the robot's head (targets_ holds it without the plan's shift).
+        const Eigen::Vector3d shift = frame.head_position - targets_.head_position;
+        head_offset_ += robot.head_position - frame.head_position;
+        targets_.head_position = robot.head_position - shift;
+        approach_shift_ = shift.head<2>();
     }
     approached_ = true;
     balance::RobotFeetStart start;
@@ -105,13 +131,21 @@ SolvedTake TakeSolver::solve(const balance::BalancePlan& plan) {
     SolveCounts& counts = out.counts;
     double iterations = 0;
     Eigen::VectorXd q_previous = q_;  // allocated once: the frame loop allocates nothing
+    // The head was aligned on the robot's head under the approach's shift; the plan's first frame
+    // may carry another (its CoM planned from where the approach left it): the head target moves
+    // by the difference, so the first frame played has the robot's own head.
+    const balance::PlanFrame* first = !plan.lead_in.empty() ? &plan.lead_in.front() : !plan.frames.empty() ? &plan.frames.front() : nullptr;
+    if (options_.align_head && first && first->target_shift != approach_shift_) {
+        const Eigen::Vector2d d = approach_shift_ - first->target_shift;
+        targets_.head_position += Eigen::Vector3d(d.x(), d.y(), 0.0);
+        head_offset_ += Eigen::Vector3d(d.x(), d.y(), 0.0);
+        approach_shift_ = first->target_shift;
+    }
     // The plan's lead-in (a stepping plan's CoM starting from rest before frame 0): played on
     // frame 0's upper-body targets, not part of the motion.
     for (const balance::PlanFrame& p : plan.lead_in) {
         FrameTargets frame = targets_;
-        frame.stance = p.stance;
-        frame.com = p.com;
-        frame.left_foot = p.left_foot, frame.right_foot = p.right_foot;
+        apply_plan(p, frame);
         q_previous = q_;
         solver_.solve(frame, dt, q_);
         if (!q_.allFinite()) q_ = q_previous, solver_.update(q_);
@@ -123,15 +157,7 @@ SolvedTake TakeSolver::solve(const balance::BalancePlan& plan) {
         if (i > 0) update_targets(human_->hn[i], s, head_offset_, targets_, held_);
         FrameTargets& frame = out.targets[i];
         frame = targets_;
-        frame.stance = p.stance;
-        frame.com = p.com;
-        frame.left_foot = p.left_foot, frame.right_foot = p.right_foot;
-        if (p.target_shift != Eigen::Vector2d::Zero()) {
-            const Eigen::Vector3d shift(p.target_shift.x(), p.target_shift.y(), 0.0);
-            frame.head_position += shift;
-            frame.left_wrist.p += shift;
-            frame.right_wrist.p += shift;
-        }
+        apply_plan(p, frame);
 
         q_previous = q_;
         const auto t0 = Clock::now();

@@ -34,8 +34,10 @@ public:
     // `human` and `setup` must outlive the solver.
     TakeSolver(const hn::HumanTake& human, const RobotSetup& setup, const TakeSolverOptions& options);
     // The approach to the first frame (once, before solve): the robot's feet as they were held and
-    // its CoM where the first pose puts it, the start of the balance plan.
-    balance::RobotFeetStart approach();
+    // its CoM where the first pose puts it, the start of the balance plan. `feet`, when given, is
+    // where the feet go during the approach (a stepping plan's first footprints, which a take
+    // that starts mid-walk staggers); else they stay where the starting posture has them.
+    balance::RobotFeetStart approach(const balance::PlanFrame* feet = nullptr);
     // Every frame of the take, the plan's frames one for one with the HN frames.
     SolvedTake solve(const balance::BalancePlan& plan);
 
@@ -47,6 +49,7 @@ private:
     Eigen::VectorXd q_;
     FrameTargets targets_;
     Eigen::Vector3d head_offset_ = Eigen::Vector3d::Zero();
+    Eigen::Vector2d approach_shift_ = Eigen::Vector2d::Zero();  // the plan's upper-body shift the approach solved
     HeldCounts held_;
     bool approached_ = false;
 };
