@@ -52,7 +52,7 @@ struct TakeRun {
 
 // These tests measure the feet-fixed retargeting (thesis chapter 4); the stepping one is
 // tests/retarget_stepping_test.cpp.
-RetargetOptions feet_fixed() {
+RetargetOptions feet_fixed_options() {
     RetargetOptions o;
     o.mode = BalanceMode::feet_fixed;
     return o;
@@ -61,7 +61,7 @@ RetargetOptions feet_fixed() {
 TakeRun run(const std::string& take, const RobotSetup& setup, const std::string& tag) {
     TakeRun r;
     r.dir = test::temp_dir("retarget_" + tag);
-    r.summary = retarget_take(take, setup, feet_fixed(), r.dir);
+    r.summary = retarget_take(take, setup, feet_fixed_options(), r.dir);
     std::ifstream(r.dir / "metrics.json") >> r.metrics;
     r.motion = read_motion_csv((r.dir / "motion.csv").string());
     return r;
@@ -282,7 +282,7 @@ TEST(RetargetTake, NoArmMarkersIsRefusedNamingThem) {
     MIMIC_REQUIRE_FILE(take, test::data_file("mocap/opensim_blanks_for_missing.trc"));
     const fs::path dir = test::temp_dir("retarget_blanks");
     try {
-        retarget_take(take, hrp2(), feet_fixed(), dir);
+        retarget_take(take, hrp2(), feet_fixed_options(), dir);
         FAIL() << "accepted a take without arm markers";
     } catch (const FormatError& e) {
         const std::string what = e.what();
