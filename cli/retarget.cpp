@@ -22,6 +22,12 @@ void print_summary(const pipeline::RetargetSummary& s, const std::string& dir) {
                   s.rate_hz, dir.c_str());
     std::cout << line;
     std::snprintf(line, sizeof line,
+                  "  mode %s: %d steps, %d footprints (%d adjusted to the robot's limits); stance feet slide %.2f mm, "
+                  "sink %.2f mm, float %.2f mm\n",
+                  m.stepping.mode.c_str(), m.stepping.steps, m.stepping.footprints, m.stepping.footprints_adjusted,
+                  1e3 * m.feet.slide_max_m, 1e3 * m.feet.penetration_max_m, 1e3 * m.feet.stance_float_max_m);
+    std::cout << line;
+    std::snprintf(line, sizeof line,
                   "  RMS: CoM %.2f mm, head %.2f mm, left wrist %.1f mm, right wrist %.1f mm; head %.2f deg, chest "
                   "%.2f deg, waist %.2f deg\n",
                   1e3 * m.com.norm.rms(), 1e3 * m.head_position.norm.rms(), 1e3 * m.left_wrist.position.norm.rms(),
