@@ -12,6 +12,11 @@
 
 #include "formats/c3d_writer.hpp"
 #include "formats/capture_file.hpp"
+#include "formats/marker_writers.hpp"
+#include "formats/skeleton_reader.hpp"
+#include "src/hn/marker_placement.hpp"
+#include "src/hn/skeleton_map.hpp"
+#include "src/hn/synthetic_markers.hpp"
 #include "src/hn/hn_take.hpp"
 #include "src/pipeline/retarget_take.hpp"
 #include "tests/bench/cmu_walk_take.hpp"
@@ -127,6 +132,44 @@ void BM_GappyWholeRetargetHrp2OneThread(benchmark::State& state) {
     whole_retarget(state, o, gappy_take());
 }
 
+// Planning plus IK (issue 17: at least 2,000 frames/s on one core), stepping beside feet fixed in
+// the same run, on markers synthesized from Debian's CMU 01_01 (it walks, jumps and turns; 2,750
+// frames at 120 Hz): plan_ik_frames_per_second counts the frames over the IK stage's time (the
+// solver's set-up, the approach, the plan and every frame's solve), not the reading or the
+// evaluation.
+const std::string& walk_0101() {
+    static const std::string path = [] {
+        const std::string bvh = test::debian_bvh("01_01.bvh");
+        if (!std::filesystem::exists(bvh)) return std::string();
+        SkeletonTake skeleton = read_skeleton(bvh);
+        drop_tpose_frame(skeleton);
+        const std::string out = test::temp_dir("bench_stepping") + "/01_01.trc";
+        write_trc(hn::synthesize_markers(skeleton, hn::map_skeleton(skeleton), hn::find_marker_placement("cmu41")), out);
+        return out;
+    }();
+    return path;
+}
+
+void plan_and_ik(benchmark::State& state, pipeline::BalanceMode mode) {
+    if (walk_0101().empty()) return state.SkipWithError("Debian's 01_01.bvh missing (assimp-testmodels)");
+    pipeline::RetargetOptions o;
+    o.mode = mode;
+    double ik_seconds = 0;
+    int frames = 0, steps = 0;
+    for (auto _ : state) {
+        const pipeline::RetargetRun run = pipeline::run_retarget(walk_0101(), hrp2(), o);
+        ik_seconds += run.metrics.ik_seconds;
+        frames += run.metrics.frames;
+        steps = run.metrics.stepping.steps;
+    }
+    state.counters["plan_ik_frames_per_second"] = double(frames) / ik_seconds;
+    state.counters["steps"] = steps;
+}
+void BM_PlanAndIk0101FeetFixed(benchmark::State& state) { plan_and_ik(state, pipeline::BalanceMode::feet_fixed); }
+void BM_PlanAndIk0101Stepping(benchmark::State& state) { plan_and_ik(state, pipeline::BalanceMode::stepping); }
+
+BENCHMARK(BM_PlanAndIk0101FeetFixed)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+BENCHMARK(BM_PlanAndIk0101Stepping)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 BENCHMARK(BM_HumanSideOnly)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_WholeRetargetHrp2OldStoppingRule)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 BENCHMARK(BM_WholeRetargetHrp2Session3)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);
