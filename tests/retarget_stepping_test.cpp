@@ -122,3 +122,27 @@ TEST(RetargetStepping, Cmu0101FollowsTheTravellingPerformer) {
 }
 
 }  // namespace
+
+namespace {
+
+// G1 on the treadmill walk (its own map, not shipped with mimic: the URDF from ../shared/data).
+TEST(RetargetStepping, TreadmillWalkStepsOnG1) {
+    const std::string take = mimic::test::data_file("mocap/opensim_subject01_walk1.trc");
+    const std::string urdf = mimic::test::data_file("robots/unitree_g1/g1_29dof_rev_1_0.urdf");
+    if (!fs::exists(take) || !fs::exists(urdf)) GTEST_SKIP() << "shared data missing: " << take << " or " << urdf;
+    const mimic::retarget::RobotSetup g1 = mimic::retarget::load_robot_setup(urdf, "", "");
+    const mimic::pipeline::RetargetRun run = mimic::pipeline::run_retarget(take, g1, {});
+    EXPECT_EQ(run.metrics.stepping.mode, "stepping");
+    EXPECT_EQ(run.metrics.stepping.steps, 3);
+    expect_playable(run);
+    // Measured: CoM 0.1 mm from the plan, head 19 mm; soles slide 2.1 mm, sink 0.2 mm, float 0.5 mm;
+    // the plan's ZMP 1.1 mm RMS from its reference.
+    EXPECT_LT(run.metrics.com.norm.rms(), 1e-3);
+    EXPECT_LT(run.metrics.head_position.norm.rms(), 0.04);
+    EXPECT_LT(run.metrics.feet.slide_max_m, 5e-3);
+    EXPECT_LT(run.metrics.feet.penetration_max_m, 1e-3);
+    EXPECT_LT(run.metrics.feet.stance_float_max_m, 2e-3);
+    EXPECT_LT(run.metrics.zmp_reference_tracking_rms_m, 5e-3);
+}
+
+}  // namespace
