@@ -75,6 +75,7 @@ struct SegmentReport {
     std::string note;        // why there is no report, or how the marker set was chosen
     std::vector<std::string> names;  // per profile segment
     std::vector<capture::SegmentRigidity> rigidity;
+    std::vector<hn::VirtualPointDef> virtual_points;  // the marker set's points computed from others
 };
 
 SegmentReport segment_report(const MarkerTake& take, const std::string& marker_set) {
@@ -99,6 +100,7 @@ SegmentReport segment_report(const MarkerTake& take, const std::string& marker_s
         }
     }
     r.marker_set = profile.name;
+    r.virtual_points = profile.virtual_points;
     if (profile.segments.empty()) {
         r.note = "marker set " + profile.name + " defines no segments";
         return r;
@@ -131,10 +133,26 @@ nlohmann::json segments_json(const MarkerTake& take, const SegmentReport& r) {
         groups.push_back({{"name", r.names[segment.group]}, {"frames", segment.frames}, {"markers", markers}});
     }
     j["groups"] = groups;
+    nlohmann::json points = nlohmann::json::array();
+    for (const hn::VirtualPointDef& v : r.virtual_points)
+        points.push_back({{"name", v.name}, {"from", v.from}, {"offset_m", v.offset}, {"notes", v.notes}});
+    j["virtual_points"] = points;
     return j;
 }
 
+// The marker set's virtual points: assumed positions, not measured ones (docs/hn-model.md).
+void print_virtual_points(const SegmentReport& r, std::ostream& out) {
+    for (const hn::VirtualPointDef& v : r.virtual_points) {
+        char offset[96];
+        std::snprintf(offset, sizeof offset, "(%.3f, %.3f, %.3f) m", v.offset[0], v.offset[1], v.offset[2]);
+        out << "virtual    " << v.name << " (assumed, not measured): " << offset << " from " << v.from[0]
+            << " in the frame of " << v.from[0] << ", " << v.from[1] << ", " << v.from[2]
+            << (v.notes.empty() ? "" : "; " + v.notes) << "\n";
+    }
+}
+
 void print_segments(const MarkerTake& take, const SegmentReport& r, std::ostream& out) {
+    print_virtual_points(r, out);
     if (r.rigidity.empty()) {
         out << "segments   " << r.note << "\n";
         return;

@@ -337,4 +337,8 @@ TEST(OpenCapHead, TheCommandLineSaysTheHeadIsAssumed) {
               0)
         << out;
     EXPECT_EQ(test::slurp(dir + "/hn.csv"), test::slurp(dir + "/hn2.csv"));
+    // inspect lists the virtual points of the marker set it checks, as assumed.
+    ASSERT_EQ(test::run_command(cli + " inspect " + quoted(file), &out), 0) << out;
+    EXPECT_NE(out.find("virtual    vHEAD (assumed, not measured): "), std::string::npos) << out;
+    EXPECT_NE(out.find(" from C7_study in the frame of C7_study"), std::string::npos) << out;
 }
