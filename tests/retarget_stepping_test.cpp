@@ -119,6 +119,9 @@ TEST(RetargetStepping, Cmu0101FollowsTheTravellingPerformer) {
     EXPECT_LT(run.metrics.head_position.norm.rms(), 0.5 * fixed.metrics.head_position.norm.rms());
     EXPECT_LT(run.metrics.left_wrist.position.norm.rms(), 0.5 * fixed.metrics.left_wrist.position.norm.rms());
     EXPECT_LT(run.metrics.zmp_reference_tracking_rms_m, 0.01);  // measured 6.6 mm (bridged jumps)
+    // The swing foot yields to the stance foot: one 5 m/s swing the legs cannot follow slides the
+    // stance foot 30 mm (100 mm with the feet equally weighted; docs/stepping.md).
+    EXPECT_LT(run.metrics.feet.slide_max_m, 0.05);
 }
 
 }  // namespace

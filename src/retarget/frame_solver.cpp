@@ -173,6 +173,7 @@ void FrameSolver::update(const Eigen::VectorXd& q) {
 void FrameSolver::set_targets(const FrameTargets& t) {
     if (left_foot_) left_foot_->target = t.left_foot;
     if (right_foot_) right_foot_->target = t.right_foot;
+    left_contact_ = t.left_contact, right_contact_ = t.right_contact;
     if (com_) com_->target = t.com;
     if (head_position_) head_position_->target = t.head_position;
     if (left_wrist_) left_wrist_->target = t.left_wrist;
@@ -203,6 +204,8 @@ double FrameSolver::fill(const Eigen::VectorXd& q) {
         level_error_[s.level] = std::max(level_error_[s.level], e);
         if (s.weights.size() == d) problem_.weights(s.level).segment(s.first_row, d) = s.weights;
         else if (s.weight != 1.0) problem_.weights(s.level).segment(s.first_row, d).setConstant(s.weight);
+        if ((s.task == left_foot_ && !left_contact_) || (s.task == right_foot_ && !right_contact_))
+            problem_.weights(s.level).segment(s.first_row, d) *= options_.swing_foot_weight;
     }
     if (distance_) {
         fill_collision_rows();

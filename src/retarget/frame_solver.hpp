@@ -104,6 +104,11 @@ struct FrameSolverOptions {
     int collision_passes = 3;
 
     double reach_blend_m = 0.02;
+    // The row weight of a foot the plan has in the air, against 1 for a foot in contact, when both
+    // feet share a level (the stacks' first): a swing the legs cannot follow at their speed
+    // limits (a jump bridged into a 5 m/s step, CMU 01_01) then lags alone instead of dragging the
+    // stance foot with it (docs/stepping.md). Feet fixed: both always in contact, no effect.
+    double swing_foot_weight = 0.01;
 };
 
 struct FrameSolveStats {
@@ -175,6 +180,7 @@ private:
     Eigen::Vector3d* waist_target_ = nullptr;
     Eigen::Vector3d* head_target_ = nullptr;
     bool free_com_and_head_ = false;
+    bool left_contact_ = true, right_contact_ = true;  // of the last targets set
     ik::PrioritizedProblem problem_;
     ik::PrioritizedSolver solver_;
     Eigen::VectorXd lo_, hi_, no_speed_limit_, step_limit_;

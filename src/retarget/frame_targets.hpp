@@ -23,6 +23,9 @@ struct FrameTargets {
     // The foot links' world poses: the balance plan's (src/balance/balance_plan.hpp), held by the
     // stack's foot tasks.
     robot::SE3 left_foot, right_foot;
+    // Whether each foot is in contact (the plan's): a swinging foot's task yields to the stance
+    // foot's on their shared level (FrameSolverOptions::swing_foot_weight).
+    bool left_contact = true, right_contact = true;
     Eigen::Vector2d com = Eigen::Vector2d::Zero();
     Eigen::Vector3d head_position = Eigen::Vector3d::Zero();
     robot::SE3 left_wrist, right_wrist;  // pose of the wrist point: position and link rotation

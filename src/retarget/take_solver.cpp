@@ -31,6 +31,7 @@ void apply_plan(const balance::PlanFrame& p, FrameTargets& frame) {
     frame.stance = p.stance;
     frame.com = p.com;
     frame.left_foot = p.left_foot, frame.right_foot = p.right_foot;
+    frame.left_contact = p.left_contact, frame.right_contact = p.right_contact;
     if (p.target_shift != Eigen::Vector2d::Zero()) {
         const Eigen::Vector3d shift(p.target_shift.x(), p.target_shift.y(), 0.0);
         frame.head_position += shift;
