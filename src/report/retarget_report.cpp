@@ -130,6 +130,7 @@ std::string retarget_report_markdown(const eval::RetargetMetrics& m) {
     o << "- frames with a joint at its velocity limit: " << num(100.0 * f.velocity_limit_fraction, "%.1f") << "%\n";
     if (f.suitable()) o << "- **yes**: the feet stay, the hands are slow, the joints have speed to spare\n";
     for (const auto& r : f.reasons) o << "- **no**: " << r << "\n";
+    o << "- this run kept the balance **" << m.stepping.mode << "** (`--mode`; the notes say why)\n";
 
     o << "\n## Solver and speed\n\n";
     o << "- iterations per frame: mean " << num(m.iterations_mean, "%.2f") << ", max " << m.iterations_max << "; "
