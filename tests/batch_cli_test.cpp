@@ -313,4 +313,34 @@ TEST(CliBatch, RetargetJobWritesRetargetFoldersAndQualityColumns) {
         << log;
 }
 
+// --mode reaches every take: the walk steps under auto, stands feet fixed when asked, and the
+// take's folder holds the stepping files only when it stepped.
+TEST(CliBatch, ModeChoosesStepping) {
+    MIMIC_REQUIRE_FILE(walk, mimic::test::data_file("mocap/opensim_subject01_walk1.trc"));
+    const fs::path root = mimic::test::temp_dir("cli_batch_mode");
+    for (const char* mode : {"auto", "feet-fixed"}) {
+        const fs::path out = root / mode;
+        std::string log;
+        ASSERT_EQ(run_command(quoted(cli_path()) + " batch " + quoted(walk) + " --robot hrp2 --jobs 1 --mode " + mode +
+                                  " -o " + quoted(out.string()),
+                              &log),
+                  0)
+            << log;
+        const auto rows = split_lines(slurp((out / "summary.csv").string()));
+        ASSERT_EQ(rows.size(), 2U) << log;
+        const bool stepping = std::string(mode) == "auto";
+        EXPECT_EQ(rows[1].substr(rows[1].rfind(',', rows[1].size() - 3) + 1), stepping ? "stepping,3" : "feet-fixed,0")
+            << rows[1];
+        EXPECT_EQ(fs::exists(out / "opensim_subject01_walk1" / "stances.csv"), stepping);
+        EXPECT_EQ(fs::exists(out / "opensim_subject01_walk1" / "footprints.csv"), stepping);
+    }
+    std::string log;
+    EXPECT_EQ(run_command(quoted(cli_path()) + " batch " + quoted(walk) + " --robot hrp2 --mode hopping -o " +
+                              quoted((root / "bad").string()),
+                          &log),
+              1)
+        << log;
+    EXPECT_NE(log.find("--mode"), std::string::npos) << log;
+}
+
 }  // namespace
