@@ -13,12 +13,6 @@
 
 namespace mimic::pipeline {
 
-double percentile(std::vector<double> v, double p) {
-    if (v.empty()) return 0.0;
-    std::sort(v.begin(), v.end());
-    return v[std::min(v.size() - 1, std::size_t(p * double(v.size())))];
-}
-
 void write_tracking_csv(const retarget::RobotSetup& s, const retarget::SolvedTake& solved, const std::string& path) {
     const double rate_hz = solved.rate_hz;
     write_file_atomically(path, [&](std::ostream& out) {
@@ -46,6 +40,13 @@ void write_tracking_csv(const retarget::RobotSetup& s, const retarget::SolvedTak
 }
 
 namespace {
+
+// The p-quantile (0..1) of v, 0 when empty.
+double percentile(std::vector<double> v, double p) {
+    if (v.empty()) return 0.0;
+    std::sort(v.begin(), v.end());
+    return v[std::min(v.size() - 1, std::size_t(p * double(v.size())))];
+}
 
 void add_wrist(eval::WristMetrics& w, const robot::SE3& target, const robot::SE3& robot, const robot::WristElement& map,
                bool reachable, bool beyond_length, double& worst) {

@@ -33,7 +33,4 @@ void evaluate_solved_take(const retarget::RobotSetup& setup, retarget::SolvedTak
 // unloaded): a number there, even 0, would read as a margin.
 void write_tracking_csv(const retarget::RobotSetup& setup, const retarget::SolvedTake& solved, const std::string& path);
 
-// The p-quantile (0..1) of v, 0 when empty.
-double percentile(std::vector<double> v, double p);
-
 }  // namespace mimic::pipeline

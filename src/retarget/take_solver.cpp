@@ -100,11 +100,10 @@ balance::RobotFeetStart TakeSolver::approach(const balance::PlanFrame* feet) {
         approach_shift_ = shift.head<2>();
     }
     approached_ = true;
-    balance::RobotFeetStart start;
+    // The CoM where the approach left it; the feet where they were held (the plan's, not where
+    // the approach's last iterate put them).
+    balance::RobotFeetStart start = feet_start(s, solver_.data());
     start.left_foot = targets_.left_foot, start.right_foot = targets_.right_foot;
-    start.left_sole = s.left_sole, start.right_sole = s.right_sole;
-    start.com = robot.com;
-    start.com_height_m = solver_.data().com.z();
     return start;
 }
 
